@@ -1,0 +1,44 @@
+# meshblend: a deal.II finite-element band at essential boundaries blended with
+# interior EFG/RKPM particles in one Trilinos system.
+cmake_minimum_required(VERSION 3.13)
+
+find_package(deal.II 9.4 REQUIRED
+  HINTS ${deal.II_DIR} ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+
+# Release by default: the users time these runs. deal.II's macro would pick Debug.
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE "Release" CACHE STRING "Debug or Release" FORCE)
+endif()
+deal_ii_initialize_cached_variables()
+project(meshblend LANGUAGES CXX)
+
+foreach(_feature DEAL_II_WITH_TRILINOS DEAL_II_WITH_MPI)
+  if(NOT ${_feature})
+    message(FATAL_ERROR "meshblend needs a deal.II built with ${_feature}.")
+  endif()
+endforeach()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GTest REQUIRED)
+find_program(GMSH_EXECUTABLE gmsh REQUIRED)
+find_program(GNUPLOT_EXECUTABLE gnuplot)
+
+set(MESHBLEND_SOURCES
+  source/meshfree/exceptions.cc
+  source/meshfree/kernel.cc
+  source/meshfree/neighbour_search.cc
+  source/meshfree/particle_cloud.cc
+  source/meshfree/polynomial_basis.cc
+  source/meshfree/shape_function_evaluator.cc
+  source/meshfree/sph_estimate.cc
+  )
+
+add_library(meshblend ${MESHBLEND_SOURCES})
+target_include_directories(meshblend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(meshblend Eigen3::Eigen)
+deal_ii_setup_target(meshblend)
+
+enable_testing()
+add_subdirectory(meshes)
+add_subdirectory(examples)
+add_subdirectory(tests)

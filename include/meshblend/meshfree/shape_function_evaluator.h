@@ -1,0 +1,219 @@
+#ifndef meshblend_meshfree_shape_function_evaluator_h
+#define meshblend_meshfree_shape_function_evaluator_h
+
+#include <deal.II/base/config.h>
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+
+#include <meshblend/meshfree/kernel.h>
+#include <meshblend/meshfree/particle_cloud.h>
+#include <meshblend/meshfree/polynomial_basis.h>
+
+#include <string>
+#include <vector>
+
+namespace meshblend
+{
+  namespace Meshfree
+  {
+    /// How the particle shape functions are corrected (DESIGN §2).
+    enum class Correction
+    {
+      /// Moving least squares (EFG): basis shifted to a fixed centre per
+      /// batch (the cell centre), weights w_j.
+      mls,
+      /// Reproducing kernel (RKPM, seed eqs. 47-57): basis shifted to each
+      /// evaluation point, weights V_j w_j. Equal volumes give the MLS
+      /// functions.
+      rkpm
+    };
+
+    Correction
+    correction_from_string(const std::string &name);
+    std::string
+    to_string(Correction c);
+
+    /// What reinit() computes.
+    enum EvaluationFlags : unsigned int
+    {
+      values    = 1,
+      gradients = 2,
+      hessians  = 4
+    };
+
+    /**
+     * The part of the approximation that another basis (the FE band of the
+     * hybrid) already provides at the evaluation points: node positions x_i
+     * and, per point q, N_i(x_q) and its derivatives. The evaluator removes
+     * sum_i N_i P(x_i) from the right-hand side b(x) of the moment equations
+     * so that FE plus particles reproduce the basis together (DESIGN §2).
+     */
+    template <int dim>
+    struct ReproducedPart
+    {
+      std::vector<dealii::Point<dim>>     node_positions;
+      /// Indexed [q * n_nodes + i].
+      std::vector<double>                 values;
+      std::vector<dealii::Tensor<1, dim>> gradients;
+      std::vector<dealii::Tensor<2, dim>> hessians;
+    };
+
+    /**
+     * MLS/RKPM shape functions psi_j with gradients and Hessians for a batch
+     * of points (those of one cell) against one list of particles (those
+     * whose supports meet the cell). Results are dense, like FEValues:
+     * value(q, k) is psi of the k-th listed particle at point q, zero where
+     * its support does not reach.
+     *
+     * Per point: M = sum_j w_j P_j P_j^T with P_j = P((x_j - x_c)/rho),
+     * M alpha = b, psi_j = w_j P_j^T alpha; derivatives by differentiating
+     * M alpha = b (seed eqs. 41-46). Where b vanishes (points that the
+     * reproduced part covers completely) nothing is factorised and psi = 0.
+     *
+     * @code
+     * ShapeFunctionEvaluator<2> eval(cloud, kernel, {Correction::mls, 1});
+     * eval.reinit(points, search.particles_meeting(box), centre, h,
+     *             values | gradients);
+     * double u = 0;
+     * for (unsigned k = 0; k < eval.n_particles(); ++k)
+     *   u += eval.value(0, k) * u_j[eval.particle_indices()[k]];
+     * @endcode
+     */
+    template <int dim>
+    class ShapeFunctionEvaluator
+    {
+    public:
+      struct AdditionalData
+      {
+        AdditionalData(Correction   correction = Correction::mls,
+                       unsigned int degree     = 1,
+                       double       min_reciprocal_condition = 1e-10)
+          : correction(correction)
+          , degree(degree)
+          , min_reciprocal_condition(min_reciprocal_condition)
+        {}
+        Correction   correction;
+        unsigned int degree;
+        /// M is called singular below this reciprocal condition number.
+        double min_reciprocal_condition;
+      };
+
+      ShapeFunctionEvaluator(const ParticleCloud<dim> &cloud,
+                             const Kernel<dim>        &kernel,
+                             const AdditionalData     &data);
+
+      /**
+       * Evaluates all listed particles' shape functions at all @p points.
+       * @p centre and @p scale define the basis coordinates
+       * y = (x - centre)/scale (RKPM uses each point as its own centre);
+       * a non-positive @p scale means the largest support radius among
+       * @p particles. @p reproduced may be null (plain MLS/RKPM).
+       *
+       * Throws ExcSingularMomentMatrix where M cannot be inverted.
+       */
+      void
+      reinit(const std::vector<dealii::Point<dim>> &points,
+             const std::vector<unsigned int>       &particles,
+             const dealii::Point<dim>              &centre,
+             double                                 scale,
+             unsigned int                           flags,
+             const ReproducedPart<dim>             *reproduced = nullptr);
+
+      /// Text added to error messages (e.g. the cell and its zone).
+      void
+      set_context(const std::string &text)
+      {
+        context = text;
+      }
+
+      unsigned int
+      n_points() const
+      {
+        return n_q;
+      }
+      unsigned int
+      n_particles() const
+      {
+        return particle_ids.size();
+      }
+      const std::vector<unsigned int> &
+      particle_indices() const
+      {
+        return particle_ids;
+      }
+      const PolynomialBasis<dim> &
+      basis() const
+      {
+        return poly;
+      }
+
+      double
+      value(unsigned int q, unsigned int k) const
+      {
+        return psi[q * particle_ids.size() + k];
+      }
+      const dealii::Tensor<1, dim> &
+      gradient(unsigned int q, unsigned int k) const
+      {
+        return grad_psi[q * particle_ids.size() + k];
+      }
+      const dealii::Tensor<2, dim> &
+      hessian(unsigned int q, unsigned int k) const
+      {
+        return hess_psi[q * particle_ids.size() + k];
+      }
+      /// True where b(x_q) = 0, so that every psi vanishes at point q.
+      bool
+      vanishes(unsigned int q) const
+      {
+        return point_vanishes[q];
+      }
+      /// Number of particles with w_j(x_q) > 0.
+      unsigned int
+      n_covering(unsigned int q) const
+      {
+        return covering[q];
+      }
+
+      /// Largest condition estimate 1/rcond(M) met since construction.
+      double
+      max_condition_number() const
+      {
+        return worst_condition;
+      }
+      /// Smallest covering count met at a point that needed M.
+      unsigned int
+      min_covering_count() const
+      {
+        return fewest_covering;
+      }
+
+    private:
+      const ParticleCloud<dim> &cloud;
+      const Kernel<dim>        &kernel;
+      AdditionalData            data;
+      PolynomialBasis<dim>      poly;
+      std::string               context;
+
+      unsigned int                        n_q = 0;
+      std::vector<unsigned int>           particle_ids;
+      std::vector<double>                 psi;
+      std::vector<dealii::Tensor<1, dim>> grad_psi;
+      std::vector<dealii::Tensor<2, dim>> hess_psi;
+      std::vector<bool>                   point_vanishes;
+      std::vector<unsigned int>           covering;
+
+      // Scratch, sized once per reinit and reused (no allocation per point).
+      std::vector<double>                 w;
+      std::vector<dealii::Tensor<1, dim>> dw;
+      std::vector<dealii::Tensor<2, dim>> d2w;
+      std::vector<double>                 p_particles;
+
+      double       worst_condition = 0;
+      unsigned int fewest_covering = static_cast<unsigned int>(-1);
+    };
+  } // namespace Meshfree
+} // namespace meshblend
+
+#endif

@@ -1,0 +1,354 @@
+#include <deal.II/base/exceptions.h>
+
+#include <meshblend/meshfree/exceptions.h>
+#include <meshblend/meshfree/shape_function_evaluator.h>
+
+#include <Eigen/Dense>
+
+#include <sstream>
+
+namespace meshblend
+{
+  namespace Meshfree
+  {
+    namespace
+    {
+      constexpr int max_terms = PolynomialBasis<3>::max_size;
+      // Fixed maximum sizes: Eigen keeps these on the stack.
+      using Matrix = Eigen::
+        Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_terms, max_terms>;
+      using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, max_terms, 1>;
+
+      /// b(x) counts as zero below this (its first entry is 1 without FE).
+      constexpr double vanishing_tolerance = 1e-12;
+
+      template <int dim>
+      std::string
+      point_to_string(const dealii::Point<dim> &x)
+      {
+        std::ostringstream s;
+        s.precision(6);
+        for (unsigned int k = 0; k < dim; ++k)
+          s << (k ? ", " : "") << x[k];
+        return s.str();
+      }
+    } // namespace
+
+
+
+    Correction
+    correction_from_string(const std::string &name)
+    {
+      if (name == "mls" || name == "efg")
+        return Correction::mls;
+      if (name == "rkpm")
+        return Correction::rkpm;
+      AssertThrow(false,
+                  dealii::ExcMessage("Unknown meshfree correction '" + name +
+                                     "'; use mls (efg) or rkpm"));
+      return Correction::mls;
+    }
+
+
+
+    std::string
+    to_string(const Correction c)
+    {
+      return c == Correction::mls ? "mls" : "rkpm";
+    }
+
+
+
+    template <int dim>
+    ShapeFunctionEvaluator<dim>::ShapeFunctionEvaluator(
+      const ParticleCloud<dim> &cloud,
+      const Kernel<dim>        &kernel,
+      const AdditionalData     &data)
+      : cloud(cloud)
+      , kernel(kernel)
+      , data(data)
+      , poly(data.degree)
+    {}
+
+
+
+    template <int dim>
+    void
+    ShapeFunctionEvaluator<dim>::reinit(
+      const std::vector<dealii::Point<dim>> &points,
+      const std::vector<unsigned int>       &particles,
+      const dealii::Point<dim>              &centre,
+      double                                 scale,
+      const unsigned int                     flags,
+      const ReproducedPart<dim>             *reproduced)
+    {
+      const bool want_hessians  = flags & hessians;
+      const bool want_gradients = (flags & gradients) || want_hessians;
+
+      n_q          = points.size();
+      particle_ids = particles;
+      const unsigned int n = particles.size();
+      const unsigned int m = poly.size();
+
+      psi.assign(n_q * n, 0.);
+      grad_psi.assign(want_gradients ? n_q * n : 0, dealii::Tensor<1, dim>());
+      hess_psi.assign(want_hessians ? n_q * n : 0, dealii::Tensor<2, dim>());
+      point_vanishes.assign(n_q, false);
+      covering.assign(n_q, 0);
+      w.resize(n);
+      dw.resize(n);
+      d2w.resize(n);
+      p_particles.resize(n * m);
+
+      if (scale <= 0)
+        {
+          scale = 0;
+          for (const unsigned int j : particles)
+            for (unsigned int k = 0; k < dim; ++k)
+              scale = std::max(scale, cloud.radii(j)[k]);
+          if (scale == 0)
+            scale = 1;
+        }
+      const double inv_scale = 1. / scale;
+
+      const unsigned int n_nodes =
+        reproduced ? reproduced->node_positions.size() : 0;
+      if (reproduced)
+        {
+          Assert(reproduced->values.size() == n_q * n_nodes,
+                 dealii::ExcDimensionMismatch(reproduced->values.size(),
+                                              n_q * n_nodes));
+          Assert(!want_gradients ||
+                   reproduced->gradients.size() == n_q * n_nodes,
+                 dealii::ExcInternalError());
+          Assert(!want_hessians || reproduced->hessians.size() == n_q * n_nodes,
+                 dealii::ExcInternalError());
+        }
+
+      // Basis at the particles (fixed centre: once per batch).
+      const auto fill_particle_basis = [&](const dealii::Point<dim> &c) {
+        for (unsigned int k = 0; k < n; ++k)
+          {
+            const dealii::Point<dim> y(
+              (cloud.position(particles[k]) - c) * inv_scale);
+            poly.values(y, &p_particles[k * m]);
+          }
+      };
+      if (data.correction == Correction::mls)
+        fill_particle_basis(centre);
+
+      double                 p[max_terms], p_node[max_terms];
+      dealii::Tensor<1, dim> dp[max_terms];
+      dealii::Tensor<2, dim> d2p[max_terms];
+
+      for (unsigned int q = 0; q < n_q; ++q)
+        {
+          const dealii::Point<dim> &x = points[q];
+          // RKPM: the basis is centred at the evaluation point itself; the
+          // centre is frozen while differentiating, which gives the exact
+          // derivatives because the shape functions do not depend on it.
+          const dealii::Point<dim> c =
+            data.correction == Correction::rkpm ? x : centre;
+          if (data.correction == Correction::rkpm)
+            fill_particle_basis(c);
+
+          // b(x) and its derivatives in physical coordinates.
+          const dealii::Point<dim> y((x - c) * inv_scale);
+          poly.values(y, p);
+          Vector b(m);
+          Vector db[dim];
+          Vector d2b[dim][dim];
+          for (unsigned int i = 0; i < m; ++i)
+            b[i] = p[i];
+          if (want_gradients)
+            {
+              poly.gradients(y, dp);
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  db[d].resize(m);
+                  for (unsigned int i = 0; i < m; ++i)
+                    db[d][i] = dp[i][d] * inv_scale;
+                }
+            }
+          if (want_hessians)
+            {
+              poly.hessians(y, d2p);
+              for (unsigned int d = 0; d < dim; ++d)
+                for (unsigned int e = 0; e < dim; ++e)
+                  {
+                    d2b[d][e].resize(m);
+                    for (unsigned int i = 0; i < m; ++i)
+                      d2b[d][e][i] = d2p[i][d][e] * inv_scale * inv_scale;
+                  }
+            }
+          for (unsigned int i = 0; i < n_nodes; ++i)
+            {
+              const unsigned int qi = q * n_nodes + i;
+              poly.values(dealii::Point<dim>(
+                            (reproduced->node_positions[i] - c) * inv_scale),
+                          p_node);
+              for (unsigned int t = 0; t < m; ++t)
+                {
+                  b[t] -= reproduced->values[qi] * p_node[t];
+                  if (want_gradients)
+                    for (unsigned int d = 0; d < dim; ++d)
+                      db[d][t] -= reproduced->gradients[qi][d] * p_node[t];
+                  if (want_hessians)
+                    for (unsigned int d = 0; d < dim; ++d)
+                      for (unsigned int e = 0; e < dim; ++e)
+                        d2b[d][e][t] -=
+                          reproduced->hessians[qi][d][e] * p_node[t];
+                }
+            }
+
+          if (n_nodes > 0)
+            {
+              double size = b.cwiseAbs().maxCoeff();
+              if (want_gradients)
+                for (unsigned int d = 0; d < dim; ++d)
+                  size = std::max(size, scale * db[d].cwiseAbs().maxCoeff());
+              if (want_hessians)
+                for (unsigned int d = 0; d < dim; ++d)
+                  for (unsigned int e = 0; e < dim; ++e)
+                    size = std::max(size,
+                                    scale * scale *
+                                      d2b[d][e].cwiseAbs().maxCoeff());
+              if (size < vanishing_tolerance)
+                {
+                  point_vanishes[q] = true;
+                  continue;
+                }
+            }
+
+          // Weights and moment matrices.
+          Matrix M = Matrix::Zero(m, m);
+          Matrix dM[dim];
+          Matrix d2M[dim][dim];
+          if (want_gradients)
+            for (unsigned int d = 0; d < dim; ++d)
+              dM[d] = Matrix::Zero(m, m);
+          if (want_hessians)
+            for (unsigned int d = 0; d < dim; ++d)
+              for (unsigned int e = d; e < dim; ++e)
+                d2M[d][e] = Matrix::Zero(m, m);
+
+          unsigned int n_cover = 0;
+          for (unsigned int k = 0; k < n; ++k)
+            {
+              const unsigned int j = particles[k];
+              const KernelValue<dim> kv =
+                kernel.evaluate(x - cloud.position(j),
+                                cloud.radii(j),
+                                want_gradients,
+                                want_hessians);
+              const double factor =
+                data.correction == Correction::rkpm ? cloud.volume(j) : 1.;
+              w[k] = kv.value * factor;
+              if (w[k] == 0)
+                continue;
+              ++n_cover;
+              const Eigen::Map<const Vector> pk(&p_particles[k * m], m);
+              const Matrix                   ppt = pk * pk.transpose();
+              M += w[k] * ppt;
+              if (want_gradients)
+                {
+                  dw[k] = kv.gradient * factor;
+                  for (unsigned int d = 0; d < dim; ++d)
+                    dM[d] += dw[k][d] * ppt;
+                }
+              if (want_hessians)
+                {
+                  d2w[k] = kv.hessian * factor;
+                  for (unsigned int d = 0; d < dim; ++d)
+                    for (unsigned int e = d; e < dim; ++e)
+                      d2M[d][e] += d2w[k][d][e] * ppt;
+                }
+            }
+          covering[q] = n_cover;
+
+          // Never invert M with fewer particles than basis terms; Eigen's
+          // LDLT passes over zero pivots (its solve then acts as a
+          // pseudo-inverse), so the pivots are checked as well as rcond.
+          Eigen::LDLT<Matrix> ldlt;
+          double              rcond = 0;
+          if (n_cover >= m)
+            {
+              ldlt.compute(M);
+              const auto pivots = ldlt.vectorD().cwiseAbs();
+              rcond = std::min(ldlt.rcond(), pivots.minCoeff() / pivots.maxCoeff());
+            }
+          const bool moment_matrix_is_regular =
+            n_cover >= m && ldlt.info() == Eigen::Success &&
+            ldlt.isPositive() && rcond >= data.min_reciprocal_condition;
+          if (!moment_matrix_is_regular)
+            {
+              double ratio = 0;
+              if (n_cover > 0)
+                {
+                  const Eigen::SelfAdjointEigenSolver<Matrix> eig(M);
+                  const double lmax = eig.eigenvalues().cwiseAbs().maxCoeff();
+                  ratio = lmax > 0 ? eig.eigenvalues().minCoeff() / lmax : 0;
+                }
+              AssertThrow(moment_matrix_is_regular,
+                          ExcSingularMomentMatrix(point_to_string(x),
+                                                  context,
+                                                  n_cover,
+                                                  m,
+                                                  poly.degree(),
+                                                  ratio,
+                                                  rcond));
+            }
+          worst_condition = std::max(worst_condition, 1. / rcond);
+          fewest_covering = std::min(fewest_covering, n_cover);
+
+          const Vector alpha = ldlt.solve(b);
+          Vector       dalpha[dim];
+          if (want_gradients)
+            for (unsigned int d = 0; d < dim; ++d)
+              dalpha[d] = ldlt.solve(db[d] - dM[d] * alpha);
+          Vector d2alpha[dim][dim];
+          if (want_hessians)
+            for (unsigned int d = 0; d < dim; ++d)
+              for (unsigned int e = d; e < dim; ++e)
+                d2alpha[d][e] =
+                  ldlt.solve(d2b[d][e] - dM[d] * dalpha[e] -
+                             dM[e] * dalpha[d] - d2M[d][e] * alpha);
+
+          for (unsigned int k = 0; k < n; ++k)
+            {
+              if (w[k] == 0)
+                continue;
+              const Eigen::Map<const Vector> pk(&p_particles[k * m], m);
+              const double                   pa = pk.dot(alpha);
+              const unsigned int             qk = q * n + k;
+              psi[qk]                           = w[k] * pa;
+              if (!want_gradients)
+                continue;
+              double pda[dim];
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  pda[d]          = pk.dot(dalpha[d]);
+                  grad_psi[qk][d] = dw[k][d] * pa + w[k] * pda[d];
+                }
+              if (!want_hessians)
+                continue;
+              for (unsigned int d = 0; d < dim; ++d)
+                for (unsigned int e = d; e < dim; ++e)
+                  {
+                    const double h = d2w[k][d][e] * pa + dw[k][d] * pda[e] +
+                                     dw[k][e] * pda[d] +
+                                     w[k] * pk.dot(d2alpha[d][e]);
+                    hess_psi[qk][d][e] = h;
+                    hess_psi[qk][e][d] = h;
+                  }
+            }
+        }
+    }
+
+
+
+    template class ShapeFunctionEvaluator<1>;
+    template class ShapeFunctionEvaluator<2>;
+    template class ShapeFunctionEvaluator<3>;
+  } // namespace Meshfree
+} // namespace meshblend

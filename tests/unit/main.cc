@@ -1,0 +1,13 @@
+// GoogleTest main for meshblend: deal.II is built with MPI, so Trilinos and
+// deal.II objects need MPI to be initialised before any test runs.
+#include <deal.II/base/mpi.h>
+
+#include <gtest/gtest.h>
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
