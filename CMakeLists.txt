@@ -24,6 +24,7 @@ find_program(GMSH_EXECUTABLE gmsh REQUIRED)
 find_program(GNUPLOT_EXECUTABLE gnuplot)
 
 set(MESHBLEND_SOURCES
+  source/io/atomic_file.cc
   source/meshfree/exceptions.cc
   source/meshfree/kernel.cc
   source/meshfree/neighbour_search.cc
@@ -31,6 +32,7 @@ set(MESHBLEND_SOURCES
   source/meshfree/polynomial_basis.cc
   source/meshfree/shape_function_evaluator.cc
   source/meshfree/sph_estimate.cc
+  source/postprocess/convergence_rate.cc
   )
 
 add_library(meshblend ${MESHBLEND_SOURCES})
