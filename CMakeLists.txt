@@ -25,6 +25,8 @@ find_program(GNUPLOT_EXECUTABLE gnuplot)
 
 set(MESHBLEND_SOURCES
   source/io/atomic_file.cc
+  source/io/mesh_reader.cc
+  source/linear_algebra/linear_solver.cc
   source/meshfree/exceptions.cc
   source/meshfree/kernel.cc
   source/meshfree/neighbour_search.cc
@@ -32,7 +34,11 @@ set(MESHBLEND_SOURCES
   source/meshfree/polynomial_basis.cc
   source/meshfree/shape_function_evaluator.cc
   source/meshfree/sph_estimate.cc
+  source/physics/diffusion_problem.cc
   source/postprocess/convergence_rate.cc
+  source/spaces/approximation_space.cc
+  source/spaces/efg_space.cc
+  source/spaces/fe_space.cc
   )
 
 add_library(meshblend ${MESHBLEND_SOURCES})

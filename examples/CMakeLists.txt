@@ -20,3 +20,55 @@ add_test(NAME benchmark-smoke.shape_function_throughput
     --csv ${CMAKE_CURRENT_BINARY_DIR}/benchmarks/shape_function_throughput.csv)
 set_tests_properties(benchmark-smoke.shape_function_throughput
   PROPERTIES LABELS benchmark-smoke TIMEOUT 300)
+
+add_executable(diffusion_convergence diffusion_convergence/diffusion_convergence.cc)
+target_link_libraries(diffusion_convergence meshblend)
+deal_ii_setup_target(diffusion_convergence)
+add_dependencies(diffusion_convergence meshes)
+
+# Verification of the diffusion baselines (issue: pure FEM and pure EFG).
+# Each entry: test name | arguments. Rates are fitted on the finest three
+# levels; tolerances are those of the verification standard (±0.2).
+set(_meshes_arg --mesh-dir ${MESHBLEND_MESH_DIR})
+set(_diffusion_cases
+  "fem_q1_square|--case square --method fem --degree 1 --levels 5 --expect-l2 2 --expect-h1 1"
+  "fem_q2_square|--case square --method fem --degree 2 --levels 5 --expect-l2 3 --expect-h1 2"
+  "fem_q1_plate|--case plate --method fem --degree 1 --levels 4 --expect-l2 2 --expect-h1 1"
+  "fem_q2_plate|--case plate --method fem --degree 2 --levels 4 --expect-l2 3 --expect-h1 2"
+  "fem_q1_cube|--case cube --method fem --degree 1 --levels 4 --expect-l2 2 --expect-h1 1"
+  "fem_boundary_exact|--case square-linear --method fem --degree 1 --levels 2 --max-boundary-error 1e-13"
+  "fem_kappa_jump_exact|--case jump-1d --method fem --degree 1 --levels 3 --max-l2 1e-12"
+  "efg_nitsche_1_plate|--case plate --method efg-nitsche --degree 1 --levels 4 --expect-l2 2 --expect-h1 1 --min-boundary-error 1e-6"
+  "efg_nitsche_2_square|--case square --method efg-nitsche --degree 2 --levels 5 --expect-l2 3 --expect-h1 2 --min-boundary-error 1e-8"
+  "efg_nitsche_1_square|--case square --method efg-nitsche --degree 1 --levels 6 --expect-h1 1 --min-l2-rate 1.8 --min-boundary-error 1e-8"
+  "efg_penalty_1_square|--case square --method efg-penalty --degree 1 --levels 4 --min-l2-rate 1.8 --min-h1-rate 0.8 --min-boundary-error 1e-6"
+  "efg_nitsche_1_cube|--case cube --method efg-nitsche --degree 1 --levels 4 --min-l2-rate 1.8 --min-h1-rate 0.8 --min-boundary-error 1e-6"
+  "efg_seed_1d_degree1|--case seed-1d --method efg-nitsche --degree 1 --levels 5 --min-l2-rate 1.8 --max-l2 1e-6"
+  "efg_seed_1d_degree2|--case seed-1d --method efg-nitsche --degree 2 --levels 5 --min-l2-rate 1.8 --max-l2 1e-6"
+  )
+foreach(_entry ${_diffusion_cases})
+  string(REPLACE "|" ";" _parts "${_entry}")
+  list(GET _parts 0 _name)
+  list(GET _parts 1 _args)
+  separate_arguments(_args UNIX_COMMAND "${_args}")
+  add_test(NAME verification.diffusion.${_name}
+    COMMAND diffusion_convergence ${_args} ${_meshes_arg})
+  set_tests_properties(verification.diffusion.${_name}
+    PROPERTIES LABELS verification TIMEOUT 300)
+endforeach()
+
+# Bad input: a non-zero exit and a message naming the problem.
+set(_expect_failure ${PROJECT_SOURCE_DIR}/tests/expect_failure.sh)
+add_test(NAME bad-input.diffusion.missing_mesh
+  COMMAND ${_expect_failure} "mesh file '/nonexistent/square.msh' does not exist"
+    $<TARGET_FILE:diffusion_convergence> --case square --mesh-dir /nonexistent)
+add_test(NAME bad-input.diffusion.unknown_method
+  COMMAND ${_expect_failure} "Unknown --method spectral"
+    $<TARGET_FILE:diffusion_convergence> --case square --method spectral ${_meshes_arg})
+add_test(NAME bad-input.diffusion.dilation_too_small
+  COMMAND ${_expect_failure} "moment matrix cannot be inverted"
+    $<TARGET_FILE:diffusion_convergence> --case square --method efg-nitsche
+    --degree 2 --dilation 1.2 --levels 1 ${_meshes_arg})
+set_tests_properties(bad-input.diffusion.missing_mesh
+  bad-input.diffusion.unknown_method bad-input.diffusion.dilation_too_small
+  PROPERTIES LABELS bad-input TIMEOUT 120)

@@ -1,0 +1,302 @@
+/*
+ * Manufactured-solution convergence of the diffusion baselines (pure FEM and
+ * pure EFG with penalty or Nitsche) on gmsh and deal.II meshes, with fitted
+ * rates on the finest three levels, a deal.II ConvergenceTable, and checks
+ * that make it a verification test.
+ *
+ * Sample runs:
+ *   diffusion_convergence --case square --method fem --degree 2 --levels 4
+ *   diffusion_convergence --case plate --method efg-nitsche --degree 1 \
+ *       --mesh-dir build/meshes --expect-l2 2 --expect-h1 1
+ *   diffusion_convergence --case seed-1d --method efg-nitsche   # u'' + x = 0
+ *
+ * Cases: square (gmsh unit square), plate (gmsh plate with a circular hole),
+ * cube (gmsh unit cube), seed-1d (seed §7.1: u'' + x = 0 on [0, 1], u(0) = 0,
+ * u'(1) = 0, exact x/2 - x^3/6), jump-1d (kappa = 1 | 4 across x = 0.5,
+ * exact piecewise linear).
+ */
+#include <deal.II/base/convergence_table.h>
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/mpi.h>
+
+#include <deal.II/grid/grid_generator.h>
+
+#include <meshblend/io/mesh_reader.h>
+#include <meshblend/physics/diffusion_problem.h>
+#include <meshblend/postprocess/convergence_rate.h>
+#include <meshblend/spaces/efg_space.h>
+#include <meshblend/spaces/fe_space.h>
+
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+
+using namespace meshblend;
+
+namespace
+{
+  struct Options
+  {
+    std::string  case_name = "square";
+    std::string  method    = "fem";
+    std::string  mesh_dir  = "build/meshes";
+    std::string  solver    = "auto";
+    unsigned int degree    = 1;
+    unsigned int levels    = 4;
+    unsigned int quadrature = 0; // Gauss points per direction, 0: default
+    double       expect_l2 = -1, expect_h1 = -1, tolerance = 0.2;
+    double       max_boundary_error = -1, min_boundary_error = -1;
+    double       max_l2 = -1;
+    double       dilation = 0; // 0: the space's default
+    double       min_l2_rate = -1, min_h1_rate = -1;
+  };
+
+  /// A parsed scalar expression with fourth-order numerical gradients.
+  template <int dim>
+  std::unique_ptr<dealii::FunctionParser<dim>>
+  parse(const std::string &expression)
+  {
+    auto f = std::make_unique<dealii::FunctionParser<dim>>(1, 0.0, 1e-4);
+    const std::string vars = dim == 1 ? "x" : (dim == 2 ? "x,y" : "x,y,z");
+    f->initialize(vars, expression, {{"pi", M_PI}});
+    f->set_formula(dealii::AutoDerivativeFunction<dim>::FourthOrder);
+    return f;
+  }
+
+  template <int dim>
+  struct Case
+  {
+    std::string exact, source, kappa = "1", neumann = "0";
+    std::set<dealii::types::boundary_id> dirichlet, neumann_ids;
+  };
+
+  template <int dim>
+  int
+  run(const Options &o)
+  {
+    dealii::Triangulation<dim> coarse;
+    Case<dim>                  c;
+    if (o.case_name == "square-linear")
+      {
+        // Dirichlet data in the FE space: FEM must match them to round-off.
+        IO::read_gmsh(o.mesh_dir + "/square.msh", coarse);
+        c.exact     = "1 + 2*x - 3*y";
+        c.source    = "0";
+        c.dirichlet = {1, 2, 3, 4};
+      }
+    else if (o.case_name == "square" || o.case_name == "plate")
+      {
+        IO::read_gmsh(o.mesh_dir + (o.case_name == "square" ? "/square.msh" :
+                                                               "/plate_with_hole.msh"),
+                      coarse);
+        c.exact  = "sin(pi*x)*cos(pi*y) + x*y";
+        c.source = "2*pi^2*sin(pi*x)*cos(pi*y)";
+        if (o.case_name == "square")
+          c.dirichlet = {1, 2, 3, 4};
+        else
+          c.dirichlet = {1, 5};
+      }
+    else if (o.case_name == "cube")
+      {
+        IO::read_gmsh(o.mesh_dir + "/unit_cube.msh", coarse);
+        c.exact     = "sin(pi*x)*sin(pi*y)*sin(pi*z)";
+        c.source    = "3*pi^2*sin(pi*x)*sin(pi*y)*sin(pi*z)";
+        c.dirichlet = {1};
+      }
+    else if (o.case_name == "seed-1d")
+      {
+        dealii::GridGenerator::subdivided_hyper_cube(coarse, 4, 0, 1, true);
+        c.exact       = "x/2 - x^3/6";
+        c.source      = "x";
+        c.dirichlet   = {0};
+        c.neumann_ids = {1};
+      }
+    else if (o.case_name == "jump-1d")
+      {
+        // kappa u' = 2 everywhere: u = 2x (x < 1/2), 1 + (x - 1/2)/2.
+        dealii::GridGenerator::subdivided_hyper_cube(coarse, 4, 0, 1, true);
+        c.exact     = "x < 0.5 ? 2*x : 1 + (x - 0.5)/2";
+        c.source    = "0";
+        c.kappa     = "x < 0.5 ? 1 : 4";
+        c.dirichlet = {0, 1};
+      }
+    else
+      AssertThrow(false, dealii::ExcMessage("Unknown --case " + o.case_name));
+
+    dealii::Triangulation<dim> triangulation;
+    const auto exact  = parse<dim>(c.exact);
+    const auto source = parse<dim>(c.source);
+    const auto kappa  = parse<dim>(c.kappa);
+    const auto h      = parse<dim>(c.neumann);
+
+    Physics::DiffusionData<dim> data;
+    data.kappa         = kappa.get();
+    data.source        = source.get();
+    data.dirichlet     = exact.get();
+    data.exact         = exact.get();
+    data.neumann       = h.get();
+    data.dirichlet_ids = c.dirichlet;
+    data.neumann_ids   = c.neumann_ids;
+
+    Physics::DiffusionSettings settings;
+    settings.solver.type       = o.solver;
+    settings.quadrature_points = o.quadrature;
+    std::unique_ptr<Spaces::ApproximationSpace<dim>> space;
+    if (o.method == "fem")
+      settings.method = Physics::DirichletMethod::constraints;
+    else if (o.method == "efg-nitsche")
+      settings.method = Physics::DirichletMethod::nitsche;
+    else if (o.method == "efg-penalty")
+      settings.method = Physics::DirichletMethod::penalty;
+    else
+      AssertThrow(false,
+                  dealii::ExcMessage("Unknown --method " + o.method +
+                                     "; use fem, efg-nitsche or efg-penalty"));
+
+    dealii::ConvergenceTable   table;
+    std::vector<double>        hs, l2s, h1s;
+    double                     worst_boundary = 0, best_boundary = 1e300;
+    for (unsigned int level = 0; level < o.levels; ++level)
+      {
+        triangulation.clear();
+        triangulation.copy_triangulation(coarse);
+        if constexpr (dim > 1)
+          if (o.case_name == "plate")
+            IO::attach_spherical_boundary(triangulation, 5, dealii::Point<dim>());
+        triangulation.refine_global(level + (dim == 1 ? 1 : 0));
+        if (o.method == "fem")
+          space = std::make_unique<Spaces::FESpace<dim>>(triangulation, o.degree);
+        else
+          {
+            Spaces::EFGSettings s;
+            s.degree         = o.degree;
+            s.mapping_degree = o.degree;
+            s.dilation       = o.dilation;
+            space = std::make_unique<Spaces::EFGSpace<dim>>(triangulation, s);
+          }
+        Physics::DiffusionProblem<dim> problem(triangulation, *space, data, settings);
+        const auto r = problem.run();
+        table.add_value("cells", r.n_cells);
+        table.add_value("dofs", r.n_dofs);
+        table.add_value("h", r.h);
+        table.add_value("L2", r.l2);
+        table.add_value("H1", r.h1);
+        table.add_value("boundary max", r.boundary_max);
+        table.add_value("iterations", r.solver.iterations);
+        double total = 0;
+        for (const auto &p : r.seconds)
+          total += p.second;
+        table.add_value("seconds", total);
+        hs.push_back(r.h);
+        l2s.push_back(r.l2);
+        h1s.push_back(r.h1);
+        worst_boundary = std::max(worst_boundary, r.boundary_max);
+        best_boundary  = std::min(best_boundary, r.boundary_max);
+        std::cerr << "  level " << level << ": " << r.n_dofs << " DoFs, "
+                  << r.solver.solver << " (" << r.solver.iterations
+                  << " it., residual " << r.solver.residual << ")\n";
+      }
+    for (const char *column : {"L2", "H1", "boundary max"})
+      {
+        table.set_scientific(column, true);
+        table.set_precision(column, 3);
+      }
+    table.set_scientific("h", true);
+    table.set_precision("h", 3);
+    table.set_precision("seconds", 3);
+    table.evaluate_convergence_rates("L2", "cells", dealii::ConvergenceTable::reduction_rate_log2, dim);
+    table.evaluate_convergence_rates("H1", "cells", dealii::ConvergenceTable::reduction_rate_log2, dim);
+    std::cout << o.case_name << ", " << space->name() << ", " << dim << "D\n";
+    table.write_text(std::cout, dealii::TableHandler::org_mode_table);
+
+    bool ok = true;
+    const auto expect = [&ok](const bool condition, const std::string &what) {
+      std::cout << (condition ? "PASS " : "FAIL ") << what << '\n';
+      ok = ok && condition;
+    };
+    if (o.levels >= 3)
+      {
+        const double rl2 = Postprocess::fitted_rate(hs, l2s);
+        const double rh1 = Postprocess::fitted_rate(hs, h1s);
+        std::cout << std::fixed << std::setprecision(2)
+                  << "fitted rates (finest three levels): L2 " << rl2
+                  << ", H1 " << rh1 << std::scientific << '\n';
+        if (o.expect_l2 > 0)
+          expect(std::abs(rl2 - o.expect_l2) <= o.tolerance,
+                 "L2 rate within " + std::to_string(o.tolerance) + " of " +
+                   std::to_string(o.expect_l2));
+        if (o.expect_h1 > 0)
+          expect(std::abs(rh1 - o.expect_h1) <= o.tolerance,
+                 "H1 rate within " + std::to_string(o.tolerance) + " of " +
+                   std::to_string(o.expect_h1));
+        if (o.min_l2_rate > 0)
+          expect(rl2 >= o.min_l2_rate, "L2 rate >= " + std::to_string(o.min_l2_rate));
+        if (o.min_h1_rate > 0)
+          expect(rh1 >= o.min_h1_rate, "H1 rate >= " + std::to_string(o.min_h1_rate));
+      }
+    if (o.max_boundary_error >= 0)
+      expect(worst_boundary <= o.max_boundary_error,
+             "Dirichlet boundary error <= " + std::to_string(o.max_boundary_error));
+    if (o.min_boundary_error >= 0)
+      expect(best_boundary >= o.min_boundary_error,
+             "Dirichlet boundary error visibly non-zero (>= " +
+               std::to_string(o.min_boundary_error) + ")");
+    if (o.max_l2 >= 0)
+      expect(l2s.back() <= o.max_l2, "finest L2 error <= " + std::to_string(o.max_l2));
+    return ok ? 0 : 1;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  try
+    {
+      dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+      Options                                  o;
+      std::map<std::string, std::string *>     text{{"--case", &o.case_name},
+                                                    {"--method", &o.method},
+                                                    {"--mesh-dir", &o.mesh_dir},
+                                                    {"--solver", &o.solver}};
+      std::map<std::string, double *> numbers{
+        {"--expect-l2", &o.expect_l2},
+        {"--expect-h1", &o.expect_h1},
+        {"--tolerance", &o.tolerance},
+        {"--max-boundary-error", &o.max_boundary_error},
+        {"--min-boundary-error", &o.min_boundary_error},
+        {"--max-l2", &o.max_l2},
+        {"--dilation", &o.dilation},
+        {"--min-l2-rate", &o.min_l2_rate},
+        {"--min-h1-rate", &o.min_h1_rate}};
+      for (int i = 1; i < argc; ++i)
+        {
+          const std::string arg = argv[i];
+          AssertThrow(i + 1 < argc,
+                      dealii::ExcMessage("Option " + arg + " needs a value."));
+          const std::string value = argv[++i];
+          if (text.count(arg))
+            *text[arg] = value;
+          else if (numbers.count(arg))
+            *numbers[arg] = std::stod(value);
+          else if (arg == "--degree")
+            o.degree = std::stoi(value);
+          else if (arg == "--quadrature")
+            o.quadrature = std::stoi(value);
+          else if (arg == "--levels")
+            o.levels = std::stoi(value);
+          else
+            AssertThrow(false, dealii::ExcMessage("Unknown option " + arg));
+        }
+      if (o.case_name == "seed-1d" || o.case_name == "jump-1d")
+        return run<1>(o);
+      if (o.case_name == "cube")
+        return run<3>(o);
+      return run<2>(o);
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "\ndiffusion_convergence failed:\n" << e.what() << '\n';
+      return 1;
+    }
+}

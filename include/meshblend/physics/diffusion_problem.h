@@ -1,0 +1,148 @@
+#ifndef meshblend_physics_diffusion_problem_h
+#define meshblend_physics_diffusion_problem_h
+
+#include <deal.II/base/config.h>
+
+#include <deal.II/base/function.h>
+
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
+
+#include <deal.II/grid/tria.h>
+
+#include <meshblend/linear_algebra/linear_solver.h>
+#include <meshblend/spaces/approximation_space.h>
+
+#include <map>
+#include <set>
+#include <string>
+
+namespace meshblend
+{
+  namespace Physics
+  {
+    /**
+     * -div(kappa grad u) + c u = f in Omega, u = g on Gamma_D,
+     * kappa du/dn = h on Gamma_N. Pointers are not owned; null means zero
+     * (c, f, h) or one (kappa). @p exact, when given, must provide values
+     * and gradients, and errors are computed against it.
+     */
+    template <int dim>
+    struct DiffusionData
+    {
+      const dealii::Function<dim>         *kappa     = nullptr;
+      const dealii::Function<dim>         *reaction  = nullptr;
+      const dealii::Function<dim>         *source    = nullptr;
+      const dealii::Function<dim>         *dirichlet = nullptr;
+      const dealii::Function<dim>         *neumann   = nullptr;
+      const dealii::Function<dim>         *exact     = nullptr;
+      std::set<dealii::types::boundary_id> dirichlet_ids;
+      std::set<dealii::types::boundary_id> neumann_ids;
+    };
+
+    /// How u = g is imposed.
+    enum class DirichletMethod
+    {
+      /// Exactly, on boundary DoFs through AffineConstraints (FE, hybrid).
+      constraints,
+      /// beta kappa / h integral of (u - g) v on Gamma_D.
+      penalty,
+      /// Symmetric Nitsche with penalty beta kappa / h.
+      nitsche
+    };
+
+    DirichletMethod
+    dirichlet_method_from_string(const std::string &name);
+    std::string
+    to_string(DirichletMethod m);
+
+    struct DiffusionSettings
+    {
+      DirichletMethod method = DirichletMethod::constraints;
+      /// beta for the penalty method (large: the consistency error is
+      /// O(h / beta)).
+      double penalty = 1e4;
+      /// beta for Nitsche; must exceed the inverse-estimate constant of the
+      /// space, which for meshfree supports several cells wide is larger
+      /// than for FE. 100 is safe for dilations up to 3.5.
+      double nitsche = 100;
+      /// Gauss points per direction on cells; 0: degree + 1 for FE spaces,
+      /// 4 * degree for meshfree ones (rational shape functions whose
+      /// supports cut cells, Dolbow & Belytschko 1999; with degree + 3 the
+      /// quadrature error caps the degree-2 rates at 1.6 in L2 on the
+      /// square, measured with examples/diffusion_convergence).
+      unsigned int quadrature_points = 0;
+      LinearAlgebra::SolverSettings solver;
+    };
+
+    /// Errors, sizes and costs of one solve.
+    struct DiffusionResults
+    {
+      std::string                   method;
+      unsigned int                  n_cells = 0;
+      dealii::types::global_dof_index n_dofs = 0;
+      double                        h       = 0; ///< largest cell diameter
+      double                        l2 = 0, h1 = 0, energy = 0;
+      double                        boundary_max = 0; ///< max |u_h - g| on Gamma_D
+      LinearAlgebra::SolverReport   solver;
+      double                        max_condition_number = 0;
+      std::map<std::string, double> seconds; ///< wall time per phase
+    };
+
+    /**
+     * The diffusion problem on any approximation space, in the shape of
+     * deal.II's step-6: setup_system, assemble_system, solve, compute_errors.
+     */
+    template <int dim>
+    class DiffusionProblem
+    {
+    public:
+      DiffusionProblem(const dealii::Triangulation<dim>     &triangulation,
+                       const Spaces::ApproximationSpace<dim> &space,
+                       const DiffusionData<dim>             &data,
+                       const DiffusionSettings              &settings);
+
+      /// Sets up, assembles, solves and (with an exact solution) measures.
+      DiffusionResults
+      run();
+
+      /// The coefficient vector (FE DoF values or particle parameters).
+      const dealii::Vector<double> &
+      solution() const
+      {
+        return solution_vector;
+      }
+
+    private:
+      void
+      setup_system();
+      void
+      assemble_system();
+      void
+      solve();
+      void
+      compute_errors();
+
+      double
+      kappa(const dealii::Point<dim> &x) const;
+      bool
+      is_dirichlet(dealii::types::boundary_id id) const;
+
+      const dealii::Triangulation<dim>      &triangulation;
+      const Spaces::ApproximationSpace<dim> &space;
+      DiffusionData<dim>                     data;
+      DiffusionSettings                      settings;
+      unsigned int                           n_q_cell;
+
+      dealii::AffineConstraints<double>     constraints;
+      dealii::TrilinosWrappers::SparseMatrix system_matrix;
+      dealii::TrilinosWrappers::MPI::Vector  system_rhs;
+      dealii::Vector<double>                 solution_vector;
+      DiffusionResults                       results;
+    };
+  } // namespace Physics
+} // namespace meshblend
+
+#endif

@@ -1,0 +1,90 @@
+#ifndef meshblend_spaces_approximation_space_h
+#define meshblend_spaces_approximation_space_h
+
+#include <deal.II/base/config.h>
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/quadrature.h>
+
+#include <deal.II/lac/affine_constraints.h>
+
+#include <deal.II/grid/tria.h>
+
+#include <deal.II/fe/mapping.h>
+
+#include <meshblend/spaces/cell_shape_data.h>
+
+#include <set>
+#include <string>
+
+namespace meshblend
+{
+  namespace Spaces
+  {
+    /**
+     * A method is a space (DESIGN §0): FEM, EFG and the hybrid differ only
+     * in which shape functions live on a background cell. Everything
+     * downstream (weak forms, boundary terms, assembly, solvers, errors)
+     * works through this interface.
+     */
+    template <int dim>
+    class ApproximationSpace
+    {
+    public:
+      using cell_iterator =
+        typename dealii::Triangulation<dim>::active_cell_iterator;
+
+      virtual ~ApproximationSpace() = default;
+
+      /// A short name for tables ("fem-q2", "efg-mls-1", ...).
+      virtual std::string
+      name() const = 0;
+      virtual dealii::types::global_dof_index
+      n_dofs() const = 0;
+      /// The polynomial degree the space reproduces.
+      virtual unsigned int
+      degree() const = 0;
+      virtual const dealii::Mapping<dim> &
+      mapping() const = 0;
+
+      /// The global indices of the shape functions that live on @p cell,
+      /// in the order reinit() uses (for the sparsity pattern).
+      virtual void
+      get_dof_indices(const cell_iterator                          &cell,
+                      std::vector<dealii::types::global_dof_index> &dofs) const = 0;
+
+      /// Shape data of @p cell at the mapped points of @p quadrature.
+      virtual void
+      reinit(const cell_iterator           &cell,
+             const dealii::Quadrature<dim> &quadrature,
+             CellShapeData<dim>            &data) const = 0;
+      /// Shape data on face @p face of @p cell (with normals).
+      virtual void
+      reinit_face(const cell_iterator               &cell,
+                  unsigned int                       face,
+                  const dealii::Quadrature<dim - 1> &quadrature,
+                  CellShapeData<dim>                &data) const = 0;
+
+      /**
+       * Whether Dirichlet data can be imposed exactly on DoFs (FE nodes on
+       * the boundary). Spaces without it need penalty or Nitsche terms.
+       */
+      virtual bool
+      has_boundary_dofs() const = 0;
+      /// Adds u = g on the boundary parts @p ids to @p constraints.
+      virtual void
+      make_dirichlet_constraints(const std::set<dealii::types::boundary_id> &ids,
+                                 const dealii::Function<dim>                &g,
+                                 dealii::AffineConstraints<double> &constraints) const;
+
+      /// The largest moment-matrix condition number met (0 for FE).
+      virtual double
+      max_condition_number() const
+      {
+        return 0;
+      }
+    };
+  } // namespace Spaces
+} // namespace meshblend
+
+#endif

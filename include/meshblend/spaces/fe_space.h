@@ -1,0 +1,93 @@
+#ifndef meshblend_spaces_fe_space_h
+#define meshblend_spaces_fe_space_h
+
+#include <deal.II/base/config.h>
+
+#include <deal.II/dofs/dof_handler.h>
+
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q.h>
+
+#include <meshblend/spaces/approximation_space.h>
+
+#include <memory>
+
+namespace meshblend
+{
+  namespace Spaces
+  {
+    /**
+     * Pure FEM: deal.II FE_Q(p) on every cell, with a MappingQ(p) so that
+     * curved boundaries are resolved at the element's order.
+     */
+    template <int dim>
+    class FESpace : public ApproximationSpace<dim>
+    {
+    public:
+      using typename ApproximationSpace<dim>::cell_iterator;
+
+      FESpace(const dealii::Triangulation<dim> &triangulation,
+              unsigned int                      degree);
+
+      std::string
+      name() const override;
+      dealii::types::global_dof_index
+      n_dofs() const override
+      {
+        return dof_handler.n_dofs();
+      }
+      unsigned int
+      degree() const override
+      {
+        return fe.degree;
+      }
+      const dealii::Mapping<dim> &
+      mapping() const override
+      {
+        return mapping_q;
+      }
+      void
+      get_dof_indices(
+        const cell_iterator                          &cell,
+        std::vector<dealii::types::global_dof_index> &dofs) const override;
+      void
+      reinit(const cell_iterator           &cell,
+             const dealii::Quadrature<dim> &quadrature,
+             CellShapeData<dim>            &data) const override;
+      void
+      reinit_face(const cell_iterator               &cell,
+                  unsigned int                       face,
+                  const dealii::Quadrature<dim - 1> &quadrature,
+                  CellShapeData<dim>                &data) const override;
+      bool
+      has_boundary_dofs() const override
+      {
+        return true;
+      }
+      void
+      make_dirichlet_constraints(
+        const std::set<dealii::types::boundary_id> &ids,
+        const dealii::Function<dim>                &g,
+        dealii::AffineConstraints<double>          &constraints) const override;
+
+      const dealii::DoFHandler<dim> &
+      get_dof_handler() const
+      {
+        return dof_handler;
+      }
+
+    private:
+      dealii::FE_Q<dim>       fe;
+      dealii::MappingQ<dim>   mapping_q;
+      dealii::DoFHandler<dim> dof_handler;
+      // FEValues are rebuilt only when the quadrature changes.
+      mutable std::unique_ptr<dealii::FEValues<dim>>     fe_values;
+      mutable const dealii::Quadrature<dim>             *cell_quadrature = nullptr;
+      mutable std::unique_ptr<dealii::FEFaceValues<dim>> fe_face_values;
+      mutable const dealii::Quadrature<dim - 1>         *face_quadrature = nullptr;
+    };
+  } // namespace Spaces
+} // namespace meshblend
+
+#endif

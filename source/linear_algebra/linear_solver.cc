@@ -1,0 +1,110 @@
+#include <deal.II/base/exceptions.h>
+
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
+
+#include <meshblend/linear_algebra/linear_solver.h>
+
+namespace meshblend
+{
+  namespace LinearAlgebra
+  {
+    namespace
+    {
+      double
+      relative_residual(const dealii::TrilinosWrappers::SparseMatrix &A,
+                        const dealii::TrilinosWrappers::MPI::Vector  &x,
+                        const dealii::TrilinosWrappers::MPI::Vector  &b)
+      {
+        dealii::TrilinosWrappers::MPI::Vector r(b);
+        A.vmult(r, x);
+        r -= b;
+        const double nb = b.l2_norm();
+        return nb > 0 ? r.l2_norm() / nb : r.l2_norm();
+      }
+    } // namespace
+
+
+
+    SolverReport
+    solve(const dealii::TrilinosWrappers::SparseMatrix &A,
+          dealii::TrilinosWrappers::MPI::Vector        &x,
+          const dealii::TrilinosWrappers::MPI::Vector  &b,
+          const SolverSettings                         &settings)
+    {
+      std::string type = settings.type;
+      if (type == "auto")
+        type = A.m() <= settings.max_direct_size ? "direct" : "cg-amg";
+      AssertThrow(type == "direct" || type == "cg-amg" || type == "gmres-amg",
+                  dealii::ExcMessage("Unknown solver '" + settings.type +
+                                     "'; use auto, direct, cg-amg or "
+                                     "gmres-amg."));
+      SolverReport report;
+      report.solver = type;
+      const double target = settings.tolerance * b.l2_norm();
+      dealii::SolverControl control(settings.max_iterations,
+                                    std::max(target, 1e-300),
+                                    false,
+                                    false);
+      if (type == "direct")
+        {
+          dealii::TrilinosWrappers::SolverDirect direct(
+            control,
+            dealii::TrilinosWrappers::SolverDirect::AdditionalData(
+              false, "Amesos_Klu"));
+          direct.solve(A, x, b);
+          report.iterations = 1;
+        }
+      else
+        {
+          dealii::TrilinosWrappers::PreconditionAMG                amg;
+          dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
+          data.elliptic              = true;
+          data.higher_order_elements = true;
+          data.smoother_sweeps       = 2;
+          data.aggregation_threshold = 1e-4;
+          amg.initialize(A, data);
+          try
+            {
+              if (type == "cg-amg")
+                {
+                  dealii::SolverCG<dealii::TrilinosWrappers::MPI::Vector> cg(
+                    control);
+                  cg.solve(A, x, b, amg);
+                }
+              else
+                {
+                  dealii::SolverGMRES<dealii::TrilinosWrappers::MPI::Vector>
+                    gmres(control,
+                          dealii::SolverGMRES<
+                            dealii::TrilinosWrappers::MPI::Vector>::
+                            AdditionalData(100));
+                  gmres.solve(A, x, b, amg);
+                }
+            }
+          catch (const dealii::SolverControl::NoConvergence &e)
+            {
+              AssertThrow(false,
+                          dealii::ExcMessage(
+                            "The " + type + " solver did not converge: after " +
+                            std::to_string(e.last_step) +
+                            " iterations the residual is " +
+                            std::to_string(e.last_residual) + " (target " +
+                            std::to_string(target) +
+                            "). Raise Solver/Max iterations, loosen "
+                            "Solver/Tolerance, or use the direct solver."));
+            }
+          report.iterations = control.last_step();
+        }
+      report.residual = relative_residual(A, x, b);
+      AssertThrow(std::isfinite(report.residual),
+                  dealii::ExcMessage("The linear solve produced NaN or Inf; "
+                                     "the system matrix is singular or "
+                                     "badly scaled."));
+      return report;
+    }
+  } // namespace LinearAlgebra
+} // namespace meshblend

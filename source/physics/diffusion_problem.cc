@@ -1,0 +1,359 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/timer.h>
+
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/full_matrix.h>
+
+#include <meshblend/physics/diffusion_problem.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace meshblend
+{
+  namespace Physics
+  {
+    DirichletMethod
+    dirichlet_method_from_string(const std::string &name)
+    {
+      if (name == "constraints")
+        return DirichletMethod::constraints;
+      if (name == "penalty")
+        return DirichletMethod::penalty;
+      if (name == "nitsche")
+        return DirichletMethod::nitsche;
+      AssertThrow(false,
+                  dealii::ExcMessage("Unknown Dirichlet method '" + name +
+                                     "'; use constraints, penalty or nitsche."));
+      return DirichletMethod::constraints;
+    }
+
+
+
+    std::string
+    to_string(const DirichletMethod m)
+    {
+      switch (m)
+        {
+          case DirichletMethod::constraints:
+            return "constraints";
+          case DirichletMethod::penalty:
+            return "penalty";
+          case DirichletMethod::nitsche:
+            return "nitsche";
+        }
+      return "";
+    }
+
+
+
+    template <int dim>
+    DiffusionProblem<dim>::DiffusionProblem(
+      const dealii::Triangulation<dim>      &triangulation,
+      const Spaces::ApproximationSpace<dim> &space,
+      const DiffusionData<dim>              &data,
+      const DiffusionSettings               &settings)
+      : triangulation(triangulation)
+      , space(space)
+      , data(data)
+      , settings(settings)
+    {
+      n_q_cell = settings.quadrature_points > 0 ?
+                   settings.quadrature_points :
+                   (space.has_boundary_dofs() ? space.degree() + 1 :
+                                                 4 * std::max(1u, space.degree()));
+
+      const auto ids = triangulation.get_boundary_ids();
+      const auto check = [&ids](const std::set<dealii::types::boundary_id> &wanted,
+                                const std::string &what) {
+        for (const auto id : wanted)
+          if (std::find(ids.begin(), ids.end(), id) == ids.end())
+            {
+              std::ostringstream available;
+              for (const auto i : ids)
+                available << ' ' << static_cast<unsigned int>(i);
+              AssertThrow(false,
+                          dealii::ExcMessage(
+                            what + " boundary id " +
+                            std::to_string(static_cast<unsigned int>(id)) +
+                            " does not exist in the mesh; its boundary ids "
+                            "are:" +
+                            available.str()));
+            }
+      };
+      check(data.dirichlet_ids, "The Dirichlet");
+      check(data.neumann_ids, "The Neumann");
+      AssertThrow(data.dirichlet_ids.empty() || data.dirichlet,
+                  dealii::ExcMessage("Dirichlet boundary ids are given but "
+                                     "no Dirichlet data."));
+      AssertThrow(settings.method != DirichletMethod::constraints ||
+                    data.dirichlet_ids.empty() || space.has_boundary_dofs(),
+                  dealii::ExcMessage(
+                    "The space '" + space.name() +
+                    "' has no boundary DoFs: impose Dirichlet data by "
+                    "penalty or nitsche."));
+    }
+
+
+
+    template <int dim>
+    double
+    DiffusionProblem<dim>::kappa(const dealii::Point<dim> &x) const
+    {
+      return data.kappa ? data.kappa->value(x) : 1.0;
+    }
+
+
+
+    template <int dim>
+    bool
+    DiffusionProblem<dim>::is_dirichlet(const dealii::types::boundary_id id) const
+    {
+      return data.dirichlet_ids.count(id) > 0;
+    }
+
+
+
+    template <int dim>
+    void
+    DiffusionProblem<dim>::setup_system()
+    {
+      const auto n = space.n_dofs();
+      constraints.clear();
+      if (settings.method == DirichletMethod::constraints &&
+          !data.dirichlet_ids.empty())
+        space.make_dirichlet_constraints(data.dirichlet_ids,
+                                         *data.dirichlet,
+                                         constraints);
+      constraints.close();
+
+      dealii::DynamicSparsityPattern                dsp(n, n);
+      std::vector<dealii::types::global_dof_index> dofs;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        {
+          space.get_dof_indices(cell, dofs);
+          constraints.add_entries_local_to_global(dofs, dsp, false);
+        }
+      system_matrix.reinit(dsp);
+      const dealii::IndexSet all = dealii::complete_index_set(n);
+      system_rhs.reinit(all, MPI_COMM_WORLD);
+      solution_vector.reinit(n);
+      results.n_dofs  = n;
+      results.n_cells = triangulation.n_active_cells();
+      results.method  = space.name() + (data.dirichlet_ids.empty() ?
+                                         "" :
+                                         "-" + to_string(settings.method));
+      results.h = 0;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        results.h = std::max(results.h, cell->diameter());
+    }
+
+
+
+    template <int dim>
+    void
+    DiffusionProblem<dim>::assemble_system()
+    {
+      const dealii::QGauss<dim>     quadrature(n_q_cell);
+      const dealii::QGauss<dim - 1> face_quadrature(n_q_cell);
+      Spaces::CellShapeData<dim>    cd, fd;
+      dealii::FullMatrix<double>    A;
+      dealii::Vector<double>        b;
+
+      for (const auto &cell : triangulation.active_cell_iterators())
+        {
+          space.reinit(cell, quadrature, cd);
+          const unsigned int n = cd.n_dofs();
+          A.reinit(n, n);
+          b.reinit(n);
+          for (unsigned int q = 0; q < cd.n_points(); ++q)
+            {
+              const auto  &x  = cd.points[q];
+              const double k  = kappa(x) * cd.JxW[q];
+              const double c  = data.reaction ? data.reaction->value(x) * cd.JxW[q] : 0;
+              const double fx = data.source ? data.source->value(x) * cd.JxW[q] : 0;
+              for (unsigned int i = 0; i < n; ++i)
+                {
+                  const double  phi_i  = cd.value(i, q);
+                  const auto   &grad_i = cd.gradient(i, q);
+                  for (unsigned int j = 0; j < n; ++j)
+                    A(i, j) += k * (grad_i * cd.gradient(j, q)) +
+                               c * phi_i * cd.value(j, q);
+                  b(i) += fx * phi_i;
+                }
+            }
+          constraints.distribute_local_to_global(
+            A, b, cd.dofs, system_matrix, system_rhs);
+
+          if (!cell->at_boundary())
+            continue;
+          for (const unsigned int f : cell->face_indices())
+            {
+              if (!cell->face(f)->at_boundary())
+                continue;
+              const auto id       = cell->face(f)->boundary_id();
+              const bool neumann  = data.neumann && data.neumann_ids.count(id);
+              const bool weak_bc  = is_dirichlet(id) &&
+                                   settings.method != DirichletMethod::constraints;
+              if (!neumann && !weak_bc)
+                continue;
+              space.reinit_face(cell, f, face_quadrature, fd);
+              const unsigned int m = fd.n_dofs();
+              A.reinit(m, m);
+              b.reinit(m);
+              const double h = cell->diameter() / std::sqrt(double(dim));
+              for (unsigned int q = 0; q < fd.n_points(); ++q)
+                {
+                  const auto  &x   = fd.points[q];
+                  const double JxW = fd.JxW[q];
+                  if (neumann)
+                    {
+                      const double hx = data.neumann->value(x) * JxW;
+                      for (unsigned int i = 0; i < m; ++i)
+                        b(i) += hx * fd.value(i, q);
+                      continue;
+                    }
+                  const double k = kappa(x);
+                  const double g = data.dirichlet->value(x);
+                  const double beta =
+                    (settings.method == DirichletMethod::penalty ?
+                       settings.penalty :
+                       settings.nitsche) *
+                    k / h;
+                  for (unsigned int i = 0; i < m; ++i)
+                    {
+                      const double phi_i = fd.value(i, q);
+                      const double dn_i  = k * (fd.gradient(i, q) * fd.normals[q]);
+                      for (unsigned int j = 0; j < m; ++j)
+                        {
+                          const double phi_j = fd.value(j, q);
+                          double       a     = beta * phi_i * phi_j;
+                          if (settings.method == DirichletMethod::nitsche)
+                            a -= dn_i * phi_j +
+                                 k * (fd.gradient(j, q) * fd.normals[q]) * phi_i;
+                          A(i, j) += a * JxW;
+                        }
+                      double r = beta * g * phi_i;
+                      if (settings.method == DirichletMethod::nitsche)
+                        r -= dn_i * g;
+                      b(i) += r * JxW;
+                    }
+                }
+              constraints.distribute_local_to_global(
+                A, b, fd.dofs, system_matrix, system_rhs);
+            }
+        }
+      system_matrix.compress(dealii::VectorOperation::add);
+      system_rhs.compress(dealii::VectorOperation::add);
+      results.max_condition_number = space.max_condition_number();
+    }
+
+
+
+    template <int dim>
+    void
+    DiffusionProblem<dim>::solve()
+    {
+      dealii::TrilinosWrappers::MPI::Vector x(system_rhs);
+      x              = 0;
+      results.solver = LinearAlgebra::solve(system_matrix, x, system_rhs, settings.solver);
+      for (dealii::types::global_dof_index i = 0; i < solution_vector.size(); ++i)
+        solution_vector[i] = x[i];
+      constraints.distribute(solution_vector);
+    }
+
+
+
+    template <int dim>
+    void
+    DiffusionProblem<dim>::compute_errors()
+    {
+      const dealii::QGauss<dim>     quadrature(n_q_cell + 2);
+      const dealii::QGauss<dim - 1> face_quadrature(n_q_cell + 2);
+      Spaces::CellShapeData<dim>    cd;
+      double                        l2 = 0, h1 = 0, energy = 0, boundary = 0;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        {
+          if (data.exact)
+            {
+              space.reinit(cell, quadrature, cd);
+              for (unsigned int q = 0; q < cd.n_points(); ++q)
+                {
+                  double                 u = 0;
+                  dealii::Tensor<1, dim> grad;
+                  for (unsigned int i = 0; i < cd.n_dofs(); ++i)
+                    {
+                      u += solution_vector[cd.dofs[i]] * cd.value(i, q);
+                      grad += solution_vector[cd.dofs[i]] * cd.gradient(i, q);
+                    }
+                  const auto  &x  = cd.points[q];
+                  const double e  = u - data.exact->value(x);
+                  const double e2 = (grad - data.exact->gradient(x)).norm_square();
+                  l2 += e * e * cd.JxW[q];
+                  h1 += e2 * cd.JxW[q];
+                  energy += (kappa(x) * e2 +
+                             (data.reaction ? data.reaction->value(x) : 0) * e * e) *
+                            cd.JxW[q];
+                }
+            }
+          if (!cell->at_boundary())
+            continue;
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() &&
+                is_dirichlet(cell->face(f)->boundary_id()))
+              {
+                space.reinit_face(cell, f, face_quadrature, cd);
+                for (unsigned int q = 0; q < cd.n_points(); ++q)
+                  {
+                    double u = 0;
+                    for (unsigned int i = 0; i < cd.n_dofs(); ++i)
+                      u += solution_vector[cd.dofs[i]] * cd.value(i, q);
+                    boundary = std::max(boundary,
+                                        std::abs(u - data.dirichlet->value(cd.points[q])));
+                  }
+              }
+        }
+      results.l2           = std::sqrt(l2);
+      results.h1           = std::sqrt(h1);
+      results.energy       = std::sqrt(energy);
+      results.boundary_max = boundary;
+    }
+
+
+
+    template <int dim>
+    DiffusionResults
+    DiffusionProblem<dim>::run()
+    {
+      dealii::TimerOutput timer(MPI_COMM_WORLD,
+                                std::cout,
+                                dealii::TimerOutput::never,
+                                dealii::TimerOutput::wall_times);
+      {
+        dealii::TimerOutput::Scope t(timer, "setup");
+        setup_system();
+      }
+      {
+        dealii::TimerOutput::Scope t(timer, "assembly");
+        assemble_system();
+      }
+      {
+        dealii::TimerOutput::Scope t(timer, "solve");
+        solve();
+      }
+      {
+        dealii::TimerOutput::Scope t(timer, "errors");
+        compute_errors();
+      }
+      results.seconds = timer.get_summary_data(dealii::TimerOutput::total_wall_time);
+      return results;
+    }
+
+
+
+    template class DiffusionProblem<1>;
+    template class DiffusionProblem<2>;
+    template class DiffusionProblem<3>;
+  } // namespace Physics
+} // namespace meshblend

@@ -1,0 +1,27 @@
+#include <deal.II/base/exceptions.h>
+
+#include <meshblend/spaces/approximation_space.h>
+
+namespace meshblend
+{
+  namespace Spaces
+  {
+    template <int dim>
+    void
+    ApproximationSpace<dim>::make_dirichlet_constraints(
+      const std::set<dealii::types::boundary_id> &,
+      const dealii::Function<dim> &,
+      dealii::AffineConstraints<double> &) const
+    {
+      AssertThrow(false,
+                  dealii::ExcMessage(
+                    "The space '" + name() +
+                    "' has no boundary DoFs, so Dirichlet data cannot be "
+                    "imposed as constraints; use penalty or Nitsche."));
+    }
+
+    template class ApproximationSpace<1>;
+    template class ApproximationSpace<2>;
+    template class ApproximationSpace<3>;
+  } // namespace Spaces
+} // namespace meshblend

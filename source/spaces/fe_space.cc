@@ -1,0 +1,156 @@
+#include <deal.II/base/exceptions.h>
+
+#include <deal.II/numerics/vector_tools.h>
+
+#include <meshblend/spaces/fe_space.h>
+
+#include <map>
+
+namespace meshblend
+{
+  namespace Spaces
+  {
+    template <int dim>
+    FESpace<dim>::FESpace(const dealii::Triangulation<dim> &triangulation,
+                          const unsigned int                degree)
+      : fe(degree)
+      , mapping_q(degree)
+      , dof_handler(triangulation)
+    {
+      dof_handler.distribute_dofs(fe);
+    }
+
+
+
+    template <int dim>
+    std::string
+    FESpace<dim>::name() const
+    {
+      return "fem-q" + std::to_string(fe.degree);
+    }
+
+
+
+    template <int dim>
+    void
+    FESpace<dim>::get_dof_indices(
+      const cell_iterator                          &cell,
+      std::vector<dealii::types::global_dof_index> &dofs) const
+    {
+      const typename dealii::DoFHandler<dim>::active_cell_iterator dof_cell(
+        &dof_handler.get_triangulation(),
+        cell->level(),
+        cell->index(),
+        &dof_handler);
+      dofs.resize(fe.n_dofs_per_cell());
+      dof_cell->get_dof_indices(dofs);
+    }
+
+
+
+    template <int dim>
+    void
+    FESpace<dim>::reinit(const cell_iterator           &cell,
+                         const dealii::Quadrature<dim> &quadrature,
+                         CellShapeData<dim>            &data) const
+    {
+      if (cell_quadrature != &quadrature)
+        {
+          fe_values = std::make_unique<dealii::FEValues<dim>>(
+            mapping_q,
+            fe,
+            quadrature,
+            dealii::update_values | dealii::update_gradients |
+              dealii::update_quadrature_points | dealii::update_JxW_values);
+          cell_quadrature = &quadrature;
+        }
+      const typename dealii::DoFHandler<dim>::active_cell_iterator dof_cell(
+        &dof_handler.get_triangulation(),
+        cell->level(),
+        cell->index(),
+        &dof_handler);
+      fe_values->reinit(dof_cell);
+      const unsigned int n = fe.n_dofs_per_cell(), nq = quadrature.size();
+      data.resize(n, nq);
+      data.normals.clear();
+      dof_cell->get_dof_indices(data.dofs);
+      for (unsigned int q = 0; q < nq; ++q)
+        {
+          data.points[q] = fe_values->quadrature_point(q);
+          data.JxW[q]    = fe_values->JxW(q);
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              data.values[q * n + i]    = fe_values->shape_value(i, q);
+              data.gradients[q * n + i] = fe_values->shape_grad(i, q);
+            }
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    FESpace<dim>::reinit_face(const cell_iterator               &cell,
+                              const unsigned int                 face,
+                              const dealii::Quadrature<dim - 1> &quadrature,
+                              CellShapeData<dim>                &data) const
+    {
+      if (face_quadrature != &quadrature)
+        {
+          fe_face_values = std::make_unique<dealii::FEFaceValues<dim>>(
+            mapping_q,
+            fe,
+            quadrature,
+            dealii::update_values | dealii::update_gradients |
+              dealii::update_quadrature_points | dealii::update_JxW_values |
+              dealii::update_normal_vectors);
+          face_quadrature = &quadrature;
+        }
+      const typename dealii::DoFHandler<dim>::active_cell_iterator dof_cell(
+        &dof_handler.get_triangulation(),
+        cell->level(),
+        cell->index(),
+        &dof_handler);
+      fe_face_values->reinit(dof_cell, face);
+      const unsigned int n = fe.n_dofs_per_cell(), nq = quadrature.size();
+      data.resize(n, nq);
+      data.normals.resize(nq);
+      dof_cell->get_dof_indices(data.dofs);
+      for (unsigned int q = 0; q < nq; ++q)
+        {
+          data.points[q]  = fe_face_values->quadrature_point(q);
+          data.JxW[q]     = fe_face_values->JxW(q);
+          data.normals[q] = fe_face_values->normal_vector(q);
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              data.values[q * n + i]    = fe_face_values->shape_value(i, q);
+              data.gradients[q * n + i] = fe_face_values->shape_grad(i, q);
+            }
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    FESpace<dim>::make_dirichlet_constraints(
+      const std::set<dealii::types::boundary_id> &ids,
+      const dealii::Function<dim>                &g,
+      dealii::AffineConstraints<double>          &constraints) const
+    {
+      std::map<dealii::types::boundary_id, const dealii::Function<dim> *> map;
+      for (const auto id : ids)
+        map[id] = &g;
+      dealii::VectorTools::interpolate_boundary_values(mapping_q,
+                                                       dof_handler,
+                                                       map,
+                                                       constraints);
+    }
+
+
+
+    template class FESpace<1>;
+    template class FESpace<2>;
+    template class FESpace<3>;
+  } // namespace Spaces
+} // namespace meshblend
