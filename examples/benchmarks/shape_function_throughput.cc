@@ -32,27 +32,29 @@ namespace
   std::string
   measure(const unsigned int degree, const unsigned int n_cells_per_direction)
   {
-    const unsigned int n = n_cells_per_direction;
+    const unsigned int            n = n_cells_per_direction;
     std::array<unsigned int, dim> intervals;
     intervals.fill(n);
     dealii::Point<dim> upper;
     for (unsigned int k = 0; k < dim; ++k)
       upper[k] = 1;
-    const double dilation = degree == 1 ? 2.5 : 3.5;
-    const auto   cloud =
-      ParticleCloud<dim>::lattice(dealii::Point<dim>(), upper, intervals, dilation);
-    const Kernel<dim>          kernel(KernelType::cubic_spline, SupportShape::ball);
-    const NeighbourSearch<dim> search(cloud, SupportShape::ball);
+    const double      dilation = degree == 1 ? 2.5 : 3.5;
+    const auto        cloud = ParticleCloud<dim>::lattice(dealii::Point<dim>(),
+                                                   upper,
+                                                   intervals,
+                                                   dilation);
+    const Kernel<dim> kernel(KernelType::cubic_spline, SupportShape::ball);
+    const NeighbourSearch<dim>  search(cloud, SupportShape::ball);
     ShapeFunctionEvaluator<dim> eval(cloud, kernel, {Correction::mls, degree});
     const dealii::QGauss<dim>   gauss(degree + 2);
     const double                spacing = 1.0 / n;
 
-    double        pairs = 0;
-    unsigned int  n_cells = 1;
+    double       pairs   = 0;
+    unsigned int n_cells = 1;
     for (unsigned int k = 0; k < dim; ++k)
       n_cells *= n;
     std::vector<dealii::Point<dim>> points(gauss.size());
-    const auto start = std::chrono::steady_clock::now();
+    const auto                      start = std::chrono::steady_clock::now();
     for (unsigned int c = 0; c < n_cells; ++c)
       {
         dealii::Point<dim> lo;

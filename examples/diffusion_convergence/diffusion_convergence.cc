@@ -38,17 +38,17 @@ namespace
 {
   struct Options
   {
-    std::string  case_name = "square";
-    std::string  method    = "fem";
-    std::string  mesh_dir  = "build/meshes";
-    std::string  solver    = "auto";
-    unsigned int degree    = 1;
-    unsigned int levels    = 4;
+    std::string  case_name  = "square";
+    std::string  method     = "fem";
+    std::string  mesh_dir   = "build/meshes";
+    std::string  solver     = "auto";
+    unsigned int degree     = 1;
+    unsigned int levels     = 4;
     unsigned int quadrature = 0; // Gauss points per direction, 0: default
     double       expect_l2 = -1, expect_h1 = -1, tolerance = 0.2;
     double       max_boundary_error = -1, min_boundary_error = -1;
-    double       max_l2 = -1;
-    double       dilation = 0; // 0: the space's default
+    double       max_l2      = -1;
+    double       dilation    = 0; // 0: the space's default
     double       min_l2_rate = -1, min_h1_rate = -1;
   };
 
@@ -87,8 +87,9 @@ namespace
       }
     else if (o.case_name == "square" || o.case_name == "plate")
       {
-        IO::read_gmsh(o.mesh_dir + (o.case_name == "square" ? "/square.msh" :
-                                                               "/plate_with_hole.msh"),
+        IO::read_gmsh(o.mesh_dir + (o.case_name == "square"
+                                      ? "/square.msh"
+                                      : "/plate_with_hole.msh"),
                       coarse);
         c.exact  = "sin(pi*x)*cos(pi*y) + x*y";
         c.source = "2*pi^2*sin(pi*x)*cos(pi*y)";
@@ -125,10 +126,10 @@ namespace
       AssertThrow(false, dealii::ExcMessage("Unknown --case " + o.case_name));
 
     dealii::Triangulation<dim> triangulation;
-    const auto exact  = parse<dim>(c.exact);
-    const auto source = parse<dim>(c.source);
-    const auto kappa  = parse<dim>(c.kappa);
-    const auto h      = parse<dim>(c.neumann);
+    const auto                 exact  = parse<dim>(c.exact);
+    const auto                 source = parse<dim>(c.source);
+    const auto                 kappa  = parse<dim>(c.kappa);
+    const auto                 h      = parse<dim>(c.neumann);
 
     Physics::DiffusionData<dim> data;
     data.kappa         = kappa.get();
@@ -154,19 +155,22 @@ namespace
                   dealii::ExcMessage("Unknown --method " + o.method +
                                      "; use fem, efg-nitsche or efg-penalty"));
 
-    dealii::ConvergenceTable   table;
-    std::vector<double>        hs, l2s, h1s;
-    double                     worst_boundary = 0, best_boundary = 1e300;
+    dealii::ConvergenceTable table;
+    std::vector<double>      hs, l2s, h1s;
+    double                   worst_boundary = 0, best_boundary = 1e300;
     for (unsigned int level = 0; level < o.levels; ++level)
       {
         triangulation.clear();
         triangulation.copy_triangulation(coarse);
         if constexpr (dim > 1)
           if (o.case_name == "plate")
-            IO::attach_spherical_boundary(triangulation, 5, dealii::Point<dim>());
+            IO::attach_spherical_boundary(triangulation,
+                                          5,
+                                          dealii::Point<dim>());
         triangulation.refine_global(level + (dim == 1 ? 1 : 0));
         if (o.method == "fem")
-          space = std::make_unique<Spaces::FESpace<dim>>(triangulation, o.degree);
+          space =
+            std::make_unique<Spaces::FESpace<dim>>(triangulation, o.degree);
         else
           {
             Spaces::EFGSettings s;
@@ -175,8 +179,11 @@ namespace
             s.dilation       = o.dilation;
             space = std::make_unique<Spaces::EFGSpace<dim>>(triangulation, s);
           }
-        Physics::DiffusionProblem<dim> problem(triangulation, *space, data, settings);
-        const auto r = problem.run();
+        Physics::DiffusionProblem<dim> problem(triangulation,
+                                               *space,
+                                               data,
+                                               settings);
+        const auto                     r = problem.run();
         table.add_value("cells", r.n_cells);
         table.add_value("dofs", r.n_dofs);
         table.add_value("h", r.h);
@@ -205,12 +212,14 @@ namespace
     table.set_scientific("h", true);
     table.set_precision("h", 3);
     table.set_precision("seconds", 3);
-    table.evaluate_convergence_rates("L2", "cells", dealii::ConvergenceTable::reduction_rate_log2, dim);
-    table.evaluate_convergence_rates("H1", "cells", dealii::ConvergenceTable::reduction_rate_log2, dim);
+    table.evaluate_convergence_rates(
+      "L2", "cells", dealii::ConvergenceTable::reduction_rate_log2, dim);
+    table.evaluate_convergence_rates(
+      "H1", "cells", dealii::ConvergenceTable::reduction_rate_log2, dim);
     std::cout << o.case_name << ", " << space->name() << ", " << dim << "D\n";
     table.write_text(std::cout, dealii::TableHandler::org_mode_table);
 
-    bool ok = true;
+    bool       ok     = true;
     const auto expect = [&ok](const bool condition, const std::string &what) {
       std::cout << (condition ? "PASS " : "FAIL ") << what << '\n';
       ok = ok && condition;
@@ -220,8 +229,8 @@ namespace
         const double rl2 = Postprocess::fitted_rate(hs, l2s);
         const double rh1 = Postprocess::fitted_rate(hs, h1s);
         std::cout << std::fixed << std::setprecision(2)
-                  << "fitted rates (finest three levels): L2 " << rl2
-                  << ", H1 " << rh1 << std::scientific << '\n';
+                  << "fitted rates (finest three levels): L2 " << rl2 << ", H1 "
+                  << rh1 << std::scientific << '\n';
         if (o.expect_l2 > 0)
           expect(std::abs(rl2 - o.expect_l2) <= o.tolerance,
                  "L2 rate within " + std::to_string(o.tolerance) + " of " +
@@ -231,19 +240,23 @@ namespace
                  "H1 rate within " + std::to_string(o.tolerance) + " of " +
                    std::to_string(o.expect_h1));
         if (o.min_l2_rate > 0)
-          expect(rl2 >= o.min_l2_rate, "L2 rate >= " + std::to_string(o.min_l2_rate));
+          expect(rl2 >= o.min_l2_rate,
+                 "L2 rate >= " + std::to_string(o.min_l2_rate));
         if (o.min_h1_rate > 0)
-          expect(rh1 >= o.min_h1_rate, "H1 rate >= " + std::to_string(o.min_h1_rate));
+          expect(rh1 >= o.min_h1_rate,
+                 "H1 rate >= " + std::to_string(o.min_h1_rate));
       }
     if (o.max_boundary_error >= 0)
       expect(worst_boundary <= o.max_boundary_error,
-             "Dirichlet boundary error <= " + std::to_string(o.max_boundary_error));
+             "Dirichlet boundary error <= " +
+               std::to_string(o.max_boundary_error));
     if (o.min_boundary_error >= 0)
       expect(best_boundary >= o.min_boundary_error,
              "Dirichlet boundary error visibly non-zero (>= " +
                std::to_string(o.min_boundary_error) + ")");
     if (o.max_l2 >= 0)
-      expect(l2s.back() <= o.max_l2, "finest L2 error <= " + std::to_string(o.max_l2));
+      expect(l2s.back() <= o.max_l2,
+             "finest L2 error <= " + std::to_string(o.max_l2));
     return ok ? 0 : 1;
   }
 } // namespace
@@ -256,10 +269,10 @@ main(int argc, char **argv)
       dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
       Options                                  o;
       std::map<std::string, std::string *>     text{{"--case", &o.case_name},
-                                                    {"--method", &o.method},
-                                                    {"--mesh-dir", &o.mesh_dir},
-                                                    {"--solver", &o.solver}};
-      std::map<std::string, double *> numbers{
+                                                {"--method", &o.method},
+                                                {"--mesh-dir", &o.mesh_dir},
+                                                {"--solver", &o.solver}};
+      std::map<std::string, double *>          numbers{
         {"--expect-l2", &o.expect_l2},
         {"--expect-h1", &o.expect_h1},
         {"--tolerance", &o.tolerance},

@@ -44,24 +44,23 @@ namespace
     // Within one support radius of either end, at the particles.
     double sph_boundary_f, sph_boundary_df, mls_boundary_f, mls_boundary_df;
     // Over 2000 sample points of the whole interval.
-    double mls_max_f, mls_max_df;
+    double      mls_max_f, mls_max_df;
     std::string table; // particle values at this level
   };
 
   LevelResult
   run_level(const unsigned int level, const unsigned int degree)
   {
-    const unsigned int n = seed_intervals << level;
-    const double       h = seed_smoothing_length / (1 << level);
-    const double       R = 3 * h;
-    const auto         cloud =
-      ParticleCloud<1>::lattice(dealii::Point<1>(0),
-                                dealii::Point<1>(M_PI),
-                                {{n}},
-                                R / (M_PI / n));
-    const Kernel<1>          kernel(KernelType::gaussian, SupportShape::ball);
-    const SPHEstimate<1>     sph(cloud, kernel);
-    const NeighbourSearch<1> search(cloud, SupportShape::ball);
+    const unsigned int   n     = seed_intervals << level;
+    const double         h     = seed_smoothing_length / (1 << level);
+    const double         R     = 3 * h;
+    const auto           cloud = ParticleCloud<1>::lattice(dealii::Point<1>(0),
+                                                 dealii::Point<1>(M_PI),
+                                                 {{n}},
+                                                 R / (M_PI / n));
+    const Kernel<1>      kernel(KernelType::gaussian, SupportShape::ball);
+    const SPHEstimate<1> sph(cloud, kernel);
+    const NeighbourSearch<1>  search(cloud, SupportShape::ball);
     ShapeFunctionEvaluator<1> mls(cloud, kernel, {Correction::mls, degree});
 
     std::vector<double> f(cloud.size());
@@ -82,8 +81,7 @@ namespace
 
     LevelResult        result{h, 0, 0, 0, 0, 0, 0, ""};
     std::ostringstream table;
-    table << std::setprecision(10)
-          << "x,f,df,sph_f,sph_df,mls_f,mls_df\n";
+    table << std::setprecision(10) << "x,f,df,sph_f,sph_df,mls_f,mls_df\n";
     for (unsigned int i = 0; i < cloud.size(); ++i)
       {
         const double x  = cloud.position(i)[0];
@@ -110,7 +108,8 @@ namespace
         const double x = M_PI * s / 2000;
         double       mf, md;
         mls_at(x, mf, md);
-        result.mls_max_f = std::max(result.mls_max_f, std::abs(mf - std::sin(x)));
+        result.mls_max_f =
+          std::max(result.mls_max_f, std::abs(mf - std::sin(x)));
         result.mls_max_df =
           std::max(result.mls_max_df, std::abs(md - std::cos(x)));
       }
@@ -217,8 +216,9 @@ main(int argc, char **argv)
 
       if (verify)
         {
-          bool ok = true;
-          const auto expect = [&ok](const bool condition, const std::string &what) {
+          bool       ok     = true;
+          const auto expect = [&ok](const bool         condition,
+                                    const std::string &what) {
             std::cout << (condition ? "PASS " : "FAIL ") << what << '\n';
             ok = ok && condition;
           };
@@ -240,7 +240,8 @@ main(int argc, char **argv)
           // Linear MLS on a uniform 1D layout superconverges in f' (rate 2),
           // so the derivative rate is held to at least the basis rate.
           expect(rate_df >= degree - 0.2,
-                 "MLS rate for f' at least " + std::to_string(degree) + " - 0.2");
+                 "MLS rate for f' at least " + std::to_string(degree) +
+                   " - 0.2");
           return ok ? 0 : 1;
         }
       return 0;

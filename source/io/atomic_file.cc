@@ -37,9 +37,10 @@ namespace meshblend
       {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
         AssertThrow(out.good(),
-                    dealii::ExcMessage("Cannot write '" + temporary +
-                                       "': " + std::strerror(errno) +
-                                       ". Choose a writable output directory."));
+                    dealii::ExcMessage(
+                      "Cannot write '" + temporary +
+                      "': " + std::strerror(errno) +
+                      ". Choose a writable output directory."));
         out << content;
         out.flush();
         AssertThrow(out.good(),

@@ -14,7 +14,8 @@ namespace meshblend
   {
     template <int dim>
     void
-    read_gmsh(const std::string &path, dealii::Triangulation<dim> &triangulation)
+    read_gmsh(const std::string          &path,
+              dealii::Triangulation<dim> &triangulation)
     {
       AssertThrow(std::filesystem::is_regular_file(path),
                   dealii::ExcMessage("The mesh file '" + path +
@@ -34,10 +35,11 @@ namespace meshblend
           triangulation.clear();
           AssertThrow(false,
                       dealii::ExcMessage(
-                        "The mesh file '" + path +
-                        "' is not a readable " + std::to_string(dim) +
+                        "The mesh file '" + path + "' is not a readable " +
+                        std::to_string(dim) +
                         "D gmsh mesh (truncated, wrong format, or cells of "
-                        "another dimension). deal.II says:\n" + e.what()));
+                        "another dimension). deal.II says:\n" +
+                        e.what()));
         }
       AssertThrow(triangulation.n_active_cells() > 0,
                   dealii::ExcMessage("The mesh file '" + path + "' holds no " +

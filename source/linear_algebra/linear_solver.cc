@@ -43,8 +43,8 @@ namespace meshblend
                                      "'; use auto, direct, cg-amg or "
                                      "gmres-amg."));
       SolverReport report;
-      report.solver = type;
-      const double target = settings.tolerance * b.l2_norm();
+      report.solver                = type;
+      const double          target = settings.tolerance * b.l2_norm();
       dealii::SolverControl control(settings.max_iterations,
                                     std::max(target, 1e-300),
                                     false,
@@ -60,7 +60,7 @@ namespace meshblend
         }
       else
         {
-          dealii::TrilinosWrappers::PreconditionAMG                amg;
+          dealii::TrilinosWrappers::PreconditionAMG                 amg;
           dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
           data.elliptic              = true;
           data.higher_order_elements = true;
@@ -79,9 +79,8 @@ namespace meshblend
                 {
                   dealii::SolverGMRES<dealii::TrilinosWrappers::MPI::Vector>
                     gmres(control,
-                          dealii::SolverGMRES<
-                            dealii::TrilinosWrappers::MPI::Vector>::
-                            AdditionalData(100));
+                          dealii::SolverGMRES<dealii::TrilinosWrappers::MPI::
+                                                Vector>::AdditionalData(100));
                   gmres.solve(A, x, b, amg);
                 }
             }

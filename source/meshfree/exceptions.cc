@@ -14,13 +14,13 @@ namespace meshblend
       const unsigned int degree,
       const double       eigenvalue_ratio,
       const double       reciprocal_condition)
-      : n_covering(n_covering)
-      , n_basis(n_basis)
-      , eigenvalue_ratio(eigenvalue_ratio)
-      , reciprocal_condition(reciprocal_condition)
-      , point(std::move(point))
-      , context(std::move(context))
-      , degree(degree)
+        : n_covering(n_covering)
+        , n_basis(n_basis)
+        , eigenvalue_ratio(eigenvalue_ratio)
+        , reciprocal_condition(reciprocal_condition)
+        , point(std::move(point))
+        , context(std::move(context))
+        , degree(degree)
     {}
 
 
@@ -37,8 +37,8 @@ namespace meshblend
         out << "    No particle support covers this point.\n";
       else
         out << "    " << n_covering << " particle support"
-            << (n_covering == 1 ? " covers" : "s cover")
-            << " it; the degree-" << degree << " basis has " << n_basis
+            << (n_covering == 1 ? " covers" : "s cover") << " it; the degree-"
+            << degree << " basis has " << n_basis
             << " terms and needs at least that many particles in general "
                "position.\n"
             << "    Smallest/largest eigenvalue of M: " << eigenvalue_ratio

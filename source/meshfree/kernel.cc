@@ -146,8 +146,8 @@ namespace meshblend
 
     template <int dim>
     Kernel<dim>::Kernel(const KernelType type, const SupportShape shape)
-      : kernel_type(type)
-      , support_shape(shape)
+        : kernel_type(type)
+        , support_shape(shape)
     {
       double f, df;
       radial_profile(type, 0, f, df, d2f_at_zero);
@@ -212,7 +212,8 @@ namespace meshblend
           double w = 1;
           for (unsigned int k = 0; k < dim; ++k)
             {
-              radial_profile(kernel_type, std::abs(d[k]) / radii[k], f, df, d2f);
+              radial_profile(
+                kernel_type, std::abs(d[k]) / radii[k], f, df, d2f);
               w *= f;
             }
           return w;
@@ -289,8 +290,8 @@ namespace meshblend
         return result;
 
       // f'(r)/r is bounded as r -> 0 because f'(0) = 0 for every profile.
-      const bool   at_centre  = r < 1e-10;
-      const double df_over_r  = at_centre ? d2f_at_zero : df / r;
+      const bool   at_centre = r < 1e-10;
+      const double df_over_r = at_centre ? d2f_at_zero : df / r;
       for (unsigned int k = 0; k < dim; ++k)
         result.gradient[k] = df_over_r * y[k] / radii[k];
       if (with_hessian)

@@ -16,9 +16,9 @@ namespace meshblend
     struct NeighbourSearch<dim>::Tree
     {
       using BoxEntry = std::pair<dealii::BoundingBox<dim>, unsigned int>;
-      std::vector<BoxEntry>                        boxes;
-      dealii::RTree<BoxEntry>                      box_tree;
-      std::vector<dealii::Point<dim>>              centres;
+      std::vector<BoxEntry>                                      boxes;
+      dealii::RTree<BoxEntry>                                    box_tree;
+      std::vector<dealii::Point<dim>>                            centres;
       dealii::RTree<std::pair<dealii::Point<dim>, unsigned int>> centre_tree;
     };
 
@@ -27,9 +27,9 @@ namespace meshblend
     template <int dim>
     NeighbourSearch<dim>::NeighbourSearch(const ParticleCloud<dim> &cloud,
                                           const SupportShape        shape)
-      : cloud(cloud)
-      , shape(shape)
-      , tree(std::make_unique<Tree>())
+        : cloud(cloud)
+        , shape(shape)
+        , tree(std::make_unique<Tree>())
     {
       std::vector<std::pair<dealii::Point<dim>, unsigned int>> centres;
       tree->boxes.reserve(cloud.size());
@@ -57,7 +57,7 @@ namespace meshblend
       std::vector<typename Tree::BoxEntry> hits;
       tree->box_tree.query(bgi::intersects(x), std::back_inserter(hits));
       std::vector<unsigned int> result;
-      const Kernel<dim> geometry(KernelType::cubic_spline, shape);
+      const Kernel<dim>         geometry(KernelType::cubic_spline, shape);
       for (const auto &hit : hits)
         if (geometry.covers(x - cloud.position(hit.second),
                             cloud.radii(hit.second)))
@@ -84,8 +84,8 @@ namespace meshblend
             {
               // The point of the box nearest to the centre, in the support's
               // scaled coordinates: meets if it lies strictly inside.
-              const auto &x = cloud.position(j);
-              const auto &r = cloud.radii(j);
+              const auto &x  = cloud.position(j);
+              const auto &r  = cloud.radii(j);
               double      d2 = 0;
               for (unsigned int k = 0; k < dim; ++k)
                 {
@@ -103,8 +103,9 @@ namespace meshblend
               // Open support box against the closed query box.
               bool meets = true;
               for (unsigned int k = 0; k < dim; ++k)
-                meets = meets && hit.first.get_boundary_points().first[k] <
-                                   box.get_boundary_points().second[k] &&
+                meets = meets &&
+                        hit.first.get_boundary_points().first[k] <
+                          box.get_boundary_points().second[k] &&
                         hit.first.get_boundary_points().second[k] >
                           box.get_boundary_points().first[k];
               if (!meets)

@@ -79,8 +79,8 @@ namespace meshblend
                                 const dealii::Point<dim>            &upper,
                                 const std::array<unsigned int, dim> &n,
                                 const double                         dilation,
-                                const double                         perturbation,
-                                const unsigned int                   seed)
+                                const double       perturbation,
+                                const unsigned int seed)
     {
       dealii::Tensor<1, dim> spacing, radii;
       unsigned int           total = 1;
@@ -105,7 +105,7 @@ namespace meshblend
             {
               const unsigned int i = rest % (n[k] + 1);
               rest /= n[k] + 1;
-              x[k] = lower[k] + i * spacing[k];
+              x[k]               = lower[k] + i * spacing[k];
               const bool on_face = (i == 0 || i == n[k]);
               volume *= on_face ? 0.5 * spacing[k] : spacing[k];
               // Boundary particles move only along the boundary.

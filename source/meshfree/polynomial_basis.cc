@@ -23,7 +23,7 @@ namespace meshblend
 
     template <int dim>
     PolynomialBasis<dim>::PolynomialBasis(const unsigned int degree)
-      : poly_degree(degree)
+        : poly_degree(degree)
     {
       AssertThrow(degree <= 2,
                   dealii::ExcMessage(
@@ -36,8 +36,8 @@ namespace meshblend
           std::array<unsigned int, dim> a{};
           // Enumerate all exponent tuples of this total degree.
           std::vector<std::array<unsigned int, dim>> tuples;
-          const auto recurse = [&](auto &&self, unsigned int k, unsigned int left)
-            -> void {
+          const auto                                 recurse =
+            [&](auto &&self, unsigned int k, unsigned int left) -> void {
             if (k == dim - 1)
               {
                 a[k] = left;
@@ -51,7 +51,9 @@ namespace meshblend
               }
           };
           recurse(recurse, 0, total);
-          term_exponents.insert(term_exponents.end(), tuples.begin(), tuples.end());
+          term_exponents.insert(term_exponents.end(),
+                                tuples.begin(),
+                                tuples.end());
         }
       n_terms = term_exponents.size();
       Assert(n_terms <= max_size, dealii::ExcInternalError());
@@ -61,7 +63,7 @@ namespace meshblend
 
     template <int dim>
     double
-    PolynomialBasis<dim>::monomial(const dealii::Point<dim>             &y,
+    PolynomialBasis<dim>::monomial(const dealii::Point<dim>            &y,
                                    const std::array<unsigned int, dim> &a)
     {
       double v = 1;

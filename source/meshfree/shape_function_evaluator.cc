@@ -64,10 +64,10 @@ namespace meshblend
       const ParticleCloud<dim> &cloud,
       const Kernel<dim>        &kernel,
       const AdditionalData     &data)
-      : cloud(cloud)
-      , kernel(kernel)
-      , data(data)
-      , poly(data.degree)
+        : cloud(cloud)
+        , kernel(kernel)
+        , data(data)
+        , poly(data.degree)
     {}
 
 
@@ -85,8 +85,8 @@ namespace meshblend
       const bool want_hessians  = flags & hessians;
       const bool want_gradients = (flags & gradients) || want_hessians;
 
-      n_q          = points.size();
-      particle_ids = particles;
+      n_q                  = points.size();
+      particle_ids         = particles;
       const unsigned int n = particles.size();
       const unsigned int m = poly.size();
 
@@ -129,8 +129,8 @@ namespace meshblend
       const auto fill_particle_basis = [&](const dealii::Point<dim> &c) {
         for (unsigned int k = 0; k < n; ++k)
           {
-            const dealii::Point<dim> y(
-              (cloud.position(particles[k]) - c) * inv_scale);
+            const dealii::Point<dim> y((cloud.position(particles[k]) - c) *
+                                       inv_scale);
             poly.values(y, &p_particles[k * m]);
           }
       };
@@ -210,9 +210,9 @@ namespace meshblend
               if (want_hessians)
                 for (unsigned int d = 0; d < dim; ++d)
                   for (unsigned int e = 0; e < dim; ++e)
-                    size = std::max(size,
-                                    scale * scale *
-                                      d2b[d][e].cwiseAbs().maxCoeff());
+                    size =
+                      std::max(size,
+                               scale * scale * d2b[d][e].cwiseAbs().maxCoeff());
               if (size < vanishing_tolerance)
                 {
                   point_vanishes[q] = true;
@@ -235,13 +235,12 @@ namespace meshblend
           unsigned int n_cover = 0;
           for (unsigned int k = 0; k < n; ++k)
             {
-              const unsigned int j = particles[k];
-              const KernelValue<dim> kv =
-                kernel.evaluate(x - cloud.position(j),
-                                cloud.radii(j),
-                                want_gradients,
-                                want_hessians);
-              const double factor =
+              const unsigned int     j  = particles[k];
+              const KernelValue<dim> kv = kernel.evaluate(x - cloud.position(j),
+                                                          cloud.radii(j),
+                                                          want_gradients,
+                                                          want_hessians);
+              const double           factor =
                 data.correction == Correction::rkpm ? cloud.volume(j) : 1.;
               w[k] = kv.value * factor;
               if (w[k] == 0)
@@ -275,7 +274,8 @@ namespace meshblend
             {
               ldlt.compute(M);
               const auto pivots = ldlt.vectorD().cwiseAbs();
-              rcond = std::min(ldlt.rcond(), pivots.minCoeff() / pivots.maxCoeff());
+              rcond =
+                std::min(ldlt.rcond(), pivots.minCoeff() / pivots.maxCoeff());
             }
           const bool moment_matrix_is_regular =
             n_cover >= m && ldlt.info() == Eigen::Success &&
@@ -311,8 +311,8 @@ namespace meshblend
             for (unsigned int d = 0; d < dim; ++d)
               for (unsigned int e = d; e < dim; ++e)
                 d2alpha[d][e] =
-                  ldlt.solve(d2b[d][e] - dM[d] * dalpha[e] -
-                             dM[e] * dalpha[d] - d2M[d][e] * alpha);
+                  ldlt.solve(d2b[d][e] - dM[d] * dalpha[e] - dM[e] * dalpha[d] -
+                             d2M[d][e] * alpha);
 
           for (unsigned int k = 0; k < n; ++k)
             {

@@ -9,9 +9,9 @@ namespace meshblend
     template <int dim>
     SPHEstimate<dim>::SPHEstimate(const ParticleCloud<dim> &cloud,
                                   const Kernel<dim>        &kernel)
-      : cloud(cloud)
-      , kernel(kernel)
-      , search(cloud, kernel.shape())
+        : cloud(cloud)
+        , kernel(kernel)
+        , search(cloud, kernel.shape())
     {}
 
 
@@ -74,7 +74,8 @@ namespace meshblend
           sum += (f[j] - f[i]) * g;
           A += dealii::outer_product(g, cloud.position(j) - cloud.position(i));
         }
-      AssertThrow(std::abs(dealii::determinant(A)) > 1e-14 * std::pow(A.norm(), dim),
+      AssertThrow(std::abs(dealii::determinant(A)) >
+                    1e-14 * std::pow(A.norm(), dim),
                   dealii::ExcMessage(
                     "The Randles-Libersky renormalisation matrix is singular "
                     "at particle " +

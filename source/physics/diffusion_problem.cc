@@ -24,8 +24,9 @@ namespace meshblend
       if (name == "nitsche")
         return DirichletMethod::nitsche;
       AssertThrow(false,
-                  dealii::ExcMessage("Unknown Dirichlet method '" + name +
-                                     "'; use constraints, penalty or nitsche."));
+                  dealii::ExcMessage(
+                    "Unknown Dirichlet method '" + name +
+                    "'; use constraints, penalty or nitsche."));
       return DirichletMethod::constraints;
     }
 
@@ -54,34 +55,36 @@ namespace meshblend
       const Spaces::ApproximationSpace<dim> &space,
       const DiffusionData<dim>              &data,
       const DiffusionSettings               &settings)
-      : triangulation(triangulation)
-      , space(space)
-      , data(data)
-      , settings(settings)
+        : triangulation(triangulation)
+        , space(space)
+        , data(data)
+        , settings(settings)
     {
-      n_q_cell = settings.quadrature_points > 0 ?
-                   settings.quadrature_points :
-                   (space.has_boundary_dofs() ? space.degree() + 1 :
-                                                 4 * std::max(1u, space.degree()));
+      n_q_cell =
+        settings.quadrature_points > 0
+          ? settings.quadrature_points
+          : (space.has_boundary_dofs() ? space.degree() + 1
+                                       : 4 * std::max(1u, space.degree()));
 
       const auto ids = triangulation.get_boundary_ids();
-      const auto check = [&ids](const std::set<dealii::types::boundary_id> &wanted,
-                                const std::string &what) {
-        for (const auto id : wanted)
-          if (std::find(ids.begin(), ids.end(), id) == ids.end())
-            {
-              std::ostringstream available;
-              for (const auto i : ids)
-                available << ' ' << static_cast<unsigned int>(i);
-              AssertThrow(false,
-                          dealii::ExcMessage(
-                            what + " boundary id " +
-                            std::to_string(static_cast<unsigned int>(id)) +
-                            " does not exist in the mesh; its boundary ids "
-                            "are:" +
-                            available.str()));
-            }
-      };
+      const auto check =
+        [&ids](const std::set<dealii::types::boundary_id> &wanted,
+               const std::string                          &what) {
+          for (const auto id : wanted)
+            if (std::find(ids.begin(), ids.end(), id) == ids.end())
+              {
+                std::ostringstream available;
+                for (const auto i : ids)
+                  available << ' ' << static_cast<unsigned int>(i);
+                AssertThrow(false,
+                            dealii::ExcMessage(
+                              what + " boundary id " +
+                              std::to_string(static_cast<unsigned int>(id)) +
+                              " does not exist in the mesh; its boundary ids "
+                              "are:" +
+                              available.str()));
+              }
+        };
       check(data.dirichlet_ids, "The Dirichlet");
       check(data.neumann_ids, "The Neumann");
       AssertThrow(data.dirichlet_ids.empty() || data.dirichlet,
@@ -108,7 +111,8 @@ namespace meshblend
 
     template <int dim>
     bool
-    DiffusionProblem<dim>::is_dirichlet(const dealii::types::boundary_id id) const
+    DiffusionProblem<dim>::is_dirichlet(
+      const dealii::types::boundary_id id) const
     {
       return data.dirichlet_ids.count(id) > 0;
     }
@@ -128,7 +132,7 @@ namespace meshblend
                                          constraints);
       constraints.close();
 
-      dealii::DynamicSparsityPattern                dsp(n, n);
+      dealii::DynamicSparsityPattern               dsp(n, n);
       std::vector<dealii::types::global_dof_index> dofs;
       for (const auto &cell : triangulation.active_cell_iterators())
         {
@@ -141,9 +145,9 @@ namespace meshblend
       solution_vector.reinit(n);
       results.n_dofs  = n;
       results.n_cells = triangulation.n_active_cells();
-      results.method  = space.name() + (data.dirichlet_ids.empty() ?
-                                         "" :
-                                         "-" + to_string(settings.method));
+      results.method =
+        space.name() +
+        (data.dirichlet_ids.empty() ? "" : "-" + to_string(settings.method));
       results.h = 0;
       for (const auto &cell : triangulation.active_cell_iterators())
         results.h = std::max(results.h, cell->diameter());
@@ -169,14 +173,16 @@ namespace meshblend
           b.reinit(n);
           for (unsigned int q = 0; q < cd.n_points(); ++q)
             {
-              const auto  &x  = cd.points[q];
-              const double k  = kappa(x) * cd.JxW[q];
-              const double c  = data.reaction ? data.reaction->value(x) * cd.JxW[q] : 0;
-              const double fx = data.source ? data.source->value(x) * cd.JxW[q] : 0;
+              const auto  &x = cd.points[q];
+              const double k = kappa(x) * cd.JxW[q];
+              const double c =
+                data.reaction ? data.reaction->value(x) * cd.JxW[q] : 0;
+              const double fx =
+                data.source ? data.source->value(x) * cd.JxW[q] : 0;
               for (unsigned int i = 0; i < n; ++i)
                 {
-                  const double  phi_i  = cd.value(i, q);
-                  const auto   &grad_i = cd.gradient(i, q);
+                  const double phi_i  = cd.value(i, q);
+                  const auto  &grad_i = cd.gradient(i, q);
                   for (unsigned int j = 0; j < n; ++j)
                     A(i, j) += k * (grad_i * cd.gradient(j, q)) +
                                c * phi_i * cd.value(j, q);
@@ -192,10 +198,11 @@ namespace meshblend
             {
               if (!cell->face(f)->at_boundary())
                 continue;
-              const auto id       = cell->face(f)->boundary_id();
-              const bool neumann  = data.neumann && data.neumann_ids.count(id);
-              const bool weak_bc  = is_dirichlet(id) &&
-                                   settings.method != DirichletMethod::constraints;
+              const auto id      = cell->face(f)->boundary_id();
+              const bool neumann = data.neumann && data.neumann_ids.count(id);
+              const bool weak_bc =
+                is_dirichlet(id) &&
+                settings.method != DirichletMethod::constraints;
               if (!neumann && !weak_bc)
                 continue;
               space.reinit_face(cell, f, face_quadrature, fd);
@@ -217,21 +224,23 @@ namespace meshblend
                   const double k = kappa(x);
                   const double g = data.dirichlet->value(x);
                   const double beta =
-                    (settings.method == DirichletMethod::penalty ?
-                       settings.penalty :
-                       settings.nitsche) *
+                    (settings.method == DirichletMethod::penalty
+                       ? settings.penalty
+                       : settings.nitsche) *
                     k / h;
                   for (unsigned int i = 0; i < m; ++i)
                     {
                       const double phi_i = fd.value(i, q);
-                      const double dn_i  = k * (fd.gradient(i, q) * fd.normals[q]);
+                      const double dn_i =
+                        k * (fd.gradient(i, q) * fd.normals[q]);
                       for (unsigned int j = 0; j < m; ++j)
                         {
                           const double phi_j = fd.value(j, q);
                           double       a     = beta * phi_i * phi_j;
                           if (settings.method == DirichletMethod::nitsche)
-                            a -= dn_i * phi_j +
-                                 k * (fd.gradient(j, q) * fd.normals[q]) * phi_i;
+                            a -=
+                              dn_i * phi_j +
+                              k * (fd.gradient(j, q) * fd.normals[q]) * phi_i;
                           A(i, j) += a * JxW;
                         }
                       double r = beta * g * phi_i;
@@ -256,9 +265,11 @@ namespace meshblend
     DiffusionProblem<dim>::solve()
     {
       dealii::TrilinosWrappers::MPI::Vector x(system_rhs);
-      x              = 0;
-      results.solver = LinearAlgebra::solve(system_matrix, x, system_rhs, settings.solver);
-      for (dealii::types::global_dof_index i = 0; i < solution_vector.size(); ++i)
+      x = 0;
+      results.solver =
+        LinearAlgebra::solve(system_matrix, x, system_rhs, settings.solver);
+      for (dealii::types::global_dof_index i = 0; i < solution_vector.size();
+           ++i)
         solution_vector[i] = x[i];
       constraints.distribute(solution_vector);
     }
@@ -287,14 +298,16 @@ namespace meshblend
                       u += solution_vector[cd.dofs[i]] * cd.value(i, q);
                       grad += solution_vector[cd.dofs[i]] * cd.gradient(i, q);
                     }
-                  const auto  &x  = cd.points[q];
-                  const double e  = u - data.exact->value(x);
-                  const double e2 = (grad - data.exact->gradient(x)).norm_square();
+                  const auto  &x = cd.points[q];
+                  const double e = u - data.exact->value(x);
+                  const double e2 =
+                    (grad - data.exact->gradient(x)).norm_square();
                   l2 += e * e * cd.JxW[q];
                   h1 += e2 * cd.JxW[q];
-                  energy += (kappa(x) * e2 +
-                             (data.reaction ? data.reaction->value(x) : 0) * e * e) *
-                            cd.JxW[q];
+                  energy +=
+                    (kappa(x) * e2 +
+                     (data.reaction ? data.reaction->value(x) : 0) * e * e) *
+                    cd.JxW[q];
                 }
             }
           if (!cell->at_boundary())
@@ -310,7 +323,8 @@ namespace meshblend
                     for (unsigned int i = 0; i < cd.n_dofs(); ++i)
                       u += solution_vector[cd.dofs[i]] * cd.value(i, q);
                     boundary = std::max(boundary,
-                                        std::abs(u - data.dirichlet->value(cd.points[q])));
+                                        std::abs(u - data.dirichlet->value(
+                                                       cd.points[q])));
                   }
               }
         }
@@ -346,7 +360,8 @@ namespace meshblend
         dealii::TimerOutput::Scope t(timer, "errors");
         compute_errors();
       }
-      results.seconds = timer.get_summary_data(dealii::TimerOutput::total_wall_time);
+      results.seconds =
+        timer.get_summary_data(dealii::TimerOutput::total_wall_time);
       return results;
     }
 

@@ -22,10 +22,10 @@ namespace meshblend
     template <int dim>
     EFGSpace<dim>::EFGSpace(const dealii::Triangulation<dim> &triangulation,
                             const EFGSettings                &s)
-      : settings(s)
-      , mapping_q(s.mapping_degree)
-      , geometry_fe(1)
-      , kernel(s.kernel, s.shape)
+        : settings(s)
+        , mapping_q(s.mapping_degree)
+        , geometry_fe(1)
+        , kernel(s.kernel, s.shape)
     {
       if (settings.dilation <= 0)
         settings.dilation = default_dilation(settings.degree);
@@ -36,7 +36,7 @@ namespace meshblend
 
       // Nodal spacing per vertex: the largest cell size around it, so that
       // every cell the vertex touches lies well inside its support.
-      const auto &vertices = triangulation.get_vertices();
+      const auto         &vertices = triangulation.get_vertices();
       std::vector<double> spacing(vertices.size(), 0.);
       std::vector<double> volume(vertices.size(), 0.);
       for (const auto &cell : triangulation.active_cell_iterators())
@@ -54,8 +54,8 @@ namespace meshblend
       for (unsigned int v = 0; v < vertices.size(); ++v)
         if (used[v] && spacing[v] > 0)
           cloud.add(vertices[v], settings.dilation * spacing[v], volume[v]);
-      search = std::make_unique<Meshfree::NeighbourSearch<dim>>(cloud,
-                                                                settings.shape);
+      search =
+        std::make_unique<Meshfree::NeighbourSearch<dim>>(cloud, settings.shape);
       evaluator = std::make_unique<Meshfree::ShapeFunctionEvaluator<dim>>(
         cloud,
         kernel,

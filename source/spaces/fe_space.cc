@@ -13,9 +13,9 @@ namespace meshblend
     template <int dim>
     FESpace<dim>::FESpace(const dealii::Triangulation<dim> &triangulation,
                           const unsigned int                degree)
-      : fe(degree)
-      , mapping_q(degree)
-      , dof_handler(triangulation)
+        : fe(degree)
+        , mapping_q(degree)
+        , dof_handler(triangulation)
     {
       dof_handler.distribute_dofs(fe);
     }

@@ -9,11 +9,11 @@ using namespace meshblend::Meshfree;
 
 namespace
 {
-  const KernelType all_kernels[] = {KernelType::cubic_spline,
-                                    KernelType::quartic_spline,
-                                    KernelType::gaussian,
-                                    KernelType::wendland_c2};
-  const SupportShape all_shapes[] = {SupportShape::ball, SupportShape::box};
+  const KernelType   all_kernels[] = {KernelType::cubic_spline,
+                                      KernelType::quartic_spline,
+                                      KernelType::gaussian,
+                                      KernelType::wendland_c2};
+  const SupportShape all_shapes[]  = {SupportShape::ball, SupportShape::box};
 } // namespace
 
 template <typename T>
@@ -42,9 +42,9 @@ TYPED_TEST(KernelTest, DerivativesMatchCentralDifferences)
             for (unsigned int k = 0; k < dim; ++k)
               {
                 dealii::Tensor<1, dim> e;
-                e[k]            = step;
-                const auto plus = kernel.evaluate(d + e, radii, true, false);
-                const auto minus = kernel.evaluate(d - e, radii, true, false);
+                e[k]               = step;
+                const auto   plus  = kernel.evaluate(d + e, radii, true, false);
+                const auto   minus = kernel.evaluate(d - e, radii, true, false);
                 const double fd_gradient =
                   (plus.value - minus.value) / (2 * step);
                 const double scale = 1 + kv.gradient.norm();

@@ -12,8 +12,8 @@ TYPED_TEST_SUITE(NeighbourSearchTest, test_support::Dimensions);
 
 TYPED_TEST(NeighbourSearchTest, AgreesWithBruteForce)
 {
-  constexpr int dim = TypeParam::value;
-  std::mt19937  g(21);
+  constexpr int                          dim = TypeParam::value;
+  std::mt19937                           g(21);
   std::uniform_real_distribution<double> radius(0.05, 0.3);
   ParticleCloud<dim>                     cloud;
   for (unsigned int j = 0; j < 300; ++j)

@@ -4,9 +4,9 @@
 #include <meshblend/meshfree/neighbour_search.h>
 #include <meshblend/meshfree/shape_function_evaluator.h>
 
-#include "test_helpers.h"
-
 #include <cmath>
+
+#include "test_helpers.h"
 
 using namespace meshblend;
 using namespace meshblend::Meshfree;
@@ -43,14 +43,14 @@ namespace
           const SupportShape shape,
           const unsigned int degree,
           const double       length = 1)
-      : cloud(ParticleCloud<dim>::lattice(dealii::Point<dim>(),
-                                          corner(length),
-                                          intervals<dim>(),
-                                          dilation(degree),
-                                          0.3,
-                                          11))
-      , kernel(type, shape)
-      , search(cloud, shape)
+        : cloud(ParticleCloud<dim>::lattice(dealii::Point<dim>(),
+                                            corner(length),
+                                            intervals<dim>(),
+                                            dilation(degree),
+                                            0.3,
+                                            11))
+        , kernel(type, shape)
+        , search(cloud, shape)
     {}
     static dealii::Point<dim>
     corner(const double length)
@@ -69,7 +69,8 @@ namespace
   double
   relative(const double computed, const double exact, const double magnitude)
   {
-    return std::abs(computed - exact) / std::max({1.0, std::abs(exact), magnitude});
+    return std::abs(computed - exact) /
+           std::max({1.0, std::abs(exact), magnitude});
   }
 } // namespace
 
@@ -89,22 +90,22 @@ TYPED_TEST(ShapeFunctionTest, ReproducesMonomialsAndDerivatives)
       for (unsigned int degree = 0; degree <= 2; ++degree)
         for (const auto correction : {Correction::mls, Correction::rkpm})
           {
-            Setup<dim>                  s(type, shape, degree);
-            ShapeFunctionEvaluator<dim> eval(s.cloud,
+            Setup<dim>                      s(type, shape, degree);
+            ShapeFunctionEvaluator<dim>     eval(s.cloud,
                                              s.kernel,
                                              {correction, degree});
             std::vector<dealii::Point<dim>> points;
             for (unsigned int q = 0; q < 8; ++q)
               points.push_back(test_support::random_point<dim>(g, 0.05, 0.95));
             const dealii::Point<dim> centre = Setup<dim>::corner(0.5);
-            dealii::BoundingBox<dim> box(std::make_pair(dealii::Point<dim>(),
-                                                        Setup<dim>::corner(1)));
+            dealii::BoundingBox<dim> box(
+              std::make_pair(dealii::Point<dim>(), Setup<dim>::corner(1)));
             eval.reinit(points,
                         s.search.particles_meeting(box),
                         centre,
                         -1,
                         values | gradients | hessians);
-            const auto &ids = eval.particle_indices();
+            const auto &ids   = eval.particle_indices();
             double      worst = 0;
             for (unsigned int q = 0; q < points.size(); ++q)
               for (unsigned int t = 0; t < eval.basis().size(); ++t)
@@ -116,8 +117,9 @@ TYPED_TEST(ShapeFunctionTest, ReproducesMonomialsAndDerivatives)
                   dealii::Tensor<2, dim> hess, hess_mag;
                   for (unsigned int k = 0; k < ids.size(); ++k)
                     {
-                      const double pj = PolynomialBasis<dim>::monomial(
-                        s.cloud.position(ids[k]), a);
+                      const double pj =
+                        PolynomialBasis<dim>::monomial(s.cloud.position(ids[k]),
+                                                       a);
                       v += eval.value(q, k) * pj;
                       v_mag += std::abs(eval.value(q, k) * pj);
                       for (unsigned int d = 0; d < dim; ++d)
@@ -133,15 +135,18 @@ TYPED_TEST(ShapeFunctionTest, ReproducesMonomialsAndDerivatives)
                         }
                     }
                   PolynomialBasis<dim> exact_basis(degree);
-                  dealii::Tensor<1, dim> exact_grad[PolynomialBasis<dim>::max_size];
-                  dealii::Tensor<2, dim> exact_hess[PolynomialBasis<dim>::max_size];
+                  dealii::Tensor<1, dim>
+                    exact_grad[PolynomialBasis<dim>::max_size];
+                  dealii::Tensor<2, dim>
+                    exact_hess[PolynomialBasis<dim>::max_size];
                   exact_basis.gradients(points[q], exact_grad);
                   exact_basis.hessians(points[q], exact_hess);
-                  worst = std::max(
-                    worst,
-                    relative(v,
-                             PolynomialBasis<dim>::monomial(points[q], a),
-                             v_mag));
+                  worst =
+                    std::max(worst,
+                             relative(v,
+                                      PolynomialBasis<dim>::monomial(points[q],
+                                                                     a),
+                                      v_mag));
                   for (unsigned int d = 0; d < dim; ++d)
                     {
                       worst = std::max(worst,
@@ -170,8 +175,11 @@ TYPED_TEST(ShapeFunctionTest, DerivativesMatchCentralDifferences)
     for (unsigned int degree = 0; degree <= 2; ++degree)
       {
         Setup<dim>                  s(type, SupportShape::ball, degree);
-        ShapeFunctionEvaluator<dim> eval(s.cloud, s.kernel, {Correction::mls, degree});
-        const dealii::Point<dim>    x = test_support::random_point<dim>(g, 0.1, 0.9);
+        ShapeFunctionEvaluator<dim> eval(s.cloud,
+                                         s.kernel,
+                                         {Correction::mls, degree});
+        const dealii::Point<dim>    x =
+          test_support::random_point<dim>(g, 0.1, 0.9);
         std::vector<dealii::Point<dim>> points{x};
         for (unsigned int d = 0; d < dim; ++d)
           {
@@ -195,7 +203,8 @@ TYPED_TEST(ShapeFunctionTest, DerivativesMatchCentralDifferences)
           for (unsigned int d = 0; d < dim; ++d)
             {
               const double fd =
-                (eval.value(1 + 2 * d, k) - eval.value(2 + 2 * d, k)) / (2 * step);
+                (eval.value(1 + 2 * d, k) - eval.value(2 + 2 * d, k)) /
+                (2 * step);
               EXPECT_NEAR(eval.gradient(0, k)[d], fd, 1e-6 * max_grad)
                 << to_string(type) << " degree " << degree;
               for (unsigned int e = 0; e < dim; ++e)
@@ -220,14 +229,18 @@ TYPED_TEST(ShapeFunctionTest, RkpmWithEqualVolumesEqualsMls)
         Setup<dim> s(type, SupportShape::ball, degree);
         for (unsigned int j = 0; j < s.cloud.size(); ++j)
           s.cloud.set_volume(j, 0.37);
-        ShapeFunctionEvaluator<dim> mls(s.cloud, s.kernel, {Correction::mls, degree});
-        ShapeFunctionEvaluator<dim> rk(s.cloud, s.kernel, {Correction::rkpm, degree});
+        ShapeFunctionEvaluator<dim>     mls(s.cloud,
+                                        s.kernel,
+                                        {Correction::mls, degree});
+        ShapeFunctionEvaluator<dim>     rk(s.cloud,
+                                       s.kernel,
+                                       {Correction::rkpm, degree});
         std::vector<dealii::Point<dim>> points;
         for (unsigned int q = 0; q < 6; ++q)
           points.push_back(test_support::random_point<dim>(g, 0, 1));
         dealii::BoundingBox<dim> box(
           std::make_pair(dealii::Point<dim>(), Setup<dim>::corner(1)));
-        const auto ids = s.search.particles_meeting(box);
+        const auto         ids   = s.search.particles_meeting(box);
         const unsigned int flags = values | gradients | hessians;
         mls.reinit(points, ids, Setup<dim>::corner(0.5), 0.4, flags);
         rk.reinit(points, ids, Setup<dim>::corner(0.5), 0.4, flags);
@@ -235,8 +248,12 @@ TYPED_TEST(ShapeFunctionTest, RkpmWithEqualVolumesEqualsMls)
           for (unsigned int k = 0; k < ids.size(); ++k)
             {
               EXPECT_NEAR(mls.value(q, k), rk.value(q, k), 1e-12);
-              EXPECT_NEAR((mls.gradient(q, k) - rk.gradient(q, k)).norm(), 0, 1e-11);
-              EXPECT_NEAR((mls.hessian(q, k) - rk.hessian(q, k)).norm(), 0, 1e-9);
+              EXPECT_NEAR((mls.gradient(q, k) - rk.gradient(q, k)).norm(),
+                          0,
+                          1e-11);
+              EXPECT_NEAR((mls.hessian(q, k) - rk.hessian(q, k)).norm(),
+                          0,
+                          1e-9);
             }
       }
 }
@@ -252,10 +269,13 @@ TYPED_TEST(ShapeFunctionTest, ScaleInvariant)
       for (const double L : {1.0, 1e-6, 1e6})
         {
           Setup<dim> s(KernelType::cubic_spline, SupportShape::ball, degree, L);
-          ShapeFunctionEvaluator<dim> eval(s.cloud, s.kernel, {Correction::mls, degree});
-          const dealii::Point<dim> x = Setup<dim>::corner(0.37 * L);
-          const auto               ids = s.search.particles_covering(x);
-          eval.reinit({x}, ids, Setup<dim>::corner(0.4 * L), -1, values | gradients);
+          ShapeFunctionEvaluator<dim> eval(s.cloud,
+                                           s.kernel,
+                                           {Correction::mls, degree});
+          const dealii::Point<dim>    x   = Setup<dim>::corner(0.37 * L);
+          const auto                  ids = s.search.particles_covering(x);
+          eval.reinit(
+            {x}, ids, Setup<dim>::corner(0.4 * L), -1, values | gradients);
           for (unsigned int k = 0; k < ids.size(); ++k)
             {
               if (L == 1.0)
@@ -284,8 +304,10 @@ TYPED_TEST(ShapeFunctionTest, ReproducesTogetherWithAnFePart)
   for (unsigned int degree = 1; degree <= 2; ++degree)
     {
       Setup<dim> s(KernelType::quartic_spline, SupportShape::ball, degree);
-      ShapeFunctionEvaluator<dim> eval(s.cloud, s.kernel, {Correction::mls, degree});
-      ReproducedPart<dim>              fe;
+      ShapeFunctionEvaluator<dim> eval(s.cloud,
+                                       s.kernel,
+                                       {Correction::mls, degree});
+      ReproducedPart<dim>         fe;
       fe.node_positions = {Setup<dim>::corner(0.2), Setup<dim>::corner(0.7)};
       std::vector<dealii::Point<dim>> points;
       for (unsigned int q = 0; q < 5; ++q)
@@ -302,13 +324,19 @@ TYPED_TEST(ShapeFunctionTest, ReproducesTogetherWithAnFePart)
               fe.gradients.push_back(-2 * e * r);
               fe.hessians.push_back(
                 e * (4 * dealii::outer_product(r, r) -
-                     2 * dealii::Tensor<2, dim>(dealii::unit_symmetric_tensor<dim>())));
+                     2 * dealii::Tensor<2, dim>(
+                           dealii::unit_symmetric_tensor<dim>())));
             }
         }
       dealii::BoundingBox<dim> box(
         std::make_pair(dealii::Point<dim>(), Setup<dim>::corner(1)));
       const auto ids = s.search.particles_meeting(box);
-      eval.reinit(points, ids, Setup<dim>::corner(0.5), -1, values | gradients | hessians, &fe);
+      eval.reinit(points,
+                  ids,
+                  Setup<dim>::corner(0.5),
+                  -1,
+                  values | gradients | hessians,
+                  &fe);
       for (unsigned int q = 0; q < points.size(); ++q)
         for (unsigned int t = 0; t < eval.basis().size(); ++t)
           {
@@ -318,14 +346,16 @@ TYPED_TEST(ShapeFunctionTest, ReproducesTogetherWithAnFePart)
             dealii::Tensor<2, dim> hess;
             for (unsigned int i = 0; i < 2; ++i)
               {
-                const double pi = PolynomialBasis<dim>::monomial(fe.node_positions[i], a);
+                const double pi =
+                  PolynomialBasis<dim>::monomial(fe.node_positions[i], a);
                 v += fe.values[q * 2 + i] * pi;
                 grad += fe.gradients[q * 2 + i] * pi;
                 hess += fe.hessians[q * 2 + i] * pi;
               }
             for (unsigned int k = 0; k < ids.size(); ++k)
               {
-                const double pj = PolynomialBasis<dim>::monomial(s.cloud.position(ids[k]), a);
+                const double pj =
+                  PolynomialBasis<dim>::monomial(s.cloud.position(ids[k]), a);
                 v += eval.value(q, k) * pj;
                 grad += eval.gradient(q, k) * pj;
                 hess += eval.hessian(q, k) * pj;
@@ -349,14 +379,19 @@ TEST(ShapeFunctionEvaluator, VanishesWhereTheFePartIsComplete)
   // Two nodes and too few particles: inverting M would throw.
   ParticleCloud<1> cloud;
   cloud.add(dealii::Point<1>(0.5), 0.6);
-  const Kernel<1>           kernel(KernelType::cubic_spline, SupportShape::ball);
+  const Kernel<1> kernel(KernelType::cubic_spline, SupportShape::ball);
   ShapeFunctionEvaluator<1> eval(cloud, kernel, {Correction::mls, 1});
   ReproducedPart<1>         fe;
   fe.node_positions = {dealii::Point<1>(0), dealii::Point<1>(1)};
   const double x    = 0.3;
   fe.values         = {1 - x, x};
   fe.gradients      = {dealii::Tensor<1, 1>({-1.}), dealii::Tensor<1, 1>({1.})};
-  eval.reinit({dealii::Point<1>(x)}, {0}, dealii::Point<1>(0.5), 1, values | gradients, &fe);
+  eval.reinit({dealii::Point<1>(x)},
+              {0},
+              dealii::Point<1>(0.5),
+              1,
+              values | gradients,
+              &fe);
   EXPECT_TRUE(eval.vanishes(0));
   EXPECT_EQ(eval.value(0, 0), 0.0);
   EXPECT_EQ(eval.gradient(0, 0)[0], 0.0);
@@ -370,11 +405,15 @@ TEST(ShapeFunctionEvaluator, DegenerateLayoutsThrowTheDocumentedException)
   ParticleCloud<2> line;
   for (unsigned int j = 0; j < 5; ++j)
     line.add(dealii::Point<2>(0.25 * j, 0.5), 0.6);
-  ShapeFunctionEvaluator<2> eval(line, kernel, {Correction::mls, 1});
+  ShapeFunctionEvaluator<2>       eval(line, kernel, {Correction::mls, 1});
   const std::vector<unsigned int> all{0, 1, 2, 3, 4};
   try
     {
-      eval.reinit({dealii::Point<2>(0.5, 0.55)}, all, dealii::Point<2>(0.5, 0.5), -1, values);
+      eval.reinit({dealii::Point<2>(0.5, 0.55)},
+                  all,
+                  dealii::Point<2>(0.5, 0.5),
+                  -1,
+                  values);
       FAIL() << "collinear particles must throw";
     }
   catch (const ExcSingularMomentMatrix &e)
@@ -388,17 +427,23 @@ TEST(ShapeFunctionEvaluator, DegenerateLayoutsThrowTheDocumentedException)
     }
   // Fewer covering particles than basis terms.
   ShapeFunctionEvaluator<2> quadratic(line, kernel, {Correction::mls, 2});
-  EXPECT_THROW(quadratic.reinit({dealii::Point<2>(0.0, 0.5)}, all, dealii::Point<2>(), -1, values),
+  EXPECT_THROW(quadratic.reinit({dealii::Point<2>(0.0, 0.5)},
+                                all,
+                                dealii::Point<2>(),
+                                -1,
+                                values),
                ExcSingularMomentMatrix);
   // A point outside every support.
   try
     {
-      eval.reinit({dealii::Point<2>(3, 3)}, all, dealii::Point<2>(), -1, values);
+      eval.reinit(
+        {dealii::Point<2>(3, 3)}, all, dealii::Point<2>(), -1, values);
       FAIL() << "a point outside every support must throw";
     }
   catch (const ExcSingularMomentMatrix &e)
     {
       EXPECT_EQ(e.n_covering, 0u);
-      EXPECT_NE(std::string(e.what()).find("No particle support covers"), std::string::npos);
+      EXPECT_NE(std::string(e.what()).find("No particle support covers"),
+                std::string::npos);
     }
 }

@@ -9,11 +9,11 @@ using namespace meshblend::Meshfree;
 // the boundary, the Randles-Libersky renormalised one is exact everywhere.
 TEST(SPHEstimate, RenormalisationRestoresLinearGradients)
 {
-  const auto cloud = ParticleCloud<2>::lattice(dealii::Point<2>(0, 0),
+  const auto           cloud = ParticleCloud<2>::lattice(dealii::Point<2>(0, 0),
                                                dealii::Point<2>(1, 1),
                                                {{10, 10}},
                                                2.0);
-  const Kernel<2>     kernel(KernelType::cubic_spline, SupportShape::ball);
+  const Kernel<2>      kernel(KernelType::cubic_spline, SupportShape::ball);
   const SPHEstimate<2> sph(cloud, kernel);
   std::vector<double>  f(cloud.size());
   for (unsigned int j = 0; j < cloud.size(); ++j)

@@ -19,7 +19,8 @@ namespace meshblend
      */
     template <int dim>
     void
-    read_gmsh(const std::string &path, dealii::Triangulation<dim> &triangulation);
+    read_gmsh(const std::string          &path,
+              dealii::Triangulation<dim> &triangulation);
 
     /**
      * Attaches a spherical manifold centred at @p centre to every boundary

@@ -60,9 +60,9 @@ namespace meshblend
     template <int dim>
     struct KernelValue
     {
-      double                      value = 0;
-      dealii::Tensor<1, dim>      gradient;
-      dealii::Tensor<2, dim>      hessian;
+      double                 value = 0;
+      dealii::Tensor<1, dim> gradient;
+      dealii::Tensor<2, dim> hessian;
     };
 
     /**
@@ -92,7 +92,8 @@ namespace meshblend
         return support_shape;
       }
 
-      /// The radial profile f(q) and its first two derivatives; zero for q >= 1.
+      /// The radial profile f(q) and its first two derivatives; zero for q
+      /// >= 1.
       void
       profile(double q, double &f, double &df, double &d2f) const;
 
@@ -127,10 +128,10 @@ namespace meshblend
       KernelType   kernel_type;
       SupportShape support_shape;
       /// f''(0), the limit of f'(q)/q as q -> 0 (the Hessian at the centre).
-      double       d2f_at_zero;
+      double d2f_at_zero;
       /// int_0^1 f(q) q^(dim-1) dq and int_0^1 f(q) dq.
-      double       radial_moment;
-      double       line_integral;
+      double radial_moment;
+      double line_integral;
     };
   } // namespace Meshfree
 } // namespace meshblend

@@ -72,12 +72,12 @@ namespace meshblend
        * perturbation * spacing in each direction with a seeded generator.
        */
       static ParticleCloud<dim>
-      lattice(const dealii::Point<dim>                 &lower,
-              const dealii::Point<dim>                 &upper,
-              const std::array<unsigned int, dim>      &n_intervals,
-              double                                    dilation,
-              double                                    perturbation = 0,
-              unsigned int                              seed         = 1);
+      lattice(const dealii::Point<dim>            &lower,
+              const dealii::Point<dim>            &upper,
+              const std::array<unsigned int, dim> &n_intervals,
+              double                               dilation,
+              double                               perturbation = 0,
+              unsigned int                         seed         = 1);
 
     private:
       std::vector<dealii::Point<dim>>     positions;

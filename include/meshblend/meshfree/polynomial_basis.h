@@ -60,7 +60,7 @@ namespace meshblend
 
       /// The monomial y^a for exponents a (used by tests to build fields).
       static double
-      monomial(const dealii::Point<dim>             &y,
+      monomial(const dealii::Point<dim>            &y,
                const std::array<unsigned int, dim> &a);
 
     private:

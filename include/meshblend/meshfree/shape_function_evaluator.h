@@ -52,7 +52,7 @@ namespace meshblend
     template <int dim>
     struct ReproducedPart
     {
-      std::vector<dealii::Point<dim>>     node_positions;
+      std::vector<dealii::Point<dim>> node_positions;
       /// Indexed [q * n_nodes + i].
       std::vector<double>                 values;
       std::vector<dealii::Tensor<1, dim>> gradients;
@@ -86,12 +86,12 @@ namespace meshblend
     public:
       struct AdditionalData
       {
-        AdditionalData(Correction   correction = Correction::mls,
-                       unsigned int degree     = 1,
+        AdditionalData(Correction   correction               = Correction::mls,
+                       unsigned int degree                   = 1,
                        double       min_reciprocal_condition = 1e-10)
-          : correction(correction)
-          , degree(degree)
-          , min_reciprocal_condition(min_reciprocal_condition)
+            : correction(correction)
+            , degree(degree)
+            , min_reciprocal_condition(min_reciprocal_condition)
         {}
         Correction   correction;
         unsigned int degree;

@@ -73,19 +73,19 @@ namespace meshblend
       /// supports cut cells, Dolbow & Belytschko 1999; with degree + 3 the
       /// quadrature error caps the degree-2 rates at 1.6 in L2 on the
       /// square, measured with examples/diffusion_convergence).
-      unsigned int quadrature_points = 0;
+      unsigned int                  quadrature_points = 0;
       LinearAlgebra::SolverSettings solver;
     };
 
     /// Errors, sizes and costs of one solve.
     struct DiffusionResults
     {
-      std::string                   method;
-      unsigned int                  n_cells = 0;
-      dealii::types::global_dof_index n_dofs = 0;
-      double                        h       = 0; ///< largest cell diameter
-      double                        l2 = 0, h1 = 0, energy = 0;
-      double                        boundary_max = 0; ///< max |u_h - g| on Gamma_D
+      std::string                     method;
+      unsigned int                    n_cells = 0;
+      dealii::types::global_dof_index n_dofs  = 0;
+      double                          h       = 0; ///< largest cell diameter
+      double                          l2 = 0, h1 = 0, energy = 0;
+      double boundary_max = 0; ///< max |u_h - g| on Gamma_D
       LinearAlgebra::SolverReport   solver;
       double                        max_condition_number = 0;
       std::map<std::string, double> seconds; ///< wall time per phase
@@ -99,10 +99,10 @@ namespace meshblend
     class DiffusionProblem
     {
     public:
-      DiffusionProblem(const dealii::Triangulation<dim>     &triangulation,
+      DiffusionProblem(const dealii::Triangulation<dim>      &triangulation,
                        const Spaces::ApproximationSpace<dim> &space,
-                       const DiffusionData<dim>             &data,
-                       const DiffusionSettings              &settings);
+                       const DiffusionData<dim>              &data,
+                       const DiffusionSettings               &settings);
 
       /// Sets up, assembles, solves and (with an exact solution) measures.
       DiffusionResults
@@ -136,7 +136,7 @@ namespace meshblend
       DiffusionSettings                      settings;
       unsigned int                           n_q_cell;
 
-      dealii::AffineConstraints<double>     constraints;
+      dealii::AffineConstraints<double>      constraints;
       dealii::TrilinosWrappers::SparseMatrix system_matrix;
       dealii::TrilinosWrappers::MPI::Vector  system_rhs;
       dealii::Vector<double>                 solution_vector;

@@ -50,8 +50,9 @@ namespace meshblend
       /// The global indices of the shape functions that live on @p cell,
       /// in the order reinit() uses (for the sparsity pattern).
       virtual void
-      get_dof_indices(const cell_iterator                          &cell,
-                      std::vector<dealii::types::global_dof_index> &dofs) const = 0;
+      get_dof_indices(
+        const cell_iterator                          &cell,
+        std::vector<dealii::types::global_dof_index> &dofs) const = 0;
 
       /// Shape data of @p cell at the mapped points of @p quadrature.
       virtual void
@@ -73,9 +74,10 @@ namespace meshblend
       has_boundary_dofs() const = 0;
       /// Adds u = g on the boundary parts @p ids to @p constraints.
       virtual void
-      make_dirichlet_constraints(const std::set<dealii::types::boundary_id> &ids,
-                                 const dealii::Function<dim>                &g,
-                                 dealii::AffineConstraints<double> &constraints) const;
+      make_dirichlet_constraints(
+        const std::set<dealii::types::boundary_id> &ids,
+        const dealii::Function<dim>                &g,
+        dealii::AffineConstraints<double>          &constraints) const;
 
       /// The largest moment-matrix condition number met (0 for FE).
       virtual double

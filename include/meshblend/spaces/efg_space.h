@@ -20,8 +20,8 @@ namespace meshblend
     /// How the EFG space is built.
     struct EFGSettings
     {
-      Meshfree::Correction   correction = Meshfree::Correction::mls;
-      unsigned int           degree     = 1;
+      Meshfree::Correction correction = Meshfree::Correction::mls;
+      unsigned int         degree     = 1;
       /// Support radius = dilation * local nodal spacing h_j.
       double                 dilation = 0; // 0: 2.5 for degree 1, 3.5 for 2
       Meshfree::KernelType   kernel   = Meshfree::KernelType::cubic_spline;
@@ -109,17 +109,17 @@ namespace meshblend
                const std::vector<dealii::Point<dim>> &points,
                CellShapeData<dim>                    &data) const;
 
-      EFGSettings                       settings;
-      dealii::MappingQ<dim>             mapping_q;
-      dealii::FE_Q<dim>                 geometry_fe;
-      Meshfree::ParticleCloud<dim>      cloud;
-      Meshfree::Kernel<dim>             kernel;
-      std::unique_ptr<Meshfree::NeighbourSearch<dim>>        search;
+      EFGSettings                                     settings;
+      dealii::MappingQ<dim>                           mapping_q;
+      dealii::FE_Q<dim>                               geometry_fe;
+      Meshfree::ParticleCloud<dim>                    cloud;
+      Meshfree::Kernel<dim>                           kernel;
+      std::unique_ptr<Meshfree::NeighbourSearch<dim>> search;
       mutable std::unique_ptr<Meshfree::ShapeFunctionEvaluator<dim>> evaluator;
-      mutable std::unique_ptr<dealii::FEValues<dim>>     fe_values;
-      mutable const dealii::Quadrature<dim>             *cell_quadrature = nullptr;
+      mutable std::unique_ptr<dealii::FEValues<dim>>                 fe_values;
+      mutable const dealii::Quadrature<dim> *cell_quadrature = nullptr;
       mutable std::unique_ptr<dealii::FEFaceValues<dim>> fe_face_values;
-      mutable const dealii::Quadrature<dim - 1>         *face_quadrature = nullptr;
+      mutable const dealii::Quadrature<dim - 1> *face_quadrature = nullptr;
     };
   } // namespace Spaces
 } // namespace meshblend

@@ -82,10 +82,10 @@ namespace meshblend
       dealii::MappingQ<dim>   mapping_q;
       dealii::DoFHandler<dim> dof_handler;
       // FEValues are rebuilt only when the quadrature changes.
-      mutable std::unique_ptr<dealii::FEValues<dim>>     fe_values;
-      mutable const dealii::Quadrature<dim>             *cell_quadrature = nullptr;
+      mutable std::unique_ptr<dealii::FEValues<dim>> fe_values;
+      mutable const dealii::Quadrature<dim>         *cell_quadrature = nullptr;
       mutable std::unique_ptr<dealii::FEFaceValues<dim>> fe_face_values;
-      mutable const dealii::Quadrature<dim - 1>         *face_quadrature = nullptr;
+      mutable const dealii::Quadrature<dim - 1> *face_quadrature = nullptr;
     };
   } // namespace Spaces
 } // namespace meshblend
