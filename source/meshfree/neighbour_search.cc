@@ -18,7 +18,6 @@ namespace meshblend
       using BoxEntry = std::pair<dealii::BoundingBox<dim>, unsigned int>;
       std::vector<BoxEntry>                                      boxes;
       dealii::RTree<BoxEntry>                                    box_tree;
-      std::vector<dealii::Point<dim>>                            centres;
       dealii::RTree<std::pair<dealii::Point<dim>, unsigned int>> centre_tree;
     };
 

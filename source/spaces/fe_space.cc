@@ -23,6 +23,18 @@ namespace meshblend
 
 
     template <int dim>
+    typename dealii::DoFHandler<dim>::active_cell_iterator
+    FESpace<dim>::to_dof_cell(const cell_iterator &cell) const
+    {
+      return {&dof_handler.get_triangulation(),
+              cell->level(),
+              cell->index(),
+              &dof_handler};
+    }
+
+
+
+    template <int dim>
     std::string
     FESpace<dim>::name() const
     {
@@ -37,11 +49,7 @@ namespace meshblend
       const cell_iterator                          &cell,
       std::vector<dealii::types::global_dof_index> &dofs) const
     {
-      const typename dealii::DoFHandler<dim>::active_cell_iterator dof_cell(
-        &dof_handler.get_triangulation(),
-        cell->level(),
-        cell->index(),
-        &dof_handler);
+      const auto dof_cell = to_dof_cell(cell);
       dofs.resize(fe.n_dofs_per_cell());
       dof_cell->get_dof_indices(dofs);
     }
@@ -64,11 +72,7 @@ namespace meshblend
               dealii::update_quadrature_points | dealii::update_JxW_values);
           cell_quadrature = &quadrature;
         }
-      const typename dealii::DoFHandler<dim>::active_cell_iterator dof_cell(
-        &dof_handler.get_triangulation(),
-        cell->level(),
-        cell->index(),
-        &dof_handler);
+      const auto dof_cell = to_dof_cell(cell);
       fe_values->reinit(dof_cell);
       const unsigned int n = fe.n_dofs_per_cell(), nq = quadrature.size();
       data.resize(n, nq);
@@ -106,11 +110,7 @@ namespace meshblend
               dealii::update_normal_vectors);
           face_quadrature = &quadrature;
         }
-      const typename dealii::DoFHandler<dim>::active_cell_iterator dof_cell(
-        &dof_handler.get_triangulation(),
-        cell->level(),
-        cell->index(),
-        &dof_handler);
+      const auto dof_cell = to_dof_cell(cell);
       fe_face_values->reinit(dof_cell, face);
       const unsigned int n = fe.n_dofs_per_cell(), nq = quadrature.size();
       data.resize(n, nq);

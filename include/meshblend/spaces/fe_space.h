@@ -78,6 +78,10 @@ namespace meshblend
       }
 
     private:
+      /// The DoFHandler's view of a triangulation cell.
+      typename dealii::DoFHandler<dim>::active_cell_iterator
+      to_dof_cell(const cell_iterator &cell) const;
+
       dealii::FE_Q<dim>       fe;
       dealii::MappingQ<dim>   mapping_q;
       dealii::DoFHandler<dim> dof_handler;
