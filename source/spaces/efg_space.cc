@@ -26,6 +26,9 @@ namespace meshblend
         , mapping_q(s.mapping_degree)
         , geometry_fe(1)
         , kernel(s.kernel, s.shape)
+        , geometry(mapping_q,
+                   geometry_fe,
+                   dealii::update_quadrature_points | dealii::update_JxW_values)
     {
       if (settings.dilation <= 0)
         settings.dilation = default_dilation(settings.degree);
@@ -131,19 +134,7 @@ namespace meshblend
                           const dealii::Quadrature<dim> &quadrature,
                           CellShapeData<dim>            &data) const
     {
-      if (cell_quadrature != &quadrature)
-        {
-          fe_values = std::make_unique<dealii::FEValues<dim>>(
-            mapping_q,
-            geometry_fe,
-            quadrature,
-            dealii::update_quadrature_points | dealii::update_JxW_values);
-          cell_quadrature = &quadrature;
-        }
-      fe_values->reinit(cell);
-      data.points = fe_values->get_quadrature_points();
-      data.JxW    = fe_values->get_JxW_values();
-      data.normals.clear();
+      copy_geometry(geometry.reinit(cell, quadrature), false, data);
       evaluate(cell, data.points, data);
     }
 
@@ -156,20 +147,7 @@ namespace meshblend
                                const dealii::Quadrature<dim - 1> &quadrature,
                                CellShapeData<dim>                &data) const
     {
-      if (face_quadrature != &quadrature)
-        {
-          fe_face_values = std::make_unique<dealii::FEFaceValues<dim>>(
-            mapping_q,
-            geometry_fe,
-            quadrature,
-            dealii::update_quadrature_points | dealii::update_JxW_values |
-              dealii::update_normal_vectors);
-          face_quadrature = &quadrature;
-        }
-      fe_face_values->reinit(cell, face);
-      data.points  = fe_face_values->get_quadrature_points();
-      data.JxW     = fe_face_values->get_JxW_values();
-      data.normals = fe_face_values->get_normal_vectors();
+      copy_geometry(geometry.reinit(cell, face, quadrature), true, data);
       evaluate(cell, data.points, data);
     }
 

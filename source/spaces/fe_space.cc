@@ -16,6 +16,11 @@ namespace meshblend
         : fe(degree)
         , mapping_q(degree)
         , dof_handler(triangulation)
+        , fe_values(mapping_q,
+                    fe,
+                    dealii::update_values | dealii::update_gradients |
+                      dealii::update_quadrature_points |
+                      dealii::update_JxW_values)
     {
       dof_handler.distribute_dofs(fe);
     }
@@ -58,36 +63,33 @@ namespace meshblend
 
     template <int dim>
     void
+    FESpace<dim>::copy_shape_functions(const dealii::FEValuesBase<dim> &values,
+                                       const bool          with_normals,
+                                       CellShapeData<dim> &data) const
+    {
+      const unsigned int n  = fe.n_dofs_per_cell(),
+                         nq = values.n_quadrature_points;
+      data.resize(n, nq);
+      copy_geometry(values, with_normals, data);
+      for (unsigned int q = 0; q < nq; ++q)
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            data.values[q * n + i]    = values.shape_value(i, q);
+            data.gradients[q * n + i] = values.shape_grad(i, q);
+          }
+    }
+
+
+
+    template <int dim>
+    void
     FESpace<dim>::reinit(const cell_iterator           &cell,
                          const dealii::Quadrature<dim> &quadrature,
                          CellShapeData<dim>            &data) const
     {
-      if (cell_quadrature != &quadrature)
-        {
-          fe_values = std::make_unique<dealii::FEValues<dim>>(
-            mapping_q,
-            fe,
-            quadrature,
-            dealii::update_values | dealii::update_gradients |
-              dealii::update_quadrature_points | dealii::update_JxW_values);
-          cell_quadrature = &quadrature;
-        }
       const auto dof_cell = to_dof_cell(cell);
-      fe_values->reinit(dof_cell);
-      const unsigned int n = fe.n_dofs_per_cell(), nq = quadrature.size();
-      data.resize(n, nq);
-      data.normals.clear();
+      copy_shape_functions(fe_values.reinit(dof_cell, quadrature), false, data);
       dof_cell->get_dof_indices(data.dofs);
-      for (unsigned int q = 0; q < nq; ++q)
-        {
-          data.points[q] = fe_values->quadrature_point(q);
-          data.JxW[q]    = fe_values->JxW(q);
-          for (unsigned int i = 0; i < n; ++i)
-            {
-              data.values[q * n + i]    = fe_values->shape_value(i, q);
-              data.gradients[q * n + i] = fe_values->shape_grad(i, q);
-            }
-        }
     }
 
 
@@ -99,34 +101,11 @@ namespace meshblend
                               const dealii::Quadrature<dim - 1> &quadrature,
                               CellShapeData<dim>                &data) const
     {
-      if (face_quadrature != &quadrature)
-        {
-          fe_face_values = std::make_unique<dealii::FEFaceValues<dim>>(
-            mapping_q,
-            fe,
-            quadrature,
-            dealii::update_values | dealii::update_gradients |
-              dealii::update_quadrature_points | dealii::update_JxW_values |
-              dealii::update_normal_vectors);
-          face_quadrature = &quadrature;
-        }
       const auto dof_cell = to_dof_cell(cell);
-      fe_face_values->reinit(dof_cell, face);
-      const unsigned int n = fe.n_dofs_per_cell(), nq = quadrature.size();
-      data.resize(n, nq);
-      data.normals.resize(nq);
+      copy_shape_functions(fe_values.reinit(dof_cell, face, quadrature),
+                           true,
+                           data);
       dof_cell->get_dof_indices(data.dofs);
-      for (unsigned int q = 0; q < nq; ++q)
-        {
-          data.points[q]  = fe_face_values->quadrature_point(q);
-          data.JxW[q]     = fe_face_values->JxW(q);
-          data.normals[q] = fe_face_values->normal_vector(q);
-          for (unsigned int i = 0; i < n; ++i)
-            {
-              data.values[q * n + i]    = fe_face_values->shape_value(i, q);
-              data.gradients[q * n + i] = fe_face_values->shape_grad(i, q);
-            }
-        }
     }
 
 

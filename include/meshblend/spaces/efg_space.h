@@ -10,6 +10,7 @@
 #include <meshblend/meshfree/neighbour_search.h>
 #include <meshblend/meshfree/shape_function_evaluator.h>
 #include <meshblend/spaces/approximation_space.h>
+#include <meshblend/spaces/cached_fe_values.h>
 
 #include <memory>
 
@@ -116,10 +117,7 @@ namespace meshblend
       Meshfree::Kernel<dim>                           kernel;
       std::unique_ptr<Meshfree::NeighbourSearch<dim>> search;
       mutable std::unique_ptr<Meshfree::ShapeFunctionEvaluator<dim>> evaluator;
-      mutable std::unique_ptr<dealii::FEValues<dim>>                 fe_values;
-      mutable const dealii::Quadrature<dim> *cell_quadrature = nullptr;
-      mutable std::unique_ptr<dealii::FEFaceValues<dim>> fe_face_values;
-      mutable const dealii::Quadrature<dim - 1> *face_quadrature = nullptr;
+      mutable CachedFEValues<dim>                                    geometry;
     };
   } // namespace Spaces
 } // namespace meshblend

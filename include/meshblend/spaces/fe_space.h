@@ -10,6 +10,7 @@
 #include <deal.II/fe/mapping_q.h>
 
 #include <meshblend/spaces/approximation_space.h>
+#include <meshblend/spaces/cached_fe_values.h>
 
 #include <memory>
 
@@ -82,14 +83,15 @@ namespace meshblend
       typename dealii::DoFHandler<dim>::active_cell_iterator
       to_dof_cell(const cell_iterator &cell) const;
 
-      dealii::FE_Q<dim>       fe;
-      dealii::MappingQ<dim>   mapping_q;
-      dealii::DoFHandler<dim> dof_handler;
-      // FEValues are rebuilt only when the quadrature changes.
-      mutable std::unique_ptr<dealii::FEValues<dim>> fe_values;
-      mutable const dealii::Quadrature<dim>         *cell_quadrature = nullptr;
-      mutable std::unique_ptr<dealii::FEFaceValues<dim>> fe_face_values;
-      mutable const dealii::Quadrature<dim - 1> *face_quadrature = nullptr;
+      dealii::FE_Q<dim>           fe;
+      dealii::MappingQ<dim>       mapping_q;
+      dealii::DoFHandler<dim>     dof_handler;
+      mutable CachedFEValues<dim> fe_values;
+      /// Copies the shape values and gradients from @p values into @p data.
+      void
+      copy_shape_functions(const dealii::FEValuesBase<dim> &values,
+                           bool                             with_normals,
+                           CellShapeData<dim>              &data) const;
     };
   } // namespace Spaces
 } // namespace meshblend
