@@ -50,6 +50,11 @@ namespace
     double       max_l2      = -1;
     double       dilation    = 0; // 0: the space's default
     double       min_l2_rate = -1, min_h1_rate = -1;
+    std::string  mesh_file;     // a user's .msh instead of the case's mesh
+    std::string  particle_file; // EFG particles from a file
+    double       perturbation        = 0;
+    unsigned int particle_refinement = 0;
+    unsigned int max_iterations      = 5000;
   };
 
   /// A parsed scalar expression with fourth-order numerical gradients.
@@ -68,7 +73,8 @@ namespace
   struct Case
   {
     std::string exact, source, kappa = "1", neumann = "0";
-    std::set<dealii::types::boundary_id> dirichlet, neumann_ids;
+    std::set<dealii::types::boundary_id>         dirichlet, neumann_ids;
+    std::map<dealii::types::material_id, double> kappa_per_material;
   };
 
   template <int dim>
@@ -77,7 +83,18 @@ namespace
   {
     dealii::Triangulation<dim> coarse;
     Case<dim>                  c;
-    if (o.case_name == "square-linear")
+    if (o.case_name == "two-materials")
+      {
+        // kappa = 1 | 4 by gmsh material id, u = 0 left, u = 1 right, zero
+        // flux top and bottom: u = 1.6 x, then 0.8 + 0.4 (x - 0.5).
+        IO::read_gmsh(o.mesh_dir + "/two_materials.msh", coarse);
+        c.exact              = "x < 0.5 ? 1.6*x : 0.8 + 0.4*(x - 0.5)";
+        c.source             = "0";
+        c.dirichlet          = {1, 2};
+        c.neumann_ids        = {3};
+        c.kappa_per_material = {{1, 1.0}, {2, 4.0}};
+      }
+    else if (o.case_name == "square-linear")
       {
         // Dirichlet data in the FE space: FEM must match them to round-off.
         IO::read_gmsh(o.mesh_dir + "/square.msh", coarse);
@@ -132,17 +149,19 @@ namespace
     const auto                 h      = parse<dim>(c.neumann);
 
     Physics::DiffusionData<dim> data;
-    data.kappa         = kappa.get();
-    data.source        = source.get();
-    data.dirichlet     = exact.get();
-    data.exact         = exact.get();
-    data.neumann       = h.get();
-    data.dirichlet_ids = c.dirichlet;
-    data.neumann_ids   = c.neumann_ids;
+    data.kappa              = kappa.get();
+    data.source             = source.get();
+    data.dirichlet          = exact.get();
+    data.exact              = exact.get();
+    data.neumann            = h.get();
+    data.dirichlet_ids      = c.dirichlet;
+    data.neumann_ids        = c.neumann_ids;
+    data.kappa_per_material = c.kappa_per_material;
 
     Physics::DiffusionSettings settings;
-    settings.solver.type       = o.solver;
-    settings.quadrature_points = o.quadrature;
+    settings.solver.type           = o.solver;
+    settings.solver.max_iterations = o.max_iterations;
+    settings.quadrature_points     = o.quadrature;
     std::unique_ptr<Spaces::ApproximationSpace<dim>> space;
     if (o.method == "fem")
       settings.method = Physics::DirichletMethod::constraints;
@@ -150,14 +169,18 @@ namespace
       settings.method = Physics::DirichletMethod::nitsche;
     else if (o.method == "efg-penalty")
       settings.method = Physics::DirichletMethod::penalty;
+    else if (o.method == "efg-lagrange")
+      settings.method = Physics::DirichletMethod::lagrange;
     else
       AssertThrow(false,
-                  dealii::ExcMessage("Unknown --method " + o.method +
-                                     "; use fem, efg-nitsche or efg-penalty"));
+                  dealii::ExcMessage(
+                    "Unknown --method " + o.method +
+                    "; use fem, efg-nitsche, efg-penalty or efg-lagrange"));
 
-    dealii::ConvergenceTable table;
-    std::vector<double>      hs, l2s, h1s;
-    double                   worst_boundary = 0, best_boundary = 1e300;
+    dealii::ConvergenceTable      table;
+    std::vector<double>           hs, l2s, h1s;
+    double                        worst_boundary = 0, best_boundary = 1e300;
+    std::map<std::string, double> last_seconds;
     for (unsigned int level = 0; level < o.levels; ++level)
       {
         triangulation.clear();
@@ -174,9 +197,12 @@ namespace
         else
           {
             Spaces::EFGSettings s;
-            s.degree         = o.degree;
-            s.mapping_degree = o.degree;
-            s.dilation       = o.dilation;
+            s.degree              = o.degree;
+            s.mapping_degree      = o.degree;
+            s.dilation            = o.dilation;
+            s.perturbation        = o.perturbation;
+            s.particle_refinement = o.particle_refinement;
+            s.particle_file       = o.particle_file;
             space = std::make_unique<Spaces::EFGSpace<dim>>(triangulation, s);
           }
         Physics::DiffusionProblem<dim> problem(triangulation,
@@ -184,6 +210,7 @@ namespace
                                                data,
                                                settings);
         const auto                     r = problem.run();
+        last_seconds                     = r.seconds;
         table.add_value("cells", r.n_cells);
         table.add_value("dofs", r.n_dofs);
         table.add_value("h", r.h);
@@ -218,6 +245,10 @@ namespace
       "H1", "cells", dealii::ConvergenceTable::reduction_rate_log2, dim);
     std::cout << o.case_name << ", " << space->name() << ", " << dim << "D\n";
     table.write_text(std::cout, dealii::TableHandler::org_mode_table);
+    std::cout << "seconds per phase on the finest level:";
+    for (const auto &[phase, seconds] : last_seconds)
+      std::cout << "  " << phase << " " << std::setprecision(3) << seconds;
+    std::cout << '\n';
 
     bool       ok     = true;
     const auto expect = [&ok](const bool condition, const std::string &what) {
@@ -280,6 +311,7 @@ main(int argc, char **argv)
         {"--min-boundary-error", &o.min_boundary_error},
         {"--max-l2", &o.max_l2},
         {"--dilation", &o.dilation},
+        {"--perturbation", &o.perturbation},
         {"--min-l2-rate", &o.min_l2_rate},
         {"--min-h1-rate", &o.min_h1_rate}};
       for (int i = 1; i < argc; ++i)
@@ -296,6 +328,10 @@ main(int argc, char **argv)
             o.degree = std::stoi(value);
           else if (arg == "--quadrature")
             o.quadrature = std::stoi(value);
+          else if (arg == "--particle-refinement")
+            o.particle_refinement = std::stoi(value);
+          else if (arg == "--max-iterations")
+            o.max_iterations = std::stoi(value);
           else if (arg == "--levels")
             o.levels = std::stoi(value);
           else

@@ -8,6 +8,8 @@
 
 #include <meshblend/linear_algebra/linear_solver.h>
 
+#include <chrono>
+
 namespace meshblend
 {
   namespace LinearAlgebra
@@ -49,14 +51,23 @@ namespace meshblend
                                     std::max(target, 1e-300),
                                     false,
                                     false);
+      using Clock      = std::chrono::steady_clock;
+      const auto since = [](const Clock::time_point t0) {
+        return std::chrono::duration<double>(Clock::now() - t0).count();
+      };
+      auto t0 = Clock::now();
       if (type == "direct")
         {
           dealii::TrilinosWrappers::SolverDirect direct(
             control,
             dealii::TrilinosWrappers::SolverDirect::AdditionalData(
               false, "Amesos_Klu"));
-          direct.solve(A, x, b);
-          report.iterations = 1;
+          direct.initialize(A);
+          report.setup_seconds = since(t0);
+          t0                   = Clock::now();
+          direct.solve(x, b);
+          report.solve_seconds = since(t0);
+          report.iterations    = 1;
         }
       else
         {
@@ -67,6 +78,8 @@ namespace meshblend
           data.smoother_sweeps       = 2;
           data.aggregation_threshold = 1e-4;
           amg.initialize(A, data);
+          report.setup_seconds = since(t0);
+          t0                   = Clock::now();
           try
             {
               if (type == "cg-amg")
@@ -96,7 +109,8 @@ namespace meshblend
                             "). Raise Solver/Max iterations, loosen "
                             "Solver/Tolerance, or use the direct solver."));
             }
-          report.iterations = control.last_step();
+          report.iterations    = control.last_step();
+          report.solve_seconds = since(t0);
         }
       report.residual = relative_residual(A, x, b);
       AssertThrow(std::isfinite(report.residual),

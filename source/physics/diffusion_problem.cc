@@ -23,10 +23,12 @@ namespace meshblend
         return DirichletMethod::penalty;
       if (name == "nitsche")
         return DirichletMethod::nitsche;
+      if (name == "lagrange")
+        return DirichletMethod::lagrange;
       AssertThrow(false,
                   dealii::ExcMessage(
                     "Unknown Dirichlet method '" + name +
-                    "'; use constraints, penalty or nitsche."));
+                    "'; use constraints, penalty, nitsche or lagrange."));
       return DirichletMethod::constraints;
     }
 
@@ -43,6 +45,8 @@ namespace meshblend
             return "penalty";
           case DirichletMethod::nitsche:
             return "nitsche";
+          case DirichletMethod::lagrange:
+            return "lagrange";
         }
       return "";
     }
@@ -60,11 +64,9 @@ namespace meshblend
         , data(data)
         , settings(settings)
     {
-      n_q_cell =
-        settings.quadrature_points > 0
-          ? settings.quadrature_points
-          : (space.has_boundary_dofs() ? space.degree() + 1
-                                       : 4 * std::max(1u, space.degree()));
+      n_q_cell = settings.quadrature_points > 0
+                   ? settings.quadrature_points
+                   : space.default_quadrature_points();
 
       const auto ids = triangulation.get_boundary_ids();
       const auto check =
@@ -100,11 +102,39 @@ namespace meshblend
 
 
 
+    namespace
+    {
+      double
+      material_factor(
+        const std::map<dealii::types::material_id, double> &factors,
+        const dealii::types::material_id                    m)
+      {
+        const auto it = factors.find(m);
+        return it == factors.end() ? 1.0 : it->second;
+      }
+    } // namespace
+
+
+
     template <int dim>
     double
-    DiffusionProblem<dim>::kappa(const dealii::Point<dim> &x) const
+    DiffusionProblem<dim>::kappa(const dealii::Point<dim>        &x,
+                                 const dealii::types::material_id m) const
     {
-      return data.kappa ? data.kappa->value(x) : 1.0;
+      return (data.kappa ? data.kappa->value(x) : 1.0) *
+             material_factor(data.kappa_per_material, m);
+    }
+
+
+
+    template <int dim>
+    double
+    DiffusionProblem<dim>::reaction(const dealii::Point<dim>        &x,
+                                    const dealii::types::material_id m) const
+    {
+      return data.reaction ? data.reaction->value(x) *
+                               material_factor(data.reaction_per_material, m)
+                           : 0.0;
     }
 
 
@@ -123,7 +153,16 @@ namespace meshblend
     void
     DiffusionProblem<dim>::setup_system()
     {
-      const auto n = space.n_dofs();
+      // Multipliers are numbered after the space's DoFs, one per Dirichlet
+      // boundary face, in the order of the cell loop (assembly repeats it).
+      dealii::types::global_dof_index n_multipliers = 0;
+      if (settings.method == DirichletMethod::lagrange)
+        for (const auto &cell : triangulation.active_cell_iterators())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() &&
+                is_dirichlet(cell->face(f)->boundary_id()))
+              ++n_multipliers;
+      const auto n = space.n_dofs() + n_multipliers;
       constraints.clear();
       if (settings.method == DirichletMethod::constraints &&
           !data.dirichlet_ids.empty())
@@ -139,12 +178,26 @@ namespace meshblend
           space.get_dof_indices(cell, dofs);
           constraints.add_entries_local_to_global(dofs, dsp, false);
         }
+      if (n_multipliers > 0)
+        {
+          auto multiplier = space.n_dofs();
+          for (const auto &cell : triangulation.active_cell_iterators())
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary() &&
+                  is_dirichlet(cell->face(f)->boundary_id()))
+                {
+                  space.get_dof_indices(cell, dofs);
+                  dofs.push_back(multiplier++);
+                  constraints.add_entries_local_to_global(dofs, dsp, false);
+                }
+        }
       system_matrix.reinit(dsp);
       const dealii::IndexSet all = dealii::complete_index_set(n);
       system_rhs.reinit(all, MPI_COMM_WORLD);
       solution_vector.reinit(n);
-      results.n_dofs  = n;
-      results.n_cells = triangulation.n_active_cells();
+      results.n_dofs        = n;
+      results.n_multipliers = n_multipliers;
+      results.n_cells       = triangulation.n_active_cells();
       results.method =
         space.name() +
         (data.dirichlet_ids.empty() ? "" : "-" + to_string(settings.method));
@@ -164,6 +217,7 @@ namespace meshblend
       Spaces::CellShapeData<dim>    cd, fd;
       dealii::FullMatrix<double>    A;
       dealii::Vector<double>        b;
+      auto                          next_multiplier = space.n_dofs();
 
       for (const auto &cell : triangulation.active_cell_iterators())
         {
@@ -174,9 +228,8 @@ namespace meshblend
           for (unsigned int q = 0; q < cd.n_points(); ++q)
             {
               const auto  &x = cd.points[q];
-              const double k = kappa(x) * cd.JxW[q];
-              const double c =
-                data.reaction ? data.reaction->value(x) * cd.JxW[q] : 0;
+              const double k = kappa(x, cell->material_id()) * cd.JxW[q];
+              const double c = reaction(x, cell->material_id()) * cd.JxW[q];
               const double fx =
                 data.source ? data.source->value(x) * cd.JxW[q] : 0;
               for (unsigned int i = 0; i < n; ++i)
@@ -206,7 +259,14 @@ namespace meshblend
               if (!neumann && !weak_bc)
                 continue;
               space.reinit_face(cell, f, face_quadrature, fd);
-              const unsigned int m = fd.n_dofs();
+              const bool lagrange =
+                weak_bc && settings.method == DirichletMethod::lagrange;
+              // With multipliers the face's local system gets one more row
+              // and column: the multiplier of this face.
+              // The multiplier joins fd.dofs only after the loop below, since
+              // fd's values are indexed with its own DoF count.
+              const unsigned int n_shape = fd.n_dofs();
+              const unsigned int m       = lagrange ? n_shape + 1 : n_shape;
               A.reinit(m, m);
               b.reinit(m);
               const double h = cell->diameter() / std::sqrt(double(dim));
@@ -221,8 +281,19 @@ namespace meshblend
                         b(i) += hx * fd.value(i, q);
                       continue;
                     }
-                  const double k = kappa(x);
                   const double g = data.dirichlet->value(x);
+                  if (lagrange)
+                    {
+                      for (unsigned int i = 0; i < n_shape; ++i)
+                        {
+                          const double phi_i = fd.value(i, q);
+                          A(i, m - 1) += phi_i * JxW;
+                          A(m - 1, i) += phi_i * JxW;
+                        }
+                      b(m - 1) += g * JxW;
+                      continue;
+                    }
+                  const double k = kappa(x, cell->material_id());
                   const double beta =
                     (settings.method == DirichletMethod::penalty
                        ? settings.penalty
@@ -249,6 +320,8 @@ namespace meshblend
                       b(i) += r * JxW;
                     }
                 }
+              if (lagrange)
+                fd.dofs.push_back(next_multiplier++);
               constraints.distribute_local_to_global(
                 A, b, fd.dofs, system_matrix, system_rhs);
             }
@@ -266,8 +339,12 @@ namespace meshblend
     {
       dealii::TrilinosWrappers::MPI::Vector x(system_rhs);
       x = 0;
+      // Multipliers make the system indefinite: CG and AMG do not apply.
+      auto solver = settings.solver;
+      if (settings.method == DirichletMethod::lagrange && solver.type == "auto")
+        solver.type = "direct";
       results.solver =
-        LinearAlgebra::solve(system_matrix, x, system_rhs, settings.solver);
+        LinearAlgebra::solve(system_matrix, x, system_rhs, solver);
       for (dealii::types::global_dof_index i = 0; i < solution_vector.size();
            ++i)
         solution_vector[i] = x[i];
@@ -304,10 +381,9 @@ namespace meshblend
                     (grad - data.exact->gradient(x)).norm_square();
                   l2 += e * e * cd.JxW[q];
                   h1 += e2 * cd.JxW[q];
-                  energy +=
-                    (kappa(x) * e2 +
-                     (data.reaction ? data.reaction->value(x) : 0) * e * e) *
-                    cd.JxW[q];
+                  energy += (kappa(x, cell->material_id()) * e2 +
+                             reaction(x, cell->material_id()) * e * e) *
+                            cd.JxW[q];
                 }
             }
           if (!cell->at_boundary())
@@ -362,6 +438,12 @@ namespace meshblend
       }
       results.seconds =
         timer.get_summary_data(dealii::TimerOutput::total_wall_time);
+      // Finer phases: the linear solver's split, and the space's own work
+      // (neighbour search and shape functions) inside assembly and errors.
+      results.seconds["preconditioner"]    = results.solver.setup_seconds;
+      results.seconds["solver iterations"] = results.solver.solve_seconds;
+      for (const auto &[phase, seconds] : space.phase_seconds())
+        results.seconds[phase] = seconds;
       return results;
     }
 

@@ -1,10 +1,15 @@
 #include <deal.II/base/exceptions.h>
 
 #include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/grid_tools_cache.h>
 
 #include <meshblend/spaces/efg_space.h>
 
+#include <chrono>
 #include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
 
 namespace meshblend
 {
@@ -37,12 +42,44 @@ namespace meshblend
                     "The EFG support dilation must be at least 1 (got " +
                     std::to_string(settings.dilation) + ")."));
 
+      AssertThrow(settings.perturbation >= 0 && settings.perturbation < 0.5,
+                  dealii::ExcMessage(
+                    "The particle perturbation must lie in [0, 0.5) of the "
+                    "spacing (got " +
+                    std::to_string(settings.perturbation) + ")."));
+      if (!settings.particle_file.empty())
+        add_file_particles(triangulation);
+      else if (settings.particle_refinement > 0)
+        {
+          dealii::Triangulation<dim> refined;
+          refined.copy_triangulation(triangulation);
+          refined.refine_global(settings.particle_refinement);
+          add_vertex_particles(refined);
+        }
+      else
+        add_vertex_particles(triangulation);
+      search =
+        std::make_unique<Meshfree::NeighbourSearch<dim>>(cloud, settings.shape);
+      evaluator = std::make_unique<Meshfree::ShapeFunctionEvaluator<dim>>(
+        cloud,
+        kernel,
+        typename Meshfree::ShapeFunctionEvaluator<dim>::AdditionalData(
+          settings.correction, settings.degree));
+    }
+
+
+
+    template <int dim>
+    void
+    EFGSpace<dim>::add_vertex_particles(const dealii::Triangulation<dim> &mesh)
+    {
       // Nodal spacing per vertex: the largest cell size around it, so that
       // every cell the vertex touches lies well inside its support.
-      const auto         &vertices = triangulation.get_vertices();
+      const auto         &vertices = mesh.get_vertices();
       std::vector<double> spacing(vertices.size(), 0.);
       std::vector<double> volume(vertices.size(), 0.);
-      for (const auto &cell : triangulation.active_cell_iterators())
+      std::vector<bool>   on_boundary(vertices.size(), false);
+      for (const auto &cell : mesh.active_cell_iterators())
         {
           const double h = cell->diameter() / std::sqrt(double(dim));
           for (const unsigned int v : cell->vertex_indices())
@@ -52,18 +89,71 @@ namespace meshblend
               volume[cell->vertex_index(v)] +=
                 cell->measure() / cell->n_vertices();
             }
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary())
+              for (const unsigned int v : cell->face(f)->vertex_indices())
+                on_boundary[cell->face(f)->vertex_index(v)] = true;
         }
-      const auto used = triangulation.get_used_vertices();
+      std::mt19937                           generator(settings.seed);
+      std::uniform_real_distribution<double> shift(-1, 1);
       for (unsigned int v = 0; v < vertices.size(); ++v)
-        if (used[v] && spacing[v] > 0)
-          cloud.add(vertices[v], settings.dilation * spacing[v], volume[v]);
-      search =
-        std::make_unique<Meshfree::NeighbourSearch<dim>>(cloud, settings.shape);
-      evaluator = std::make_unique<Meshfree::ShapeFunctionEvaluator<dim>>(
-        cloud,
-        kernel,
-        typename Meshfree::ShapeFunctionEvaluator<dim>::AdditionalData(
-          settings.correction, settings.degree));
+        if (spacing[v] > 0)
+          {
+            dealii::Point<dim> x = vertices[v];
+            // Boundary particles stay put, so that the domain stays covered.
+            if (settings.perturbation > 0 && !on_boundary[v])
+              for (unsigned int k = 0; k < dim; ++k)
+                x[k] += settings.perturbation * spacing[v] * shift(generator);
+            cloud.add(x, settings.dilation * spacing[v], volume[v]);
+          }
+    }
+
+
+
+    template <int dim>
+    void
+    EFGSpace<dim>::add_file_particles(const dealii::Triangulation<dim> &mesh)
+    {
+      std::ifstream in(settings.particle_file);
+      AssertThrow(in.good(),
+                  dealii::ExcMessage("Cannot read the particle file '" +
+                                     settings.particle_file + "'."));
+      const dealii::GridTools::Cache<dim> cache(mesh, mapping_q);
+      std::string                         line;
+      unsigned int                        line_number = 0;
+      while (std::getline(in, line))
+        {
+          ++line_number;
+          const auto hash = line.find('#');
+          if (hash != std::string::npos)
+            line.erase(hash);
+          std::istringstream words(line);
+          dealii::Point<dim> x;
+          unsigned int       k = 0;
+          for (; k < dim && (words >> x[k]); ++k)
+            ;
+          if (k == 0 && words.eof())
+            continue; // blank or comment line
+          const std::string where =
+            settings.particle_file + ":" + std::to_string(line_number);
+          AssertThrow(k == dim,
+                      dealii::ExcMessage(where + ": expected " +
+                                         std::to_string(dim) +
+                                         " coordinates per line."));
+          const auto found =
+            dealii::GridTools::find_active_cell_around_point(cache, x);
+          AssertThrow(found.first.state() == dealii::IteratorState::valid,
+                      dealii::ExcMessage(where +
+                                         ": the particle lies outside the "
+                                         "domain; every particle must be "
+                                         "inside the mesh."));
+          const double h = found.first->diameter() / std::sqrt(double(dim));
+          cloud.add(x, settings.dilation * h, std::pow(h, dim));
+        }
+      AssertThrow(cloud.size() > 0,
+                  dealii::ExcMessage("The particle file '" +
+                                     settings.particle_file +
+                                     "' holds no particles."));
     }
 
 
@@ -107,13 +197,19 @@ namespace meshblend
                             const std::vector<dealii::Point<dim>> &points,
                             CellShapeData<dim>                    &data) const
     {
+      using Clock    = std::chrono::steady_clock;
+      const auto t0  = Clock::now();
       const auto ids = search->particles_meeting(cell_box(cell));
+      const auto t1  = Clock::now();
       evaluator->set_context("cell " + cell->id().to_string());
       evaluator->reinit(points,
                         ids,
                         cell->center(),
                         -1,
                         Meshfree::values | Meshfree::gradients);
+      search_seconds += std::chrono::duration<double>(t1 - t0).count();
+      shape_function_seconds +=
+        std::chrono::duration<double>(Clock::now() - t1).count();
       const unsigned int n = ids.size(), nq = points.size();
       data.dofs.assign(ids.begin(), ids.end());
       data.values.resize(n * nq);

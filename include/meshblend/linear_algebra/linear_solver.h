@@ -29,6 +29,9 @@ namespace meshblend
       std::string  solver;
       unsigned int iterations = 0;
       double       residual   = 0; ///< final |b - A x| / |b|
+      /// Wall time to set up the preconditioner (AMG) or factorise (KLU),
+      /// and of the iterations or the triangular solves.
+      double setup_seconds = 0, solve_seconds = 0;
     };
 
     /**

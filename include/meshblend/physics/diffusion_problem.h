@@ -26,20 +26,24 @@ namespace meshblend
     /**
      * -div(kappa grad u) + c u = f in Omega, u = g on Gamma_D,
      * kappa du/dn = h on Gamma_N. Pointers are not owned; null means zero
-     * (c, f, h) or one (kappa). @p exact, when given, must provide values
-     * and gradients, and errors are computed against it.
+     * (c, f, h) or one (kappa). kappa and c are the function's value times
+     * the factor of the cell's material id (gmsh physical region) where a
+     * factor is given. @p exact, when given, must provide values and
+     * gradients, and errors are computed against it.
      */
     template <int dim>
     struct DiffusionData
     {
-      const dealii::Function<dim>         *kappa     = nullptr;
-      const dealii::Function<dim>         *reaction  = nullptr;
-      const dealii::Function<dim>         *source    = nullptr;
-      const dealii::Function<dim>         *dirichlet = nullptr;
-      const dealii::Function<dim>         *neumann   = nullptr;
-      const dealii::Function<dim>         *exact     = nullptr;
-      std::set<dealii::types::boundary_id> dirichlet_ids;
-      std::set<dealii::types::boundary_id> neumann_ids;
+      const dealii::Function<dim>                 *kappa     = nullptr;
+      const dealii::Function<dim>                 *reaction  = nullptr;
+      const dealii::Function<dim>                 *source    = nullptr;
+      const dealii::Function<dim>                 *dirichlet = nullptr;
+      const dealii::Function<dim>                 *neumann   = nullptr;
+      const dealii::Function<dim>                 *exact     = nullptr;
+      std::set<dealii::types::boundary_id>         dirichlet_ids;
+      std::set<dealii::types::boundary_id>         neumann_ids;
+      std::map<dealii::types::material_id, double> kappa_per_material;
+      std::map<dealii::types::material_id, double> reaction_per_material;
     };
 
     /// How u = g is imposed.
@@ -50,7 +54,11 @@ namespace meshblend
       /// beta kappa / h integral of (u - g) v on Gamma_D.
       penalty,
       /// Symmetric Nitsche with penalty beta kappa / h.
-      nitsche
+      nitsche,
+      /// Lagrange multipliers, one constant per Dirichlet boundary face
+      /// (the face mean of u - g vanishes); a symmetric indefinite system,
+      /// solved directly.
+      lagrange
     };
 
     DirichletMethod
@@ -68,11 +76,7 @@ namespace meshblend
       /// space, which for meshfree supports several cells wide is larger
       /// than for FE. 100 is safe for dilations up to 3.5.
       double nitsche = 100;
-      /// Gauss points per direction on cells; 0: degree + 1 for FE spaces,
-      /// 4 * degree for meshfree ones (rational shape functions whose
-      /// supports cut cells, Dolbow & Belytschko 1999; with degree + 3 the
-      /// quadrature error caps the degree-2 rates at 1.6 in L2 on the
-      /// square, measured with examples/diffusion_convergence).
+      /// Gauss points per direction on cells; 0: the space's default.
       unsigned int                  quadrature_points = 0;
       LinearAlgebra::SolverSettings solver;
     };
@@ -83,7 +87,9 @@ namespace meshblend
       std::string                     method;
       unsigned int                    n_cells = 0;
       dealii::types::global_dof_index n_dofs  = 0;
-      double                          h       = 0; ///< largest cell diameter
+      /// Lagrange multipliers (included in n_dofs).
+      dealii::types::global_dof_index n_multipliers = 0;
+      double                          h  = 0; ///< largest cell diameter
       double                          l2 = 0, h1 = 0, energy = 0;
       double boundary_max = 0; ///< max |u_h - g| on Gamma_D
       LinearAlgebra::SolverReport   solver;
@@ -126,7 +132,9 @@ namespace meshblend
       compute_errors();
 
       double
-      kappa(const dealii::Point<dim> &x) const;
+      kappa(const dealii::Point<dim> &x, dealii::types::material_id m) const;
+      double
+      reaction(const dealii::Point<dim> &x, dealii::types::material_id m) const;
       bool
       is_dirichlet(dealii::types::boundary_id id) const;
 

@@ -14,6 +14,7 @@
 
 #include <meshblend/spaces/cell_shape_data.h>
 
+#include <map>
 #include <set>
 #include <string>
 
@@ -46,6 +47,10 @@ namespace meshblend
       degree() const = 0;
       virtual const dealii::Mapping<dim> &
       mapping() const = 0;
+      /// Gauss points per direction that integrate this space's weak forms
+      /// on its background cells well enough to keep its convergence rates.
+      virtual unsigned int
+      default_quadrature_points() const = 0;
 
       /// The global indices of the shape functions that live on @p cell,
       /// in the order reinit() uses (for the sparsity pattern).
@@ -78,6 +83,14 @@ namespace meshblend
         const std::set<dealii::types::boundary_id> &ids,
         const dealii::Function<dim>                &g,
         dealii::AffineConstraints<double>          &constraints) const;
+
+      /// Wall time of the space's own phases so far (for meshfree spaces:
+      /// "search" and "shape functions"); empty for FE.
+      virtual std::map<std::string, double>
+      phase_seconds() const
+      {
+        return {};
+      }
 
       /// The largest moment-matrix condition number met (0 for FE).
       virtual double

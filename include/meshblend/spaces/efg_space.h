@@ -29,14 +29,25 @@ namespace meshblend
       Meshfree::SupportShape shape    = Meshfree::SupportShape::ball;
       /// Degree of the background-cell mapping (curved boundaries).
       unsigned int mapping_degree = 1;
+      /// Particles at the vertices of the mesh refined this many more times
+      /// (the background cells stay those of the mesh).
+      unsigned int particle_refinement = 0;
+      /// Interior particles moved by up to this fraction of their spacing in
+      /// each direction (seeded, reproducible); must be below 0.5.
+      double       perturbation = 0;
+      unsigned int seed         = 1;
+      /// A text file of particle positions (dim numbers a line, '#'
+      /// comments) used instead of the mesh vertices.
+      std::string particle_file;
     };
 
     /**
      * Pure element-free Galerkin: one particle at every vertex of the
-     * triangulation, with support radius dilation * h_j (h_j: the largest
-     * edge-length scale of the cells around the vertex), MLS or RK shape
-     * functions, integrated with Gauss rules on the triangulation's cells.
-     * Dirichlet data need penalty or Nitsche terms (no boundary DoFs).
+     * triangulation (or of a refined copy, perturbed, or read from a file),
+     * with support radius dilation * h_j (h_j: the largest edge-length scale of
+     * the cells around the vertex), MLS or RK shape functions, integrated with
+     * Gauss rules on the triangulation's cells. Dirichlet data need penalty or
+     * Nitsche terms (no boundary DoFs).
      */
     template <int dim>
     class EFGSpace : public ApproximationSpace<dim>
@@ -64,6 +75,19 @@ namespace meshblend
       {
         return mapping_q;
       }
+      /**
+       * 4 * degree per particle spacing (times 2^particle_refinement per
+       * cell): the shape functions are rational and their supports cut the
+       * cells (Dolbow & Belytschko 1999). With degree + 3 points the
+       * quadrature error caps the degree-2 rates at 1.8 / 1.6 on the square
+       * (measured with examples/diffusion_convergence).
+       */
+      unsigned int
+      default_quadrature_points() const override
+      {
+        return 4 * std::max(1u, settings.degree) *
+               (1u << settings.particle_refinement);
+      }
       void
       get_dof_indices(
         const cell_iterator                          &cell,
@@ -87,6 +111,12 @@ namespace meshblend
       {
         return evaluator->max_condition_number();
       }
+      std::map<std::string, double>
+      phase_seconds() const override
+      {
+        return {{"search", search_seconds},
+                {"shape functions", shape_function_seconds}};
+      }
       const Meshfree::ParticleCloud<dim> &
       particles() const
       {
@@ -98,6 +128,13 @@ namespace meshblend
       default_dilation(unsigned int degree);
 
     private:
+      /// Particles at the vertices of @p mesh, spacing from its cells.
+      void
+      add_vertex_particles(const dealii::Triangulation<dim> &mesh);
+      /// Particles read from settings.particle_file, each inside @p mesh.
+      void
+      add_file_particles(const dealii::Triangulation<dim> &mesh);
+
       /// The box whose meeting supports live on @p cell: the vertices' box
       /// widened by a tenth of the diameter, which covers the mapped
       /// quadrature points of curved boundary cells too.
@@ -118,6 +155,8 @@ namespace meshblend
       std::unique_ptr<Meshfree::NeighbourSearch<dim>> search;
       mutable std::unique_ptr<Meshfree::ShapeFunctionEvaluator<dim>> evaluator;
       mutable CachedFEValues<dim>                                    geometry;
+      mutable double search_seconds         = 0;
+      mutable double shape_function_seconds = 0;
     };
   } // namespace Spaces
 } // namespace meshblend

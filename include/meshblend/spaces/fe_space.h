@@ -48,6 +48,12 @@ namespace meshblend
       {
         return mapping_q;
       }
+      /// degree + 1: exact for the stiffness on affine cells.
+      unsigned int
+      default_quadrature_points() const override
+      {
+        return fe.degree + 1;
+      }
       void
       get_dof_indices(
         const cell_iterator                          &cell,
