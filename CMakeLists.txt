@@ -34,6 +34,7 @@ set(MESHBLEND_SOURCES
   source/meshfree/polynomial_basis.cc
   source/meshfree/shape_function_evaluator.cc
   source/meshfree/sph_estimate.cc
+  source/physics/collocation_1d.cc
   source/physics/diffusion_problem.cc
   source/postprocess/convergence_rate.cc
   source/spaces/approximation_space.cc

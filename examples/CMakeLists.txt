@@ -43,6 +43,11 @@ set(_diffusion_cases
   "efg_nitsche_1_square|--case square --method efg-nitsche --degree 1 --levels 6 --expect-h1 1 --min-l2-rate 1.8 --min-boundary-error 1e-8"
   "efg_penalty_1_square|--case square --method efg-penalty --degree 1 --levels 4 --min-l2-rate 1.8 --min-h1-rate 0.8 --min-boundary-error 1e-6"
   "efg_nitsche_1_cube|--case cube --method efg-nitsche --degree 1 --levels 4 --min-l2-rate 1.8 --min-h1-rate 0.8 --min-boundary-error 1e-6"
+  "efg_lagrange_1_square|--case square --method efg-lagrange --degree 1 --levels 5 --min-l2-rate 1.8 --min-h1-rate 0.8 --min-boundary-error 1e-8"
+  "efg_perturbed_1_square|--case square --method efg-nitsche --degree 1 --levels 5 --perturbation 0.3 --expect-l2 2 --expect-h1 1"
+  "efg_refined_particles_1_square|--case square --method efg-nitsche --degree 1 --levels 4 --particle-refinement 1 --expect-l2 2 --expect-h1 1"
+  "efg_particle_file_equals_vertices|--case square --method efg-nitsche --degree 1 --levels 1 --particle-file ${PROJECT_SOURCE_DIR}/tests/data/square_vertices.txt --max-l2 7.236e-3"
+  "fem_two_materials_exact|--case two-materials --method fem --degree 1 --levels 3 --max-l2 1e-12"
   "efg_seed_1d_degree1|--case seed-1d --method efg-nitsche --degree 1 --levels 5 --min-l2-rate 1.8 --max-l2 1e-6"
   "efg_seed_1d_degree2|--case seed-1d --method efg-nitsche --degree 2 --levels 5 --min-l2-rate 1.8 --max-l2 1e-6"
   )
@@ -69,6 +74,34 @@ add_test(NAME bad-input.diffusion.dilation_too_small
   COMMAND ${_expect_failure} "moment matrix cannot be inverted"
     $<TARGET_FILE:diffusion_convergence> --case square --method efg-nitsche
     --degree 2 --dilation 1.2 --levels 1 ${_meshes_arg})
+add_test(NAME bad-input.diffusion.truncated_mesh
+  COMMAND ${_expect_failure} "is not a readable 2D gmsh"
+    $<TARGET_FILE:diffusion_convergence> --case square
+    --mesh-file ${PROJECT_SOURCE_DIR}/tests/data/truncated.msh)
+add_test(NAME bad-input.diffusion.unknown_boundary_id
+  COMMAND ${_expect_failure} "Dirichlet boundary id 4 does not exist"
+    $<TARGET_FILE:diffusion_convergence> --case square
+    --mesh-file ${MESHBLEND_MESH_DIR}/two_materials.msh)
+add_test(NAME bad-input.diffusion.particle_outside_domain
+  COMMAND ${_expect_failure} "outside_particles.txt:3: the particle lies outside"
+    $<TARGET_FILE:diffusion_convergence> --case square --method efg-nitsche
+    --levels 1 --particle-file ${PROJECT_SOURCE_DIR}/tests/data/outside_particles.txt
+    ${_meshes_arg})
+add_test(NAME bad-input.diffusion.solver_does_not_converge
+  COMMAND ${_expect_failure} "cg-amg solver did not converge: after 2 iterations"
+    $<TARGET_FILE:diffusion_convergence> --case square --method efg-nitsche
+    --levels 5 --solver cg-amg --max-iterations 2 ${_meshes_arg})
 set_tests_properties(bad-input.diffusion.missing_mesh
   bad-input.diffusion.unknown_method bad-input.diffusion.dilation_too_small
+  bad-input.diffusion.truncated_mesh bad-input.diffusion.unknown_boundary_id
+  bad-input.diffusion.particle_outside_domain
+  bad-input.diffusion.solver_does_not_converge
   PROPERTIES LABELS bad-input TIMEOUT 120)
+
+add_executable(collocation_1d collocation_1d/collocation_1d.cc)
+target_link_libraries(collocation_1d meshblend)
+deal_ii_setup_target(collocation_1d)
+add_test(NAME verification.collocation_1d
+  COMMAND collocation_1d --verify --output ${CMAKE_CURRENT_BINARY_DIR}/collocation_1d_output)
+set_tests_properties(verification.collocation_1d
+  PROPERTIES LABELS verification TIMEOUT 300)

@@ -12,7 +12,9 @@ if [ "$status" -eq 0 ]; then
   echo "expect_failure: the command succeeded but should have failed" >&2
   exit 1
 fi
-if ! printf '%s\n' "$output" | grep -Eq -- "$regex"; then
+# deal.II wraps long messages: match against the output with runs of white
+# space (line breaks included) folded into single spaces.
+if ! printf '%s\n' "$output" | tr -s ' \n' '  ' | grep -Eq -- "$regex"; then
   echo "expect_failure: exit $status, but no message matching '$regex'" >&2
   exit 1
 fi

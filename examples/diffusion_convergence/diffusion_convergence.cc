@@ -83,11 +83,18 @@ namespace
   {
     dealii::Triangulation<dim> coarse;
     Case<dim>                  c;
+    std::string                mesh_path; // the case's gmsh mesh, if any
+    const auto                 read_case_mesh = [&]() {
+      if (mesh_path.empty())
+        dealii::GridGenerator::subdivided_hyper_cube(coarse, 4, 0, 1, true);
+      else
+        IO::read_gmsh(mesh_path, coarse);
+    };
     if (o.case_name == "two-materials")
       {
         // kappa = 1 | 4 by gmsh material id, u = 0 left, u = 1 right, zero
         // flux top and bottom: u = 1.6 x, then 0.8 + 0.4 (x - 0.5).
-        IO::read_gmsh(o.mesh_dir + "/two_materials.msh", coarse);
+        mesh_path            = o.mesh_dir + "/two_materials.msh";
         c.exact              = "x < 0.5 ? 1.6*x : 0.8 + 0.4*(x - 0.5)";
         c.source             = "0";
         c.dirichlet          = {1, 2};
@@ -97,17 +104,16 @@ namespace
     else if (o.case_name == "square-linear")
       {
         // Dirichlet data in the FE space: FEM must match them to round-off.
-        IO::read_gmsh(o.mesh_dir + "/square.msh", coarse);
+        mesh_path   = o.mesh_dir + "/square.msh";
         c.exact     = "1 + 2*x - 3*y";
         c.source    = "0";
         c.dirichlet = {1, 2, 3, 4};
       }
     else if (o.case_name == "square" || o.case_name == "plate")
       {
-        IO::read_gmsh(o.mesh_dir + (o.case_name == "square"
-                                      ? "/square.msh"
-                                      : "/plate_with_hole.msh"),
-                      coarse);
+        mesh_path = o.mesh_dir + (o.case_name == "square" ?
+                                    "/square.msh" :
+                                    "/plate_with_hole.msh");
         c.exact  = "sin(pi*x)*cos(pi*y) + x*y";
         c.source = "2*pi^2*sin(pi*x)*cos(pi*y)";
         if (o.case_name == "square")
@@ -117,14 +123,14 @@ namespace
       }
     else if (o.case_name == "cube")
       {
-        IO::read_gmsh(o.mesh_dir + "/unit_cube.msh", coarse);
+        mesh_path   = o.mesh_dir + "/unit_cube.msh";
         c.exact     = "sin(pi*x)*sin(pi*y)*sin(pi*z)";
         c.source    = "3*pi^2*sin(pi*x)*sin(pi*y)*sin(pi*z)";
         c.dirichlet = {1};
       }
     else if (o.case_name == "seed-1d")
       {
-        dealii::GridGenerator::subdivided_hyper_cube(coarse, 4, 0, 1, true);
+        mesh_path.clear(); // a deal.II interval of 4 cells
         c.exact       = "x/2 - x^3/6";
         c.source      = "x";
         c.dirichlet   = {0};
@@ -133,7 +139,7 @@ namespace
     else if (o.case_name == "jump-1d")
       {
         // kappa u' = 2 everywhere: u = 2x (x < 1/2), 1 + (x - 1/2)/2.
-        dealii::GridGenerator::subdivided_hyper_cube(coarse, 4, 0, 1, true);
+        mesh_path.clear(); // a deal.II interval of 4 cells
         c.exact     = "x < 0.5 ? 2*x : 1 + (x - 0.5)/2";
         c.source    = "0";
         c.kappa     = "x < 0.5 ? 1 : 4";
@@ -141,6 +147,15 @@ namespace
       }
     else
       AssertThrow(false, dealii::ExcMessage("Unknown --case " + o.case_name));
+    if (!o.mesh_file.empty())
+      {
+        // The case's data on a mesh of the user's; the problem checks that
+        // its boundary ids include the case's.
+        coarse.clear();
+        IO::read_gmsh(o.mesh_file, coarse);
+      }
+    else
+      read_case_mesh();
 
     dealii::Triangulation<dim> triangulation;
     const auto                 exact  = parse<dim>(c.exact);
@@ -302,7 +317,10 @@ main(int argc, char **argv)
       std::map<std::string, std::string *>     text{{"--case", &o.case_name},
                                                 {"--method", &o.method},
                                                 {"--mesh-dir", &o.mesh_dir},
-                                                {"--solver", &o.solver}};
+                                                {"--solver", &o.solver},
+                                                {"--mesh-file", &o.mesh_file},
+                                                {"--particle-file",
+                                                     &o.particle_file}};
       std::map<std::string, double *>          numbers{
         {"--expect-l2", &o.expect_l2},
         {"--expect-h1", &o.expect_h1},

@@ -9,6 +9,8 @@
 #include <meshblend/linear_algebra/linear_solver.h>
 
 #include <chrono>
+#include <iomanip>
+#include <sstream>
 
 namespace meshblend
 {
@@ -99,15 +101,14 @@ namespace meshblend
             }
           catch (const dealii::SolverControl::NoConvergence &e)
             {
-              AssertThrow(false,
-                          dealii::ExcMessage(
-                            "The " + type + " solver did not converge: after " +
-                            std::to_string(e.last_step) +
-                            " iterations the residual is " +
-                            std::to_string(e.last_residual) + " (target " +
-                            std::to_string(target) +
-                            "). Raise Solver/Max iterations, loosen "
-                            "Solver/Tolerance, or use the direct solver."));
+              std::ostringstream message;
+              message << "The " << type << " solver did not converge: after "
+                      << e.last_step << " iterations the residual is "
+                      << std::scientific << std::setprecision(3)
+                      << e.last_residual << " (target " << target
+                      << "). Raise the iteration limit, loosen the tolerance, "
+                         "or use the direct solver.";
+              AssertThrow(false, dealii::ExcMessage(message.str()));
             }
           report.iterations    = control.last_step();
           report.solve_seconds = since(t0);
