@@ -37,6 +37,7 @@ set(MESHBLEND_SOURCES
   source/physics/collocation_1d.cc
   source/physics/diffusion_problem.cc
   source/postprocess/convergence_rate.cc
+  source/postprocess/solution_output.cc
   source/spaces/approximation_space.cc
   source/spaces/efg_space.cc
   source/spaces/fe_space.cc

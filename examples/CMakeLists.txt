@@ -38,7 +38,7 @@ set(_diffusion_cases
   "fem_q1_cube|--case cube --method fem --degree 1 --levels 4 --expect-l2 2 --expect-h1 1"
   "fem_boundary_exact|--case square-linear --method fem --degree 1 --levels 2 --max-boundary-error 1e-13"
   "fem_kappa_jump_exact|--case jump-1d --method fem --degree 1 --levels 3 --max-l2 1e-12"
-  "efg_nitsche_1_plate|--case plate --method efg-nitsche --degree 1 --levels 4 --expect-l2 2 --expect-h1 1 --min-boundary-error 1e-6"
+  "efg_nitsche_1_plate|--case plate --method efg-nitsche --degree 1 --levels 4 --expect-l2 2 --expect-h1 1 --min-boundary-error 1e-6 --output ${CMAKE_CURRENT_BINARY_DIR}/diffusion_output"
   "efg_nitsche_2_square|--case square --method efg-nitsche --degree 2 --levels 5 --expect-l2 3 --expect-h1 2 --min-boundary-error 1e-8"
   "efg_nitsche_1_square|--case square --method efg-nitsche --degree 1 --levels 6 --expect-h1 1 --min-l2-rate 1.8 --min-boundary-error 1e-8"
   "efg_penalty_1_square|--case square --method efg-penalty --degree 1 --levels 4 --min-l2-rate 1.8 --min-h1-rate 0.8 --min-boundary-error 1e-6"
@@ -91,7 +91,11 @@ add_test(NAME bad-input.diffusion.solver_does_not_converge
   COMMAND ${_expect_failure} "cg-amg solver did not converge: after 2 iterations"
     $<TARGET_FILE:diffusion_convergence> --case square --method efg-nitsche
     --levels 5 --solver cg-amg --max-iterations 2 ${_meshes_arg})
-set_tests_properties(bad-input.diffusion.missing_mesh
+add_test(NAME bad-input.diffusion.unwritable_output
+  COMMAND ${_expect_failure} "Cannot create the output directory '/proc/meshblend'"
+    $<TARGET_FILE:diffusion_convergence> --case square --levels 1
+    --output /proc/meshblend ${_meshes_arg})
+set_tests_properties(bad-input.diffusion.missing_mesh bad-input.diffusion.unwritable_output
   bad-input.diffusion.unknown_method bad-input.diffusion.dilation_too_small
   bad-input.diffusion.truncated_mesh bad-input.diffusion.unknown_boundary_id
   bad-input.diffusion.particle_outside_domain

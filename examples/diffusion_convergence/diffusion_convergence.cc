@@ -24,9 +24,11 @@
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/physics/diffusion_problem.h>
 #include <meshblend/postprocess/convergence_rate.h>
+#include <meshblend/postprocess/solution_output.h>
 #include <meshblend/spaces/efg_space.h>
 #include <meshblend/spaces/fe_space.h>
 
+#include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -51,10 +53,13 @@ namespace
     double       dilation    = 0; // 0: the space's default
     double       min_l2_rate = -1, min_h1_rate = -1;
     std::string  mesh_file;     // a user's .msh instead of the case's mesh
+    std::string  output;        // directory for the finest level's VTU
     std::string  particle_file; // EFG particles from a file
     double       perturbation        = 0;
     unsigned int particle_refinement = 0;
     unsigned int max_iterations      = 5000;
+    double       nitsche             = 0; // 0: the documented default
+    double       penalty             = 0;
   };
 
   /// A parsed scalar expression with fourth-order numerical gradients.
@@ -111,9 +116,9 @@ namespace
       }
     else if (o.case_name == "square" || o.case_name == "plate")
       {
-        mesh_path = o.mesh_dir + (o.case_name == "square" ?
-                                    "/square.msh" :
-                                    "/plate_with_hole.msh");
+        mesh_path =
+          o.mesh_dir +
+          (o.case_name == "square" ? "/square.msh" : "/plate_with_hole.msh");
         c.exact  = "sin(pi*x)*cos(pi*y) + x*y";
         c.source = "2*pi^2*sin(pi*x)*cos(pi*y)";
         if (o.case_name == "square")
@@ -176,6 +181,10 @@ namespace
     Physics::DiffusionSettings settings;
     settings.solver.type           = o.solver;
     settings.solver.max_iterations = o.max_iterations;
+    if (o.nitsche > 0)
+      settings.nitsche = o.nitsche;
+    if (o.penalty > 0)
+      settings.penalty = o.penalty;
     settings.quadrature_points     = o.quadrature;
     std::unique_ptr<Spaces::ApproximationSpace<dim>> space;
     if (o.method == "fem")
@@ -198,6 +207,7 @@ namespace
     std::map<std::string, double> last_seconds;
     for (unsigned int level = 0; level < o.levels; ++level)
       {
+        const auto mesh_start = std::chrono::steady_clock::now();
         triangulation.clear();
         triangulation.copy_triangulation(coarse);
         if constexpr (dim > 1)
@@ -206,6 +216,10 @@ namespace
                                           5,
                                           dealii::Point<dim>());
         triangulation.refine_global(level + (dim == 1 ? 1 : 0));
+        const double mesh_seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                        mesh_start)
+            .count();
         if (o.method == "fem")
           space =
             std::make_unique<Spaces::FESpace<dim>>(triangulation, o.degree);
@@ -226,6 +240,20 @@ namespace
                                                settings);
         const auto                     r = problem.run();
         last_seconds                     = r.seconds;
+        last_seconds["mesh"]             = mesh_seconds;
+        if (!o.output.empty() && level + 1 == o.levels)
+          {
+            const auto start = std::chrono::steady_clock::now();
+            Postprocess::write_vtu(triangulation,
+                                   *space,
+                                   problem.solution(),
+                                   exact.get(),
+                                   o.output + "/" + o.case_name + "_" +
+                                     space->name() + ".vtu");
+            last_seconds["output"] = std::chrono::duration<double>(
+                                       std::chrono::steady_clock::now() - start)
+                                       .count();
+          }
         table.add_value("cells", r.n_cells);
         table.add_value("dofs", r.n_dofs);
         table.add_value("h", r.h);
@@ -233,10 +261,7 @@ namespace
         table.add_value("H1", r.h1);
         table.add_value("boundary max", r.boundary_max);
         table.add_value("iterations", r.solver.iterations);
-        double total = 0;
-        for (const auto &p : r.seconds)
-          total += p.second;
-        table.add_value("seconds", total);
+        table.add_value("seconds", r.seconds.at("total"));
         hs.push_back(r.h);
         l2s.push_back(r.l2);
         h1s.push_back(r.h1);
@@ -319,6 +344,7 @@ main(int argc, char **argv)
                                                 {"--mesh-dir", &o.mesh_dir},
                                                 {"--solver", &o.solver},
                                                 {"--mesh-file", &o.mesh_file},
+                                                {"--output", &o.output},
                                                 {"--particle-file",
                                                      &o.particle_file}};
       std::map<std::string, double *>          numbers{
@@ -330,6 +356,8 @@ main(int argc, char **argv)
         {"--max-l2", &o.max_l2},
         {"--dilation", &o.dilation},
         {"--perturbation", &o.perturbation},
+        {"--nitsche", &o.nitsche},
+        {"--penalty", &o.penalty},
         {"--min-l2-rate", &o.min_l2_rate},
         {"--min-h1-rate", &o.min_h1_rate}};
       for (int i = 1; i < argc; ++i)

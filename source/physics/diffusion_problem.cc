@@ -438,6 +438,10 @@ namespace meshblend
       }
       results.seconds =
         timer.get_summary_data(dealii::TimerOutput::total_wall_time);
+      double total = 0;
+      for (const auto &phase : results.seconds)
+        total += phase.second;
+      results.seconds["total"] = total;
       // Finer phases: the linear solver's split, and the space's own work
       // (neighbour search and shape functions) inside assembly and errors.
       results.seconds["preconditioner"]    = results.solver.setup_seconds;

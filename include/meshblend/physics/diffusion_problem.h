@@ -94,7 +94,7 @@ namespace meshblend
       double boundary_max = 0; ///< max |u_h - g| on Gamma_D
       LinearAlgebra::SolverReport   solver;
       double                        max_condition_number = 0;
-      std::map<std::string, double> seconds; ///< wall time per phase
+      std::map<std::string, double> seconds; ///< wall time per phase and "total"
     };
 
     /**
