@@ -41,6 +41,8 @@ set(MESHBLEND_SOURCES
   source/spaces/approximation_space.cc
   source/spaces/efg_space.cc
   source/spaces/fe_space.cc
+  source/spaces/hybrid_space.cc
+  source/spaces/vertex_particles.cc
   )
 
 add_library(meshblend ${MESHBLEND_SOURCES})

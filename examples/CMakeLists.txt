@@ -48,6 +48,13 @@ set(_diffusion_cases
   "efg_refined_particles_1_square|--case square --method efg-nitsche --degree 1 --levels 4 --particle-refinement 1 --expect-l2 2 --expect-h1 1"
   "efg_particle_file_equals_vertices|--case square --method efg-nitsche --degree 1 --levels 1 --particle-file ${PROJECT_SOURCE_DIR}/tests/data/square_vertices.txt --max-l2 7.236e-3"
   "fem_two_materials_exact|--case two-materials --method fem --degree 1 --levels 3 --max-l2 1e-12"
+  "hybrid_q1_square|--case square --method hybrid --degree 1 --initial-refinement 1 --levels 5 --min-l2-rate 1.8 --min-h1-rate 0.8"
+  "hybrid_rkpm_q1_square|--case square --method hybrid-rkpm --degree 1 --initial-refinement 1 --levels 4 --min-l2-rate 1.8 --min-h1-rate 0.8"
+  "hybrid_q2_square|--case square --method hybrid --degree 2 --initial-refinement 1 --levels 4 --min-l2-rate 2.8 --min-h1-rate 1.8"
+  "hybrid_q1_plate|--case plate --method hybrid --degree 1 --levels 4 --min-l2-rate 1.8 --min-h1-rate 0.8"
+  "hybrid_q1_cube|--case cube --method hybrid --degree 1 --initial-refinement 2 --levels 2 --min-l2-rate 1.8 --min-h1-rate 0.8"
+  "hybrid_boundary_exact|--case square-linear --method hybrid --degree 1 --initial-refinement 1 --levels 2 --max-boundary-error 1e-13"
+  "compare_plate|--case plate --compare fem,efg-nitsche,hybrid --levels 4 --min-l2-rate 1.8 --min-h1-rate 0.8"
   "efg_seed_1d_degree1|--case seed-1d --method efg-nitsche --degree 1 --levels 5 --min-l2-rate 1.8 --max-l2 1e-6"
   "efg_seed_1d_degree2|--case seed-1d --method efg-nitsche --degree 2 --levels 5 --min-l2-rate 1.8 --max-l2 1e-6"
   )
@@ -95,7 +102,12 @@ add_test(NAME bad-input.diffusion.unwritable_output
   COMMAND ${_expect_failure} "Cannot create the output directory '/proc/meshblend'"
     $<TARGET_FILE:diffusion_convergence> --case square --levels 1
     --output /proc/meshblend ${_meshes_arg})
+add_test(NAME bad-input.diffusion.hybrid_dilation_too_small
+  COMMAND ${_expect_failure} "cannot be inverted .* transition zone"
+    $<TARGET_FILE:diffusion_convergence> --case square --method hybrid
+    --dilation 1.8 --initial-refinement 1 --levels 1 ${_meshes_arg})
 set_tests_properties(bad-input.diffusion.missing_mesh bad-input.diffusion.unwritable_output
+  bad-input.diffusion.hybrid_dilation_too_small
   bad-input.diffusion.unknown_method bad-input.diffusion.dilation_too_small
   bad-input.diffusion.truncated_mesh bad-input.diffusion.unknown_boundary_id
   bad-input.diffusion.particle_outside_domain

@@ -27,12 +27,14 @@
 #include <meshblend/postprocess/solution_output.h>
 #include <meshblend/spaces/efg_space.h>
 #include <meshblend/spaces/fe_space.h>
+#include <meshblend/spaces/hybrid_space.h>
 
 #include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <sstream>
 
 using namespace meshblend;
 
@@ -58,9 +60,22 @@ namespace
     double       perturbation        = 0;
     unsigned int particle_refinement = 0;
     unsigned int max_iterations      = 5000;
+    unsigned int fe_layers           = 1;
+    unsigned int initial_refinement  = 0; // refinements before level 0
     double       nitsche             = 0; // 0: the documented default
     double       penalty             = 0;
   };
+
+  /// The finest level of one method, for the side-by-side table.
+  struct Summary
+  {
+    std::string                   method;
+    unsigned long                 dofs = 0;
+    double                        l2 = 0, h1 = 0, boundary = 0;
+    double                        rate_l2 = 0, rate_h1 = 0;
+    std::map<std::string, double> seconds;
+  };
+  std::vector<Summary> summaries;
 
   /// A parsed scalar expression with fourth-order numerical gradients.
   template <int dim>
@@ -185,7 +200,7 @@ namespace
       settings.nitsche = o.nitsche;
     if (o.penalty > 0)
       settings.penalty = o.penalty;
-    settings.quadrature_points     = o.quadrature;
+    settings.quadrature_points = o.quadrature;
     std::unique_ptr<Spaces::ApproximationSpace<dim>> space;
     if (o.method == "fem")
       settings.method = Physics::DirichletMethod::constraints;
@@ -195,16 +210,19 @@ namespace
       settings.method = Physics::DirichletMethod::penalty;
     else if (o.method == "efg-lagrange")
       settings.method = Physics::DirichletMethod::lagrange;
+    else if (o.method == "hybrid" || o.method == "hybrid-rkpm")
+      settings.method = Physics::DirichletMethod::constraints;
     else
       AssertThrow(false,
-                  dealii::ExcMessage(
-                    "Unknown --method " + o.method +
-                    "; use fem, efg-nitsche, efg-penalty or efg-lagrange"));
+                  dealii::ExcMessage("Unknown --method " + o.method +
+                                     "; use fem, efg-nitsche, efg-penalty, "
+                                     "efg-lagrange, hybrid or hybrid-rkpm"));
 
     dealii::ConvergenceTable      table;
     std::vector<double>           hs, l2s, h1s;
     double                        worst_boundary = 0, best_boundary = 1e300;
     std::map<std::string, double> last_seconds;
+    std::vector<double>           boundaries;
     for (unsigned int level = 0; level < o.levels; ++level)
       {
         const auto mesh_start = std::chrono::steady_clock::now();
@@ -215,7 +233,8 @@ namespace
             IO::attach_spherical_boundary(triangulation,
                                           5,
                                           dealii::Point<dim>());
-        triangulation.refine_global(level + (dim == 1 ? 1 : 0));
+        triangulation.refine_global(level + o.initial_refinement +
+                                    (dim == 1 ? 1 : 0));
         const double mesh_seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() -
                                         mesh_start)
@@ -223,6 +242,26 @@ namespace
         if (o.method == "fem")
           space =
             std::make_unique<Spaces::FESpace<dim>>(triangulation, o.degree);
+        else if (o.method.rfind("hybrid", 0) == 0)
+          {
+            Spaces::HybridSettings s;
+            s.degree      = o.degree;
+            s.dilation    = o.dilation;
+            s.n_fe_layers = o.fe_layers;
+            s.correction  = o.method == "hybrid-rkpm"
+                              ? Meshfree::Correction::rkpm
+                              : Meshfree::Correction::mls;
+            auto hybrid =
+              std::make_unique<Spaces::HybridSpace<dim>>(triangulation,
+                                                         c.dirichlet,
+                                                         s);
+            const auto zones = hybrid->zone_counts();
+            std::cerr << "  zones: " << zones[0] << " FE, " << zones[1]
+                      << " transition, " << zones[2] << " meshfree cells; "
+                      << hybrid->n_fe_dofs() << " FE DoFs, "
+                      << hybrid->particles().size() << " particles\n";
+            space = std::move(hybrid);
+          }
         else
           {
             Spaces::EFGSettings s;
@@ -266,7 +305,8 @@ namespace
         l2s.push_back(r.l2);
         h1s.push_back(r.h1);
         worst_boundary = std::max(worst_boundary, r.boundary_max);
-        best_boundary  = std::min(best_boundary, r.boundary_max);
+        boundaries.push_back(r.boundary_max);
+        best_boundary = std::min(best_boundary, r.boundary_max);
         std::cerr << "  level " << level << ": " << r.n_dofs << " DoFs, "
                   << r.solver.solver << " (" << r.solver.iterations
                   << " it., residual " << r.solver.residual << ")\n";
@@ -295,13 +335,25 @@ namespace
       std::cout << (condition ? "PASS " : "FAIL ") << what << '\n';
       ok = ok && condition;
     };
-    if (o.levels >= 3)
+    Summary summary{space->name() + (o.method.rfind("efg-", 0) == 0
+                                       ? o.method.substr(3)
+                                       : ""),
+                    space->n_dofs(),
+                    l2s.back(),
+                    h1s.back(),
+                    boundaries.back(),
+                    0,
+                    0,
+                    last_seconds};
+    if (o.levels >= 2)
       {
         const double rl2 = Postprocess::fitted_rate(hs, l2s);
         const double rh1 = Postprocess::fitted_rate(hs, h1s);
+        summary.rate_l2  = rl2;
+        summary.rate_h1  = rh1;
         std::cout << std::fixed << std::setprecision(2)
-                  << "fitted rates (finest three levels): L2 " << rl2 << ", H1 "
-                  << rh1 << std::scientific << '\n';
+                  << "fitted rates (finest three levels or fewer): L2 " << rl2
+                  << ", H1 " << rh1 << std::scientific << '\n';
         if (o.expect_l2 > 0)
           expect(std::abs(rl2 - o.expect_l2) <= o.tolerance,
                  "L2 rate within " + std::to_string(o.tolerance) + " of " +
@@ -317,6 +369,7 @@ namespace
           expect(rh1 >= o.min_h1_rate,
                  "H1 rate >= " + std::to_string(o.min_h1_rate));
       }
+    summaries.push_back(summary);
     if (o.max_boundary_error >= 0)
       expect(worst_boundary <= o.max_boundary_error,
              "Dirichlet boundary error <= " +
@@ -332,6 +385,48 @@ namespace
   }
 } // namespace
 
+namespace
+{
+  /// The side-by-side table of --compare; where FEM and the hybrid of the
+  /// same degree both ran, checks that their Dirichlet boundary errors are
+  /// equal (both are the FE interpolation error of g).
+  int
+  print_comparison()
+  {
+    std::cout << "\ncomparison on the finest level\n"
+              << "| method | DoFs | L2 | H1 | boundary max | L2 rate | H1 rate "
+                 "| assembly s | solve s | total s |\n";
+    for (const auto &r : summaries)
+      {
+        const auto at = [&r](const char *phase) {
+          const auto it = r.seconds.find(phase);
+          return it == r.seconds.end() ? 0.0 : it->second;
+        };
+        std::cout << std::scientific << std::setprecision(3) << "| " << r.method
+                  << " | " << r.dofs << " | " << r.l2 << " | " << r.h1 << " | "
+                  << r.boundary << " | " << std::fixed << std::setprecision(2)
+                  << r.rate_l2 << " | " << r.rate_h1 << " | "
+                  << std::setprecision(3) << at("assembly") << " | "
+                  << at("solve") << " | " << at("total") << " |\n";
+      }
+    int status = 0;
+    for (const auto &fem : summaries)
+      for (const auto &hybrid : summaries)
+        if (fem.method.rfind("fem-q", 0) == 0 &&
+            hybrid.method.rfind("hybrid-q", 0) == 0 &&
+            fem.method.substr(5, 1) == hybrid.method.substr(8, 1))
+          {
+            const bool equal = std::abs(fem.boundary - hybrid.boundary) <=
+                               1e-10 * std::max(fem.boundary, 1e-300);
+            std::cout << (equal ? "PASS " : "FAIL ") << hybrid.method
+                      << " Dirichlet boundary error equals " << fem.method
+                      << "'s (the FE interpolation error of g)\n";
+            status |= equal ? 0 : 1;
+          }
+    return status;
+  }
+} // namespace
+
 int
 main(int argc, char **argv)
 {
@@ -339,12 +434,14 @@ main(int argc, char **argv)
     {
       dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
       Options                                  o;
+      std::string                              compare;
       std::map<std::string, std::string *>     text{{"--case", &o.case_name},
                                                 {"--method", &o.method},
                                                 {"--mesh-dir", &o.mesh_dir},
                                                 {"--solver", &o.solver},
                                                 {"--mesh-file", &o.mesh_file},
                                                 {"--output", &o.output},
+                                                {"--compare", &compare},
                                                 {"--particle-file",
                                                      &o.particle_file}};
       std::map<std::string, double *>          numbers{
@@ -376,6 +473,10 @@ main(int argc, char **argv)
             o.quadrature = std::stoi(value);
           else if (arg == "--particle-refinement")
             o.particle_refinement = std::stoi(value);
+          else if (arg == "--initial-refinement")
+            o.initial_refinement = std::stoi(value);
+          else if (arg == "--fe-layers")
+            o.fe_layers = std::stoi(value);
           else if (arg == "--max-iterations")
             o.max_iterations = std::stoi(value);
           else if (arg == "--levels")
@@ -383,11 +484,28 @@ main(int argc, char **argv)
           else
             AssertThrow(false, dealii::ExcMessage("Unknown option " + arg));
         }
-      if (o.case_name == "seed-1d" || o.case_name == "jump-1d")
-        return run<1>(o);
-      if (o.case_name == "cube")
-        return run<3>(o);
-      return run<2>(o);
+      std::vector<std::string> methods{o.method};
+      if (!compare.empty())
+        {
+          methods.clear();
+          std::istringstream list(compare);
+          for (std::string m; std::getline(list, m, ',');)
+            methods.push_back(m);
+        }
+      int status = 0;
+      for (const auto &m : methods)
+        {
+          o.method = m;
+          if (o.case_name == "seed-1d" || o.case_name == "jump-1d")
+            status |= run<1>(o);
+          else if (o.case_name == "cube")
+            status |= run<3>(o);
+          else
+            status |= run<2>(o);
+        }
+      if (methods.size() > 1)
+        status |= print_comparison();
+      return status;
     }
   catch (const std::exception &e)
     {

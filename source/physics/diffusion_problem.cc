@@ -357,8 +357,10 @@ namespace meshblend
     void
     DiffusionProblem<dim>::compute_errors()
     {
-      const dealii::QGauss<dim>     quadrature(n_q_cell + 2);
-      const dealii::QGauss<dim - 1> face_quadrature(n_q_cell + 2);
+      const dealii::QGauss<dim> quadrature(n_q_cell + 2);
+      // The boundary error is sampled at the same points for every method,
+      // so that methods of one degree can be compared point by point.
+      const dealii::QGauss<dim - 1> face_quadrature(8);
       Spaces::CellShapeData<dim>    cd;
       double                        l2 = 0, h1 = 0, energy = 0, boundary = 0;
       for (const auto &cell : triangulation.active_cell_iterators())

@@ -4,6 +4,7 @@
 #include <deal.II/grid/grid_tools_cache.h>
 
 #include <meshblend/spaces/efg_space.h>
+#include <meshblend/spaces/vertex_particles.h>
 
 #include <chrono>
 #include <cmath>
@@ -54,10 +55,16 @@ namespace meshblend
           dealii::Triangulation<dim> refined;
           refined.copy_triangulation(triangulation);
           refined.refine_global(settings.particle_refinement);
-          add_vertex_particles(refined);
+          cloud = vertex_particles(refined,
+                                   settings.dilation,
+                                   settings.perturbation,
+                                   settings.seed);
         }
       else
-        add_vertex_particles(triangulation);
+        cloud = vertex_particles(triangulation,
+                                 settings.dilation,
+                                 settings.perturbation,
+                                 settings.seed);
       search =
         std::make_unique<Meshfree::NeighbourSearch<dim>>(cloud, settings.shape);
       evaluator = std::make_unique<Meshfree::ShapeFunctionEvaluator<dim>>(
@@ -65,47 +72,6 @@ namespace meshblend
         kernel,
         typename Meshfree::ShapeFunctionEvaluator<dim>::AdditionalData(
           settings.correction, settings.degree));
-    }
-
-
-
-    template <int dim>
-    void
-    EFGSpace<dim>::add_vertex_particles(const dealii::Triangulation<dim> &mesh)
-    {
-      // Nodal spacing per vertex: the largest cell size around it, so that
-      // every cell the vertex touches lies well inside its support.
-      const auto         &vertices = mesh.get_vertices();
-      std::vector<double> spacing(vertices.size(), 0.);
-      std::vector<double> volume(vertices.size(), 0.);
-      std::vector<bool>   on_boundary(vertices.size(), false);
-      for (const auto &cell : mesh.active_cell_iterators())
-        {
-          const double h = cell->diameter() / std::sqrt(double(dim));
-          for (const unsigned int v : cell->vertex_indices())
-            {
-              spacing[cell->vertex_index(v)] =
-                std::max(spacing[cell->vertex_index(v)], h);
-              volume[cell->vertex_index(v)] +=
-                cell->measure() / cell->n_vertices();
-            }
-          for (const unsigned int f : cell->face_indices())
-            if (cell->face(f)->at_boundary())
-              for (const unsigned int v : cell->face(f)->vertex_indices())
-                on_boundary[cell->face(f)->vertex_index(v)] = true;
-        }
-      std::mt19937                           generator(settings.seed);
-      std::uniform_real_distribution<double> shift(-1, 1);
-      for (unsigned int v = 0; v < vertices.size(); ++v)
-        if (spacing[v] > 0)
-          {
-            dealii::Point<dim> x = vertices[v];
-            // Boundary particles stay put, so that the domain stays covered.
-            if (settings.perturbation > 0 && !on_boundary[v])
-              for (unsigned int k = 0; k < dim; ++k)
-                x[k] += settings.perturbation * spacing[v] * shift(generator);
-            cloud.add(x, settings.dilation * spacing[v], volume[v]);
-          }
     }
 
 

@@ -18,6 +18,14 @@ namespace meshblend
 {
   namespace Spaces
   {
+    /// Gauss points per direction that meshfree cells of a degree-@p k
+    /// basis need (see EFGSpace::default_quadrature_points()).
+    inline unsigned int
+    meshfree_quadrature_points(const unsigned int k)
+    {
+      return k <= 1 ? 4 : 12;
+    }
+
     /// How the EFG space is built.
     struct EFGSettings
     {
@@ -76,16 +84,17 @@ namespace meshblend
         return mapping_q;
       }
       /**
-       * 4 * degree per particle spacing (times 2^particle_refinement per
-       * cell): the shape functions are rational and their supports cut the
-       * cells (Dolbow & Belytschko 1999). With degree + 3 points the
-       * quadrature error caps the degree-2 rates at 1.8 / 1.6 on the square
-       * (measured with examples/diffusion_convergence).
+       * Per particle spacing (times 2^particle_refinement per cell): 4 for
+       * degree 1, 12 for degree 2. The shape functions are rational and
+       * their supports cut the cells (Dolbow & Belytschko 1999); measured
+       * with examples/diffusion_convergence, degree 2 with 8 points loses
+       * its rates on the plate with a hole (finest-step H1 0.8) and in the
+       * hybrid (1.9), with 12 it keeps them (1.8, 2.4).
        */
       unsigned int
       default_quadrature_points() const override
       {
-        return 4 * std::max(1u, settings.degree) *
+        return meshfree_quadrature_points(settings.degree) *
                (1u << settings.particle_refinement);
       }
       void
@@ -128,9 +137,6 @@ namespace meshblend
       default_dilation(unsigned int degree);
 
     private:
-      /// Particles at the vertices of @p mesh, spacing from its cells.
-      void
-      add_vertex_particles(const dealii::Triangulation<dim> &mesh);
       /// Particles read from settings.particle_file, each inside @p mesh.
       void
       add_file_particles(const dealii::Triangulation<dim> &mesh);

@@ -1,0 +1,200 @@
+#ifndef meshblend_spaces_hybrid_space_h
+#define meshblend_spaces_hybrid_space_h
+
+#include <deal.II/base/config.h>
+
+#include <deal.II/dofs/dof_handler.h>
+
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/mapping_q.h>
+
+#include <meshblend/meshfree/neighbour_search.h>
+#include <meshblend/meshfree/shape_function_evaluator.h>
+#include <meshblend/spaces/approximation_space.h>
+#include <meshblend/spaces/cached_fe_values.h>
+#include <meshblend/spaces/efg_space.h>
+
+#include <memory>
+#include <set>
+
+namespace meshblend
+{
+  namespace Spaces
+  {
+    /// The zone of a background cell in the blended space (DESIGN §1).
+    enum class Zone : unsigned char
+    {
+      fe,
+      transition,
+      meshfree
+    };
+
+    std::string
+    to_string(Zone zone);
+
+    /// How the hybrid space is built.
+    struct HybridSettings
+    {
+      /// FE_Q degree of the band and degree of the particle basis.
+      unsigned int         degree     = 1;
+      Meshfree::Correction correction = Meshfree::Correction::mls;
+      /// Support radius = dilation * h_j; 0: 2.5 for degree 1, 3.5 for 2
+      /// (below these the transition cells' moment matrices are singular
+      /// on a lattice, DESIGN §2).
+      double                 dilation = 0;
+      Meshfree::KernelType   kernel   = Meshfree::KernelType::cubic_spline;
+      Meshfree::SupportShape shape    = Meshfree::SupportShape::ball;
+      /// Layers of FE cells along the essential boundary (at least 1).
+      unsigned int n_fe_layers = 1;
+    };
+
+    /**
+     * The blended FE-meshfree space (Huerta & Fernandez-Mendez 2000, DESIGN
+     * §2): FE_Q(p) on the cells within n_fe_layers of the essential boundary,
+     * particles at every other vertex, and particle shape functions
+     * corrected by the FE part so that together they reproduce polynomials
+     * of degree p. Global numbering [FE nodes | particles].
+     *
+     * The FE nodes are the DoFs of FE_Q(p) on the whole mesh whose support
+     * point lies on the closure of an FE cell; they are numbered compactly.
+     * On a transition cell only those nodes' N_i are kept. Dirichlet data
+     * on the essential boundary are imposed exactly through constraints.
+     */
+    template <int dim>
+    class HybridSpace : public ApproximationSpace<dim>
+    {
+    public:
+      using typename ApproximationSpace<dim>::cell_iterator;
+
+      HybridSpace(const dealii::Triangulation<dim>           &triangulation,
+                  const std::set<dealii::types::boundary_id> &essential_ids,
+                  const HybridSettings                       &settings);
+
+      std::string
+      name() const override;
+      dealii::types::global_dof_index
+      n_dofs() const override
+      {
+        return n_fe_nodes + cloud.size();
+      }
+      unsigned int
+      degree() const override
+      {
+        return settings.degree;
+      }
+      const dealii::Mapping<dim> &
+      mapping() const override
+      {
+        return mapping_q;
+      }
+      /// One rule serves all zones: that of the meshfree cells.
+      unsigned int
+      default_quadrature_points() const override
+      {
+        return meshfree_quadrature_points(settings.degree);
+      }
+      void
+      get_dof_indices(
+        const cell_iterator                          &cell,
+        std::vector<dealii::types::global_dof_index> &dofs) const override;
+      void
+      reinit(const cell_iterator           &cell,
+             const dealii::Quadrature<dim> &quadrature,
+             CellShapeData<dim>            &data) const override;
+      void
+      reinit_face(const cell_iterator               &cell,
+                  unsigned int                       face,
+                  const dealii::Quadrature<dim - 1> &quadrature,
+                  CellShapeData<dim>                &data) const override;
+      bool
+      has_boundary_dofs() const override
+      {
+        return true;
+      }
+      void
+      make_dirichlet_constraints(
+        const std::set<dealii::types::boundary_id> &ids,
+        const dealii::Function<dim>                &g,
+        dealii::AffineConstraints<double>          &constraints) const override;
+      double
+      max_condition_number() const override
+      {
+        return evaluator->max_condition_number();
+      }
+      std::map<std::string, double>
+      phase_seconds() const override
+      {
+        return {{"search", search_seconds},
+                {"shape functions", shape_function_seconds}};
+      }
+
+      Zone
+      zone(const cell_iterator &cell) const
+      {
+        return zones[cell->active_cell_index()];
+      }
+      /// Number of cells per zone, indexed by Zone.
+      std::array<unsigned int, 3>
+      zone_counts() const;
+      dealii::types::global_dof_index
+      n_fe_dofs() const
+      {
+        return n_fe_nodes;
+      }
+      const Meshfree::ParticleCloud<dim> &
+      particles() const
+      {
+        return cloud;
+      }
+      /// Where global DoF @p i sits: the support point of an FE node or the
+      /// position of a particle (for reproduction checks and output).
+      dealii::Point<dim>
+      dof_position(dealii::types::global_dof_index i) const
+      {
+        return i < n_fe_nodes ? fe_node_positions[i]
+                              : cloud.position(i - n_fe_nodes);
+      }
+
+    private:
+      /// FE part and particle part of @p cell at the points of @p fe_values.
+      void
+      fill(const cell_iterator             &cell,
+           const dealii::FEValuesBase<dim> &fe_values,
+           bool                             with_normals,
+           CellShapeData<dim>              &data) const;
+      /// The compact FE indices of @p cell's kept local DoFs (the FE
+      /// nodes), their local numbers, and their indices in the full FE_Q
+      /// numbering.
+      void
+      kept_fe_dofs(const cell_iterator                          &cell,
+                   std::vector<dealii::types::global_dof_index> &compact,
+                   std::vector<unsigned int>                    &local,
+                   std::vector<dealii::types::global_dof_index> &full) const;
+      dealii::BoundingBox<dim>
+      cell_box(const cell_iterator &cell) const;
+
+      HybridSettings                       settings;
+      std::set<dealii::types::boundary_id> essential_ids;
+      dealii::FE_Q<dim>                    fe;
+      dealii::MappingQ<dim>                mapping_q;
+      dealii::DoFHandler<dim>              dof_handler;
+      std::vector<Zone>                    zones;
+      /// Full FE DoF -> compact FE-node index (invalid for non-FE-nodes).
+      std::vector<dealii::types::global_dof_index> compact_index;
+      dealii::types::global_dof_index              n_fe_nodes = 0;
+      /// Real-space support points of all FE DoFs, and of the FE nodes by
+      /// compact index.
+      std::vector<dealii::Point<dim>>                 support_points;
+      std::vector<dealii::Point<dim>>                 fe_node_positions;
+      Meshfree::ParticleCloud<dim>                    cloud;
+      Meshfree::Kernel<dim>                           kernel;
+      std::unique_ptr<Meshfree::NeighbourSearch<dim>> search;
+      mutable std::unique_ptr<Meshfree::ShapeFunctionEvaluator<dim>> evaluator;
+      mutable CachedFEValues<dim>                                    fe_values;
+      mutable double search_seconds         = 0;
+      mutable double shape_function_seconds = 0;
+    };
+  } // namespace Spaces
+} // namespace meshblend
+
+#endif

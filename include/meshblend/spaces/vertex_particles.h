@@ -1,0 +1,35 @@
+#ifndef meshblend_spaces_vertex_particles_h
+#define meshblend_spaces_vertex_particles_h
+
+#include <deal.II/base/config.h>
+
+#include <deal.II/grid/tria.h>
+
+#include <meshblend/meshfree/particle_cloud.h>
+
+#include <vector>
+
+namespace meshblend
+{
+  namespace Spaces
+  {
+    /**
+     * One particle at every used vertex of @p mesh whose entry in @p skip is
+     * false (all of them for an empty @p skip), with support radius
+     * dilation * h_j, h_j the largest cell size (diameter / sqrt(dim))
+     * around the vertex, so that every cell the vertex touches lies well
+     * inside its support, and nodal volume the share of the adjacent cells'
+     * measures. Interior particles are moved by up to perturbation * h_j per
+     * direction with a generator seeded by @p seed; boundary particles stay.
+     */
+    template <int dim>
+    Meshfree::ParticleCloud<dim>
+    vertex_particles(const dealii::Triangulation<dim> &mesh,
+                     double                            dilation,
+                     double                            perturbation = 0,
+                     unsigned int                      seed         = 1,
+                     const std::vector<bool>          &skip         = {});
+  } // namespace Spaces
+} // namespace meshblend
+
+#endif

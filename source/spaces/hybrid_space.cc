@@ -1,0 +1,377 @@
+#include <deal.II/base/exceptions.h>
+
+#include <deal.II/dofs/dof_tools.h>
+
+#include <deal.II/numerics/vector_tools.h>
+
+#include <meshblend/spaces/efg_space.h>
+#include <meshblend/spaces/hybrid_space.h>
+#include <meshblend/spaces/vertex_particles.h>
+
+#include <chrono>
+#include <sstream>
+
+namespace meshblend
+{
+  namespace Spaces
+  {
+    namespace
+    {
+      constexpr auto invalid = dealii::numbers::invalid_dof_index;
+    }
+
+
+
+    std::string
+    to_string(const Zone zone)
+    {
+      switch (zone)
+        {
+          case Zone::fe:
+            return "fe";
+          case Zone::transition:
+            return "transition";
+          case Zone::meshfree:
+            return "meshfree";
+        }
+      return "";
+    }
+
+
+
+    template <int dim>
+    HybridSpace<dim>::HybridSpace(
+      const dealii::Triangulation<dim>           &triangulation,
+      const std::set<dealii::types::boundary_id> &essential,
+      const HybridSettings                       &s)
+        : settings(s)
+        , essential_ids(essential)
+        , fe(std::max(1u, s.degree))
+        , mapping_q(std::max(1u, s.degree))
+        , dof_handler(triangulation)
+        , kernel(s.kernel, s.shape)
+        , fe_values(mapping_q,
+                    fe,
+                    dealii::update_values | dealii::update_gradients |
+                      dealii::update_quadrature_points |
+                      dealii::update_JxW_values)
+    {
+      AssertThrow(settings.degree == 1 || settings.degree == 2,
+                  dealii::ExcMessage("The hybrid space is built for degree 1 "
+                                     "(Q1 + linear particles) or 2 (Q2 + "
+                                     "quadratic particles); got " +
+                                     std::to_string(settings.degree) + "."));
+      AssertThrow(settings.n_fe_layers >= 1,
+                  dealii::ExcMessage("The hybrid needs at least one layer of "
+                                     "FE cells along the essential boundary."));
+      AssertThrow(!essential_ids.empty(),
+                  dealii::ExcMessage(
+                    "The hybrid space places its FE band along the essential "
+                    "(Dirichlet) boundary, but none is given; without one, "
+                    "use the pure EFG space."));
+      const auto mesh_ids = triangulation.get_boundary_ids();
+      for (const auto id : essential_ids)
+        AssertThrow(
+          std::find(mesh_ids.begin(), mesh_ids.end(), id) != mesh_ids.end(),
+          dealii::ExcMessage("The essential boundary id " +
+                             std::to_string(static_cast<unsigned int>(id)) +
+                             " does not exist in the mesh."));
+      if (settings.dilation <= 0)
+        settings.dilation = EFGSpace<dim>::default_dilation(settings.degree);
+
+      // Zones. Layer 1: cells with a vertex on an essential boundary face;
+      // each further layer adds the cells sharing a vertex with the band.
+      const unsigned int n_vertices = triangulation.n_vertices();
+      std::vector<bool>  in_band(n_vertices, false);
+      for (const auto &cell : triangulation.active_cell_iterators())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary() &&
+              essential_ids.count(cell->face(f)->boundary_id()))
+            for (const unsigned int v : cell->face(f)->vertex_indices())
+              in_band[cell->face(f)->vertex_index(v)] = true;
+      zones.assign(triangulation.n_active_cells(), Zone::meshfree);
+      for (unsigned int layer = 0; layer < settings.n_fe_layers; ++layer)
+        {
+          for (const auto &cell : triangulation.active_cell_iterators())
+            for (const unsigned int v : cell->vertex_indices())
+              if (in_band[cell->vertex_index(v)])
+                {
+                  zones[cell->active_cell_index()] = Zone::fe;
+                  break;
+                }
+          for (const auto &cell : triangulation.active_cell_iterators())
+            if (zones[cell->active_cell_index()] == Zone::fe)
+              for (const unsigned int v : cell->vertex_indices())
+                in_band[cell->vertex_index(v)] = true;
+        }
+      // Now in_band marks exactly the vertices of FE cells.
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (zones[cell->active_cell_index()] != Zone::fe)
+          for (const unsigned int v : cell->vertex_indices())
+            if (in_band[cell->vertex_index(v)])
+              {
+                zones[cell->active_cell_index()] = Zone::transition;
+                break;
+              }
+
+      // FE nodes: the DoFs of FE cells, numbered compactly in cell order.
+      dof_handler.distribute_dofs(fe);
+      compact_index.assign(dof_handler.n_dofs(), invalid);
+      std::vector<dealii::types::global_dof_index> local(fe.n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (zones[cell->active_cell_index()] == Zone::fe)
+          {
+            cell->get_dof_indices(local);
+            for (const auto dof : local)
+              if (compact_index[dof] == invalid)
+                compact_index[dof] = n_fe_nodes++;
+          }
+      support_points.resize(dof_handler.n_dofs());
+      dealii::DoFTools::map_dofs_to_support_points(mapping_q,
+                                                   dof_handler,
+                                                   support_points);
+      fe_node_positions.resize(n_fe_nodes);
+      for (dealii::types::global_dof_index i = 0; i < compact_index.size(); ++i)
+        if (compact_index[i] != invalid)
+          fe_node_positions[compact_index[i]] = support_points[i];
+
+      // Particles: every vertex that is not an FE node.
+      cloud = vertex_particles(triangulation, settings.dilation, 0, 1, in_band);
+      search =
+        std::make_unique<Meshfree::NeighbourSearch<dim>>(cloud, settings.shape);
+      evaluator = std::make_unique<Meshfree::ShapeFunctionEvaluator<dim>>(
+        cloud,
+        kernel,
+        typename Meshfree::ShapeFunctionEvaluator<dim>::AdditionalData(
+          settings.correction, settings.degree));
+    }
+
+
+
+    template <int dim>
+    std::string
+    HybridSpace<dim>::name() const
+    {
+      return "hybrid-q" + std::to_string(settings.degree) + "-" +
+             Meshfree::to_string(settings.correction) + "-" +
+             std::to_string(settings.degree);
+    }
+
+
+
+    template <int dim>
+    std::array<unsigned int, 3>
+    HybridSpace<dim>::zone_counts() const
+    {
+      std::array<unsigned int, 3> counts{{0, 0, 0}};
+      for (const Zone z : zones)
+        ++counts[static_cast<unsigned int>(z)];
+      return counts;
+    }
+
+
+
+    template <int dim>
+    dealii::BoundingBox<dim>
+    HybridSpace<dim>::cell_box(const cell_iterator &cell) const
+    {
+      auto box = cell->bounding_box();
+      box.extend(0.1 * cell->diameter());
+      return box;
+    }
+
+
+
+    template <int dim>
+    void
+    HybridSpace<dim>::kept_fe_dofs(
+      const cell_iterator                          &cell,
+      std::vector<dealii::types::global_dof_index> &compact,
+      std::vector<unsigned int>                    &local,
+      std::vector<dealii::types::global_dof_index> &kept_full) const
+    {
+      compact.clear();
+      local.clear();
+      kept_full.clear();
+      if (zone(cell) == Zone::meshfree)
+        return;
+      const typename dealii::DoFHandler<dim>::active_cell_iterator dof_cell(
+        &dof_handler.get_triangulation(),
+        cell->level(),
+        cell->index(),
+        &dof_handler);
+      std::vector<dealii::types::global_dof_index> full(fe.n_dofs_per_cell());
+      dof_cell->get_dof_indices(full);
+      for (unsigned int i = 0; i < full.size(); ++i)
+        if (compact_index[full[i]] != invalid)
+          {
+            compact.push_back(compact_index[full[i]]);
+            local.push_back(i);
+            kept_full.push_back(full[i]);
+          }
+    }
+
+
+
+    template <int dim>
+    void
+    HybridSpace<dim>::get_dof_indices(
+      const cell_iterator                          &cell,
+      std::vector<dealii::types::global_dof_index> &dofs) const
+    {
+      std::vector<unsigned int>                    local;
+      std::vector<dealii::types::global_dof_index> full;
+      kept_fe_dofs(cell, dofs, local, full);
+      if (zone(cell) == Zone::fe)
+        return;
+      for (const unsigned int j : search->particles_meeting(cell_box(cell)))
+        dofs.push_back(n_fe_nodes + j);
+    }
+
+
+
+    template <int dim>
+    void
+    HybridSpace<dim>::fill(const cell_iterator             &cell,
+                           const dealii::FEValuesBase<dim> &values,
+                           const bool                       with_normals,
+                           CellShapeData<dim>              &data) const
+    {
+      copy_geometry(values, with_normals, data);
+      const unsigned int                           nq = data.n_points();
+      std::vector<dealii::types::global_dof_index> fe_dofs;
+      std::vector<unsigned int>                    local;
+      std::vector<dealii::types::global_dof_index> full;
+      kept_fe_dofs(cell, fe_dofs, local, full);
+      const unsigned int nk = fe_dofs.size();
+
+      std::vector<unsigned int> ids;
+      if (zone(cell) != Zone::fe)
+        {
+          using Clock   = std::chrono::steady_clock;
+          const auto t0 = Clock::now();
+          ids           = search->particles_meeting(cell_box(cell));
+          const auto t1 = Clock::now();
+          // The FE part that the particles must complement (DESIGN §2).
+          Meshfree::ReproducedPart<dim> part;
+          if (nk > 0)
+            {
+              for (const auto dof : full)
+                part.node_positions.push_back(support_points[dof]);
+              part.values.resize(nq * nk);
+              part.gradients.resize(nq * nk);
+              for (unsigned int q = 0; q < nq; ++q)
+                for (unsigned int a = 0; a < nk; ++a)
+                  {
+                    part.values[q * nk + a] = values.shape_value(local[a], q);
+                    part.gradients[q * nk + a] = values.shape_grad(local[a], q);
+                  }
+            }
+          evaluator->set_context("cell " + cell->id().to_string() + ", " +
+                                 to_string(zone(cell)) + " zone");
+          evaluator->reinit(data.points,
+                            ids,
+                            cell->center(),
+                            -1,
+                            Meshfree::values | Meshfree::gradients,
+                            nk > 0 ? &part : nullptr);
+          search_seconds += std::chrono::duration<double>(t1 - t0).count();
+          shape_function_seconds +=
+            std::chrono::duration<double>(Clock::now() - t1).count();
+        }
+
+      const unsigned int n = nk + ids.size();
+      data.dofs            = fe_dofs;
+      for (const unsigned int j : ids)
+        data.dofs.push_back(n_fe_nodes + j);
+      data.values.assign(n * nq, 0.);
+      data.gradients.assign(n * nq, dealii::Tensor<1, dim>());
+      for (unsigned int q = 0; q < nq; ++q)
+        {
+          for (unsigned int a = 0; a < nk; ++a)
+            {
+              data.values[q * n + a]    = values.shape_value(local[a], q);
+              data.gradients[q * n + a] = values.shape_grad(local[a], q);
+            }
+          for (unsigned int k = 0; k < ids.size(); ++k)
+            {
+              data.values[q * n + nk + k]    = evaluator->value(q, k);
+              data.gradients[q * n + nk + k] = evaluator->gradient(q, k);
+            }
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    HybridSpace<dim>::reinit(const cell_iterator           &cell,
+                             const dealii::Quadrature<dim> &quadrature,
+                             CellShapeData<dim>            &data) const
+    {
+      const typename dealii::DoFHandler<dim>::active_cell_iterator dof_cell(
+        &dof_handler.get_triangulation(),
+        cell->level(),
+        cell->index(),
+        &dof_handler);
+      fill(cell, fe_values.reinit(dof_cell, quadrature), false, data);
+    }
+
+
+
+    template <int dim>
+    void
+    HybridSpace<dim>::reinit_face(const cell_iterator               &cell,
+                                  const unsigned int                 face,
+                                  const dealii::Quadrature<dim - 1> &quadrature,
+                                  CellShapeData<dim>                &data) const
+    {
+      const typename dealii::DoFHandler<dim>::active_cell_iterator dof_cell(
+        &dof_handler.get_triangulation(),
+        cell->level(),
+        cell->index(),
+        &dof_handler);
+      fill(cell, fe_values.reinit(dof_cell, face, quadrature), true, data);
+    }
+
+
+
+    template <int dim>
+    void
+    HybridSpace<dim>::make_dirichlet_constraints(
+      const std::set<dealii::types::boundary_id> &ids,
+      const dealii::Function<dim>                &g,
+      dealii::AffineConstraints<double>          &constraints) const
+    {
+      std::map<dealii::types::boundary_id, const dealii::Function<dim> *> map;
+      for (const auto id : ids)
+        {
+          AssertThrow(essential_ids.count(id),
+                      dealii::ExcMessage(
+                        "Dirichlet data on boundary id " +
+                        std::to_string(static_cast<unsigned int>(id)) +
+                        " lie outside the hybrid's FE band; list the id "
+                        "among the essential boundary ids."));
+          map[id] = &g;
+        }
+      std::map<dealii::types::global_dof_index, double> boundary_values;
+      dealii::VectorTools::interpolate_boundary_values(mapping_q,
+                                                       dof_handler,
+                                                       map,
+                                                       boundary_values);
+      for (const auto &[dof, value] : boundary_values)
+        {
+          const auto c = compact_index[dof];
+          Assert(c != invalid, dealii::ExcInternalError());
+          constraints.add_line(c);
+          constraints.set_inhomogeneity(c, value);
+        }
+    }
+
+
+
+    template class HybridSpace<1>;
+    template class HybridSpace<2>;
+    template class HybridSpace<3>;
+  } // namespace Spaces
+} // namespace meshblend

@@ -1,0 +1,78 @@
+#include <deal.II/base/exceptions.h>
+
+#include <meshblend/spaces/vertex_particles.h>
+
+#include <cmath>
+#include <random>
+
+namespace meshblend
+{
+  namespace Spaces
+  {
+    template <int dim>
+    Meshfree::ParticleCloud<dim>
+    vertex_particles(const dealii::Triangulation<dim> &mesh,
+                     const double                      dilation,
+                     const double                      perturbation,
+                     const unsigned int                seed,
+                     const std::vector<bool>          &skip)
+    {
+      Meshfree::ParticleCloud<dim> cloud;
+      // Nodal spacing per vertex: the largest cell size around it, so that
+      // every cell the vertex touches lies well inside its support.
+      const auto         &vertices = mesh.get_vertices();
+      std::vector<double> spacing(vertices.size(), 0.);
+      std::vector<double> volume(vertices.size(), 0.);
+      std::vector<bool>   on_boundary(vertices.size(), false);
+      for (const auto &cell : mesh.active_cell_iterators())
+        {
+          const double h = cell->diameter() / std::sqrt(double(dim));
+          for (const unsigned int v : cell->vertex_indices())
+            {
+              spacing[cell->vertex_index(v)] =
+                std::max(spacing[cell->vertex_index(v)], h);
+              volume[cell->vertex_index(v)] +=
+                cell->measure() / cell->n_vertices();
+            }
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary())
+              for (const unsigned int v : cell->face(f)->vertex_indices())
+                on_boundary[cell->face(f)->vertex_index(v)] = true;
+        }
+      std::mt19937                           generator(seed);
+      std::uniform_real_distribution<double> shift(-1, 1);
+      for (unsigned int v = 0; v < vertices.size(); ++v)
+        if (spacing[v] > 0 && (skip.empty() || !skip[v]))
+          {
+            dealii::Point<dim> x = vertices[v];
+            // Boundary particles stay put, so that the domain stays covered.
+            if (perturbation > 0 && !on_boundary[v])
+              for (unsigned int k = 0; k < dim; ++k)
+                x[k] += perturbation * spacing[v] * shift(generator);
+            cloud.add(x, dilation * spacing[v], volume[v]);
+          }
+      return cloud;
+    }
+
+
+
+    template Meshfree::ParticleCloud<1>
+    vertex_particles(const dealii::Triangulation<1> &,
+                     double,
+                     double,
+                     unsigned int,
+                     const std::vector<bool> &);
+    template Meshfree::ParticleCloud<2>
+    vertex_particles(const dealii::Triangulation<2> &,
+                     double,
+                     double,
+                     unsigned int,
+                     const std::vector<bool> &);
+    template Meshfree::ParticleCloud<3>
+    vertex_particles(const dealii::Triangulation<3> &,
+                     double,
+                     double,
+                     unsigned int,
+                     const std::vector<bool> &);
+  } // namespace Spaces
+} // namespace meshblend

@@ -1,0 +1,154 @@
+#include <deal.II/base/quadrature.h>
+
+#include <deal.II/grid/grid_generator.h>
+
+#include <meshblend/meshfree/polynomial_basis.h>
+#include <meshblend/spaces/hybrid_space.h>
+
+#include "test_helpers.h"
+
+using namespace meshblend;
+using namespace meshblend::Spaces;
+
+namespace
+{
+  /// The unit square or cube in 8 (2D) or 6 (3D) cells per direction, every
+  /// boundary essential: an FE ring, a transition ring, a meshfree core.
+  template <int dim>
+  void
+  make_mesh(dealii::Triangulation<dim> &tria)
+  {
+    dealii::GridGenerator::subdivided_hyper_cube(tria, dim == 2 ? 8 : 6);
+  }
+
+  template <int dim>
+  dealii::Quadrature<dim>
+  random_rule(std::mt19937 &g, const unsigned int n)
+  {
+    std::vector<dealii::Point<dim>> points;
+    for (unsigned int q = 0; q < n; ++q)
+      points.push_back(test_support::random_point<dim>(g, 0.01, 0.99));
+    return dealii::Quadrature<dim>(points, std::vector<double>(n, 1.0 / n));
+  }
+} // namespace
+
+template <typename T>
+class HybridSpaceTest : public ::testing::Test
+{};
+using HybridDimensions = ::testing::Types<std::integral_constant<int, 2>,
+                                          std::integral_constant<int, 3>>;
+TYPED_TEST_SUITE(HybridSpaceTest, HybridDimensions);
+
+// FE part plus particles reproduce every polynomial of degree <= p, with
+// gradients, at random points of FE, transition and meshfree cells.
+TYPED_TEST(HybridSpaceTest, ReproducesPolynomialsInEveryZone)
+{
+  constexpr int dim = TypeParam::value;
+  std::mt19937  g(17);
+  for (const unsigned int degree : {1u, 2u})
+    {
+      if (dim == 3 && degree == 2)
+        continue; // 6^3 cells leave no meshfree core at dilation 3.5
+      dealii::Triangulation<dim> tria;
+      make_mesh(tria);
+      HybridSettings settings;
+      settings.degree = degree;
+      const HybridSpace<dim> space(tria, {0}, settings);
+      const auto             counts = space.zone_counts();
+      ASSERT_GT(counts[0], 0u);
+      ASSERT_GT(counts[1], 0u);
+      ASSERT_GT(counts[2], 0u);
+      const Meshfree::PolynomialBasis<dim> basis(degree);
+      std::array<double, 3>                worst{{0, 0, 0}};
+      CellShapeData<dim>                   data;
+      for (const auto &cell : tria.active_cell_iterators())
+        {
+          const auto rule = random_rule<dim>(g, 3);
+          space.reinit(cell, rule, data);
+          for (unsigned int q = 0; q < data.n_points(); ++q)
+            for (unsigned int t = 0; t < basis.size(); ++t)
+              {
+                const auto            &a = basis.exponents(t);
+                double                 v = 0;
+                dealii::Tensor<1, dim> grad;
+                for (unsigned int i = 0; i < data.n_dofs(); ++i)
+                  {
+                    const double p = Meshfree::PolynomialBasis<dim>::monomial(
+                      space.dof_position(data.dofs[i]), a);
+                    v += data.value(i, q) * p;
+                    grad += data.gradient(i, q) * p;
+                  }
+                dealii::Tensor<1, dim>
+                  exact_grad[Meshfree::PolynomialBasis<dim>::max_size];
+                basis.gradients(data.points[q], exact_grad);
+                const double e =
+                  std::max(std::abs(v -
+                                    Meshfree::PolynomialBasis<dim>::monomial(
+                                      data.points[q], a)),
+                           (grad - exact_grad[t]).norm() * cell->diameter());
+                auto &w = worst[static_cast<unsigned int>(space.zone(cell))];
+                w       = std::max(w, e);
+              }
+        }
+      for (unsigned int z = 0; z < 3; ++z)
+        EXPECT_LT(worst[z], 1e-12)
+          << "degree " << degree << ", zone " << to_string(Zone(z));
+    }
+}
+
+// u_h with random coefficients is continuous across faces between zones.
+TYPED_TEST(HybridSpaceTest, ContinuousAcrossZoneInterfaces)
+{
+  constexpr int              dim = TypeParam::value;
+  std::mt19937               g(23);
+  dealii::Triangulation<dim> tria;
+  make_mesh(tria);
+  HybridSettings                         settings;
+  const HybridSpace<dim>                 space(tria, {0}, settings);
+  std::uniform_real_distribution<double> coefficient(-1, 1);
+  std::vector<double>                    u(space.n_dofs());
+  for (auto &c : u)
+    c = coefficient(g);
+  const dealii::QGauss<dim - 1> face_rule(3);
+  CellShapeData<dim>            a, b;
+  double                        worst        = 0;
+  unsigned int                  n_interfaces = 0;
+  for (const auto &cell : tria.active_cell_iterators())
+    for (const unsigned int f : cell->face_indices())
+      {
+        if (cell->at_boundary(f))
+          continue;
+        const auto neighbour = cell->neighbor(f);
+        if (space.zone(cell) == space.zone(neighbour) ||
+            space.zone(cell) > space.zone(neighbour))
+          continue;
+        ++n_interfaces;
+        space.reinit_face(cell, f, face_rule, a);
+        std::vector<dealii::Point<dim>> unit;
+        for (const auto &x : a.points)
+          unit.push_back(
+            space.mapping().transform_real_to_unit_cell(neighbour, x));
+        space.reinit(neighbour, dealii::Quadrature<dim>(unit), b);
+        for (unsigned int q = 0; q < a.n_points(); ++q)
+          {
+            double ua = 0, ub = 0;
+            for (unsigned int i = 0; i < a.n_dofs(); ++i)
+              ua += u[a.dofs[i]] * a.value(i, q);
+            for (unsigned int i = 0; i < b.n_dofs(); ++i)
+              ub += u[b.dofs[i]] * b.value(i, q);
+            worst = std::max(worst, std::abs(ua - ub));
+          }
+      }
+  EXPECT_GT(n_interfaces, 0u);
+  EXPECT_LT(worst, 1e-12);
+}
+
+TEST(HybridSpace, RefusesMissingEssentialBoundary)
+{
+  dealii::Triangulation<2> tria;
+  make_mesh(tria);
+  EXPECT_THROW(HybridSpace<2>(tria, {}, HybridSettings()),
+               dealii::ExceptionBase);
+  EXPECT_THROW(HybridSpace<2>(tria, {7}, HybridSettings()),
+               dealii::ExceptionBase);
+}
