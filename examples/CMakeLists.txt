@@ -55,6 +55,7 @@ set(_diffusion_cases
   "hybrid_q1_cube|--case cube --method hybrid --degree 1 --initial-refinement 2 --levels 2 --min-l2-rate 1.8 --min-h1-rate 0.8"
   "hybrid_boundary_exact|--case square-linear --method hybrid --degree 1 --initial-refinement 1 --levels 2 --max-boundary-error 1e-13"
   "compare_plate|--case plate --compare fem,efg-nitsche,hybrid --levels 4 --min-l2-rate 1.8 --min-h1-rate 0.8"
+  "hybrid_seed_1d_neumann_in_meshfree_zone|--case seed-1d --method hybrid --degree 1 --initial-refinement 1 --levels 5 --min-l2-rate 1.8 --min-h1-rate 0.8 --max-l2 1e-6"
   "efg_seed_1d_degree1|--case seed-1d --method efg-nitsche --degree 1 --levels 5 --min-l2-rate 1.8 --max-l2 1e-6"
   "efg_seed_1d_degree2|--case seed-1d --method efg-nitsche --degree 2 --levels 5 --min-l2-rate 1.8 --max-l2 1e-6"
   )
