@@ -56,6 +56,9 @@ set(_diffusion_cases
   "hybrid_boundary_exact|--case square-linear --method hybrid --degree 1 --initial-refinement 1 --levels 2 --max-boundary-error 1e-13"
   "compare_plate|--case plate --compare fem,efg-nitsche,hybrid --levels 4 --min-l2-rate 1.8 --min-h1-rate 0.8"
   "hybrid_seed_1d_neumann_in_meshfree_zone|--case seed-1d --method hybrid --degree 1 --initial-refinement 1 --levels 5 --min-l2-rate 1.8 --min-h1-rate 0.8 --max-l2 1e-6"
+  "hybrid_patch_test_vci_square|--case square-linear --method hybrid --degree 1 --vci on --initial-refinement 1 --levels 2 --max-l2 1e-10 --max-boundary-error 1e-13"
+  "hybrid_patch_test_vci_plate|--case plate-linear --method hybrid --degree 1 --vci on --levels 2 --max-l2 1e-10"
+  "hybrid_q1_square_vci|--case square --method hybrid --degree 1 --vci on --initial-refinement 1 --levels 4 --min-l2-rate 1.8 --min-h1-rate 0.8"
   "efg_seed_1d_degree1|--case seed-1d --method efg-nitsche --degree 1 --levels 5 --min-l2-rate 1.8 --max-l2 1e-6"
   "efg_seed_1d_degree2|--case seed-1d --method efg-nitsche --degree 2 --levels 5 --min-l2-rate 1.8 --max-l2 1e-6"
   )
@@ -107,7 +110,12 @@ add_test(NAME bad-input.diffusion.hybrid_dilation_too_small
   COMMAND ${_expect_failure} "cannot be inverted .* transition zone"
     $<TARGET_FILE:diffusion_convergence> --case square --method hybrid
     --dilation 1.8 --initial-refinement 1 --levels 1 ${_meshes_arg})
+add_test(NAME bad-input.diffusion.vci_with_nitsche
+  COMMAND ${_expect_failure} "VCI is implemented for Dirichlet data imposed as constraints"
+    $<TARGET_FILE:diffusion_convergence> --case square --method efg-nitsche
+    --vci on --levels 1 ${_meshes_arg})
 set_tests_properties(bad-input.diffusion.missing_mesh bad-input.diffusion.unwritable_output
+  bad-input.diffusion.vci_with_nitsche
   bad-input.diffusion.hybrid_dilation_too_small
   bad-input.diffusion.unknown_method bad-input.diffusion.dilation_too_small
   bad-input.diffusion.truncated_mesh bad-input.diffusion.unknown_boundary_id

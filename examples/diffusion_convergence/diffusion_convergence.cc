@@ -61,6 +61,7 @@ namespace
     unsigned int particle_refinement = 0;
     unsigned int max_iterations      = 5000;
     unsigned int fe_layers           = 1;
+    bool         vci                 = false;
     unsigned int initial_refinement  = 0; // refinements before level 0
     double       nitsche             = 0; // 0: the documented default
     double       penalty             = 0;
@@ -120,6 +121,14 @@ namespace
         c.dirichlet          = {1, 2};
         c.neumann_ids        = {3};
         c.kappa_per_material = {{1, 1.0}, {2, 4.0}};
+      }
+    else if (o.case_name == "plate-linear")
+      {
+        // A linear solution on the unstructured plate: the patch test.
+        mesh_path   = o.mesh_dir + "/plate_with_hole.msh";
+        c.exact     = "1 + 2*x - 3*y";
+        c.source    = "0";
+        c.dirichlet = {1, 5};
       }
     else if (o.case_name == "square-linear")
       {
@@ -196,6 +205,7 @@ namespace
     Physics::DiffusionSettings settings;
     settings.solver.type           = o.solver;
     settings.solver.max_iterations = o.max_iterations;
+    settings.vci                   = o.vci;
     if (o.nitsche > 0)
       settings.nitsche = o.nitsche;
     if (o.penalty > 0)
@@ -229,7 +239,7 @@ namespace
         triangulation.clear();
         triangulation.copy_triangulation(coarse);
         if constexpr (dim > 1)
-          if (o.case_name == "plate")
+          if (o.case_name == "plate" || o.case_name == "plate-linear")
             IO::attach_spherical_boundary(triangulation,
                                           5,
                                           dealii::Point<dim>());
@@ -475,6 +485,8 @@ main(int argc, char **argv)
             o.particle_refinement = std::stoi(value);
           else if (arg == "--initial-refinement")
             o.initial_refinement = std::stoi(value);
+          else if (arg == "--vci")
+            o.vci = (value == "on" || value == "true" || value == "1");
           else if (arg == "--fe-layers")
             o.fe_layers = std::stoi(value);
           else if (arg == "--max-iterations")

@@ -92,6 +92,12 @@ namespace meshblend
       AssertThrow(data.dirichlet_ids.empty() || data.dirichlet,
                   dealii::ExcMessage("Dirichlet boundary ids are given but "
                                      "no Dirichlet data."));
+      AssertThrow(!settings.vci ||
+                    settings.method == DirichletMethod::constraints,
+                  dealii::ExcMessage(
+                    "VCI is implemented for Dirichlet data imposed as "
+                    "constraints (FEM, hybrid), not with penalty, Nitsche "
+                    "or multipliers."));
       AssertThrow(settings.method != DirichletMethod::constraints ||
                     data.dirichlet_ids.empty() || space.has_boundary_dofs(),
                   dealii::ExcMessage(
@@ -234,8 +240,12 @@ namespace meshblend
                 data.source ? data.source->value(x) * cd.JxW[q] : 0;
               for (unsigned int i = 0; i < n; ++i)
                 {
-                  const double phi_i  = cd.value(i, q);
-                  const auto  &grad_i = cd.gradient(i, q);
+                  const double phi_i = cd.value(i, q);
+                  // The (possibly VCI-corrected) test gradient.
+                  const dealii::Tensor<1, dim> grad_i =
+                    vci_correction.empty()
+                      ? cd.gradient(i, q)
+                      : cd.gradient(i, q) + phi_i * vci_correction[cd.dofs[i]];
                   for (unsigned int j = 0; j < n; ++j)
                     A(i, j) += k * (grad_i * cd.gradient(j, q)) +
                                c * phi_i * cd.value(j, q);
@@ -335,6 +345,43 @@ namespace meshblend
 
     template <int dim>
     void
+    DiffusionProblem<dim>::compute_vci_corrections()
+    {
+      const unsigned int                  n = space.n_dofs();
+      const dealii::QGauss<dim>           quadrature(n_q_cell);
+      const dealii::QGauss<dim - 1>       face_quadrature(n_q_cell);
+      std::vector<double>                 integral(n, 0.);
+      std::vector<dealii::Tensor<1, dim>> defect(n); // boundary - domain
+      Spaces::CellShapeData<dim>          cd;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        {
+          space.reinit(cell, quadrature, cd);
+          for (unsigned int q = 0; q < cd.n_points(); ++q)
+            for (unsigned int i = 0; i < cd.n_dofs(); ++i)
+              {
+                integral[cd.dofs[i]] += cd.value(i, q) * cd.JxW[q];
+                defect[cd.dofs[i]] -= cd.gradient(i, q) * cd.JxW[q];
+              }
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary())
+              {
+                space.reinit_face(cell, f, face_quadrature, cd);
+                for (unsigned int q = 0; q < cd.n_points(); ++q)
+                  for (unsigned int i = 0; i < cd.n_dofs(); ++i)
+                    defect[cd.dofs[i]] +=
+                      cd.value(i, q) * cd.normals[q] * cd.JxW[q];
+              }
+        }
+      vci_correction.assign(n, dealii::Tensor<1, dim>());
+      for (unsigned int i = 0; i < n; ++i)
+        if (std::abs(integral[i]) > 0)
+          vci_correction[i] = defect[i] / integral[i];
+    }
+
+
+
+    template <int dim>
+    void
     DiffusionProblem<dim>::solve()
     {
       dealii::TrilinosWrappers::MPI::Vector x(system_rhs);
@@ -343,6 +390,11 @@ namespace meshblend
       auto solver = settings.solver;
       if (settings.method == DirichletMethod::lagrange && solver.type == "auto")
         solver.type = "direct";
+      // VCI makes the system non-symmetric: GMRES where CG would be chosen.
+      if (settings.vci && (solver.type == "cg-amg" ||
+                           (solver.type == "auto" &&
+                            system_matrix.m() > solver.max_direct_size)))
+        solver.type = "gmres-amg";
       results.solver =
         LinearAlgebra::solve(system_matrix, x, system_rhs, solver);
       for (dealii::types::global_dof_index i = 0; i < solution_vector.size();
@@ -426,6 +478,11 @@ namespace meshblend
         dealii::TimerOutput::Scope t(timer, "setup");
         setup_system();
       }
+      if (settings.vci)
+        {
+          dealii::TimerOutput::Scope t(timer, "vci");
+          compute_vci_corrections();
+        }
       {
         dealii::TimerOutput::Scope t(timer, "assembly");
         assemble_system();

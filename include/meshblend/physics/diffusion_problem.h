@@ -76,6 +76,16 @@ namespace meshblend
       /// space, which for meshfree supports several cells wide is larger
       /// than for FE. 100 is safe for dilations up to 3.5.
       double nitsche = 100;
+      /**
+       * Variationally consistent integration (Chen, Hillman & Ruter 2013):
+       * test gradients grad psi_I + xi_I psi_I with a constant xi_I per DoF
+       * chosen so that the discrete divergence identity
+       * int grad~psi_I = int_boundary psi_I n holds under the Gauss rule,
+       * which makes the linear patch test exact on any background cells.
+       * Petrov-Galerkin (the matrix is not symmetric): solved directly or
+       * with GMRES. Only with Dirichlet data imposed as constraints.
+       */
+      bool vci = false;
       /// Gauss points per direction on cells; 0: the space's default.
       unsigned int                  quadrature_points = 0;
       LinearAlgebra::SolverSettings solver;
@@ -92,9 +102,10 @@ namespace meshblend
       double                          h  = 0; ///< largest cell diameter
       double                          l2 = 0, h1 = 0, energy = 0;
       double boundary_max = 0; ///< max |u_h - g| on Gamma_D
-      LinearAlgebra::SolverReport   solver;
-      double                        max_condition_number = 0;
-      std::map<std::string, double> seconds; ///< wall time per phase and "total"
+      LinearAlgebra::SolverReport solver;
+      double                      max_condition_number = 0;
+      std::map<std::string, double>
+        seconds; ///< wall time per phase and "total"
     };
 
     /**
@@ -130,6 +141,9 @@ namespace meshblend
       solve();
       void
       compute_errors();
+      /// The VCI corrections xi_I of every DoF of the space.
+      void
+      compute_vci_corrections();
 
       double
       kappa(const dealii::Point<dim> &x, dealii::types::material_id m) const;
@@ -148,6 +162,7 @@ namespace meshblend
       dealii::TrilinosWrappers::SparseMatrix system_matrix;
       dealii::TrilinosWrappers::MPI::Vector  system_rhs;
       dealii::Vector<double>                 solution_vector;
+      std::vector<dealii::Tensor<1, dim>>    vci_correction;
       DiffusionResults                       results;
     };
   } // namespace Physics
