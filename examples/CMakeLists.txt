@@ -40,6 +40,7 @@ set(_diffusion_cases
   "fem_kappa_jump_exact|--case jump-1d --method fem --degree 1 --levels 3 --max-l2 1e-12"
   "efg_nitsche_1_plate|--case plate --method efg-nitsche --degree 1 --levels 4 --expect-l2 2 --expect-h1 1 --min-boundary-error 1e-6 --output ${CMAKE_CURRENT_BINARY_DIR}/diffusion_output"
   "efg_nitsche_2_square|--case square --method efg-nitsche --degree 2 --levels 5 --expect-l2 3 --expect-h1 2 --min-boundary-error 1e-8"
+  "efg_nitsche_2_plate|--case plate --method efg-nitsche --degree 2 --levels 4 --min-l2-rate 2.8 --min-h1-rate 1.8"
   "efg_nitsche_1_square|--case square --method efg-nitsche --degree 1 --levels 6 --expect-h1 1 --min-l2-rate 1.8 --min-boundary-error 1e-8"
   "efg_penalty_1_square|--case square --method efg-penalty --degree 1 --levels 4 --min-l2-rate 1.8 --min-h1-rate 0.8 --min-boundary-error 1e-6"
   "efg_nitsche_1_cube|--case cube --method efg-nitsche --degree 1 --levels 4 --min-l2-rate 1.8 --min-h1-rate 0.8 --min-boundary-error 1e-6"
