@@ -135,23 +135,12 @@ namespace meshblend
 
 
     template <int dim>
-    dealii::BoundingBox<dim>
-    EFGSpace<dim>::cell_box(const cell_iterator &cell) const
-    {
-      auto box = cell->bounding_box();
-      box.extend(0.1 * cell->diameter());
-      return box;
-    }
-
-
-
-    template <int dim>
     void
     EFGSpace<dim>::get_dof_indices(
       const cell_iterator                          &cell,
       std::vector<dealii::types::global_dof_index> &dofs) const
     {
-      const auto ids = search->particles_meeting(cell_box(cell));
+      const auto ids = search->particles_meeting(particle_query_box<dim>(cell));
       dofs.assign(ids.begin(), ids.end());
     }
 
@@ -165,7 +154,7 @@ namespace meshblend
     {
       using Clock    = std::chrono::steady_clock;
       const auto t0  = Clock::now();
-      const auto ids = search->particles_meeting(cell_box(cell));
+      const auto ids = search->particles_meeting(particle_query_box<dim>(cell));
       const auto t1  = Clock::now();
       evaluator->set_context("cell " + cell->id().to_string());
       evaluator->reinit(points,

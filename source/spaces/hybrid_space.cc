@@ -160,6 +160,18 @@ namespace meshblend
 
 
     template <int dim>
+    typename dealii::DoFHandler<dim>::active_cell_iterator
+    HybridSpace<dim>::to_dof_cell(const cell_iterator &cell) const
+    {
+      return {&dof_handler.get_triangulation(),
+              cell->level(),
+              cell->index(),
+              &dof_handler};
+    }
+
+
+
+    template <int dim>
     std::array<unsigned int, 3>
     HybridSpace<dim>::zone_counts() const
     {
@@ -167,17 +179,6 @@ namespace meshblend
       for (const Zone z : zones)
         ++counts[static_cast<unsigned int>(z)];
       return counts;
-    }
-
-
-
-    template <int dim>
-    dealii::BoundingBox<dim>
-    HybridSpace<dim>::cell_box(const cell_iterator &cell) const
-    {
-      auto box = cell->bounding_box();
-      box.extend(0.1 * cell->diameter());
-      return box;
     }
 
 
@@ -195,11 +196,7 @@ namespace meshblend
       kept_full.clear();
       if (zone(cell) == Zone::meshfree)
         return;
-      const typename dealii::DoFHandler<dim>::active_cell_iterator dof_cell(
-        &dof_handler.get_triangulation(),
-        cell->level(),
-        cell->index(),
-        &dof_handler);
+      const auto                                   dof_cell = to_dof_cell(cell);
       std::vector<dealii::types::global_dof_index> full(fe.n_dofs_per_cell());
       dof_cell->get_dof_indices(full);
       for (unsigned int i = 0; i < full.size(); ++i)
@@ -224,7 +221,8 @@ namespace meshblend
       kept_fe_dofs(cell, dofs, local, full);
       if (zone(cell) == Zone::fe)
         return;
-      for (const unsigned int j : search->particles_meeting(cell_box(cell)))
+      for (const unsigned int j :
+           search->particles_meeting(particle_query_box<dim>(cell)))
         dofs.push_back(n_fe_nodes + j);
     }
 
@@ -250,7 +248,7 @@ namespace meshblend
         {
           using Clock   = std::chrono::steady_clock;
           const auto t0 = Clock::now();
-          ids           = search->particles_meeting(cell_box(cell));
+          ids = search->particles_meeting(particle_query_box<dim>(cell));
           const auto t1 = Clock::now();
           // The FE part that the particles must complement (DESIGN §2).
           Meshfree::ReproducedPart<dim> part;
@@ -309,11 +307,7 @@ namespace meshblend
                              const dealii::Quadrature<dim> &quadrature,
                              CellShapeData<dim>            &data) const
     {
-      const typename dealii::DoFHandler<dim>::active_cell_iterator dof_cell(
-        &dof_handler.get_triangulation(),
-        cell->level(),
-        cell->index(),
-        &dof_handler);
+      const auto dof_cell = to_dof_cell(cell);
       fill(cell, fe_values.reinit(dof_cell, quadrature), false, data);
     }
 
@@ -326,11 +320,7 @@ namespace meshblend
                                   const dealii::Quadrature<dim - 1> &quadrature,
                                   CellShapeData<dim>                &data) const
     {
-      const typename dealii::DoFHandler<dim>::active_cell_iterator dof_cell(
-        &dof_handler.get_triangulation(),
-        cell->level(),
-        cell->index(),
-        &dof_handler);
+      const auto dof_cell = to_dof_cell(cell);
       fill(cell, fe_values.reinit(dof_cell, face, quadrature), true, data);
     }
 

@@ -141,11 +141,6 @@ namespace meshblend
       void
       add_file_particles(const dealii::Triangulation<dim> &mesh);
 
-      /// The box whose meeting supports live on @p cell: the vertices' box
-      /// widened by a tenth of the diameter, which covers the mapped
-      /// quadrature points of curved boundary cells too.
-      dealii::BoundingBox<dim>
-      cell_box(const cell_iterator &cell) const;
 
       /// Copies the evaluator's result for @p cell into @p data.
       void

@@ -156,6 +156,9 @@ namespace meshblend
       }
 
     private:
+      /// The DoFHandler's view of a triangulation cell.
+      typename dealii::DoFHandler<dim>::active_cell_iterator
+      to_dof_cell(const cell_iterator &cell) const;
       /// FE part and particle part of @p cell at the points of @p fe_values.
       void
       fill(const cell_iterator             &cell,
@@ -170,8 +173,6 @@ namespace meshblend
                    std::vector<dealii::types::global_dof_index> &compact,
                    std::vector<unsigned int>                    &local,
                    std::vector<dealii::types::global_dof_index> &full) const;
-      dealii::BoundingBox<dim>
-      cell_box(const cell_iterator &cell) const;
 
       HybridSettings                       settings;
       std::set<dealii::types::boundary_id> essential_ids;

@@ -3,6 +3,8 @@
 
 #include <deal.II/base/config.h>
 
+#include <deal.II/base/bounding_box.h>
+
 #include <deal.II/grid/tria.h>
 
 #include <meshblend/meshfree/particle_cloud.h>
@@ -29,6 +31,22 @@ namespace meshblend
                      double                            perturbation = 0,
                      unsigned int                      seed         = 1,
                      const std::vector<bool>          &skip         = {});
+
+    /**
+     * The box whose meeting particle supports live on @p cell: the
+     * vertices' box widened by a tenth of the diameter, which also covers
+     * the mapped quadrature points of curved boundary cells. Sparsity and
+     * shape data use the same box, so they agree on each cell's particles.
+     */
+    template <int dim>
+    dealii::BoundingBox<dim>
+    particle_query_box(
+      const typename dealii::Triangulation<dim>::active_cell_iterator &cell)
+    {
+      auto box = cell->bounding_box();
+      box.extend(0.1 * cell->diameter());
+      return box;
+    }
   } // namespace Spaces
 } // namespace meshblend
 
