@@ -24,8 +24,11 @@ find_program(GMSH_EXECUTABLE gmsh REQUIRED)
 find_program(GNUPLOT_EXECUTABLE gnuplot)
 
 set(MESHBLEND_SOURCES
+  source/app/scene.cc
+  source/app/scene_runner.cc
   source/io/atomic_file.cc
   source/io/mesh_reader.cc
+  source/io/progress.cc
   source/linear_algebra/linear_solver.cc
   source/meshfree/exceptions.cc
   source/meshfree/kernel.cc
@@ -37,6 +40,7 @@ set(MESHBLEND_SOURCES
   source/physics/collocation_1d.cc
   source/physics/diffusion_problem.cc
   source/postprocess/convergence_rate.cc
+  source/postprocess/particle_output.cc
   source/postprocess/solution_output.cc
   source/spaces/approximation_space.cc
   source/spaces/efg_space.cc
@@ -49,8 +53,21 @@ add_library(meshblend ${MESHBLEND_SOURCES})
 target_include_directories(meshblend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(meshblend Eigen3::Eigen)
 deal_ii_setup_target(meshblend)
+# Where scenes find the gmsh meshes generated from meshes/*.geo, and the
+# gnuplot that draws error_vs_runtime.png.
+set(MESHBLEND_MESH_DIR ${CMAKE_BINARY_DIR}/meshes)
+set_source_files_properties(source/app/scene_runner.cc PROPERTIES
+  COMPILE_DEFINITIONS
+  "MESHBLEND_DEFAULT_MESH_DIR=\"${MESHBLEND_MESH_DIR}\";MESHBLEND_GNUPLOT=\"${GNUPLOT_EXECUTABLE}\"")
+
+# The program users run: meshblend [SCENE.prm] (build/meshblend).
+add_executable(meshblend_program source/programs/meshblend.cc)
+set_target_properties(meshblend_program PROPERTIES OUTPUT_NAME meshblend)
+target_link_libraries(meshblend_program meshblend)
+deal_ii_setup_target(meshblend_program)
 
 enable_testing()
 add_subdirectory(meshes)
 add_subdirectory(examples)
 add_subdirectory(tests)
+add_dependencies(meshblend_program meshes)

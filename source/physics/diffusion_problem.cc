@@ -5,6 +5,7 @@
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
 
+#include <meshblend/io/progress.h>
 #include <meshblend/physics/diffusion_problem.h>
 
 #include <cmath>
@@ -224,9 +225,11 @@ namespace meshblend
       dealii::FullMatrix<double>    A;
       dealii::Vector<double>        b;
       auto                          next_multiplier = space.n_dofs();
+      IO::Progress progress("  assembly", triangulation.n_active_cells());
 
       for (const auto &cell : triangulation.active_cell_iterators())
         {
+          progress.update(cell->active_cell_index() + 1);
           space.reinit(cell, quadrature, cd);
           const unsigned int n = cd.n_dofs();
           A.reinit(n, n);

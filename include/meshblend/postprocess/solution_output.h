@@ -12,6 +12,8 @@
 #include <meshblend/spaces/approximation_space.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace meshblend
 {
@@ -22,8 +24,9 @@ namespace meshblend
      * the support points of FE_DGQ(max(1, degree)) on every background cell
      * (through the space's own shape data, so FE, EFG and the hybrid are
      * written alike), with the error u_h - u where @p exact is given and the
-     * material id per cell, and patches subdivided @p subdivisions times
-     * along the space's mapping. The file is written atomically.
+     * material id per cell, any further per-cell fields (e.g. the zone of
+     * the hybrid), and patches subdivided @p subdivisions times along the
+     * space's mapping. The file is written atomically.
      */
     template <int dim>
     void
@@ -32,7 +35,29 @@ namespace meshblend
               const dealii::Vector<double>          &coefficients,
               const dealii::Function<dim>           *exact,
               const std::string                     &filename,
-              unsigned int                           subdivisions = 2);
+              unsigned int                           subdivisions = 2,
+              const std::vector<std::pair<std::string, dealii::Vector<float>>>
+                &cell_fields = {});
+
+    /// u_h and its gradient at one point.
+    template <int dim>
+    struct PointValue
+    {
+      dealii::Point<dim>     point;
+      double                 value = 0;
+      dealii::Tensor<1, dim> gradient;
+    };
+
+    /**
+     * u_h and grad u_h of any space at @p points (probes). A point outside
+     * the mesh is an error that names it.
+     */
+    template <int dim>
+    std::vector<PointValue<dim>>
+    evaluate_at_points(const dealii::Triangulation<dim>      &triangulation,
+                       const Spaces::ApproximationSpace<dim> &space,
+                       const dealii::Vector<double>          &coefficients,
+                       const std::vector<dealii::Point<dim>> &points);
   } // namespace Postprocess
 } // namespace meshblend
 

@@ -1,0 +1,696 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/patterns.h>
+#include <deal.II/base/utilities.h>
+
+#include <meshblend/app/scene.h>
+#include <meshblend/meshfree/kernel.h>
+
+#include <climits>
+#include <fstream>
+#include <sstream>
+
+namespace meshblend
+{
+  namespace App
+  {
+    namespace
+    {
+      const std::vector<std::string> base_methods{"fem",
+                                                  "efg-nitsche",
+                                                  "efg-penalty",
+                                                  "efg-lagrange",
+                                                  "hybrid",
+                                                  "hybrid-rkpm"};
+
+      /// Declares an entry whose documentation ends with its allowed values,
+      /// so that --print-parameters shows the range next to every entry.
+      void
+      declare(dealii::ParameterHandler            &prm,
+              const std::string                   &name,
+              const std::string                   &default_value,
+              const dealii::Patterns::PatternBase &pattern,
+              const std::string                   &documentation)
+      {
+        prm.declare_entry(name,
+                          default_value,
+                          pattern,
+                          documentation + " Allowed: " + pattern.description());
+      }
+
+      std::set<unsigned int>
+      id_set(const std::string &text)
+      {
+        std::set<unsigned int> ids;
+        for (const auto &item : dealii::Utilities::split_string_list(text))
+          ids.insert(dealii::Utilities::string_to_int(item));
+        return ids;
+      }
+
+      std::map<unsigned int, double>
+      id_map(const std::string &text)
+      {
+        std::map<unsigned int, double> values;
+        for (const auto &item : dealii::Utilities::split_string_list(text))
+          {
+            const auto kv = dealii::Utilities::split_string_list(item, ':');
+            values[dealii::Utilities::string_to_int(kv[0])] =
+              dealii::Utilities::string_to_double(kv[1]);
+          }
+        return values;
+      }
+    } // namespace
+
+
+
+    std::string
+    method_names()
+    {
+      std::string names;
+      for (const auto &m : base_methods)
+        {
+          for (const std::string suffix : {"", ":1", ":2"})
+            names += (names.empty() ? "" : "|") + m + suffix;
+          if (m == "fem")
+            names += "|fem:3";
+        }
+      return names;
+    }
+
+
+
+    void
+    Scene::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii::Patterns;
+      prm.enter_subsection("Problem");
+      declare(prm,
+              "Dimension",
+              "2",
+              Integer(1, 3),
+              "Space dimension of the mesh and the problem.");
+      declare(prm,
+              "Title",
+              "",
+              Anything(),
+              "A name for the scene, printed above its tables.");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Mesh");
+      declare(prm,
+              "Mesh file",
+              "",
+              Anything(),
+              "A gmsh .msh file (physical tags become boundary and material "
+              "ids). A relative name is looked up next to the scene, in the "
+              "current directory and in the build's generated meshes "
+              "(meshes/*.geo). Empty: the deal.II generator below.");
+      declare(prm,
+              "Generator",
+              "hyper_cube",
+              Selection("hyper_cube"),
+              "deal.II GridGenerator shape when no mesh file is given: the "
+              "cube [left, right]^dim with boundary ids 0..2dim-1 "
+              "(x = left, x = right, y = left, ...).");
+      declare(prm,
+              "Generator subdivisions",
+              "4",
+              Integer(1, 1000),
+              "Cells per direction of the generated mesh.");
+      declare(prm, "Generator left", "0", Double(), "Lower corner.");
+      declare(prm, "Generator right", "1", Double(), "Upper corner.");
+      declare(prm,
+              "Initial refinement",
+              "0",
+              Integer(0, 12),
+              "Global refinements before the first level.");
+      declare(prm,
+              "Refinements",
+              "1",
+              Integer(1, 12),
+              "Number of levels, each refined once more; with more than one, "
+              "a convergence table with rates is printed and written.");
+      declare(prm,
+              "Spherical boundary ids",
+              "",
+              List(Integer(0, 255)),
+              "Boundary ids of circular (spherical) boundary parts, which get "
+              "a SphericalManifold so that refinement follows the curve.");
+      declare(prm,
+              "Spherical boundary center",
+              "0, 0, 0",
+              List(Double(), 1, 3),
+              "Centre of those circles (the first dim numbers are used).");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Equation");
+      declare(prm,
+              "Constants",
+              "",
+              Map(Anything(), Double(), 0, UINT_MAX, ",", "="),
+              "Named constants for the expressions below, e.g. 'a=2, k=3'; "
+              "pi is always defined.");
+      declare(prm,
+              "Exact solution",
+              "",
+              Anything(),
+              "u(x, y, z) as a muparser expression; when given, L2, H1, energy "
+              "and Dirichlet-boundary errors are computed. Empty: none.");
+      declare(prm, "Right-hand side", "0", Anything(), "f(x, y, z).");
+      declare(prm,
+              "Diffusion coefficient",
+              "1",
+              Anything(),
+              "kappa(x, y, z); must be positive.");
+      declare(prm,
+              "Reaction coefficient",
+              "0",
+              Anything(),
+              "c(x, y, z); must not be negative.");
+      declare(
+        prm,
+        "Dirichlet data",
+        "",
+        Anything(),
+        "g(x, y, z) on the Dirichlet boundary. Empty: the exact solution.");
+      declare(prm,
+              "Neumann data",
+              "0",
+              Anything(),
+              "h(x, y, z) = kappa du/dn on the Neumann boundary.");
+      declare(prm,
+              "Dirichlet boundary ids",
+              "",
+              List(Integer(0, 255)),
+              "Boundary ids (gmsh physical tags) with u = g. The hybrid puts "
+              "its FE band along these; without any, it is pure meshfree.");
+      declare(prm,
+              "Neumann boundary ids",
+              "",
+              List(Integer(0, 255)),
+              "Boundary ids with kappa du/dn = h (others: natural, h = 0).");
+      declare(prm,
+              "Diffusion per material",
+              "",
+              Map(Integer(0, 255), Double(0)),
+              "Factors of kappa per material id (gmsh physical region), e.g. "
+              "'1:1, 2:1e4'; unlisted materials keep factor 1.");
+      declare(prm,
+              "Reaction per material",
+              "",
+              Map(Integer(0, 255), Double(0)),
+              "Factors of c per material id.");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Method");
+      declare(prm,
+              "Compare",
+              "hybrid",
+              List(Selection(method_names()), 1),
+              "Methods to run on the same mesh, each optionally with ':degree' "
+              "(else Degree below). fem: FE_Q; efg-*: pure element-free "
+              "Galerkin with Dirichlet data by Nitsche, penalty or Lagrange "
+              "multipliers; hybrid: FE band at the Dirichlet boundary and "
+              "MLS particles inside; hybrid-rkpm: the same with RKPM.");
+      declare(prm,
+              "Degree",
+              "1",
+              Integer(1, 3),
+              "FE_Q degree and degree of the particle basis (3: FEM only).");
+      declare(prm,
+              "Dilation",
+              "0",
+              Double(0),
+              "Support radius over local particle spacing. 0: the default "
+              "(2.5 for degree 1, 3.5 for degree 2).");
+      declare(prm,
+              "Kernel",
+              "cubic spline",
+              Selection(Meshfree::kernel_type_names()),
+              "Weight function of the particles.");
+      declare(prm,
+              "Support shape",
+              "ball",
+              Selection("ball|box"),
+              "Shape of the particle supports.");
+      declare(prm,
+              "FE layers",
+              "1",
+              Integer(1, 20),
+              "Layers of FE cells along the Dirichlet boundary (hybrid).");
+      declare(prm,
+              "Dirichlet penalty",
+              "1e4",
+              Double(0),
+              "beta of efg-penalty: the term beta kappa / h (u - g) v.");
+      declare(prm,
+              "Nitsche parameter",
+              "100",
+              Double(0),
+              "beta of efg-nitsche; must exceed the inverse-estimate constant "
+              "of the space (100 is safe for dilations up to 3.5).");
+      declare(prm,
+              "VCI",
+              "false",
+              Bool(),
+              "Linear variationally consistent integration (fem, hybrid).");
+      declare(prm,
+              "Quadrature points",
+              "0",
+              Integer(0, 20),
+              "Gauss points per direction on the cells; 0: the space's "
+              "default.");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Particles");
+      declare(prm,
+              "Refinement",
+              "0",
+              Integer(0, 4),
+              "EFG particles at the vertices of the mesh refined this many "
+              "more times.");
+      declare(prm,
+              "Perturbation",
+              "0",
+              Double(0, 0.49),
+              "Random interior particle displacement, as a fraction of the "
+              "spacing (EFG).");
+      declare(prm, "Seed", "1", Integer(0), "Seed of that perturbation.");
+      declare(prm,
+              "File",
+              "",
+              Anything(),
+              "A text file of particle positions (dim numbers a line) used "
+              "instead of the mesh vertices (EFG).");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Solver");
+      declare(prm,
+              "Type",
+              "auto",
+              Selection("auto|direct|cg-amg|gmres-amg"),
+              "auto: Amesos KLU up to 40000 DoFs, else CG + ML AMG (GMRES for "
+              "non-symmetric systems).");
+      declare(prm,
+              "Tolerance",
+              "1e-12",
+              Double(1e-16, 1e-2),
+              "Relative residual of the iterative solvers.");
+      declare(prm,
+              "Max iterations",
+              "5000",
+              Integer(1),
+              "Iteration limit; exceeding it is an error.");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Output");
+      declare(prm,
+              "Directory",
+              "output",
+              Anything(),
+              "Where summary.json, the CSV tables and the VTU files go (the "
+              "command line's --output wins).");
+      declare(prm,
+              "VTU",
+              "true",
+              Bool(),
+              "Write u_h, the error and the zones of every level, a PVD per "
+              "method, and the particles of the finest level.");
+      declare(prm,
+              "Subdivisions",
+              "2",
+              Integer(1, 8),
+              "Subdivisions of every cell in the VTU output.");
+      declare(prm,
+              "Probe points",
+              "",
+              List(List(Double(), 1, 3, ","), 0, UINT_MAX, ";"),
+              "Points where u_h and grad u_h are written to probes.csv, e.g. "
+              "'0.5, 0.5; 0.25, 0.75'.");
+      declare(prm,
+              "Probe file",
+              "",
+              Anything(),
+              "A text file of probe points (dim numbers a line), added to "
+              "those above.");
+      declare(prm,
+              "Timing repeats",
+              "1",
+              Integer(1, 15),
+              "Runs of every level; the reported seconds are the medians.");
+      declare(prm,
+              "Error vs runtime plot",
+              "false",
+              Bool(),
+              "Write error_vs_runtime.csv and error_vs_runtime.png (L2 and H1 "
+              "error against total wall time, gnuplot).");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Expectations");
+      const std::string off = " Negative: not checked.";
+      declare(prm,
+              "L2 rate",
+              "-1",
+              Double(),
+              "Expected fitted L2 rate (finest three levels)." + off);
+      declare(prm, "H1 rate", "-1", Double(), "Expected fitted H1 rate." + off);
+      declare(prm,
+              "Rate tolerance",
+              "0.2",
+              Double(0),
+              "Allowed distance of the fitted rates from the expected ones.");
+      declare(prm, "Min L2 rate", "-1", Double(), "Lower bound." + off);
+      declare(prm, "Min H1 rate", "-1", Double(), "Lower bound." + off);
+      declare(prm,
+              "Max L2 error",
+              "-1",
+              Double(),
+              "Bound on the finest level's L2 error." + off);
+      declare(prm,
+              "Max H1 error",
+              "-1",
+              Double(),
+              "Bound on the finest level's H1 error." + off);
+      declare(prm,
+              "Max boundary error",
+              "-1",
+              Double(),
+              "Bound on max |u_h - g| on the Dirichlet boundary." + off);
+      declare(prm,
+              "Min boundary error",
+              "-1",
+              Double(),
+              "Lower bound on it (a visible error, e.g. Nitsche)." + off);
+      declare(prm,
+              "Hybrid boundary equals FEM",
+              "false",
+              Bool(),
+              "Check that the hybrid's Dirichlet boundary error equals FEM's "
+              "of the same degree (both are the FE interpolation error of g).");
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    Scene::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Problem");
+      dimension = prm.get_integer("Dimension");
+      title     = prm.get("Title");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Mesh");
+      mesh_file              = prm.get("Mesh file");
+      generator              = prm.get("Generator");
+      generator_subdivisions = prm.get_integer("Generator subdivisions");
+      generator_left         = prm.get_double("Generator left");
+      generator_right        = prm.get_double("Generator right");
+      initial_refinement     = prm.get_integer("Initial refinement");
+      refinements            = prm.get_integer("Refinements");
+      spherical_boundary_ids = id_set(prm.get("Spherical boundary ids"));
+      spherical_center.clear();
+      for (const auto &c : dealii::Utilities::split_string_list(
+             prm.get("Spherical boundary center")))
+        spherical_center.push_back(dealii::Utilities::string_to_double(c));
+      prm.leave_subsection();
+
+      prm.enter_subsection("Equation");
+      constants.clear();
+      for (const auto &item :
+           dealii::Utilities::split_string_list(prm.get("Constants")))
+        {
+          const auto kv    = dealii::Utilities::split_string_list(item, '=');
+          constants[kv[0]] = dealii::Utilities::string_to_double(kv[1]);
+        }
+      exact_solution         = prm.get("Exact solution");
+      right_hand_side        = prm.get("Right-hand side");
+      diffusion              = prm.get("Diffusion coefficient");
+      reaction               = prm.get("Reaction coefficient");
+      dirichlet_data         = prm.get("Dirichlet data");
+      neumann_data           = prm.get("Neumann data");
+      dirichlet_ids          = id_set(prm.get("Dirichlet boundary ids"));
+      neumann_ids            = id_set(prm.get("Neumann boundary ids"));
+      diffusion_per_material = id_map(prm.get("Diffusion per material"));
+      reaction_per_material  = id_map(prm.get("Reaction per material"));
+      prm.leave_subsection();
+
+      prm.enter_subsection("Method");
+      const unsigned int degree = prm.get_integer("Degree");
+      methods.clear();
+      for (const auto &item :
+           dealii::Utilities::split_string_list(prm.get("Compare")))
+        {
+          const auto   colon = item.find(':');
+          MethodChoice m{item.substr(0, colon), degree};
+          if (colon != std::string::npos)
+            m.degree = dealii::Utilities::string_to_int(item.substr(colon + 1));
+          methods.push_back(m);
+        }
+      dilation          = prm.get_double("Dilation");
+      kernel            = prm.get("Kernel");
+      support_shape     = prm.get("Support shape");
+      fe_layers         = prm.get_integer("FE layers");
+      penalty           = prm.get_double("Dirichlet penalty");
+      nitsche           = prm.get_double("Nitsche parameter");
+      vci               = prm.get_bool("VCI");
+      quadrature_points = prm.get_integer("Quadrature points");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Particles");
+      particle_refinement = prm.get_integer("Refinement");
+      perturbation        = prm.get_double("Perturbation");
+      seed                = prm.get_integer("Seed");
+      particle_file       = prm.get("File");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Solver");
+      solver         = prm.get("Type");
+      tolerance      = prm.get_double("Tolerance");
+      max_iterations = prm.get_integer("Max iterations");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Output");
+      output_directory = prm.get("Directory");
+      vtu              = prm.get_bool("VTU");
+      subdivisions     = prm.get_integer("Subdivisions");
+      probe_points.clear();
+      for (const auto &point :
+           dealii::Utilities::split_string_list(prm.get("Probe points"), ';'))
+        {
+          std::vector<double> p;
+          for (const auto &c : dealii::Utilities::split_string_list(point))
+            p.push_back(dealii::Utilities::string_to_double(c));
+          probe_points.push_back(p);
+        }
+      probe_file       = prm.get("Probe file");
+      timing_repeats   = prm.get_integer("Timing repeats");
+      error_vs_runtime = prm.get_bool("Error vs runtime plot");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Expectations");
+      expected_l2_rate           = prm.get_double("L2 rate");
+      expected_h1_rate           = prm.get_double("H1 rate");
+      rate_tolerance             = prm.get_double("Rate tolerance");
+      min_l2_rate                = prm.get_double("Min L2 rate");
+      min_h1_rate                = prm.get_double("Min H1 rate");
+      max_l2_error               = prm.get_double("Max L2 error");
+      max_h1_error               = prm.get_double("Max H1 error");
+      max_boundary_error         = prm.get_double("Max boundary error");
+      min_boundary_error         = prm.get_double("Min boundary error");
+      hybrid_boundary_equals_fem = prm.get_bool("Hybrid boundary equals FEM");
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    Scene::check() const
+    {
+      for (const auto &m : methods)
+        AssertThrow(m.degree <= 2 || m.name == "fem",
+                    dealii::ExcMessage(
+                      "Method/Compare: '" + m.name + "' with degree " +
+                      std::to_string(m.degree) +
+                      ": particle bases go up to degree 2; use degree 1 or 2 "
+                      "(degree 3 is available for fem only)."));
+      for (const auto &m : methods)
+        AssertThrow(!vci || m.name == "fem" || m.name.rfind("hybrid", 0) == 0,
+                    dealii::ExcMessage(
+                      "Method/VCI = true works where Dirichlet data are "
+                      "constraints (fem, hybrid, hybrid-rkpm), not with '" +
+                      m.name +
+                      "'; remove it from Method/Compare or set VCI "
+                      "to false."));
+      AssertThrow(!(dirichlet_ids.empty() && exact_solution.empty() &&
+                    right_hand_side == "0"),
+                  dealii::ExcMessage(
+                    "The scene has no Dirichlet boundary, no right-hand side "
+                    "and no exact solution: there is nothing to solve."));
+      AssertThrow(dirichlet_ids.empty() || !exact_solution.empty() ||
+                    !dirichlet_data.empty(),
+                  dealii::ExcMessage(
+                    "Equation/Dirichlet boundary ids are given but neither "
+                    "Equation/Dirichlet data nor Equation/Exact solution: set "
+                    "one of them."));
+      for (const auto id : dirichlet_ids)
+        AssertThrow(
+          neumann_ids.count(id) == 0,
+          dealii::ExcMessage(
+            "Boundary id " + std::to_string(id) +
+            " is both in Equation/Dirichlet boundary ids and in "
+            "Equation/Neumann boundary ids; give it to one of them."));
+      for (const auto &[id, factor] : diffusion_per_material)
+        AssertThrow(factor > 0,
+                    dealii::ExcMessage(
+                      "Equation/Diffusion per material: material " +
+                      std::to_string(id) +
+                      " has factor 0; diffusion factors must be positive."));
+      AssertThrow(generator_left < generator_right,
+                  dealii::ExcMessage(
+                    "Mesh/Generator left must be below Mesh/Generator right."));
+      AssertThrow(spherical_center.size() >= dimension ||
+                    spherical_boundary_ids.empty(),
+                  dealii::ExcMessage("Mesh/Spherical boundary center needs " +
+                                     std::to_string(dimension) +
+                                     " coordinates."));
+      for (const auto &p : probe_points)
+        AssertThrow(p.size() == dimension,
+                    dealii::ExcMessage(
+                      "Output/Probe points: every point needs " +
+                      std::to_string(dimension) +
+                      " coordinates (Problem/"
+                      "Dimension); separate points with ';'."));
+      AssertThrow(refinements >= 2 ||
+                    (expected_l2_rate < 0 && expected_h1_rate < 0 &&
+                     min_l2_rate < 0 && min_h1_rate < 0),
+                  dealii::ExcMessage(
+                    "Expectations on rates need Mesh/Refinements >= 2."));
+    }
+
+
+
+    std::string
+    default_scene_text()
+    {
+      return R"(# The default scene (meshblend without arguments): the hybrid against
+# pure FEM and EFG-Nitsche, degree 1, on the gmsh plate with a hole,
+# u = sin(pi x) cos(pi y) + x y, four levels, written to ./output.
+subsection Problem
+  set Dimension = 2
+  set Title     = hybrid vs FEM vs EFG-Nitsche on the plate with a hole
+end
+subsection Mesh
+  set Mesh file                 = plate_with_hole.msh
+  set Refinements               = 4
+  set Spherical boundary ids    = 5
+  set Spherical boundary center = 0, 0
+end
+subsection Equation
+  set Exact solution         = sin(pi*x)*cos(pi*y) + x*y
+  set Right-hand side        = 2*pi^2*sin(pi*x)*cos(pi*y)
+  set Dirichlet boundary ids = 1, 5
+end
+subsection Method
+  set Compare = fem, efg-nitsche, hybrid
+  set Degree  = 1
+end
+subsection Expectations
+  set Min L2 rate                = 1.8
+  set Min H1 rate                = 0.8
+  set Hybrid boundary equals FEM = true
+end
+)";
+    }
+
+
+
+    namespace
+    {
+      /// Declares, parses the scene file (or the default scene) and applies
+      /// the overrides; returns the directory of the scene file.
+      std::string
+      fill(dealii::ParameterHandler       &prm,
+           const std::string              &filename,
+           const std::vector<std::string> &overrides)
+      {
+        Scene::declare_parameters(prm);
+        std::string directory = ".";
+        if (filename.empty())
+          prm.parse_input_from_string(default_scene_text(), "", false);
+        else
+          {
+            std::ifstream in(filename);
+            AssertThrow(in,
+                        dealii::ExcMessage("Cannot open the scene file '" +
+                                           filename +
+                                           "': check the path (meshblend "
+                                           "--help shows the usage)."));
+            prm.parse_input(filename, "", false, false);
+            const auto slash = filename.rfind('/');
+            directory =
+              slash == std::string::npos ? "." : filename.substr(0, slash);
+          }
+        for (const auto &assignment : overrides)
+          {
+            const auto equal = assignment.find('=');
+            const auto path =
+              dealii::Utilities::split_string_list(assignment.substr(0, equal),
+                                                   '/');
+            AssertThrow(equal != std::string::npos && path.size() >= 2,
+                        dealii::ExcMessage("--set '" + assignment +
+                                           "': expected Section/Entry=value, "
+                                           "e.g. Mesh/Refinements=3."));
+            const std::string value =
+              dealii::Utilities::trim(assignment.substr(equal + 1));
+            try
+              {
+                for (unsigned int i = 0; i + 1 < path.size(); ++i)
+                  prm.enter_subsection(path[i]);
+                prm.set(path.back(), value);
+                for (unsigned int i = 0; i + 1 < path.size(); ++i)
+                  prm.leave_subsection();
+              }
+            catch (const std::exception &e)
+              {
+                AssertThrow(false,
+                            dealii::ExcMessage(
+                              "--set '" + assignment + "' is not valid:\n" +
+                              e.what() +
+                              "\n(meshblend --print-parameters lists every "
+                              "entry with its allowed values.)"));
+              }
+          }
+        return directory;
+      }
+    } // namespace
+
+
+
+    Scene
+    read_scene(const std::string              &filename,
+               const std::vector<std::string> &overrides)
+    {
+      dealii::ParameterHandler prm;
+      const std::string        directory = fill(prm, filename, overrides);
+      Scene                    scene;
+      scene.parse_parameters(prm);
+      scene.scene_directory = directory;
+      scene.check();
+      return scene;
+    }
+
+
+
+    void
+    print_scene_parameters(const std::string              &filename,
+                           const std::vector<std::string> &overrides,
+                           std::ostream                   &out)
+    {
+      dealii::ParameterHandler prm;
+      fill(prm, filename, overrides);
+      prm.print_parameters(out,
+                           dealii::ParameterHandler::PRM |
+                             dealii::ParameterHandler::KeepDeclarationOrder);
+    }
+  } // namespace App
+} // namespace meshblend

@@ -1,0 +1,1109 @@
+#include <deal.II/base/convergence_table.h>
+#include <deal.II/base/data_out_base.h>
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/function_parser.h>
+
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/tria.h>
+
+#include <meshblend/app/scene_runner.h>
+#include <meshblend/io/atomic_file.h>
+#include <meshblend/io/mesh_reader.h>
+#include <meshblend/io/progress.h>
+#include <meshblend/physics/diffusion_problem.h>
+#include <meshblend/postprocess/convergence_rate.h>
+#include <meshblend/postprocess/particle_output.h>
+#include <meshblend/postprocess/solution_output.h>
+#include <meshblend/spaces/efg_space.h>
+#include <meshblend/spaces/fe_space.h>
+#include <meshblend/spaces/hybrid_space.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <memory>
+#include <sstream>
+
+#ifndef MESHBLEND_DEFAULT_MESH_DIR
+#  define MESHBLEND_DEFAULT_MESH_DIR "build/meshes"
+#endif
+#ifndef MESHBLEND_GNUPLOT
+#  define MESHBLEND_GNUPLOT ""
+#endif
+
+namespace meshblend
+{
+  namespace App
+  {
+    std::vector<std::string>
+    search_directories(const Scene &scene)
+    {
+      std::vector<std::string> directories{scene.scene_directory, "."};
+      if (const char *env = std::getenv("MESHBLEND_MESH_DIR"))
+        directories.push_back(env);
+      directories.push_back(MESHBLEND_DEFAULT_MESH_DIR);
+      return directories;
+    }
+
+    namespace
+    {
+      using Clock = std::chrono::steady_clock;
+
+      double
+      seconds_since(const Clock::time_point start)
+      {
+        return std::chrono::duration<double>(Clock::now() - start).count();
+      }
+
+      /// The phases every table reports, in this order.
+      const std::vector<std::string> phase_columns{"mesh",
+                                                   "space",
+                                                   "setup",
+                                                   "search",
+                                                   "shape functions",
+                                                   "vci",
+                                                   "assembly",
+                                                   "preconditioner",
+                                                   "solver iterations",
+                                                   "solve",
+                                                   "errors",
+                                                   "total"};
+
+      /// A file named by a scene: absolute, or found in the search path.
+      std::string
+      resolve(const Scene       &scene,
+              const std::string &name,
+              const std::string &what)
+      {
+        if (name.empty() || name[0] == '/')
+          return name;
+        std::string looked;
+        for (const auto &directory : search_directories(scene))
+          {
+            const std::string candidate = directory + "/" + name;
+            if (std::filesystem::exists(candidate))
+              return candidate;
+            looked += "\n  " + candidate;
+          }
+        AssertThrow(false,
+                    dealii::ExcMessage(
+                      "The " + what + " '" + name +
+                      "' was not found; looked for:" + looked +
+                      "\nGive an absolute path, or build the gmsh meshes "
+                      "(scripts/build.sh writes them to build/meshes)."));
+        return name;
+      }
+
+      /// A JSON number (null for inf and NaN, which JSON lacks).
+      std::string
+      json_number(const double x)
+      {
+        if (!std::isfinite(x))
+          return "null";
+        std::ostringstream s;
+        s << std::setprecision(10) << x;
+        return s.str();
+      }
+
+      std::string
+      json_string(const std::string &text)
+      {
+        std::string s = "\"";
+        for (const char c : text)
+          if (c == '"' || c == '\\')
+            s += std::string("\\") + c;
+          else if (c == '\n')
+            s += "\\n";
+          else
+            s += c;
+        return s + "\"";
+      }
+
+      double
+      median(std::vector<double> values)
+      {
+        std::sort(values.begin(), values.end());
+        const auto n = values.size();
+        return n % 2 ? values[n / 2]
+                     : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+      }
+
+      /// One method on one level.
+      struct LevelRecord
+      {
+        unsigned int                  level = 0;
+        Physics::DiffusionResults     results;
+        unsigned long                 fe_dofs = 0, particle_dofs = 0;
+        std::array<unsigned int, 3>   zones{{0, 0, 0}};
+        std::map<std::string, double> seconds; ///< medians over repeats
+      };
+
+      struct MethodRecord
+      {
+        MethodChoice             choice;
+        std::string              label;
+        std::vector<LevelRecord> levels;
+        double                   rate_l2 = 0, rate_h1 = 0;
+        /// probes.csv rows of the finest level
+        std::vector<std::vector<double>> probes;
+      };
+
+      template <int dim>
+      class SceneRunner
+      {
+      public:
+        SceneRunner(const Scene       &scene,
+                    const std::string &output_directory,
+                    std::ostream      &out);
+
+        int
+        run();
+
+      private:
+        void
+        check_inputs();
+        void
+        make_coarse_mesh();
+        std::unique_ptr<dealii::FunctionParser<dim>>
+        expression(const std::string &entry, const std::string &text) const;
+        void
+        refine(unsigned int level, dealii::Triangulation<dim> &tria) const;
+        std::unique_ptr<Spaces::ApproximationSpace<dim>>
+        make_space(const MethodChoice               &choice,
+                   const dealii::Triangulation<dim> &tria) const;
+        Physics::DiffusionSettings
+        settings_for(const MethodChoice &choice) const;
+        void
+        run_method(MethodRecord &record);
+        void
+        write_level_output(const MethodRecord                    &record,
+                           unsigned int                           level,
+                           const dealii::Triangulation<dim>      &tria,
+                           const Spaces::ApproximationSpace<dim> &space,
+                           const dealii::Vector<double>          &solution);
+        void
+        print_tables() const;
+        std::string
+        csv_table() const;
+        std::string
+        summary_json(
+          const std::vector<std::pair<std::string, bool>> &checks) const;
+        void
+        write_error_vs_runtime_plot() const;
+        std::vector<std::pair<std::string, bool>>
+        check_expectations() const;
+
+        const Scene                                 &scene;
+        const std::string                            output_directory;
+        std::ostream                                &out;
+        dealii::Triangulation<dim>                   coarse;
+        std::string                                  mesh_path;
+        std::vector<dealii::Point<dim>>              probe_points;
+        std::unique_ptr<dealii::FunctionParser<dim>> exact, source, kappa,
+          reaction, dirichlet, neumann;
+        Physics::DiffusionData<dim>                 data;
+        std::vector<MethodRecord>                   records;
+        std::vector<std::pair<double, std::string>> pvd_records;
+      };
+
+
+
+      template <int dim>
+      SceneRunner<dim>::SceneRunner(const Scene       &scene,
+                                    const std::string &output_directory,
+                                    std::ostream      &out)
+          : scene(scene)
+          , output_directory(output_directory)
+          , out(out)
+      {}
+
+
+
+      template <int dim>
+      std::unique_ptr<dealii::FunctionParser<dim>>
+      SceneRunner<dim>::expression(const std::string &entry,
+                                   const std::string &text) const
+      {
+        // Fourth-order differences for gradients of the exact solution;
+        // the step is relative to the mesh size so that scaled domains work.
+        double extent = 1;
+        if (coarse.n_active_cells() > 0)
+          {
+            const auto box = dealii::GridTools::compute_bounding_box(coarse);
+            extent         = box.side_length(0);
+            for (unsigned int d = 1; d < dim; ++d)
+              extent = std::max(extent, box.side_length(d));
+          }
+        auto f =
+          std::make_unique<dealii::FunctionParser<dim>>(1, 0.0, 1e-4 * extent);
+        std::map<std::string, double> constants = scene.constants;
+        constants["pi"]                         = M_PI;
+        const std::string variables =
+          dim == 1 ? "x" : (dim == 2 ? "x,y" : "x,y,z");
+        try
+          {
+            f->initialize(variables, text, constants);
+            f->value(dealii::Point<dim>()); // muparser parses lazily
+          }
+        catch (const std::exception &e)
+          {
+            AssertThrow(false,
+                        dealii::ExcMessage(
+                          "Equation/" + entry + " = '" + text +
+                          "' is not a valid expression in " + variables +
+                          " and the scene's constants:\n" + e.what()));
+          }
+        f->set_formula(dealii::AutoDerivativeFunction<dim>::FourthOrder);
+        return f;
+      }
+
+
+
+      template <int dim>
+      void
+      SceneRunner<dim>::make_coarse_mesh()
+      {
+        if (!scene.mesh_file.empty())
+          {
+            mesh_path = resolve(scene, scene.mesh_file, "mesh file");
+            IO::read_gmsh(mesh_path, coarse);
+          }
+        else
+          dealii::GridGenerator::subdivided_hyper_cube(
+            coarse,
+            scene.generator_subdivisions,
+            scene.generator_left,
+            scene.generator_right,
+            true);
+      }
+
+
+
+      template <int dim>
+      void
+      SceneRunner<dim>::check_inputs()
+      {
+        make_coarse_mesh();
+        const auto ids       = coarse.get_boundary_ids();
+        const auto check_ids = [&ids](const std::set<unsigned int> &wanted,
+                                      const std::string            &entry) {
+          for (const auto id : wanted)
+            if (std::find(ids.begin(), ids.end(), id) == ids.end())
+              {
+                std::string available;
+                for (const auto i : ids)
+                  available += " " + std::to_string(i);
+                AssertThrow(false,
+                            dealii::ExcMessage(
+                              entry + ": boundary id " + std::to_string(id) +
+                              " is not in the mesh, whose boundary ids "
+                              "are:" +
+                              available + "."));
+              }
+        };
+        check_ids(scene.dirichlet_ids, "Equation/Dirichlet boundary ids");
+        check_ids(scene.neumann_ids, "Equation/Neumann boundary ids");
+        check_ids(scene.spherical_boundary_ids, "Mesh/Spherical boundary ids");
+
+        const auto optional = [this](const std::string &entry,
+                                     const std::string &text) {
+          return text.empty() ? nullptr : expression(entry, text);
+        };
+        exact     = optional("Exact solution", scene.exact_solution);
+        source    = expression("Right-hand side", scene.right_hand_side);
+        kappa     = expression("Diffusion coefficient", scene.diffusion);
+        reaction  = expression("Reaction coefficient", scene.reaction);
+        dirichlet = optional("Dirichlet data", scene.dirichlet_data);
+        neumann   = expression("Neumann data", scene.neumann_data);
+        // Coefficients at the coarse vertices: a negative or NaN kappa or c
+        // is a scene error, not a solver failure later.
+        for (const auto &v : coarse.get_vertices())
+          {
+            const double       k = kappa->value(v), c = reaction->value(v);
+            std::ostringstream where;
+            where << v;
+            AssertThrow(std::isfinite(k) && k > 0,
+                        dealii::ExcMessage(
+                          "Equation/Diffusion coefficient is " +
+                          std::to_string(k) + " at (" + where.str() +
+                          "); it must be positive and finite."));
+            AssertThrow(std::isfinite(c) && c >= 0,
+                        dealii::ExcMessage(
+                          "Equation/Reaction coefficient is " +
+                          std::to_string(c) + " at (" + where.str() +
+                          "); it must be non-negative and finite."));
+          }
+
+        data.kappa     = kappa.get();
+        data.reaction  = reaction.get();
+        data.source    = source.get();
+        data.exact     = exact.get();
+        data.dirichlet = dirichlet ? dirichlet.get() : exact.get();
+        data.neumann   = neumann.get();
+        data.dirichlet_ids.insert(scene.dirichlet_ids.begin(),
+                                  scene.dirichlet_ids.end());
+        data.neumann_ids.insert(scene.neumann_ids.begin(),
+                                scene.neumann_ids.end());
+        for (const auto &[m, factor] : scene.diffusion_per_material)
+          data.kappa_per_material[m] = factor;
+        for (const auto &[m, factor] : scene.reaction_per_material)
+          data.reaction_per_material[m] = factor;
+
+        // Probe points from the scene and from a file.
+        std::vector<std::vector<double>> points = scene.probe_points;
+        if (!scene.probe_file.empty())
+          {
+            const std::string path =
+              resolve(scene, scene.probe_file, "probe file");
+            std::ifstream in(path);
+            AssertThrow(in,
+                        dealii::ExcMessage("Cannot read the probe file '" +
+                                           path + "'."));
+            unsigned int line_number = 0;
+            for (std::string line; std::getline(in, line);)
+              {
+                ++line_number;
+                if (line.find('#') != std::string::npos)
+                  line.erase(line.find('#'));
+                std::istringstream  words(line);
+                std::vector<double> p;
+                for (double x; words >> x;)
+                  p.push_back(x);
+                if (p.empty() && words.eof())
+                  continue;
+                AssertThrow(p.size() == dim && words.eof(),
+                            dealii::ExcMessage(
+                              "Probe file '" + path + "', line " +
+                              std::to_string(line_number) + ": expected " +
+                              std::to_string(dim) + " numbers."));
+                points.push_back(p);
+              }
+          }
+        for (const auto &p : points)
+          {
+            dealii::Point<dim> x;
+            for (unsigned int d = 0; d < dim; ++d)
+              x[d] = p[d];
+            probe_points.push_back(x);
+          }
+        // Every probe point must be inside the (coarse) mesh now, not after
+        // the solves.
+        if (!probe_points.empty())
+          {
+            const Spaces::FESpace<dim> fe(coarse, 1);
+            Postprocess::evaluate_at_points(coarse,
+                                            fe,
+                                            dealii::Vector<double>(fe.n_dofs()),
+                                            probe_points);
+          }
+
+        // The output directory must be writable before any work is done.
+        IO::ensure_directory(output_directory);
+        IO::write_file_atomically(output_directory + "/.meshblend-write-test",
+                                  "");
+        std::filesystem::remove(output_directory + "/.meshblend-write-test");
+      }
+
+
+
+      template <int dim>
+      void
+      SceneRunner<dim>::refine(const unsigned int          level,
+                               dealii::Triangulation<dim> &tria) const
+      {
+        tria.clear();
+        tria.copy_triangulation(coarse);
+        if constexpr (dim > 1)
+          {
+            dealii::Point<dim> centre;
+            for (unsigned int d = 0; d < dim; ++d)
+              centre[d] = scene.spherical_center[d];
+            for (const auto id : scene.spherical_boundary_ids)
+              IO::attach_spherical_boundary(tria, id, centre);
+          }
+        tria.refine_global(level + scene.initial_refinement);
+      }
+
+
+
+      template <int dim>
+      std::unique_ptr<Spaces::ApproximationSpace<dim>>
+      SceneRunner<dim>::make_space(const MethodChoice               &choice,
+                                   const dealii::Triangulation<dim> &tria) const
+      {
+        if (choice.name == "fem")
+          return std::make_unique<Spaces::FESpace<dim>>(tria, choice.degree);
+        const auto kernel = Meshfree::kernel_type_from_string(scene.kernel);
+        const auto shape =
+          Meshfree::support_shape_from_string(scene.support_shape);
+        if (choice.name.rfind("hybrid", 0) == 0)
+          {
+            Spaces::HybridSettings s;
+            s.degree      = choice.degree;
+            s.dilation    = scene.dilation;
+            s.kernel      = kernel;
+            s.shape       = shape;
+            s.n_fe_layers = scene.fe_layers;
+            s.correction  = choice.name == "hybrid-rkpm"
+                              ? Meshfree::Correction::rkpm
+                              : Meshfree::Correction::mls;
+            std::set<dealii::types::boundary_id> essential(
+              scene.dirichlet_ids.begin(), scene.dirichlet_ids.end());
+            return std::make_unique<Spaces::HybridSpace<dim>>(tria,
+                                                              essential,
+                                                              s);
+          }
+        Spaces::EFGSettings s;
+        s.degree              = choice.degree;
+        s.mapping_degree      = choice.degree;
+        s.dilation            = scene.dilation;
+        s.kernel              = kernel;
+        s.shape               = shape;
+        s.perturbation        = scene.perturbation;
+        s.seed                = scene.seed;
+        s.particle_refinement = scene.particle_refinement;
+        s.particle_file =
+          scene.particle_file.empty()
+            ? ""
+            : resolve(scene, scene.particle_file, "particle file");
+        return std::make_unique<Spaces::EFGSpace<dim>>(tria, s);
+      }
+
+
+
+      template <int dim>
+      Physics::DiffusionSettings
+      SceneRunner<dim>::settings_for(const MethodChoice &choice) const
+      {
+        Physics::DiffusionSettings s;
+        if (choice.name == "efg-nitsche")
+          s.method = Physics::DirichletMethod::nitsche;
+        else if (choice.name == "efg-penalty")
+          s.method = Physics::DirichletMethod::penalty;
+        else if (choice.name == "efg-lagrange")
+          s.method = Physics::DirichletMethod::lagrange;
+        else
+          s.method = Physics::DirichletMethod::constraints;
+        s.penalty               = scene.penalty;
+        s.nitsche               = scene.nitsche;
+        s.vci                   = scene.vci;
+        s.quadrature_points     = scene.quadrature_points;
+        s.solver.type           = scene.solver;
+        s.solver.tolerance      = scene.tolerance;
+        s.solver.max_iterations = scene.max_iterations;
+        return s;
+      }
+
+
+
+      template <int dim>
+      void
+      SceneRunner<dim>::run_method(MethodRecord &record)
+      {
+        dealii::Triangulation<dim> tria;
+        for (unsigned int level = 0; level < scene.refinements; ++level)
+          {
+            IO::Progress::message(record.choice.name + " (degree " +
+                                  std::to_string(record.choice.degree) +
+                                  "), level " + std::to_string(level + 1) +
+                                  "/" + std::to_string(scene.refinements));
+            LevelRecord                                      lr;
+            std::map<std::string, std::vector<double>>       samples;
+            std::unique_ptr<Spaces::ApproximationSpace<dim>> space;
+            std::unique_ptr<Physics::DiffusionProblem<dim>>  problem;
+            for (unsigned int repeat = 0; repeat < scene.timing_repeats;
+                 ++repeat)
+              {
+                problem.reset();
+                space.reset();
+                auto start = Clock::now();
+                refine(level, tria);
+                const double mesh_seconds  = seconds_since(start);
+                start                      = Clock::now();
+                space                      = make_space(record.choice, tria);
+                const double space_seconds = seconds_since(start);
+                problem = std::make_unique<Physics::DiffusionProblem<dim>>(
+                  tria, *space, data, settings_for(record.choice));
+                lr.results = problem->run();
+                auto &s    = lr.results.seconds;
+                s["mesh"]  = mesh_seconds;
+                s["space"] = space_seconds;
+                s["total"] += mesh_seconds + space_seconds;
+                for (const auto &[phase, seconds] : s)
+                  samples[phase].push_back(seconds);
+              }
+            for (const auto &[phase, values] : samples)
+              lr.seconds[phase] = median(values);
+            lr.level = level;
+            if (record.label.empty())
+              record.label =
+                space->name() + (record.choice.name.rfind("efg-", 0) == 0
+                                   ? record.choice.name.substr(3)
+                                   : "");
+            if (const auto *h =
+                  dynamic_cast<const Spaces::HybridSpace<dim> *>(space.get()))
+              {
+                lr.fe_dofs       = h->n_fe_dofs();
+                lr.particle_dofs = h->particles().size();
+                const auto z     = h->zone_counts();
+                lr.zones         = {{z[0], z[1], z[2]}};
+              }
+            else if (const auto *e =
+                       dynamic_cast<const Spaces::EFGSpace<dim> *>(space.get()))
+              {
+                lr.particle_dofs = e->particles().size();
+                lr.zones[2]      = tria.n_active_cells();
+              }
+            else
+              {
+                lr.fe_dofs  = space->n_dofs();
+                lr.zones[0] = tria.n_active_cells();
+              }
+            IO::Progress::message("  " + std::to_string(lr.results.n_dofs) +
+                                  " DoFs, " + lr.results.solver.solver + " " +
+                                  std::to_string(lr.results.solver.iterations) +
+                                  " it., " +
+                                  std::to_string(lr.seconds["total"]) + " s");
+            if (scene.vtu)
+              {
+                const auto start = Clock::now();
+                write_level_output(
+                  record, level, tria, *space, problem->solution());
+                lr.seconds["output"] = seconds_since(start);
+              }
+            if (level + 1 == scene.refinements && !probe_points.empty())
+              for (const auto &p : Postprocess::evaluate_at_points(
+                     tria, *space, problem->solution(), probe_points))
+                {
+                  std::vector<double> row;
+                  for (unsigned int d = 0; d < dim; ++d)
+                    row.push_back(p.point[d]);
+                  row.push_back(p.value);
+                  for (unsigned int d = 0; d < dim; ++d)
+                    row.push_back(p.gradient[d]);
+                  row.push_back(exact
+                                  ? exact->value(p.point)
+                                  : std::numeric_limits<double>::quiet_NaN());
+                  record.probes.push_back(row);
+                }
+            record.levels.push_back(lr);
+          }
+        if (record.levels.size() >= 2 && exact)
+          {
+            std::vector<double> hs, l2, h1;
+            for (const auto &lr : record.levels)
+              {
+                hs.push_back(lr.results.h);
+                l2.push_back(lr.results.l2);
+                h1.push_back(lr.results.h1);
+              }
+            record.rate_l2 = Postprocess::fitted_rate(hs, l2);
+            record.rate_h1 = Postprocess::fitted_rate(hs, h1);
+          }
+        if (scene.vtu)
+          {
+            std::vector<std::pair<double, std::string>> files;
+            for (unsigned int level = 0; level < scene.refinements; ++level)
+              files.emplace_back(level,
+                                 record.label + "_level" +
+                                   std::to_string(level) + ".vtu");
+            std::ostringstream pvd;
+            dealii::DataOutBase::write_pvd_record(pvd, files);
+            IO::write_file_atomically(output_directory + "/" + record.label +
+                                        ".pvd",
+                                      pvd.str());
+          }
+      }
+
+
+
+      template <int dim>
+      void
+      SceneRunner<dim>::write_level_output(
+        const MethodRecord                    &record,
+        const unsigned int                     level,
+        const dealii::Triangulation<dim>      &tria,
+        const Spaces::ApproximationSpace<dim> &space,
+        const dealii::Vector<double>          &solution)
+      {
+        // The zone of every cell: 0 FE, 1 transition, 2 meshfree.
+        dealii::Vector<float> zone(tria.n_active_cells());
+        const auto           *hybrid =
+          dynamic_cast<const Spaces::HybridSpace<dim> *>(&space);
+        const auto *efg = dynamic_cast<const Spaces::EFGSpace<dim> *>(&space);
+        for (const auto &cell : tria.active_cell_iterators())
+          zone[cell->active_cell_index()] =
+            hybrid ? static_cast<float>(hybrid->zone(cell)) : (efg ? 2.f : 0.f);
+        Postprocess::write_vtu(tria,
+                               space,
+                               solution,
+                               exact.get(),
+                               output_directory + "/" + record.label +
+                                 "_level" + std::to_string(level) + ".vtu",
+                               scene.subdivisions,
+                               {{"zone", zone}});
+        if (level + 1 != scene.refinements || !(hybrid || efg))
+          return;
+        const auto &cloud = hybrid ? hybrid->particles() : efg->particles();
+        const unsigned int     first = hybrid ? hybrid->n_fe_dofs() : 0;
+        dealii::Vector<double> parameters(cloud.size());
+        for (unsigned int j = 0; j < cloud.size(); ++j)
+          parameters[j] = solution[first + j];
+        Postprocess::write_particles_vtu(cloud,
+                                         output_directory + "/" + record.label +
+                                           "_particles.vtu",
+                                         &parameters);
+      }
+
+
+
+      template <int dim>
+      void
+      SceneRunner<dim>::print_tables() const
+      {
+        for (const auto &record : records)
+          {
+            dealii::ConvergenceTable table;
+            for (const auto &lr : record.levels)
+              {
+                const auto &r = lr.results;
+                table.add_value("cells", r.n_cells);
+                table.add_value("dofs", r.n_dofs);
+                table.add_value("h", r.h);
+                if (exact)
+                  {
+                    table.add_value("L2", r.l2);
+                    table.add_value("H1", r.h1);
+                  }
+                if (!scene.dirichlet_ids.empty() && data.dirichlet)
+                  table.add_value("boundary max", r.boundary_max);
+                table.add_value("iterations", r.solver.iterations);
+                table.add_value("seconds", lr.seconds.at("total"));
+              }
+            table.set_scientific("h", true);
+            table.set_precision("h", 3);
+            table.set_precision("seconds", 3);
+            for (const char *column : {"L2", "H1", "boundary max"})
+              if ((exact || std::string(column) == "boundary max") &&
+                  !(std::string(column) == "boundary max" &&
+                    scene.dirichlet_ids.empty()))
+                {
+                  table.set_scientific(column, true);
+                  table.set_precision(column, 3);
+                }
+            if (exact && record.levels.size() > 1)
+              for (const char *column : {"L2", "H1"})
+                table.evaluate_convergence_rates(
+                  column,
+                  "cells",
+                  dealii::ConvergenceTable::reduction_rate_log2,
+                  dim);
+            out << "\n" << record.label << ", " << dim << "D\n";
+            table.write_text(out, dealii::TableHandler::org_mode_table);
+          }
+        out << "\nside by side, finest level\n"
+            << "| method | DoFs | L2 | H1 | boundary max | L2 rate | H1 rate "
+               "| assembly s | solve s | total s |\n"
+            << "|---|---|---|---|---|---|---|---|---|---|\n";
+        for (const auto &record : records)
+          {
+            const auto &lr = record.levels.back();
+            const auto  at = [&lr](const std::string &phase) {
+              const auto it = lr.seconds.find(phase);
+              return it == lr.seconds.end() ? 0.0 : it->second;
+            };
+            out << std::scientific << std::setprecision(3) << "| "
+                << record.label << " | " << lr.results.n_dofs << " | "
+                << lr.results.l2 << " | " << lr.results.h1 << " | "
+                << lr.results.boundary_max << " | " << std::fixed
+                << std::setprecision(2) << record.rate_l2 << " | "
+                << record.rate_h1 << " | " << std::setprecision(3)
+                << at("assembly") << " | " << at("solve") << " | "
+                << at("total") << " |\n";
+          }
+        out << std::defaultfloat;
+      }
+
+
+
+      template <int dim>
+      std::string
+      SceneRunner<dim>::csv_table() const
+      {
+        std::ostringstream csv;
+        csv << "method,base,degree,level,cells,dofs,fe_dofs,particles,h,l2,h1,"
+               "energy,boundary_max,solver,iterations,residual";
+        for (const auto &phase : phase_columns)
+          {
+            std::string name = phase;
+            std::replace(name.begin(), name.end(), ' ', '_');
+            csv << ",seconds_" << name;
+          }
+        csv << '\n' << std::setprecision(8);
+        for (const auto &record : records)
+          for (const auto &lr : record.levels)
+            {
+              const auto &r = lr.results;
+              csv << record.label << ',' << record.choice.name << ','
+                  << record.choice.degree << ',' << lr.level << ',' << r.n_cells
+                  << ',' << r.n_dofs << ',' << lr.fe_dofs << ','
+                  << lr.particle_dofs << ',' << r.h << ',' << r.l2 << ','
+                  << r.h1 << ',' << r.energy << ',' << r.boundary_max << ','
+                  << r.solver.solver << ',' << r.solver.iterations << ','
+                  << r.solver.residual;
+              for (const auto &phase : phase_columns)
+                {
+                  const auto it = lr.seconds.find(phase);
+                  csv << ',' << (it == lr.seconds.end() ? 0. : it->second);
+                }
+              csv << '\n';
+            }
+        return csv.str();
+      }
+
+
+
+      template <int dim>
+      std::string
+      SceneRunner<dim>::summary_json(
+        const std::vector<std::pair<std::string, bool>> &checks) const
+      {
+        const auto errors = [this](const double x) {
+          return exact ? json_number(x) : std::string("null");
+        };
+        std::ostringstream j;
+        j << "{\n  \"scene\": {\"title\": " << json_string(scene.title)
+          << ", \"dimension\": " << dim << ", \"mesh\": "
+          << json_string(mesh_path.empty() ? "hyper_cube" : mesh_path)
+          << ", \"levels\": " << scene.refinements
+          << ", \"timing_repeats\": " << scene.timing_repeats << "},\n"
+          << "  \"methods\": [";
+        for (unsigned int m = 0; m < records.size(); ++m)
+          {
+            const auto &record = records[m];
+            j << (m ? "," : "")
+              << "\n    {\"method\": " << json_string(record.label)
+              << ", \"base\": " << json_string(record.choice.name)
+              << ", \"degree\": " << record.choice.degree
+              << ", \"dim\": " << dim << ",\n     \"rates\": {\"L2\": "
+              << (record.levels.size() > 1 ? errors(record.rate_l2) : "null")
+              << ", \"H1\": "
+              << (record.levels.size() > 1 ? errors(record.rate_h1) : "null")
+              << "},\n     \"levels\": [";
+            for (unsigned int l = 0; l < record.levels.size(); ++l)
+              {
+                const auto &lr = record.levels[l];
+                const auto &r  = lr.results;
+                j << (l ? "," : "") << "\n      {\"level\": " << lr.level
+                  << ", \"cells\": " << r.n_cells
+                  << ", \"h\": " << json_number(r.h)
+                  << ",\n       \"dofs\": {\"fe\": " << lr.fe_dofs
+                  << ", \"particles\": " << lr.particle_dofs
+                  << ", \"multipliers\": " << r.n_multipliers
+                  << ", \"total\": " << r.n_dofs << "},\n       \"zones\": "
+                  << "{\"fe\": " << lr.zones[0]
+                  << ", \"transition\": " << lr.zones[1]
+                  << ", \"meshfree\": " << lr.zones[2]
+                  << "},\n       \"errors\": {\"L2\": " << errors(r.l2)
+                  << ", \"H1\": " << errors(r.h1)
+                  << ", \"energy\": " << errors(r.energy)
+                  << ", \"dirichlet_boundary_max\": "
+                  << (scene.dirichlet_ids.empty() ? std::string("null")
+                                                  : json_number(r.boundary_max))
+                  << "},\n       \"solver\": {\"name\": "
+                  << json_string(r.solver.solver)
+                  << ", \"iterations\": " << r.solver.iterations
+                  << ", \"residual\": " << json_number(r.solver.residual)
+                  << "},\n       \"max_condition_number\": "
+                  << json_number(r.max_condition_number)
+                  << ",\n       \"seconds\": {";
+                bool first = true;
+                for (const auto &[phase, seconds] : lr.seconds)
+                  {
+                    j << (first ? "" : ", ") << json_string(phase) << ": "
+                      << json_number(seconds);
+                    first = false;
+                  }
+                j << "}}";
+              }
+            j << "]}";
+          }
+        j << "\n  ],\n  \"expectations\": [";
+        bool passed = true;
+        for (unsigned int c = 0; c < checks.size(); ++c)
+          {
+            j << (c ? "," : "")
+              << "\n    {\"check\": " << json_string(checks[c].first)
+              << ", \"passed\": " << (checks[c].second ? "true" : "false")
+              << "}";
+            passed = passed && checks[c].second;
+          }
+        j << "\n  ],\n  \"passed\": " << (passed ? "true" : "false") << "\n}\n";
+        return j.str();
+      }
+
+
+
+      template <int dim>
+      std::vector<std::pair<std::string, bool>>
+      SceneRunner<dim>::check_expectations() const
+      {
+        std::vector<std::pair<std::string, bool>> checks;
+        const auto add = [&checks](const std::string &label,
+                                   const std::string &what,
+                                   const double       value,
+                                   const bool         ok) {
+          std::ostringstream s;
+          s << label << ": " << what << " (measured " << std::setprecision(4)
+            << value << ")";
+          checks.emplace_back(s.str(), ok);
+        };
+        const auto text = [](const double x) {
+          std::ostringstream s;
+          s << x;
+          return s.str();
+        };
+        const bool has_rates = scene.refinements >= 2;
+        for (const auto &record : records)
+          {
+            const auto &r   = record.levels.back().results;
+            const auto &lab = record.label;
+            if (has_rates && scene.expected_l2_rate >= 0)
+              add(lab,
+                  "L2 rate within " + text(scene.rate_tolerance) + " of " +
+                    text(scene.expected_l2_rate),
+                  record.rate_l2,
+                  std::abs(record.rate_l2 - scene.expected_l2_rate) <=
+                    scene.rate_tolerance);
+            if (has_rates && scene.expected_h1_rate >= 0)
+              add(lab,
+                  "H1 rate within " + text(scene.rate_tolerance) + " of " +
+                    text(scene.expected_h1_rate),
+                  record.rate_h1,
+                  std::abs(record.rate_h1 - scene.expected_h1_rate) <=
+                    scene.rate_tolerance);
+            if (has_rates && scene.min_l2_rate >= 0)
+              add(lab,
+                  "L2 rate >= " + text(scene.min_l2_rate),
+                  record.rate_l2,
+                  record.rate_l2 >= scene.min_l2_rate);
+            if (has_rates && scene.min_h1_rate >= 0)
+              add(lab,
+                  "H1 rate >= " + text(scene.min_h1_rate),
+                  record.rate_h1,
+                  record.rate_h1 >= scene.min_h1_rate);
+            if (scene.max_l2_error >= 0)
+              add(lab,
+                  "finest L2 error <= " + text(scene.max_l2_error),
+                  r.l2,
+                  r.l2 <= scene.max_l2_error);
+            if (scene.max_h1_error >= 0)
+              add(lab,
+                  "finest H1 error <= " + text(scene.max_h1_error),
+                  r.h1,
+                  r.h1 <= scene.max_h1_error);
+            double worst = 0, best = std::numeric_limits<double>::max();
+            for (const auto &lr : record.levels)
+              {
+                worst = std::max(worst, lr.results.boundary_max);
+                best  = std::min(best, lr.results.boundary_max);
+              }
+            if (scene.max_boundary_error >= 0)
+              add(lab,
+                  "Dirichlet boundary error <= " +
+                    text(scene.max_boundary_error) + " on every level",
+                  worst,
+                  worst <= scene.max_boundary_error);
+            if (scene.min_boundary_error >= 0)
+              add(lab,
+                  "Dirichlet boundary error >= " +
+                    text(scene.min_boundary_error) + " on every level",
+                  best,
+                  best >= scene.min_boundary_error);
+          }
+        if (scene.hybrid_boundary_equals_fem)
+          {
+            bool found = false;
+            for (const auto &fem : records)
+              for (const auto &hybrid : records)
+                if (fem.choice.name == "fem" &&
+                    hybrid.choice.name.rfind("hybrid", 0) == 0 &&
+                    fem.choice.degree == hybrid.choice.degree)
+                  {
+                    found = true;
+                    for (unsigned int l = 0; l < fem.levels.size(); ++l)
+                      {
+                        const double a = fem.levels[l].results.boundary_max,
+                                     b = hybrid.levels[l].results.boundary_max;
+                        add(hybrid.label,
+                            "Dirichlet boundary error on level " +
+                              std::to_string(l) + " equals " + fem.label +
+                              "'s (" + text(a) + ") to 1e-10 relative",
+                            b,
+                            std::abs(a - b) <= 1e-10 * std::max(a, 1e-300));
+                      }
+                  }
+            AssertThrow(found,
+                        dealii::ExcMessage(
+                          "Expectations/Hybrid boundary equals FEM needs fem "
+                          "and a hybrid of the same degree in "
+                          "Method/Compare."));
+          }
+        return checks;
+      }
+
+
+
+      template <int dim>
+      void
+      SceneRunner<dim>::write_error_vs_runtime_plot() const
+      {
+        IO::write_file_atomically(output_directory + "/error_vs_runtime.csv",
+                                  csv_table());
+        const std::string gnuplot = MESHBLEND_GNUPLOT;
+        if (gnuplot.empty() || !exact)
+          {
+            out << "note: no error_vs_runtime.png (gnuplot not found at "
+                   "configure time or no exact solution).\n";
+            return;
+          }
+        // One data block per method, for gnuplot's 'index'.
+        std::ostringstream blocks;
+        for (const auto &record : records)
+          {
+            blocks << "# " << record.label << '\n';
+            for (const auto &lr : record.levels)
+              blocks << lr.seconds.at("total") << ' ' << lr.results.l2 << ' '
+                     << lr.results.h1 << ' ' << lr.results.n_dofs << '\n';
+            blocks << "\n\n";
+          }
+        IO::write_file_atomically(output_directory + "/error_vs_runtime.dat",
+                                  blocks.str());
+        std::ostringstream script;
+        script << "set terminal png size 1200,500\n"
+               << "set output 'error_vs_runtime.png.tmp'\n"
+               << "set multiplot layout 1,2 title '" << scene.title << "'\n"
+               << "set logscale xy\nset grid\nset key bottom left\n"
+               << "set xlabel 'total wall time [s]'\n"
+               << "set format y '%.0e'\n";
+        for (const char *norm : {"L2", "H1"})
+          {
+            script << "set ylabel '" << norm << " error'\nplot ";
+            for (unsigned int m = 0; m < records.size(); ++m)
+              script << (m ? ", " : "") << "'error_vs_runtime.dat' index " << m
+                     << " using 1:" << (norm[0] == 'L' ? 2 : 3)
+                     << " with linespoints lw 2 title '" << records[m].label
+                     << "'";
+            script << '\n';
+          }
+        script << "unset multiplot\n";
+        IO::write_file_atomically(output_directory + "/error_vs_runtime.gp",
+                                  script.str());
+        const std::string command = "cd '" + output_directory + "' && '" +
+                                    gnuplot +
+                                    "' error_vs_runtime.gp > /dev/null 2>&1";
+        AssertThrow(std::system(command.c_str()) == 0,
+                    dealii::ExcMessage("gnuplot failed on " + output_directory +
+                                       "/error_vs_runtime.gp."));
+        std::filesystem::rename(output_directory + "/error_vs_runtime.png.tmp",
+                                output_directory + "/error_vs_runtime.png");
+      }
+
+
+
+      template <int dim>
+      int
+      SceneRunner<dim>::run()
+      {
+        check_inputs();
+        if (!scene.title.empty())
+          out << scene.title << "\n";
+        out << "mesh: "
+            << (mesh_path.empty() ? "deal.II hyper_cube" : mesh_path) << ", "
+            << coarse.n_active_cells() << " coarse cells, " << scene.refinements
+            << " level(s)\n";
+        for (const auto &choice : scene.methods)
+          {
+            MethodRecord record;
+            record.choice = choice;
+            run_method(record);
+            records.push_back(std::move(record));
+          }
+        print_tables();
+        const auto checks = check_expectations();
+
+        // Tables after all solves succeeded, summary.json last.
+        if (scene.refinements > 1)
+          IO::write_file_atomically(output_directory + "/convergence.csv",
+                                    csv_table());
+        if (!probe_points.empty())
+          {
+            std::ostringstream csv;
+            const char        *names[] = {"x", "y", "z"};
+            csv << "method";
+            for (unsigned int d = 0; d < dim; ++d)
+              csv << ',' << names[d];
+            csv << ",u_h";
+            for (unsigned int d = 0; d < dim; ++d)
+              csv << ",du_h/d" << names[d];
+            csv << ",u_exact\n" << std::setprecision(12);
+            for (const auto &record : records)
+              for (const auto &row : record.probes)
+                {
+                  csv << record.label;
+                  for (const double x : row)
+                    csv << ',' << x;
+                  csv << '\n';
+                }
+            IO::write_file_atomically(output_directory + "/probes.csv",
+                                      csv.str());
+          }
+        if (scene.error_vs_runtime)
+          write_error_vs_runtime_plot();
+        IO::write_file_atomically(output_directory + "/summary.json",
+                                  summary_json(checks));
+
+        bool passed = true;
+        if (!checks.empty())
+          out << "\nexpectations\n";
+        for (const auto &[what, ok] : checks)
+          {
+            out << (ok ? "PASS " : "FAIL ") << what << '\n';
+            passed = passed && ok;
+          }
+        out << "\nwrote " << output_directory << "/summary.json"
+            << (scene.refinements > 1 ? ", convergence.csv" : "")
+            << (probe_points.empty() ? "" : ", probes.csv")
+            << (scene.error_vs_runtime ? ", error_vs_runtime.{csv,png}" : "")
+            << (scene.vtu ? ", VTU/PVD per method" : "") << '\n';
+        return passed ? 0 : 1;
+      }
+    } // namespace
+
+
+
+    int
+    run_scene(const Scene &scene, const RunOptions &options, std::ostream &out)
+    {
+      const std::string directory = options.output_directory.empty()
+                                      ? scene.output_directory
+                                      : options.output_directory;
+      switch (scene.dimension)
+        {
+          case 1:
+            return SceneRunner<1>(scene, directory, out).run();
+          case 2:
+            return SceneRunner<2>(scene, directory, out).run();
+          default:
+            return SceneRunner<3>(scene, directory, out).run();
+        }
+    }
+  } // namespace App
+} // namespace meshblend
