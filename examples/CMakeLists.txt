@@ -55,7 +55,6 @@ set(_diffusion_cases
   "hybrid_q1_plate|--case plate --method hybrid --degree 1 --levels 4 --min-l2-rate 1.8 --min-h1-rate 0.8"
   "hybrid_q1_cube|--case cube --method hybrid --degree 1 --initial-refinement 2 --levels 2 --min-l2-rate 1.8 --min-h1-rate 0.8"
   "hybrid_boundary_exact|--case square-linear --method hybrid --degree 1 --initial-refinement 1 --levels 2 --max-boundary-error 1e-13"
-  "compare_plate|--case plate --compare fem,efg-nitsche,hybrid --levels 4 --min-l2-rate 1.8 --min-h1-rate 0.8"
   "hybrid_seed_1d_neumann_in_meshfree_zone|--case seed-1d --method hybrid --degree 1 --initial-refinement 1 --levels 5 --min-l2-rate 1.8 --min-h1-rate 0.8 --max-l2 1e-6"
   "hybrid_patch_test_vci_square|--case square-linear --method hybrid --degree 1 --vci on --initial-refinement 1 --levels 2 --max-l2 1e-10 --max-boundary-error 1e-13"
   "hybrid_patch_test_vci_plate|--case plate-linear --method hybrid --degree 1 --vci on --levels 2 --max-l2 1e-10"
@@ -131,3 +130,95 @@ add_test(NAME verification.collocation_1d
   COMMAND collocation_1d --verify --output ${CMAKE_CURRENT_BINARY_DIR}/collocation_1d_output)
 set_tests_properties(verification.collocation_1d
   PROPERTIES LABELS verification TIMEOUT 300)
+
+# The meshblend program's shipped scenes (examples/scenes): each is a
+# verification test decided by its own Expectations section.
+set(_scene_dir ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
+set(_scene_out ${CMAKE_CURRENT_BINARY_DIR}/scenes)
+set(_meshblend $<TARGET_FILE:meshblend_program>)
+set(_scenes
+  square_fem_q2
+  square_hybrid_q2
+  square_neumann_reaction
+  seed_1d
+  patch_test_vci_plate
+  exact_dirichlet_square
+  nitsche_boundary_error_square
+  two_materials
+  cube_hybrid
+  )
+foreach(_scene ${_scenes})
+  add_test(NAME verification.scene.${_scene}
+    COMMAND meshblend_program ${_scene_dir}/${_scene}.prm --quiet
+      --output ${_scene_out}/${_scene})
+  set_tests_properties(verification.scene.${_scene}
+    PROPERTIES LABELS verification TIMEOUT 300)
+endforeach()
+
+# The README's main job: `meshblend` without arguments, in a directory of
+# its own, must pass its expectations and write the tables and VTU files.
+set(_default_dir ${_scene_out}/default)
+file(MAKE_DIRECTORY ${_default_dir})
+add_test(NAME verification.scene.default
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh ${_default_dir}/output
+    "summary.json convergence.csv fem-q1.pvd fem-q1_level3.vtu efg-mls-1-nitsche_level3.vtu hybrid-q1-mls-1_level3.vtu hybrid-q1-mls-1_particles.vtu"
+    ${_meshblend} --quiet
+  WORKING_DIRECTORY ${_default_dir})
+set_tests_properties(verification.scene.default
+  PROPERTIES LABELS verification TIMEOUT 300)
+
+# --print-parameters writes a scene that reads back as the same scene, and
+# the built-in default scene is the shipped plate_hybrid_fem_efg.prm.
+file(GLOB _all_scenes ${_scene_dir}/*.prm)
+add_test(NAME verification.scene.print_parameters_round_trip
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/print_parameters_roundtrip.sh
+    ${_meshblend} ${_scene_out}/round_trip
+    ${_scene_dir}/plate_hybrid_fem_efg.prm ${_all_scenes})
+set_tests_properties(verification.scene.print_parameters_round_trip
+  PROPERTIES LABELS verification TIMEOUT 300)
+
+# The error-vs-run-time benchmark, small: two levels, two repeats.
+add_test(NAME benchmark-smoke.error_vs_runtime
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh
+    ${_scene_out}/error_vs_runtime
+    "error_vs_runtime.csv error_vs_runtime.png summary.json"
+    ${_meshblend} ${_scene_dir}/error_vs_runtime.prm --quiet
+      --set Mesh/Refinements=2 --set "Output/Timing repeats=2"
+      --output ${_scene_out}/error_vs_runtime)
+set_tests_properties(benchmark-smoke.error_vs_runtime
+  PROPERTIES LABELS benchmark-smoke TIMEOUT 300)
+
+# Bad scene input: a non-zero exit, a message naming the problem, and the
+# summary.json of an earlier run left untouched.
+set(_keeps ${PROJECT_SOURCE_DIR}/tests/expect_failure_keeps_summary.sh)
+set(_bad_scenes
+  "unknown_entry%%Line <4> of file <.*scene_unknown_entry.prm>: No entry with name <Refinement level>%%${PROJECT_SOURCE_DIR}/tests/data/scene_unknown_entry.prm"
+  "out_of_range%%Mesh/Refinements=99.*does not match the given pattern ..Integer range 1...12%%--set^^Mesh/Refinements=99"
+  "unknown_set_entry%%Mesh/Bogus=1.*not yet declared%%--set^^Mesh/Bogus=1"
+  "unknown_method%%does not match.*Selection fem\\|fem:1%%--set^^Method/Compare=fem, magic"
+  "missing_mesh%%mesh file '/nonexistent/plate.msh' does not exist%%--set^^Mesh/Mesh file=/nonexistent/plate.msh"
+  "exact_solution_syntax%%Equation/Exact solution = 'sin\\(pi\\*x' is not a valid expression.*Missing parenthesis%%--set^^Equation/Exact solution=sin(pi*x"
+  "boundary_id_not_in_mesh%%boundary id 7 is not in the mesh, whose boundary ids are: 1 5%%--set^^Equation/Dirichlet boundary ids=1, 7"
+  "negative_diffusion%%Diffusion coefficient is -1.* it must be positive%%--set^^Equation/Diffusion coefficient=-1"
+  "probe_outside%%probe point \\(5 5\\) is not inside the mesh%%--set^^Output/Probe points=5, 5"
+  "vci_with_nitsche%%VCI = true works where Dirichlet data are constraints%%--set^^Method/VCI=true"
+  )
+foreach(_entry ${_bad_scenes})
+  string(REPLACE "%%" ";" _parts "${_entry}")
+  list(GET _parts 0 _name)
+  list(GET _parts 1 _regex)
+  list(GET _parts 2 _args)
+  string(REPLACE "^^" ";" _args "${_args}")
+  add_test(NAME bad-input.scene.${_name}
+    COMMAND ${_keeps} ${_scene_out}/bad_${_name} "${_regex}"
+      ${_meshblend} ${_args} --quiet --output ${_scene_out}/bad_${_name})
+  set_tests_properties(bad-input.scene.${_name}
+    PROPERTIES LABELS bad-input TIMEOUT 60)
+endforeach()
+file(WRITE ${_scene_out}/a_file "not a directory\n")
+add_test(NAME bad-input.scene.unwritable_output
+  COMMAND ${_expect_failure}
+    "Cannot create the output directory '.*a_file/output': Not a directory"
+    ${_meshblend} --quiet --output ${_scene_out}/a_file/output)
+set_tests_properties(bad-input.scene.unwritable_output
+  PROPERTIES LABELS bad-input TIMEOUT 60)

@@ -3,6 +3,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <meshblend/app/scene.h>
+#include <meshblend/io/error_message.h>
 #include <meshblend/meshfree/kernel.h>
 
 #include <climits>
@@ -655,7 +656,7 @@ end
                 AssertThrow(false,
                             dealii::ExcMessage(
                               "--set '" + assignment + "' is not valid:\n" +
-                              e.what() +
+                              IO::error_message(e) +
                               "\n(meshblend --print-parameters lists every "
                               "entry with its allowed values.)"));
               }

@@ -9,6 +9,7 @@
 
 #include <meshblend/app/scene_runner.h>
 #include <meshblend/io/atomic_file.h>
+#include <meshblend/io/error_message.h>
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/physics/diffusion_problem.h>
@@ -258,7 +259,7 @@ namespace meshblend
                         dealii::ExcMessage(
                           "Equation/" + entry + " = '" + text +
                           "' is not a valid expression in " + variables +
-                          " and the scene's constants:\n" + e.what()));
+                          " and the scene's constants:\n" + IO::error_message(e)));
           }
         f->set_formula(dealii::AutoDerivativeFunction<dim>::FourthOrder);
         return f;

@@ -19,8 +19,8 @@ namespace meshblend
     {
       AssertThrow(std::filesystem::is_regular_file(path),
                   dealii::ExcMessage("The mesh file '" + path +
-                                     "' does not exist. Check Mesh/File (paths "
-                                     "are relative to the scene file)."));
+                                     "' does not exist. Check the name and path "
+                                     "(in a scene: Mesh/Mesh file)."));
       std::ifstream in(path);
       AssertThrow(in.good(),
                   dealii::ExcMessage("The mesh file '" + path +

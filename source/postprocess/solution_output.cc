@@ -93,20 +93,24 @@ namespace meshblend
           std::pair<typename dealii::Triangulation<dim>::active_cell_iterator,
                     dealii::Point<dim>>
             found;
+          bool inside = true;
           try
             {
               found = dealii::GridTools::find_active_cell_around_point(
                 space.mapping(), triangulation, p);
+              // deal.II returns an invalid iterator (or throws) outside.
+              inside = found.first.state() == dealii::IteratorState::valid;
             }
           catch (...)
             {
-              std::ostringstream where;
-              where << p;
-              AssertThrow(false,
-                          dealii::ExcMessage("The probe point (" + where.str() +
-                                             ") is not inside the mesh; "
-                                             "move it into the domain."));
+              inside = false;
             }
+          std::ostringstream where;
+          where << p;
+          AssertThrow(inside,
+                      dealii::ExcMessage("The probe point (" + where.str() +
+                                         ") is not inside the mesh; move it "
+                                         "into the domain."));
           const dealii::Quadrature<dim> one_point(
             std::vector<dealii::Point<dim>>{found.second},
             std::vector<double>{1.});

@@ -6,6 +6,7 @@
 
 #include <meshblend/app/scene.h>
 #include <meshblend/app/scene_runner.h>
+#include <meshblend/io/error_message.h>
 #include <meshblend/io/progress.h>
 
 #include <iostream>
@@ -106,7 +107,8 @@ main(int argc, char **argv)
     }
   catch (const std::exception &e)
     {
-      std::cerr << "\nmeshblend: error:\n" << e.what() << '\n';
+      std::cerr << "meshblend: error: " << meshblend::IO::error_message(e)
+                << '\n';
       return 2;
     }
 }
