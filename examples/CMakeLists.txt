@@ -146,6 +146,7 @@ set(_scenes
   nitsche_boundary_error_square
   two_materials
   cube_hybrid
+  neumann_only_hybrid
   )
 foreach(_scene ${_scenes})
   add_test(NAME verification.scene.${_scene}
@@ -154,6 +155,18 @@ foreach(_scene ${_scenes})
   set_tests_properties(verification.scene.${_scene}
     PROPERTIES LABELS verification TIMEOUT 300)
 endforeach()
+
+# Probe points from a file: probes.csv is written and u_h matches u there.
+add_test(NAME verification.scene.probe_file
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh ${_scene_out}/probe_file
+    "probes.csv summary.json"
+    ${_meshblend} ${_scene_dir}/square_neumann_reaction.prm --quiet
+      --set "Method/Compare=hybrid" --set Mesh/Refinements=3
+      --set "Expectations/Min L2 rate=-1" --set "Expectations/Min H1 rate=-1"
+      --set "Output/Probe file=${PROJECT_SOURCE_DIR}/tests/data/probe_points_2d.txt"
+      --output ${_scene_out}/probe_file)
+set_tests_properties(verification.scene.probe_file
+  PROPERTIES LABELS verification TIMEOUT 300)
 
 # The README's main job: `meshblend` without arguments, in a directory of
 # its own, must pass its expectations and write the tables and VTU files.

@@ -1,14 +1,13 @@
 #!/usr/bin/env bash
 # The README's first command: install what is missing, build, run the main job
-# on its built-in default scene. Results go to ./output/compare.
+# on its built-in default scene. Results go to ./output.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 "$top/scripts/install-dependencies.sh"
 "$top/scripts/build.sh"
 cd "$top"
-# The main job: hybrid vs pure FEM vs EFG-Nitsche on the gmsh plate with a
-# hole (u = sin(pi x) cos(pi y) + xy), four levels, side-by-side table, VTU
-# of each method's finest level in ./output/compare.
-"$top/build/examples/diffusion_convergence" --case plate \
-  --compare fem,efg-nitsche,hybrid --levels 4 \
-  --mesh-dir "$top/build/meshes" --output "$top/output/compare"
+# The main job: the meshblend program on its built-in default scene, the
+# hybrid vs pure FEM vs EFG-Nitsche on the gmsh plate with a hole (u =
+# sin(pi x) cos(pi y) + x y), four levels, convergence and side-by-side
+# tables on stdout; summary.json, convergence.csv and VTU/PVD in ./output.
+"$top/build/meshblend"

@@ -94,6 +94,12 @@ namespace meshblend
               "",
               Anything(),
               "A name for the scene, printed above its tables.");
+      declare(prm,
+              "Equation",
+              "diffusion",
+              Selection("diffusion|elasticity"),
+              "diffusion: the entries of section Equation; elasticity: those "
+              "of section Elasticity.");
       prm.leave_subsection();
 
       prm.enter_subsection("Mesh");
@@ -200,6 +206,76 @@ namespace meshblend
               "",
               Map(Integer(0, 255), Double(0)),
               "Factors of c per material id.");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Elasticity");
+      declare(prm,
+              "Young's modulus",
+              "1",
+              Double(),
+              "E of the material (all cells without a Per material entry).");
+      declare(prm,
+              "Poisson ratio",
+              "0.3",
+              Double(),
+              "nu, below 0.5 (0.5 is incompressible).");
+      declare(prm,
+              "Poisson ratio sweep",
+              "",
+              List(Double()),
+              "Runs every method once per value of nu (the locking study) "
+              "and writes locking.csv. Empty: only Poisson ratio.");
+      declare(prm,
+              "Model",
+              "plane strain",
+              Selection("plane strain|plane stress"),
+              "The 2D model.");
+      declare(prm,
+              "Per material",
+              "",
+              Anything(),
+              "E and nu per material id (gmsh physical region), e.g. "
+              "'1: 3e7, 0.3; 2: 1e5, 0.49'.");
+      declare(prm,
+              "Exact displacement",
+              "",
+              Anything(),
+              "u as dim expressions separated by ';' (errors are computed "
+              "against it). Empty: none.");
+      declare(prm,
+              "Body force",
+              "",
+              Anything(),
+              "b as dim expressions separated by ';'. Empty: zero.");
+      declare(prm,
+              "Displacement data",
+              "",
+              Anything(),
+              "g on the displacement parts, dim expressions. Empty: the exact "
+              "displacement.");
+      declare(prm,
+              "Traction data",
+              "",
+              Anything(),
+              "t on the traction parts, dim expressions. Empty: zero (or the "
+              "exact traction, see below).");
+      declare(prm,
+              "Traction from exact",
+              "false",
+              Bool(),
+              "Use sigma(u_exact) n as the traction on the traction parts.");
+      declare(prm,
+              "Displacement boundary ids",
+              "",
+              Anything(),
+              "Boundary ids with prescribed displacement, each optionally "
+              "with the fixed components, e.g. '1, 2:x, 3:y' (1 clamped, 2 "
+              "fixes u_x, 3 fixes u_y: symmetry lines).");
+      declare(prm,
+              "Traction boundary ids",
+              "",
+              List(Integer(0, 255)),
+              "Boundary ids with sigma n = t (others: traction free).");
       prm.leave_subsection();
 
       prm.enter_subsection("Method");
@@ -382,6 +458,13 @@ namespace meshblend
               Double(),
               "Lower bound on it (a visible error, e.g. Nitsche)." + off);
       declare(prm,
+              "Max probe error",
+              "-1",
+              Double(),
+              "Bound on max |u_h - u| at the probe points (needs an exact "
+              "solution)." +
+                off);
+      declare(prm,
               "Hybrid boundary equals FEM",
               "false",
               Bool(),
@@ -398,6 +481,74 @@ namespace meshblend
       prm.enter_subsection("Problem");
       dimension = prm.get_integer("Dimension");
       title     = prm.get("Title");
+      equation  = prm.get("Equation");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Elasticity");
+      youngs_modulus = prm.get_double("Young's modulus");
+      poisson_ratio  = prm.get_double("Poisson ratio");
+      poisson_sweep.clear();
+      for (const auto &v :
+           dealii::Utilities::split_string_list(prm.get("Poisson ratio sweep")))
+        poisson_sweep.push_back(dealii::Utilities::string_to_double(v));
+      plane_stress = prm.get("Model") == "plane stress";
+      elastic_per_material.clear();
+      for (const auto &item :
+           dealii::Utilities::split_string_list(prm.get("Per material"), ';'))
+        {
+          const auto               colon = item.find(':');
+          std::vector<std::string> values;
+          if (colon != std::string::npos)
+            values =
+              dealii::Utilities::split_string_list(item.substr(colon + 1));
+          AssertThrow(colon != std::string::npos && values.size() == 2,
+                      dealii::ExcMessage(
+                        "Elasticity/Per material: '" + item +
+                        "' should read 'id: E, nu' (entries separated by "
+                        "';')."));
+          try
+            {
+              elastic_per_material[dealii::Utilities::string_to_int(item.substr(
+                0, colon))] = {dealii::Utilities::string_to_double(values[0]),
+                               dealii::Utilities::string_to_double(values[1])};
+            }
+          catch (...)
+            {
+              AssertThrow(false,
+                          dealii::ExcMessage("Elasticity/Per material: '" +
+                                             item + "' is not 'id: E, nu'."));
+            }
+        }
+      exact_displacement  = prm.get("Exact displacement");
+      body_force          = prm.get("Body force");
+      displacement_data   = prm.get("Displacement data");
+      traction_data       = prm.get("Traction data");
+      traction_from_exact = prm.get_bool("Traction from exact");
+      displacement_parts.clear();
+      for (const auto &item : dealii::Utilities::split_string_list(
+             prm.get("Displacement boundary ids")))
+        {
+          const auto        colon = item.find(':');
+          const std::string id    = item.substr(0, colon);
+          std::vector<bool> mask(3, colon == std::string::npos);
+          if (colon != std::string::npos)
+            for (const char c : dealii::Utilities::trim(item.substr(colon + 1)))
+              {
+                AssertThrow(c == 'x' || c == 'y' || c == 'z',
+                            dealii::ExcMessage(
+                              "Elasticity/Displacement boundary ids: '" + item +
+                              "': components are x, y, z (e.g. '2:x')."));
+                mask[c - 'x'] = true;
+              }
+          AssertThrow(!id.empty() &&
+                        id.find_first_not_of("0123456789") == std::string::npos,
+                      dealii::ExcMessage(
+                        "Elasticity/Displacement boundary ids: '" + item +
+                        "' is not a boundary id (0..255) with optional "
+                        "components."));
+          displacement_parts[dealii::Utilities::string_to_int(id)] = mask;
+        }
+      traction_ids = id_set(prm.get("Traction boundary ids"));
       prm.leave_subsection();
 
       prm.enter_subsection("Mesh");
@@ -499,6 +650,7 @@ namespace meshblend
       max_boundary_error         = prm.get_double("Max boundary error");
       min_boundary_error         = prm.get_double("Min boundary error");
       hybrid_boundary_equals_fem = prm.get_bool("Hybrid boundary equals FEM");
+      max_probe_error            = prm.get_double("Max probe error");
       prm.leave_subsection();
     }
 
@@ -507,6 +659,50 @@ namespace meshblend
     void
     Scene::check() const
     {
+      if (equation == "elasticity")
+        {
+          AssertThrow(dimension >= 2,
+                      dealii::ExcMessage(
+                        "Elasticity needs Problem/Dimension = 2 or 3."));
+          const auto check_material =
+            [](const double E, const double nu, const std::string &where) {
+              AssertThrow(E > 0,
+                          dealii::ExcMessage(where + ": Young's modulus " +
+                                             std::to_string(E) +
+                                             " must be positive."));
+              AssertThrow(nu < 0.5 && nu > -1,
+                          dealii::ExcMessage(
+                            where + ": Poisson ratio " + std::to_string(nu) +
+                            " must lie in (-1, 0.5); 0.5 is incompressible (an "
+                            "infinite lambda). Use at most 0.4999."));
+            };
+          check_material(youngs_modulus, poisson_ratio, "Elasticity");
+          for (const double nu : poisson_sweep)
+            check_material(youngs_modulus,
+                           nu,
+                           "Elasticity/Poisson ratio sweep");
+          for (const auto &[id, m] : elastic_per_material)
+            check_material(m.first,
+                           m.second,
+                           "Elasticity/Per material " + std::to_string(id));
+          AssertThrow(!plane_stress || dimension == 2,
+                      dealii::ExcMessage("Elasticity/Model = plane stress is "
+                                         "a 2D model."));
+          AssertThrow(displacement_parts.empty() ||
+                        !exact_displacement.empty() ||
+                        !displacement_data.empty(),
+                      dealii::ExcMessage(
+                        "Elasticity/Displacement boundary ids are given but "
+                        "neither Displacement data nor Exact displacement."));
+          AssertThrow(!traction_from_exact || !exact_displacement.empty(),
+                      dealii::ExcMessage("Elasticity/Traction from exact needs "
+                                         "an Exact displacement."));
+          for (const auto &m : methods)
+            AssertThrow(m.name != "efg-lagrange" && !vci,
+                        dealii::ExcMessage(
+                          "Elasticity is implemented with constraints (fem, "
+                          "hybrid), nitsche and penalty, without VCI."));
+        }
       for (const auto &m : methods)
         AssertThrow(m.degree <= 2 || m.name == "fem",
                     dealii::ExcMessage(
@@ -522,8 +718,9 @@ namespace meshblend
                       m.name +
                       "'; remove it from Method/Compare or set VCI "
                       "to false."));
-      AssertThrow(!(dirichlet_ids.empty() && exact_solution.empty() &&
-                    right_hand_side == "0"),
+      AssertThrow(equation == "elasticity" ||
+                    !(dirichlet_ids.empty() && exact_solution.empty() &&
+                      right_hand_side == "0"),
                   dealii::ExcMessage(
                     "The scene has no Dirichlet boundary, no right-hand side "
                     "and no exact solution: there is nothing to solve."));
@@ -561,6 +758,12 @@ namespace meshblend
                       std::to_string(dimension) +
                       " coordinates (Problem/"
                       "Dimension); separate points with ';'."));
+      AssertThrow(max_probe_error < 0 ||
+                    ((!exact_solution.empty() || !exact_displacement.empty()) &&
+                     (!probe_points.empty() || !probe_file.empty())),
+                  dealii::ExcMessage(
+                    "Expectations/Max probe error needs an exact solution "
+                    "and probe points (Output/Probe points or Probe file)."));
       AssertThrow(refinements >= 2 ||
                     (expected_l2_rate < 0 && expected_h1_rate < 0 &&
                      min_l2_rate < 0 && min_h1_rate < 0),

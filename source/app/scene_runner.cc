@@ -181,6 +181,9 @@ namespace meshblend
                    const dealii::Triangulation<dim> &tria) const;
         Physics::DiffusionSettings
         settings_for(const MethodChoice &choice) const;
+        /// The boundary ids where the equation's essential data live.
+        std::set<dealii::types::boundary_id>
+        essential_ids() const;
         void
         run_method(MethodRecord &record);
         void
@@ -256,10 +259,11 @@ namespace meshblend
         catch (const std::exception &e)
           {
             AssertThrow(false,
-                        dealii::ExcMessage(
-                          "Equation/" + entry + " = '" + text +
-                          "' is not a valid expression in " + variables +
-                          " and the scene's constants:\n" + IO::error_message(e)));
+                        dealii::ExcMessage("Equation/" + entry + " = '" + text +
+                                           "' is not a valid expression in " +
+                                           variables +
+                                           " and the scene's constants:\n" +
+                                           IO::error_message(e)));
           }
         f->set_formula(dealii::AutoDerivativeFunction<dim>::FourthOrder);
         return f;
@@ -444,7 +448,8 @@ namespace meshblend
         const auto kernel = Meshfree::kernel_type_from_string(scene.kernel);
         const auto shape =
           Meshfree::support_shape_from_string(scene.support_shape);
-        if (choice.name.rfind("hybrid", 0) == 0)
+        const bool no_band = essential_ids().empty();
+        if (choice.name.rfind("hybrid", 0) == 0 && !no_band)
           {
             Spaces::HybridSettings s;
             s.degree      = choice.degree;
@@ -455,13 +460,15 @@ namespace meshblend
             s.correction  = choice.name == "hybrid-rkpm"
                               ? Meshfree::Correction::rkpm
                               : Meshfree::Correction::mls;
-            std::set<dealii::types::boundary_id> essential(
-              scene.dirichlet_ids.begin(), scene.dirichlet_ids.end());
             return std::make_unique<Spaces::HybridSpace<dim>>(tria,
-                                                              essential,
+                                                              essential_ids(),
                                                               s);
           }
+        // Without an essential boundary the hybrid has no FE band: it is
+        // the pure meshfree space (of its correction).
         Spaces::EFGSettings s;
+        if (choice.name == "hybrid-rkpm")
+          s.correction = Meshfree::Correction::rkpm;
         s.degree              = choice.degree;
         s.mapping_degree      = choice.degree;
         s.dilation            = scene.dilation;
@@ -475,6 +482,21 @@ namespace meshblend
             ? ""
             : resolve(scene, scene.particle_file, "particle file");
         return std::make_unique<Spaces::EFGSpace<dim>>(tria, s);
+      }
+
+
+
+      template <int dim>
+      std::set<dealii::types::boundary_id>
+      SceneRunner<dim>::essential_ids() const
+      {
+        std::set<dealii::types::boundary_id> ids;
+        if (scene.equation == "elasticity")
+          for (const auto &part : scene.displacement_parts)
+            ids.insert(part.first);
+        else
+          ids.insert(scene.dirichlet_ids.begin(), scene.dirichlet_ids.end());
+        return ids;
       }
 
 
@@ -543,6 +565,13 @@ namespace meshblend
             for (const auto &[phase, values] : samples)
               lr.seconds[phase] = median(values);
             lr.level = level;
+            if (record.label.empty() &&
+                record.choice.name.rfind("hybrid", 0) == 0 &&
+                essential_ids().empty())
+              out << "note: " << record.choice.name
+                  << " without an essential boundary has no FE band; it runs "
+                     "as the pure meshfree space "
+                  << space->name() << ".\n";
             if (record.label.empty())
               record.label =
                 space->name() + (record.choice.name.rfind("efg-", 0) == 0
@@ -910,6 +939,18 @@ namespace meshblend
                   "finest H1 error <= " + text(scene.max_h1_error),
                   r.h1,
                   r.h1 <= scene.max_h1_error);
+            if (scene.max_probe_error >= 0)
+              {
+                double worst_probe = 0;
+                for (const auto &row : record.probes)
+                  worst_probe =
+                    std::max(worst_probe, std::abs(row[dim] - row.back()));
+                add(lab,
+                    "max |u_h - u| at the probe points <= " +
+                      text(scene.max_probe_error),
+                    worst_probe,
+                    worst_probe <= scene.max_probe_error);
+              }
             double worst = 0, best = std::numeric_limits<double>::max();
             for (const auto &lr : record.levels)
               {
@@ -991,7 +1032,7 @@ namespace meshblend
         script << "set terminal png size 1200,500\n"
                << "set output 'error_vs_runtime.png.tmp'\n"
                << "set multiplot layout 1,2 title '" << scene.title << "'\n"
-               << "set logscale xy\nset grid\nset key bottom left\n"
+               << "set logscale xy\nset grid\nset key top right\n"
                << "set xlabel 'total wall time [s]'\n"
                << "set format y '%.0e'\n";
         for (const char *norm : {"L2", "H1"})

@@ -6,12 +6,14 @@
 #include <deal.II/dofs/dof_handler.h>
 
 #include <deal.II/fe/fe_dgq.h>
+#include <deal.II/fe/fe_system.h>
 
 #include <deal.II/numerics/data_out.h>
 
 #include <meshblend/io/atomic_file.h>
 #include <meshblend/postprocess/solution_output.h>
 
+#include <algorithm>
 #include <sstream>
 
 namespace meshblend
@@ -80,6 +82,104 @@ namespace meshblend
 
 
     template <int dim>
+    void
+    write_fields_vtu(
+      const dealii::Triangulation<dim>                 &triangulation,
+      const Spaces::ApproximationSpace<dim>            &space,
+      const dealii::Vector<double>                     &coefficients,
+      const unsigned int                                n_components,
+      const std::vector<std::string>                   &names,
+      const std::function<void(const dealii::Point<dim> &,
+                               dealii::types::material_id,
+                               const std::vector<double> &,
+                               const std::vector<dealii::Tensor<1, dim>> &,
+                               std::vector<double> &)> &evaluate,
+      const std::string                                &filename,
+      const unsigned int                                subdivisions,
+      const std::vector<std::pair<std::string, dealii::Vector<float>>>
+        &cell_fields)
+    {
+      const unsigned int          n_fields = names.size();
+      const dealii::FE_DGQ<dim>   scalar_fe(std::max(1u, space.degree()));
+      const dealii::FESystem<dim> fe(scalar_fe, n_fields);
+      dealii::DoFHandler<dim>     dof_handler(triangulation);
+      dof_handler.distribute_dofs(fe);
+      const dealii::Quadrature<dim> points(scalar_fe.get_unit_support_points());
+      dealii::Vector<double>        fields(dof_handler.n_dofs());
+      dealii::Vector<float>         material(triangulation.n_active_cells());
+      Spaces::CellShapeData<dim>    data;
+      std::vector<dealii::types::global_dof_index> dofs(fe.n_dofs_per_cell());
+      std::vector<double>                          u(n_components), values;
+      std::vector<dealii::Tensor<1, dim>>          grad(n_components);
+      // values[q * n_fields + k], then scattered to the DG DoFs.
+      std::vector<double> per_point;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          const typename dealii::Triangulation<dim>::active_cell_iterator
+            tria_cell(&triangulation, cell->level(), cell->index());
+          space.reinit(tria_cell, points, data);
+          per_point.assign(data.n_points() * n_fields, 0.);
+          for (unsigned int q = 0; q < data.n_points(); ++q)
+            {
+              std::fill(u.begin(), u.end(), 0.);
+              std::fill(grad.begin(), grad.end(), dealii::Tensor<1, dim>());
+              for (unsigned int i = 0; i < data.n_dofs(); ++i)
+                for (unsigned int c = 0; c < n_components; ++c)
+                  {
+                    const double a =
+                      coefficients[n_components * data.dofs[i] + c];
+                    u[c] += a * data.value(i, q);
+                    grad[c] += a * data.gradient(i, q);
+                  }
+              values.assign(n_fields, 0.);
+              evaluate(data.points[q], cell->material_id(), u, grad, values);
+              for (unsigned int k = 0; k < n_fields; ++k)
+                per_point[q * n_fields + k] = values[k];
+            }
+          cell->get_dof_indices(dofs);
+          for (unsigned int k = 0; k < fe.n_dofs_per_cell(); ++k)
+            {
+              const auto [field, q] = fe.system_to_component_index(k);
+              fields[dofs[k]]       = per_point[q * n_fields + field];
+            }
+          material[cell->active_cell_index()] = cell->material_id();
+        }
+      std::vector<
+        dealii::DataComponentInterpretation::DataComponentInterpretation>
+        interpretation(
+          n_fields, dealii::DataComponentInterpretation::component_is_scalar);
+      for (unsigned int k = 0; k + dim <= n_fields; ++k)
+        if (dim > 1 &&
+            std::count(names.begin() + k, names.begin() + k + dim, names[k]) ==
+              dim)
+          {
+            for (unsigned int d = 0; d < dim; ++d)
+              interpretation[k + d] = dealii::DataComponentInterpretation::
+                component_is_part_of_vector;
+            k += dim - 1;
+          }
+      dealii::DataOut<dim> data_out;
+      data_out.attach_dof_handler(dof_handler);
+      data_out.add_data_vector(fields,
+                               names,
+                               dealii::DataOut<dim>::type_dof_data,
+                               interpretation);
+      data_out.add_data_vector(material, "material_id");
+      for (const auto &[name, field] : cell_fields)
+        data_out.add_data_vector(field,
+                                 name,
+                                 dealii::DataOut<dim>::type_cell_data);
+      data_out.build_patches(space.mapping(),
+                             subdivisions,
+                             dealii::DataOut<dim>::curved_inner_cells);
+      std::ostringstream vtu;
+      data_out.write_vtu(vtu);
+      IO::write_file_atomically(filename, vtu.str());
+    }
+
+
+
+    template <int dim>
     std::vector<PointValue<dim>>
     evaluate_at_points(const dealii::Triangulation<dim>      &triangulation,
                        const Spaces::ApproximationSpace<dim> &space,
@@ -92,7 +192,7 @@ namespace meshblend
         {
           std::pair<typename dealii::Triangulation<dim>::active_cell_iterator,
                     dealii::Point<dim>>
-            found;
+               found;
           bool inside = true;
           try
             {
@@ -171,5 +271,50 @@ namespace meshblend
                        const Spaces::ApproximationSpace<3> &,
                        const dealii::Vector<double> &,
                        const std::vector<dealii::Point<3>> &);
+    template void
+    write_fields_vtu(
+      const dealii::Triangulation<1> &,
+      const Spaces::ApproximationSpace<1> &,
+      const dealii::Vector<double> &,
+      unsigned int,
+      const std::vector<std::string> &,
+      const std::function<void(const dealii::Point<1> &,
+                               dealii::types::material_id,
+                               const std::vector<double> &,
+                               const std::vector<dealii::Tensor<1, 1>> &,
+                               std::vector<double> &)> &,
+      const std::string &,
+      unsigned int,
+      const std::vector<std::pair<std::string, dealii::Vector<float>>> &);
+    template void
+    write_fields_vtu(
+      const dealii::Triangulation<2> &,
+      const Spaces::ApproximationSpace<2> &,
+      const dealii::Vector<double> &,
+      unsigned int,
+      const std::vector<std::string> &,
+      const std::function<void(const dealii::Point<2> &,
+                               dealii::types::material_id,
+                               const std::vector<double> &,
+                               const std::vector<dealii::Tensor<1, 2>> &,
+                               std::vector<double> &)> &,
+      const std::string &,
+      unsigned int,
+      const std::vector<std::pair<std::string, dealii::Vector<float>>> &);
+    template void
+    write_fields_vtu(
+      const dealii::Triangulation<3> &,
+      const Spaces::ApproximationSpace<3> &,
+      const dealii::Vector<double> &,
+      unsigned int,
+      const std::vector<std::string> &,
+      const std::function<void(const dealii::Point<3> &,
+                               dealii::types::material_id,
+                               const std::vector<double> &,
+                               const std::vector<dealii::Tensor<1, 3>> &,
+                               std::vector<double> &)> &,
+      const std::string &,
+      unsigned int,
+      const std::vector<std::pair<std::string, dealii::Vector<float>>> &);
   } // namespace Postprocess
 } // namespace meshblend

@@ -35,6 +35,8 @@ namespace meshblend
       // Problem
       unsigned int dimension = 2;
       std::string  title;
+      /// "diffusion" or "elasticity".
+      std::string equation = "diffusion";
 
       // Mesh
       /// A gmsh .msh file, or empty for the deal.II generator below.
@@ -58,6 +60,21 @@ namespace meshblend
       std::set<unsigned int>         dirichlet_ids, neumann_ids;
       std::map<unsigned int, double> diffusion_per_material,
         reaction_per_material;
+
+      // Elasticity: -div sigma(u) = b, u_c = g_c on the displacement parts
+      // (the listed components), sigma n = t on the traction parts.
+      double              youngs_modulus = 1, poisson_ratio = 0.3;
+      std::vector<double> poisson_sweep; ///< one run per value when given
+      bool                plane_stress = false;
+      /// material id -> (E, nu)
+      std::map<unsigned int, std::pair<double, double>> elastic_per_material;
+      /// dim expressions each, separated by ';' (empty: zero / the exact).
+      std::string exact_displacement, body_force, displacement_data,
+        traction_data;
+      bool traction_from_exact = false;
+      /// boundary id -> fixed components (x, y, z)
+      std::map<unsigned int, std::vector<bool>> displacement_parts;
+      std::set<unsigned int>                    traction_ids;
 
       // Method
       std::vector<MethodChoice> methods;
@@ -96,6 +113,7 @@ namespace meshblend
       double max_l2_error = -1, max_h1_error = -1;
       double max_boundary_error = -1, min_boundary_error = -1;
       bool   hybrid_boundary_equals_fem = false;
+      double max_probe_error            = -1;
 
       /// The directory relative file names are looked up in first.
       std::string scene_directory = ".";

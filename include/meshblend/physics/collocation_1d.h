@@ -55,10 +55,10 @@ namespace meshblend
 
       /// Solves for the particle parameters u_j (one Trilinos system).
       LinearAlgebra::SolverReport
-      solve(const Coefficients           &coefficients,
-            const dealii::Function<1>    &f,
-            const EndCondition           &left,
-            const EndCondition           &right,
+      solve(const Coefficients                  &coefficients,
+            const dealii::Function<1>           &f,
+            const EndCondition                  &left,
+            const EndCondition                  &right,
             const LinearAlgebra::SolverSettings &solver = {});
 
       /// u_h and u_h' at @p x.
@@ -68,10 +68,10 @@ namespace meshblend
       derivative(double x) const;
 
     private:
-      const Meshfree::ParticleCloud<1>                   &cloud;
-      Meshfree::NeighbourSearch<1>                        search;
-      mutable Meshfree::ShapeFunctionEvaluator<1>         evaluator;
-      std::vector<double>                                 coefficients;
+      const Meshfree::ParticleCloud<1>           &cloud;
+      Meshfree::NeighbourSearch<1>                search;
+      mutable Meshfree::ShapeFunctionEvaluator<1> evaluator;
+      std::vector<double>                         coefficients;
     };
   } // namespace Physics
 } // namespace meshblend

@@ -13,6 +13,7 @@
 #include <deal.II/grid/tria.h>
 
 #include <meshblend/linear_algebra/linear_solver.h>
+#include <meshblend/physics/solve_results.h>
 #include <meshblend/spaces/approximation_space.h>
 
 #include <map>
@@ -91,22 +92,8 @@ namespace meshblend
       LinearAlgebra::SolverSettings solver;
     };
 
-    /// Errors, sizes and costs of one solve.
-    struct DiffusionResults
-    {
-      std::string                     method;
-      unsigned int                    n_cells = 0;
-      dealii::types::global_dof_index n_dofs  = 0;
-      /// Lagrange multipliers (included in n_dofs).
-      dealii::types::global_dof_index n_multipliers = 0;
-      double                          h  = 0; ///< largest cell diameter
-      double                          l2 = 0, h1 = 0, energy = 0;
-      double boundary_max = 0; ///< max |u_h - g| on Gamma_D
-      LinearAlgebra::SolverReport solver;
-      double                      max_condition_number = 0;
-      std::map<std::string, double>
-        seconds; ///< wall time per phase and "total"
-    };
+    /// Errors, sizes and costs of one diffusion solve.
+    using DiffusionResults = SolveResults;
 
     /**
      * The diffusion problem on any approximation space, in the shape of

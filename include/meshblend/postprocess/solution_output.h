@@ -11,6 +11,7 @@
 
 #include <meshblend/spaces/approximation_space.h>
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -38,6 +39,33 @@ namespace meshblend
               unsigned int                           subdivisions = 2,
               const std::vector<std::pair<std::string, dealii::Vector<float>>>
                 &cell_fields = {});
+
+    /**
+     * Writes fields computed from a vector solution of any space: the
+     * coefficients are interleaved [n_components * i + c] over the space's
+     * DoFs i. At the support points of FE_DGQ(max(1, degree)) on every cell,
+     * @p evaluate gets the point, the cell's material id, the values and the
+     * gradients of the n_components components and fills the fields named
+     * by @p names (a name repeated dim times in a row is written as a
+     * vector, e.g. the displacement for ParaView's Warp By Vector).
+     */
+    template <int dim>
+    void
+    write_fields_vtu(
+      const dealii::Triangulation<dim>                 &triangulation,
+      const Spaces::ApproximationSpace<dim>            &space,
+      const dealii::Vector<double>                     &coefficients,
+      unsigned int                                      n_components,
+      const std::vector<std::string>                   &names,
+      const std::function<void(const dealii::Point<dim> &,
+                               dealii::types::material_id,
+                               const std::vector<double> &,
+                               const std::vector<dealii::Tensor<1, dim>> &,
+                               std::vector<double> &)> &evaluate,
+      const std::string                                &filename,
+      unsigned int                                      subdivisions = 2,
+      const std::vector<std::pair<std::string, dealii::Vector<float>>>
+        &cell_fields = {});
 
     /// u_h and its gradient at one point.
     template <int dim>

@@ -1,0 +1,39 @@
+#ifndef meshblend_physics_solve_results_h
+#define meshblend_physics_solve_results_h
+
+#include <deal.II/base/config.h>
+
+#include <deal.II/base/types.h>
+
+#include <meshblend/linear_algebra/linear_solver.h>
+
+#include <map>
+#include <string>
+
+namespace meshblend
+{
+  namespace Physics
+  {
+    /// Errors, sizes and costs of one solve of any problem.
+    struct SolveResults
+    {
+      std::string                     method;
+      unsigned int                    n_cells = 0;
+      dealii::types::global_dof_index n_dofs  = 0;
+      /// Lagrange multipliers (included in n_dofs).
+      dealii::types::global_dof_index n_multipliers = 0;
+      double                          h = 0; ///< largest cell diameter
+      /// Against the exact solution: L2 norm, H1 seminorm, energy norm.
+      double l2 = 0, h1 = 0, energy = 0;
+      double boundary_max = 0; ///< max |u_h - g| on Gamma_D
+      LinearAlgebra::SolverReport solver;
+      double                      max_condition_number = 0;
+      /// Wall time per phase and "total".
+      std::map<std::string, double> seconds;
+      /// Problem-specific outputs (e.g. a tip deflection), by name.
+      std::map<std::string, double> quantities;
+    };
+  } // namespace Physics
+} // namespace meshblend
+
+#endif

@@ -1,0 +1,524 @@
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/timer.h>
+
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+
+#include <meshblend/io/progress.h>
+#include <meshblend/physics/elasticity_problem.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace meshblend
+{
+  namespace Physics
+  {
+    namespace
+    {
+      /// One component of a vector function, as a scalar function (for the
+      /// scalar space's boundary interpolation).
+      template <int dim>
+      class ComponentOf : public dealii::Function<dim>
+      {
+      public:
+        ComponentOf(const dealii::Function<dim> &f, const unsigned int c)
+            : dealii::Function<dim>(1)
+            , f(f)
+            , c(c)
+        {}
+        double
+        value(const dealii::Point<dim> &p, const unsigned int) const override
+        {
+          return f.value(p, c);
+        }
+
+      private:
+        const dealii::Function<dim> &f;
+        const unsigned int           c;
+      };
+
+      /// sigma(phi e_d) n, component c, for a scalar shape function with
+      /// gradient @p g (see the Nitsche terms in assemble_system()).
+      template <int dim>
+      double
+      shape_traction(const dealii::Tensor<1, dim> &g,
+                     const dealii::Tensor<1, dim> &n,
+                     const unsigned int            d,
+                     const unsigned int            c,
+                     const double                  lambda,
+                     const double                  mu)
+      {
+        return lambda * g[d] * n[c] +
+               mu * ((c == d ? g * n : 0.) + g[c] * n[d]);
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    ElasticityProblem<dim>::ElasticityProblem(
+      const dealii::Triangulation<dim>      &triangulation,
+      const Spaces::ApproximationSpace<dim> &space,
+      const ElasticityData<dim>             &data,
+      const ElasticitySettings              &settings)
+        : triangulation(triangulation)
+        , space(space)
+        , data(data)
+        , settings(settings)
+    {
+      n_q_cell                  = settings.quadrature_points > 0
+                                    ? settings.quadrature_points
+                                    : space.default_quadrature_points();
+      const auto check_material = [](const ElasticMaterial &m,
+                                     const std::string     &where) {
+        std::ostringstream s;
+        s << "E = " << m.youngs_modulus << ", nu = " << m.poisson_ratio;
+        AssertThrow(std::isfinite(m.youngs_modulus) && m.youngs_modulus > 0,
+                    dealii::ExcMessage("The Young's modulus of " + where +
+                                       " (" + s.str() +
+                                       ") must be positive and finite."));
+        AssertThrow(std::isfinite(m.poisson_ratio) && m.poisson_ratio < 0.5 &&
+                      m.poisson_ratio > -1,
+                    dealii::ExcMessage(
+                      "The Poisson ratio of " + where + " (" + s.str() +
+                      ") must lie in (-1, 0.5): at 0.5 the material is "
+                      "incompressible and lambda is infinite. Use at most "
+                      "0.4999, and expect locking of low-order methods."));
+      };
+      check_material(data.material, "the material");
+      for (const auto &[id, m] : data.per_material)
+        check_material(m, "material " + std::to_string(id));
+      AssertThrow(!data.plane_stress || dim == 2,
+                  dealii::ExcMessage("Plane stress is a 2D model."));
+      AssertThrow(settings.method != DirichletMethod::lagrange,
+                  dealii::ExcMessage(
+                    "Lagrange multipliers are not implemented for "
+                    "elasticity; use constraints (fem, hybrid), nitsche or "
+                    "penalty."));
+      AssertThrow(settings.method != DirichletMethod::constraints ||
+                    data.dirichlet_parts.empty() || space.has_boundary_dofs(),
+                  dealii::ExcMessage(
+                    "The space '" + space.name() +
+                    "' has no boundary DoFs: impose displacements by penalty "
+                    "or nitsche."));
+      const auto ids = triangulation.get_boundary_ids();
+      const auto has = [&ids](const dealii::types::boundary_id id) {
+        return std::find(ids.begin(), ids.end(), id) != ids.end();
+      };
+      std::string available;
+      for (const auto i : ids)
+        available += " " + std::to_string(i);
+      for (const auto &[id, mask] : data.dirichlet_parts)
+        {
+          AssertThrow(has(id),
+                      dealii::ExcMessage(
+                        "The displacement boundary id " + std::to_string(id) +
+                        " is not in the mesh, whose boundary ids are:" +
+                        available + "."));
+          AssertThrow(mask.size() == dim,
+                      dealii::ExcMessage("A component mask needs " +
+                                         std::to_string(dim) + " entries."));
+        }
+      for (const auto id : data.traction_ids)
+        AssertThrow(has(id),
+                    dealii::ExcMessage(
+                      "The traction boundary id " + std::to_string(id) +
+                      " is not in the mesh, whose boundary ids are:" +
+                      available + "."));
+      for (const auto *f :
+           {data.body_force, data.dirichlet, data.traction, data.exact})
+        AssertThrow(!f || f->n_components == dim,
+                    dealii::ExcMessage("Elasticity needs vector data with " +
+                                       std::to_string(dim) +
+                                       " components (one expression per "
+                                       "component, separated by ';')."));
+      AssertThrow(data.dirichlet_parts.empty() || data.dirichlet,
+                  dealii::ExcMessage(
+                    "Displacement boundary parts are given but no "
+                    "displacement data."));
+      AssertThrow(!data.traction_from_exact || data.exact,
+                  dealii::ExcMessage(
+                    "Tractions from the exact solution need an exact "
+                    "solution."));
+    }
+
+
+
+    template <int dim>
+    std::pair<double, double>
+    ElasticityProblem<dim>::lame(const dealii::types::material_id m) const
+    {
+      const auto  it = data.per_material.find(m);
+      const auto &mat =
+        it == data.per_material.end() ? data.material : it->second;
+      const double E = mat.youngs_modulus, nu = mat.poisson_ratio;
+      const double mu     = E / (2 * (1 + nu));
+      double       lambda = E * nu / ((1 + nu) * (1 - 2 * nu));
+      if (data.plane_stress)
+        lambda = 2 * lambda * mu / (lambda + 2 * mu);
+      return {lambda, mu};
+    }
+
+
+
+    template <int dim>
+    dealii::SymmetricTensor<2, dim>
+    ElasticityProblem<dim>::stress(const dealii::Tensor<2, dim>    &grad_u,
+                                   const dealii::types::material_id m) const
+    {
+      const auto [lambda, mu] = lame(m);
+      const auto eps          = dealii::symmetrize(grad_u);
+      return lambda * dealii::trace(eps) *
+               dealii::unit_symmetric_tensor<dim>() +
+             2 * mu * eps;
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticityProblem<dim>::setup_system()
+    {
+      const auto n = dim * space.n_dofs();
+      constraints.clear();
+      if (settings.method == DirichletMethod::constraints)
+        for (unsigned int c = 0; c < dim; ++c)
+          {
+            std::set<dealii::types::boundary_id> ids;
+            for (const auto &[id, mask] : data.dirichlet_parts)
+              if (mask[c])
+                ids.insert(id);
+            if (ids.empty())
+              continue;
+            // The scalar space's boundary constraints, lifted to component c.
+            dealii::AffineConstraints<double> scalar;
+            space.make_dirichlet_constraints(
+              ids, ComponentOf<dim>(*data.dirichlet, c), scalar);
+            for (const auto &line : scalar.get_lines())
+              {
+                const auto row = dim * line.index + c;
+                constraints.add_line(row);
+                for (const auto &[column, weight] : line.entries)
+                  constraints.add_entry(row, dim * column + c, weight);
+                constraints.set_inhomogeneity(row, line.inhomogeneity);
+              }
+          }
+      constraints.close();
+
+      dealii::DynamicSparsityPattern               dsp(n, n);
+      std::vector<dealii::types::global_dof_index> dofs, vector_dofs;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        {
+          space.get_dof_indices(cell, dofs);
+          vector_dofs.resize(dim * dofs.size());
+          for (unsigned int i = 0; i < dofs.size(); ++i)
+            for (unsigned int c = 0; c < dim; ++c)
+              vector_dofs[dim * i + c] = dim * dofs[i] + c;
+          constraints.add_entries_local_to_global(vector_dofs, dsp, false);
+        }
+      system_matrix.reinit(dsp);
+      system_rhs.reinit(dealii::complete_index_set(n), MPI_COMM_WORLD);
+      solution_vector.reinit(n);
+      results.n_dofs  = n;
+      results.n_cells = triangulation.n_active_cells();
+      results.method  = space.name();
+      results.h       = 0;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        results.h = std::max(results.h, cell->diameter());
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticityProblem<dim>::assemble_system()
+    {
+      const dealii::QGauss<dim>     quadrature(n_q_cell);
+      const dealii::QGauss<dim - 1> face_quadrature(n_q_cell);
+      Spaces::CellShapeData<dim>    cd, fd;
+      dealii::FullMatrix<double>    A;
+      dealii::Vector<double>        b, force(dim), load(dim), g(dim);
+      std::vector<dealii::types::global_dof_index> vector_dofs;
+      IO::Progress progress("  assembly", triangulation.n_active_cells());
+      const bool   weak = settings.method != DirichletMethod::constraints;
+
+      const auto lift = [&vector_dofs](const Spaces::CellShapeData<dim> &d) {
+        vector_dofs.resize(dim * d.n_dofs());
+        for (unsigned int i = 0; i < d.n_dofs(); ++i)
+          for (unsigned int c = 0; c < dim; ++c)
+            vector_dofs[dim * i + c] = dim * d.dofs[i] + c;
+      };
+
+      for (const auto &cell : triangulation.active_cell_iterators())
+        {
+          progress.update(cell->active_cell_index() + 1);
+          const auto [lambda, mu] = lame(cell->material_id());
+          space.reinit(cell, quadrature, cd);
+          const unsigned int n = cd.n_dofs();
+          A.reinit(dim * n, dim * n);
+          b.reinit(dim * n);
+          for (unsigned int q = 0; q < cd.n_points(); ++q)
+            {
+              const double JxW = cd.JxW[q];
+              if (data.body_force)
+                data.body_force->vector_value(cd.points[q], force);
+              for (unsigned int i = 0; i < n; ++i)
+                {
+                  const auto &gi = cd.gradient(i, q);
+                  for (unsigned int j = 0; j < n; ++j)
+                    {
+                      const auto  &gj = cd.gradient(j, q);
+                      const double gg = mu * (gi * gj);
+                      for (unsigned int c = 0; c < dim; ++c)
+                        for (unsigned int d = 0; d < dim; ++d)
+                          A(dim * i + c, dim * j + d) +=
+                            (lambda * gi[c] * gj[d] + mu * gi[d] * gj[c] +
+                             (c == d ? gg : 0.)) *
+                            JxW;
+                    }
+                  if (data.body_force)
+                    for (unsigned int c = 0; c < dim; ++c)
+                      b(dim * i + c) += force[c] * cd.value(i, q) * JxW;
+                }
+            }
+          lift(cd);
+          constraints.distribute_local_to_global(
+            A, b, vector_dofs, system_matrix, system_rhs);
+
+          if (!cell->at_boundary())
+            continue;
+          for (const unsigned int f : cell->face_indices())
+            {
+              if (!cell->face(f)->at_boundary())
+                continue;
+              const auto id       = cell->face(f)->boundary_id();
+              const bool traction = data.traction_ids.count(id) > 0 &&
+                                    (data.traction || data.traction_from_exact);
+              const auto dirichlet = data.dirichlet_parts.find(id);
+              const bool weak_bc =
+                weak && dirichlet != data.dirichlet_parts.end();
+              if (!traction && !weak_bc)
+                continue;
+              space.reinit_face(cell, f, face_quadrature, fd);
+              const unsigned int m = fd.n_dofs();
+              A.reinit(dim * m, dim * m);
+              b.reinit(dim * m);
+              const double h    = cell->diameter() / std::sqrt(double(dim));
+              const double beta = (settings.method == DirichletMethod::penalty
+                                     ? settings.penalty
+                                     : settings.nitsche) *
+                                  (lambda + 2 * mu) / h;
+              for (unsigned int q = 0; q < fd.n_points(); ++q)
+                {
+                  const auto  &x   = fd.points[q];
+                  const auto  &nq  = fd.normals[q];
+                  const double JxW = fd.JxW[q];
+                  if (traction)
+                    {
+                      if (data.traction_from_exact)
+                        {
+                          dealii::Tensor<2, dim> grad;
+                          for (unsigned int c = 0; c < dim; ++c)
+                            grad[c] = data.exact->gradient(x, c);
+                          const auto t = stress(grad, cell->material_id()) * nq;
+                          for (unsigned int c = 0; c < dim; ++c)
+                            load[c] = t[c];
+                        }
+                      else
+                        data.traction->vector_value(x, load);
+                      for (unsigned int i = 0; i < m; ++i)
+                        for (unsigned int c = 0; c < dim; ++c)
+                          b(dim * i + c) += load[c] * fd.value(i, q) * JxW;
+                      continue;
+                    }
+                  const auto &mask = dirichlet->second;
+                  data.dirichlet->vector_value(x, g);
+                  const bool nitsche =
+                    settings.method == DirichletMethod::nitsche;
+                  for (unsigned int i = 0; i < m; ++i)
+                    {
+                      const double phi_i = fd.value(i, q);
+                      const auto  &gi    = fd.gradient(i, q);
+                      for (unsigned int a = 0; a < dim; ++a)
+                        {
+                          double r = mask[a] ? beta * g[a] * phi_i : 0.;
+                          if (nitsche)
+                            for (unsigned int c = 0; c < dim; ++c)
+                              if (mask[c])
+                                r -= g[c] *
+                                     shape_traction(gi, nq, a, c, lambda, mu);
+                          b(dim * i + a) += r * JxW;
+                          for (unsigned int j = 0; j < m; ++j)
+                            {
+                              const double phi_j = fd.value(j, q);
+                              const auto  &gj    = fd.gradient(j, q);
+                              for (unsigned int bb = 0; bb < dim; ++bb)
+                                {
+                                  double v = (a == bb && mask[a])
+                                               ? beta * phi_i * phi_j
+                                               : 0.;
+                                  if (nitsche)
+                                    {
+                                      if (mask[a])
+                                        v -=
+                                          phi_i * shape_traction(
+                                                    gj, nq, bb, a, lambda, mu);
+                                      if (mask[bb])
+                                        v -=
+                                          phi_j * shape_traction(
+                                                    gi, nq, a, bb, lambda, mu);
+                                    }
+                                  A(dim * i + a, dim * j + bb) += v * JxW;
+                                }
+                            }
+                        }
+                    }
+                }
+              lift(fd);
+              constraints.distribute_local_to_global(
+                A, b, vector_dofs, system_matrix, system_rhs);
+            }
+        }
+      system_matrix.compress(dealii::VectorOperation::add);
+      system_rhs.compress(dealii::VectorOperation::add);
+      results.max_condition_number = space.max_condition_number();
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticityProblem<dim>::solve()
+    {
+      dealii::TrilinosWrappers::MPI::Vector x(system_rhs);
+      x = 0;
+      results.solver =
+        LinearAlgebra::solve(system_matrix, x, system_rhs, settings.solver);
+      for (dealii::types::global_dof_index i = 0; i < solution_vector.size();
+           ++i)
+        solution_vector[i] = x[i];
+      constraints.distribute(solution_vector);
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticityProblem<dim>::compute_errors()
+    {
+      const dealii::QGauss<dim>     quadrature(n_q_cell + 2);
+      const dealii::QGauss<dim - 1> face_quadrature(8);
+      Spaces::CellShapeData<dim>    cd;
+      dealii::Vector<double>        exact_value(dim), g(dim);
+      double                        l2 = 0, h1 = 0, energy = 0, boundary = 0;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        {
+          if (data.exact)
+            {
+              space.reinit(cell, quadrature, cd);
+              for (unsigned int q = 0; q < cd.n_points(); ++q)
+                {
+                  dealii::Tensor<1, dim> u;
+                  dealii::Tensor<2, dim> grad;
+                  for (unsigned int i = 0; i < cd.n_dofs(); ++i)
+                    for (unsigned int c = 0; c < dim; ++c)
+                      {
+                        const double coefficient =
+                          solution_vector[dim * cd.dofs[i] + c];
+                        u[c] += coefficient * cd.value(i, q);
+                        grad[c] += coefficient * cd.gradient(i, q);
+                      }
+                  const auto &x = cd.points[q];
+                  data.exact->vector_value(x, exact_value);
+                  for (unsigned int c = 0; c < dim; ++c)
+                    {
+                      u[c] -= exact_value[c];
+                      grad[c] -= data.exact->gradient(x, c);
+                    }
+                  l2 += u.norm_square() * cd.JxW[q];
+                  h1 += grad.norm_square() * cd.JxW[q];
+                  energy +=
+                    dealii::scalar_product(stress(grad, cell->material_id()),
+                                           dealii::symmetrize(grad)) *
+                    cd.JxW[q];
+                }
+            }
+          if (!cell->at_boundary())
+            continue;
+          for (const unsigned int f : cell->face_indices())
+            {
+              if (!cell->face(f)->at_boundary())
+                continue;
+              const auto part =
+                data.dirichlet_parts.find(cell->face(f)->boundary_id());
+              if (part == data.dirichlet_parts.end())
+                continue;
+              space.reinit_face(cell, f, face_quadrature, cd);
+              for (unsigned int q = 0; q < cd.n_points(); ++q)
+                {
+                  data.dirichlet->vector_value(cd.points[q], g);
+                  for (unsigned int c = 0; c < dim; ++c)
+                    if (part->second[c])
+                      {
+                        double u = 0;
+                        for (unsigned int i = 0; i < cd.n_dofs(); ++i)
+                          u += solution_vector[dim * cd.dofs[i] + c] *
+                               cd.value(i, q);
+                        boundary = std::max(boundary, std::abs(u - g[c]));
+                      }
+                }
+            }
+        }
+      results.l2           = std::sqrt(l2);
+      results.h1           = std::sqrt(h1);
+      results.energy       = std::sqrt(energy);
+      results.boundary_max = boundary;
+    }
+
+
+
+    template <int dim>
+    SolveResults
+    ElasticityProblem<dim>::run()
+    {
+      dealii::TimerOutput timer(MPI_COMM_WORLD,
+                                std::cout,
+                                dealii::TimerOutput::never,
+                                dealii::TimerOutput::wall_times);
+      {
+        dealii::TimerOutput::Scope t(timer, "setup");
+        setup_system();
+      }
+      {
+        dealii::TimerOutput::Scope t(timer, "assembly");
+        assemble_system();
+      }
+      {
+        dealii::TimerOutput::Scope t(timer, "solve");
+        solve();
+      }
+      {
+        dealii::TimerOutput::Scope t(timer, "errors");
+        compute_errors();
+      }
+      results.seconds =
+        timer.get_summary_data(dealii::TimerOutput::total_wall_time);
+      double total = 0;
+      for (const auto &phase : results.seconds)
+        total += phase.second;
+      results.seconds["total"]             = total;
+      results.seconds["preconditioner"]    = results.solver.setup_seconds;
+      results.seconds["solver iterations"] = results.solver.solve_seconds;
+      for (const auto &[phase, seconds] : space.phase_seconds())
+        results.seconds[phase] = seconds;
+      return results;
+    }
+
+
+
+    template class ElasticityProblem<1>;
+    template class ElasticityProblem<2>;
+    template class ElasticityProblem<3>;
+  } // namespace Physics
+} // namespace meshblend
