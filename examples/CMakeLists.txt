@@ -30,37 +30,11 @@ add_dependencies(diffusion_convergence meshes)
 # Each entry: test name | arguments. Rates are fitted on the finest three
 # levels; tolerances are those of the verification standard (±0.2).
 set(_meshes_arg --mesh-dir ${MESHBLEND_MESH_DIR})
+# Its verification cases are shipped scenes of the meshblend program now
+# (examples/scenes); these runs keep the example program itself tested.
 set(_diffusion_cases
-  "fem_q1_square|--case square --method fem --degree 1 --levels 5 --expect-l2 2 --expect-h1 1"
-  "fem_q2_square|--case square --method fem --degree 2 --levels 5 --expect-l2 3 --expect-h1 2"
-  "fem_q1_plate|--case plate --method fem --degree 1 --levels 4 --expect-l2 2 --expect-h1 1"
-  "fem_q2_plate|--case plate --method fem --degree 2 --levels 4 --expect-l2 3 --expect-h1 2"
-  "fem_q1_cube|--case cube --method fem --degree 1 --levels 4 --expect-l2 2 --expect-h1 1"
-  "fem_boundary_exact|--case square-linear --method fem --degree 1 --levels 2 --max-boundary-error 1e-13"
-  "fem_kappa_jump_exact|--case jump-1d --method fem --degree 1 --levels 3 --max-l2 1e-12"
-  "efg_nitsche_1_plate|--case plate --method efg-nitsche --degree 1 --levels 4 --expect-l2 2 --expect-h1 1 --min-boundary-error 1e-6 --output ${CMAKE_CURRENT_BINARY_DIR}/diffusion_output"
-  "efg_nitsche_2_square|--case square --method efg-nitsche --degree 2 --levels 5 --expect-l2 3 --expect-h1 2 --min-boundary-error 1e-8"
-  "efg_nitsche_2_plate|--case plate --method efg-nitsche --degree 2 --levels 4 --min-l2-rate 2.8 --min-h1-rate 1.8"
-  "efg_nitsche_1_square|--case square --method efg-nitsche --degree 1 --levels 6 --expect-h1 1 --min-l2-rate 1.8 --min-boundary-error 1e-8"
-  "efg_penalty_1_square|--case square --method efg-penalty --degree 1 --levels 4 --min-l2-rate 1.8 --min-h1-rate 0.8 --min-boundary-error 1e-6"
-  "efg_nitsche_1_cube|--case cube --method efg-nitsche --degree 1 --levels 4 --min-l2-rate 1.8 --min-h1-rate 0.8 --min-boundary-error 1e-6"
-  "efg_lagrange_1_square|--case square --method efg-lagrange --degree 1 --levels 5 --min-l2-rate 1.8 --min-h1-rate 0.8 --min-boundary-error 1e-8"
-  "efg_perturbed_1_square|--case square --method efg-nitsche --degree 1 --levels 5 --perturbation 0.3 --expect-l2 2 --expect-h1 1"
-  "efg_refined_particles_1_square|--case square --method efg-nitsche --degree 1 --levels 4 --particle-refinement 1 --expect-l2 2 --expect-h1 1"
-  "efg_particle_file_equals_vertices|--case square --method efg-nitsche --degree 1 --levels 1 --particle-file ${PROJECT_SOURCE_DIR}/tests/data/square_vertices.txt --max-l2 7.236e-3"
-  "fem_two_materials_exact|--case two-materials --method fem --degree 1 --levels 3 --max-l2 1e-12"
-  "hybrid_q1_square|--case square --method hybrid --degree 1 --initial-refinement 1 --levels 5 --min-l2-rate 1.8 --min-h1-rate 0.8"
-  "hybrid_rkpm_q1_square|--case square --method hybrid-rkpm --degree 1 --initial-refinement 1 --levels 4 --min-l2-rate 1.8 --min-h1-rate 0.8"
-  "hybrid_q2_square|--case square --method hybrid --degree 2 --initial-refinement 1 --levels 4 --min-l2-rate 2.8 --min-h1-rate 1.8"
-  "hybrid_q1_plate|--case plate --method hybrid --degree 1 --levels 4 --min-l2-rate 1.8 --min-h1-rate 0.8"
-  "hybrid_q1_cube|--case cube --method hybrid --degree 1 --initial-refinement 2 --levels 2 --min-l2-rate 1.8 --min-h1-rate 0.8"
-  "hybrid_boundary_exact|--case square-linear --method hybrid --degree 1 --initial-refinement 1 --levels 2 --max-boundary-error 1e-13"
-  "hybrid_seed_1d_neumann_in_meshfree_zone|--case seed-1d --method hybrid --degree 1 --initial-refinement 1 --levels 5 --min-l2-rate 1.8 --min-h1-rate 0.8 --max-l2 1e-6"
-  "hybrid_patch_test_vci_square|--case square-linear --method hybrid --degree 1 --vci on --initial-refinement 1 --levels 2 --max-l2 1e-10 --max-boundary-error 1e-13"
-  "hybrid_patch_test_vci_plate|--case plate-linear --method hybrid --degree 1 --vci on --levels 2 --max-l2 1e-10"
-  "hybrid_q1_square_vci|--case square --method hybrid --degree 1 --vci on --initial-refinement 1 --levels 4 --min-l2-rate 1.8 --min-h1-rate 0.8"
-  "efg_seed_1d_degree1|--case seed-1d --method efg-nitsche --degree 1 --levels 5 --min-l2-rate 1.8 --max-l2 1e-6"
-  "efg_seed_1d_degree2|--case seed-1d --method efg-nitsche --degree 2 --levels 5 --min-l2-rate 1.8 --max-l2 1e-6"
+  "fem_q1_square|--case square --method fem --degree 1 --levels 4 --expect-l2 2 --expect-h1 1"
+  "hybrid_compare_seed_1d|--case seed-1d --compare efg-nitsche,hybrid --degree 1 --levels 4 --min-l2-rate 1.8"
   )
 foreach(_entry ${_diffusion_cases})
   string(REPLACE "|" ";" _parts "${_entry}")
@@ -136,18 +110,11 @@ set_tests_properties(verification.collocation_1d
 set(_scene_dir ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 set(_scene_out ${CMAKE_CURRENT_BINARY_DIR}/scenes)
 set(_meshblend $<TARGET_FILE:meshblend_program>)
-set(_scenes
-  square_fem_q2
-  square_hybrid_q2
-  square_neumann_reaction
-  seed_1d
-  patch_test_vci_plate
-  exact_dirichlet_square
-  nitsche_boundary_error_square
-  two_materials
-  cube_hybrid
-  neumann_only_hybrid
-  )
+# Every scene file except the main job's (run below as the built-in
+# default) and the benchmark (run small as a smoke test).
+file(GLOB _scenes RELATIVE ${_scene_dir} CONFIGURE_DEPENDS ${_scene_dir}/*.prm)
+list(REMOVE_ITEM _scenes plate_hybrid_fem_efg.prm error_vs_runtime.prm)
+string(REPLACE ".prm" "" _scenes "${_scenes}")
 foreach(_scene ${_scenes})
   add_test(NAME verification.scene.${_scene}
     COMMAND meshblend_program ${_scene_dir}/${_scene}.prm --quiet
