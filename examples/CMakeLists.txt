@@ -113,7 +113,8 @@ set(_meshblend $<TARGET_FILE:meshblend_program>)
 # Every scene file except the main job's (run below as the built-in
 # default) and the benchmark (run small as a smoke test).
 file(GLOB _scenes RELATIVE ${_scene_dir} CONFIGURE_DEPENDS ${_scene_dir}/*.prm)
-list(REMOVE_ITEM _scenes plate_hybrid_fem_efg.prm error_vs_runtime.prm)
+list(REMOVE_ITEM _scenes plate_hybrid_fem_efg.prm error_vs_runtime.prm
+  locking_square.prm)
 string(REPLACE ".prm" "" _scenes "${_scenes}")
 foreach(_scene ${_scenes})
   add_test(NAME verification.scene.${_scene}
@@ -133,6 +134,16 @@ add_test(NAME verification.scene.probe_file
       --set "Output/Probe file=${PROJECT_SOURCE_DIR}/tests/data/probe_points_2d.txt"
       --output ${_scene_out}/probe_file)
 set_tests_properties(verification.scene.probe_file
+  PROPERTIES LABELS verification TIMEOUT 300)
+
+# The locking study: every method at four Poisson ratios; it must run
+# (no solver failure, no non-finite error) and write locking.csv.
+add_test(NAME verification.scene.locking_square
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh ${_scene_out}/locking_square
+    "locking.csv summary.json"
+    ${_meshblend} ${_scene_dir}/locking_square.prm --quiet
+      --output ${_scene_out}/locking_square)
+set_tests_properties(verification.scene.locking_square
   PROPERTIES LABELS verification TIMEOUT 300)
 
 # The README's main job: `meshblend` without arguments, in a directory of
@@ -195,6 +206,14 @@ foreach(_entry ${_bad_scenes})
   set_tests_properties(bad-input.scene.${_name}
     PROPERTIES LABELS bad-input TIMEOUT 60)
 endforeach()
+# Elasticity: nu = 0.5 is refused with what to do instead.
+add_test(NAME bad-input.scene.incompressible_poisson_ratio
+  COMMAND ${_keeps} ${_scene_out}/bad_nu
+    "Poisson ratio 0.50* must lie in \\(-1, 0.5\\); 0.5 is incompressible"
+    ${_meshblend} ${_scene_dir}/timoshenko_beam.prm --set "Elasticity/Poisson ratio=0.5"
+      --quiet --output ${_scene_out}/bad_nu)
+set_tests_properties(bad-input.scene.incompressible_poisson_ratio
+  PROPERTIES LABELS bad-input TIMEOUT 60)
 file(WRITE ${_scene_out}/a_file "not a directory\n")
 add_test(NAME bad-input.scene.unwritable_output
   COMMAND ${_expect_failure}

@@ -114,17 +114,33 @@ namespace meshblend
       declare(prm,
               "Generator",
               "hyper_cube",
-              Selection("hyper_cube"),
-              "deal.II GridGenerator shape when no mesh file is given: the "
-              "cube [left, right]^dim with boundary ids 0..2dim-1 "
-              "(x = left, x = right, y = left, ...).");
+              Selection("hyper_cube|hyper_rectangle"),
+              "deal.II GridGenerator shape when no mesh file is given. "
+              "hyper_cube: [left, right]^dim; hyper_rectangle: the box "
+              "between the corners. Boundary ids 0..2dim-1 (0: x minimal, "
+              "1: x maximal, 2: y minimal, ...).");
       declare(prm,
               "Generator subdivisions",
               "4",
               Integer(1, 1000),
-              "Cells per direction of the generated mesh.");
-      declare(prm, "Generator left", "0", Double(), "Lower corner.");
-      declare(prm, "Generator right", "1", Double(), "Upper corner.");
+              "Cells per direction of the hyper_cube.");
+      declare(prm, "Generator left", "0", Double(), "hyper_cube: lower end.");
+      declare(prm, "Generator right", "1", Double(), "hyper_cube: upper end.");
+      declare(prm,
+              "Lower corner",
+              "0, 0, 0",
+              List(Double(), 1, 3),
+              "hyper_rectangle: lower corner (the first dim numbers).");
+      declare(prm,
+              "Upper corner",
+              "1, 1, 1",
+              List(Double(), 1, 3),
+              "hyper_rectangle: upper corner.");
+      declare(prm,
+              "Rectangle subdivisions",
+              "4, 4, 4",
+              List(Integer(1, 1000), 1, 3),
+              "hyper_rectangle: cells per direction.");
       declare(prm,
               "Initial refinement",
               "0",
@@ -557,6 +573,18 @@ namespace meshblend
       generator_subdivisions = prm.get_integer("Generator subdivisions");
       generator_left         = prm.get_double("Generator left");
       generator_right        = prm.get_double("Generator right");
+      lower_corner.clear();
+      upper_corner.clear();
+      rectangle_subdivisions.clear();
+      for (const auto &v :
+           dealii::Utilities::split_string_list(prm.get("Lower corner")))
+        lower_corner.push_back(dealii::Utilities::string_to_double(v));
+      for (const auto &v :
+           dealii::Utilities::split_string_list(prm.get("Upper corner")))
+        upper_corner.push_back(dealii::Utilities::string_to_double(v));
+      for (const auto &v : dealii::Utilities::split_string_list(
+             prm.get("Rectangle subdivisions")))
+        rectangle_subdivisions.push_back(dealii::Utilities::string_to_int(v));
       initial_refinement     = prm.get_integer("Initial refinement");
       refinements            = prm.get_integer("Refinements");
       spherical_boundary_ids = id_set(prm.get("Spherical boundary ids"));
@@ -743,6 +771,21 @@ namespace meshblend
                       "Equation/Diffusion per material: material " +
                       std::to_string(id) +
                       " has factor 0; diffusion factors must be positive."));
+      if (generator == "hyper_rectangle" && mesh_file.empty())
+        {
+          AssertThrow(lower_corner.size() >= dimension &&
+                        upper_corner.size() >= dimension &&
+                        rectangle_subdivisions.size() >= dimension,
+                      dealii::ExcMessage(
+                        "Mesh/Lower corner, Upper corner and Rectangle "
+                        "subdivisions need " +
+                        std::to_string(dimension) + " entries each."));
+          for (unsigned int d = 0; d < dimension; ++d)
+            AssertThrow(lower_corner[d] < upper_corner[d],
+                        dealii::ExcMessage("Mesh/Lower corner must be below "
+                                           "Mesh/Upper corner in every "
+                                           "direction."));
+        }
       AssertThrow(generator_left < generator_right,
                   dealii::ExcMessage(
                     "Mesh/Generator left must be below Mesh/Generator right."));

@@ -13,6 +13,7 @@
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/physics/diffusion_problem.h>
+#include <meshblend/physics/elasticity_problem.h>
 #include <meshblend/postprocess/convergence_rate.h>
 #include <meshblend/postprocess/particle_output.h>
 #include <meshblend/postprocess/solution_output.h>
@@ -127,6 +128,15 @@ namespace meshblend
         return s + "\"";
       }
 
+      /// A number as a short label ("0.4999", "1e+04").
+      std::string
+      short_number(const double x)
+      {
+        std::ostringstream s;
+        s << x;
+        return s.str();
+      }
+
       double
       median(std::vector<double> values)
       {
@@ -152,8 +162,11 @@ namespace meshblend
         std::string              label;
         std::vector<LevelRecord> levels;
         double                   rate_l2 = 0, rate_h1 = 0;
-        /// probes.csv rows of the finest level
+        /// The Poisson ratio of this run (elasticity).
+        double nu = 0;
+        /// probes.csv rows of the finest level, and |u_h - u| there
         std::vector<std::vector<double>> probes;
+        std::vector<double>              probe_errors;
       };
 
       template <int dim>
@@ -173,7 +186,25 @@ namespace meshblend
         void
         make_coarse_mesh();
         std::unique_ptr<dealii::FunctionParser<dim>>
-        expression(const std::string &entry, const std::string &text) const;
+        expression(const std::string &entry,
+                   const std::string &text,
+                   unsigned int       n_components = 1) const;
+        /// Parses the elasticity expressions for the current Poisson ratio
+        /// (they may use the constants E, nu, lambda and mu).
+        void
+        setup_elasticity_data();
+        void
+        setup_diffusion_data();
+        /// The exact solution of the equation, or null.
+        const dealii::Function<dim> *
+        exact_solution() const
+        {
+          return elasticity ? exact_u.get() : exact.get();
+        }
+        Physics::ElasticitySettings
+        elasticity_settings_for(const MethodChoice &choice) const;
+        void
+        write_locking_table() const;
         void
         refine(unsigned int level, dealii::Triangulation<dim> &tria) const;
         std::unique_ptr<Spaces::ApproximationSpace<dim>>
@@ -186,12 +217,27 @@ namespace meshblend
         essential_ids() const;
         void
         run_method(MethodRecord &record);
+        /// probes.csv rows and errors of the finest level.
+        void
+        evaluate_probes(MethodRecord                          &record,
+                        const dealii::Triangulation<dim>      &tria,
+                        const Spaces::ApproximationSpace<dim> &space,
+                        const Physics::DiffusionProblem<dim>  *diffusion,
+                        const Physics::ElasticityProblem<dim> *elastic) const;
+        /// The header of probes.csv.
+        std::string
+        probe_header() const;
+        /// The von Mises stress of sigma (with sigma_zz of plane strain).
+        double
+        von_mises(const dealii::SymmetricTensor<2, dim> &sigma,
+                  dealii::types::material_id             m) const;
         void
         write_level_output(const MethodRecord                    &record,
                            unsigned int                           level,
                            const dealii::Triangulation<dim>      &tria,
                            const Spaces::ApproximationSpace<dim> &space,
-                           const dealii::Vector<double>          &solution);
+                           const dealii::Vector<double>          &solution,
+                           const Physics::ElasticityProblem<dim> *elastic);
         void
         print_tables() const;
         std::string
@@ -212,7 +258,12 @@ namespace meshblend
         std::vector<dealii::Point<dim>>              probe_points;
         std::unique_ptr<dealii::FunctionParser<dim>> exact, source, kappa,
           reaction, dirichlet, neumann;
-        Physics::DiffusionData<dim>                 data;
+        Physics::DiffusionData<dim>                  data;
+        const bool                                   elasticity;
+        double                                       current_nu;
+        std::unique_ptr<dealii::FunctionParser<dim>> exact_u, body_force,
+          displacement, traction;
+        Physics::ElasticityData<dim>                edata;
         std::vector<MethodRecord>                   records;
         std::vector<std::pair<double, std::string>> pvd_records;
       };
@@ -226,6 +277,8 @@ namespace meshblend
           : scene(scene)
           , output_directory(output_directory)
           , out(out)
+          , elasticity(scene.equation == "elasticity")
+          , current_nu(scene.poisson_ratio)
       {}
 
 
@@ -233,7 +286,8 @@ namespace meshblend
       template <int dim>
       std::unique_ptr<dealii::FunctionParser<dim>>
       SceneRunner<dim>::expression(const std::string &entry,
-                                   const std::string &text) const
+                                   const std::string &text,
+                                   const unsigned int n_components) const
       {
         // Fourth-order differences for gradients of the exact solution;
         // the step is relative to the mesh size so that scaled domains work.
@@ -245,21 +299,44 @@ namespace meshblend
             for (unsigned int d = 1; d < dim; ++d)
               extent = std::max(extent, box.side_length(d));
           }
-        auto f =
-          std::make_unique<dealii::FunctionParser<dim>>(1, 0.0, 1e-4 * extent);
+        auto f = std::make_unique<dealii::FunctionParser<dim>>(n_components,
+                                                               0.0,
+                                                               1e-4 * extent);
         std::map<std::string, double> constants = scene.constants;
         constants["pi"]                         = M_PI;
+        if (elasticity)
+          {
+            // The elastic constants of the run, so that exact solutions
+            // and loads follow a Poisson-ratio sweep.
+            const double E = scene.youngs_modulus, nu = current_nu;
+            const double mu     = E / (2 * (1 + nu));
+            double       lambda = E * nu / ((1 + nu) * (1 - 2 * nu));
+            if (scene.plane_stress)
+              lambda = 2 * lambda * mu / (lambda + 2 * mu);
+            constants["E"]      = E;
+            constants["nu"]     = nu;
+            constants["mu"]     = mu;
+            constants["lambda"] = lambda;
+          }
+        std::vector<std::string> parts{text};
+        if (n_components > 1)
+          parts = dealii::Utilities::split_string_list(text, ';');
+        AssertThrow(parts.size() == n_components,
+                    dealii::ExcMessage(
+                      entry + " = '" + text + "' needs " +
+                      std::to_string(n_components) +
+                      " expressions separated by ';' (one per component)."));
         const std::string variables =
           dim == 1 ? "x" : (dim == 2 ? "x,y" : "x,y,z");
         try
           {
-            f->initialize(variables, text, constants);
+            f->initialize(variables, parts, constants);
             f->value(dealii::Point<dim>()); // muparser parses lazily
           }
         catch (const std::exception &e)
           {
             AssertThrow(false,
-                        dealii::ExcMessage("Equation/" + entry + " = '" + text +
+                        dealii::ExcMessage(entry + " = '" + text +
                                            "' is not a valid expression in " +
                                            variables +
                                            " and the scene's constants:\n" +
@@ -280,6 +357,19 @@ namespace meshblend
             mesh_path = resolve(scene, scene.mesh_file, "mesh file");
             IO::read_gmsh(mesh_path, coarse);
           }
+        else if (scene.generator == "hyper_rectangle")
+          {
+            dealii::Point<dim>        lower, upper;
+            std::vector<unsigned int> cells(dim);
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                lower[d] = scene.lower_corner[d];
+                upper[d] = scene.upper_corner[d];
+                cells[d] = scene.rectangle_subdivisions[d];
+              }
+            dealii::GridGenerator::subdivided_hyper_rectangle(
+              coarse, cells, lower, upper, true);
+          }
         else
           dealii::GridGenerator::subdivided_hyper_cube(
             coarse,
@@ -293,40 +383,18 @@ namespace meshblend
 
       template <int dim>
       void
-      SceneRunner<dim>::check_inputs()
+      SceneRunner<dim>::setup_diffusion_data()
       {
-        make_coarse_mesh();
-        const auto ids       = coarse.get_boundary_ids();
-        const auto check_ids = [&ids](const std::set<unsigned int> &wanted,
-                                      const std::string            &entry) {
-          for (const auto id : wanted)
-            if (std::find(ids.begin(), ids.end(), id) == ids.end())
-              {
-                std::string available;
-                for (const auto i : ids)
-                  available += " " + std::to_string(i);
-                AssertThrow(false,
-                            dealii::ExcMessage(
-                              entry + ": boundary id " + std::to_string(id) +
-                              " is not in the mesh, whose boundary ids "
-                              "are:" +
-                              available + "."));
-              }
-        };
-        check_ids(scene.dirichlet_ids, "Equation/Dirichlet boundary ids");
-        check_ids(scene.neumann_ids, "Equation/Neumann boundary ids");
-        check_ids(scene.spherical_boundary_ids, "Mesh/Spherical boundary ids");
-
         const auto optional = [this](const std::string &entry,
                                      const std::string &text) {
           return text.empty() ? nullptr : expression(entry, text);
         };
-        exact     = optional("Exact solution", scene.exact_solution);
-        source    = expression("Right-hand side", scene.right_hand_side);
-        kappa     = expression("Diffusion coefficient", scene.diffusion);
-        reaction  = expression("Reaction coefficient", scene.reaction);
-        dirichlet = optional("Dirichlet data", scene.dirichlet_data);
-        neumann   = expression("Neumann data", scene.neumann_data);
+        exact  = optional("Equation/Exact solution", scene.exact_solution);
+        source = expression("Equation/Right-hand side", scene.right_hand_side);
+        kappa  = expression("Equation/Diffusion coefficient", scene.diffusion);
+        reaction  = expression("Equation/Reaction coefficient", scene.reaction);
+        dirichlet = optional("Equation/Dirichlet data", scene.dirichlet_data);
+        neumann   = expression("Equation/Neumann data", scene.neumann_data);
         // Coefficients at the coarse vertices: a negative or NaN kappa or c
         // is a scene error, not a solver failure later.
         for (const auto &v : coarse.get_vertices())
@@ -360,6 +428,80 @@ namespace meshblend
           data.kappa_per_material[m] = factor;
         for (const auto &[m, factor] : scene.reaction_per_material)
           data.reaction_per_material[m] = factor;
+      }
+
+
+
+      template <int dim>
+      void
+      SceneRunner<dim>::setup_elasticity_data()
+      {
+        const auto optional = [this](const std::string &entry,
+                                     const std::string &text) {
+          return text.empty() ? nullptr
+                              : expression("Elasticity/" + entry, text, dim);
+        };
+        exact_u      = optional("Exact displacement", scene.exact_displacement);
+        body_force   = optional("Body force", scene.body_force);
+        displacement = optional("Displacement data", scene.displacement_data);
+        traction     = optional("Traction data", scene.traction_data);
+        edata        = Physics::ElasticityData<dim>();
+        edata.material     = {scene.youngs_modulus, current_nu};
+        edata.plane_stress = scene.plane_stress;
+        for (const auto &[m, values] : scene.elastic_per_material)
+          edata.per_material[m] = {values.first, values.second};
+        edata.body_force = body_force.get();
+        edata.dirichlet  = displacement ? displacement.get() : exact_u.get();
+        edata.traction   = traction.get();
+        edata.exact      = exact_u.get();
+        edata.traction_from_exact = scene.traction_from_exact;
+        for (const auto &[id, mask] : scene.displacement_parts)
+          edata.dirichlet_parts[id] =
+            std::vector<bool>(mask.begin(), mask.begin() + dim);
+        edata.traction_ids.insert(scene.traction_ids.begin(),
+                                  scene.traction_ids.end());
+      }
+
+
+
+      template <int dim>
+      void
+      SceneRunner<dim>::check_inputs()
+      {
+        make_coarse_mesh();
+        const auto ids       = coarse.get_boundary_ids();
+        const auto check_ids = [&ids](const std::set<unsigned int> &wanted,
+                                      const std::string            &entry) {
+          for (const auto id : wanted)
+            if (std::find(ids.begin(), ids.end(), id) == ids.end())
+              {
+                std::string available;
+                for (const auto i : ids)
+                  available += " " + std::to_string(i);
+                AssertThrow(false,
+                            dealii::ExcMessage(
+                              entry + ": boundary id " + std::to_string(id) +
+                              " is not in the mesh, whose boundary ids "
+                              "are:" +
+                              available + "."));
+              }
+        };
+        check_ids(scene.spherical_boundary_ids, "Mesh/Spherical boundary ids");
+        if (elasticity)
+          {
+            std::set<unsigned int> ids;
+            for (const auto &part : scene.displacement_parts)
+              ids.insert(part.first);
+            check_ids(ids, "Elasticity/Displacement boundary ids");
+            check_ids(scene.traction_ids, "Elasticity/Traction boundary ids");
+            setup_elasticity_data();
+          }
+        else
+          {
+            check_ids(scene.dirichlet_ids, "Equation/Dirichlet boundary ids");
+            check_ids(scene.neumann_ids, "Equation/Neumann boundary ids");
+            setup_diffusion_data();
+          }
 
         // Probe points from the scene and from a file.
         std::vector<std::vector<double>> points = scene.probe_points;
@@ -528,6 +670,191 @@ namespace meshblend
 
       template <int dim>
       void
+      SceneRunner<dim>::evaluate_probes(
+        MethodRecord                          &record,
+        const dealii::Triangulation<dim>      &tria,
+        const Spaces::ApproximationSpace<dim> &space,
+        const Physics::DiffusionProblem<dim>  *diffusion,
+        const Physics::ElasticityProblem<dim> *elastic) const
+      {
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        if (!elastic)
+          {
+            for (const auto &p : Postprocess::evaluate_at_points(
+                   tria, space, diffusion->solution(), probe_points))
+              {
+                std::vector<double> row;
+                for (unsigned int d = 0; d < dim; ++d)
+                  row.push_back(p.point[d]);
+                row.push_back(p.value);
+                for (unsigned int d = 0; d < dim; ++d)
+                  row.push_back(p.gradient[d]);
+                const double u = exact ? exact->value(p.point) : nan;
+                row.push_back(u);
+                record.probes.push_back(row);
+                record.probe_errors.push_back(std::abs(p.value - u));
+              }
+            return;
+          }
+        // One scalar evaluation per component of the interleaved solution.
+        const auto            &solution = elastic->solution();
+        dealii::Vector<double> component(space.n_dofs());
+        std::vector<std::vector<Postprocess::PointValue<dim>>> values;
+        for (unsigned int c = 0; c < dim; ++c)
+          {
+            for (unsigned int i = 0; i < space.n_dofs(); ++i)
+              component[i] = solution[dim * i + c];
+            values.push_back(Postprocess::evaluate_at_points(
+              tria, space, component, probe_points));
+          }
+        for (unsigned int k = 0; k < probe_points.size(); ++k)
+          {
+            const auto            &x = probe_points[k];
+            std::vector<double>    row(x.begin_raw(), x.end_raw());
+            dealii::Tensor<2, dim> grad;
+            for (unsigned int c = 0; c < dim; ++c)
+              {
+                row.push_back(values[c][k].value);
+                grad[c] = values[c][k].gradient;
+              }
+            const auto cell =
+              dealii::GridTools::find_active_cell_around_point(space.mapping(),
+                                                               tria,
+                                                               x);
+            const auto sigma = elastic->stress(grad, cell.first->material_id());
+            for (unsigned int a = 0; a < dim; ++a)
+              for (unsigned int b = a; b < dim; ++b)
+                row.push_back(sigma[a][b]);
+            row.push_back(von_mises(sigma, cell.first->material_id()));
+            double error = 0;
+            for (unsigned int c = 0; c < dim; ++c)
+              {
+                const double u = exact_u ? exact_u->value(x, c) : nan;
+                row.push_back(u);
+                error = std::max(error, std::abs(values[c][k].value - u));
+              }
+            record.probes.push_back(row);
+            record.probe_errors.push_back(exact_u ? error : nan);
+          }
+      }
+
+
+
+      template <int dim>
+      double
+      SceneRunner<dim>::von_mises(const dealii::SymmetricTensor<2, dim> &sigma,
+                                  const dealii::types::material_id m) const
+      {
+        dealii::SymmetricTensor<2, 3> s;
+        for (unsigned int a = 0; a < dim; ++a)
+          for (unsigned int b = a; b < dim; ++b)
+            s[a][b] = sigma[a][b];
+        if (dim == 2 && !scene.plane_stress)
+          {
+            const auto   it = edata.per_material.find(m);
+            const double nu = it == edata.per_material.end()
+                                ? edata.material.poisson_ratio
+                                : it->second.poisson_ratio;
+            s[2][2]         = nu * (s[0][0] + s[1][1]);
+          }
+        const auto d = dealii::deviator(s);
+        return std::sqrt(1.5 * (d * d));
+      }
+
+
+
+      template <int dim>
+      Physics::ElasticitySettings
+      SceneRunner<dim>::elasticity_settings_for(
+        const MethodChoice &choice) const
+      {
+        const auto                  diffusion = settings_for(choice);
+        Physics::ElasticitySettings s;
+        s.method            = diffusion.method;
+        s.penalty           = diffusion.penalty;
+        s.nitsche           = diffusion.nitsche;
+        s.quadrature_points = diffusion.quadrature_points;
+        s.solver            = diffusion.solver;
+        return s;
+      }
+
+
+
+      template <int dim>
+      void
+      SceneRunner<dim>::write_locking_table() const
+      {
+        // Per method (in Compare order), the finest-level errors at each nu,
+        // and their growth over the first nu of the sweep.
+        std::ostringstream csv;
+        csv << "method,nu,dofs,l2,h1,energy,l2_growth,h1_growth,"
+               "max_condition_number,solver,iterations,residual\n"
+            << std::setprecision(8);
+        out << "\nlocking: finest-level errors against nu (growth over nu = "
+            << scene.poisson_sweep.front() << ")\n"
+            << "| method | nu | L2 | H1 | L2 growth | H1 growth | residual |\n"
+            << "|---|---|---|---|---|---|---|\n";
+        const unsigned int n_methods = scene.methods.size();
+        for (unsigned int m = 0; m < n_methods; ++m)
+          for (unsigned int k = m; k < records.size(); k += n_methods)
+            {
+              const auto  &first = records[m].levels.back().results;
+              const auto  &r     = records[k].levels.back().results;
+              const double g2 = r.l2 / first.l2, g1 = r.h1 / first.h1;
+              csv << records[m].label.substr(0, records[m].label.rfind("-nu"))
+                  << ',' << records[k].nu << ',' << r.n_dofs << ',' << r.l2
+                  << ',' << r.h1 << ',' << r.energy << ',' << g2 << ',' << g1
+                  << ',' << r.max_condition_number << ',' << r.solver.solver
+                  << ',' << r.solver.iterations << ',' << r.solver.residual
+                  << '\n';
+              std::string base = records[m].label;
+              base             = base.substr(0, base.rfind("-nu"));
+              out << "| " << base << " | " << short_number(records[k].nu)
+                  << " | " << std::setprecision(3) << std::scientific << r.l2
+                  << " | " << r.h1 << " | " << std::fixed
+                  << std::setprecision(2) << g2 << " | " << g1 << " | "
+                  << std::scientific << std::setprecision(1)
+                  << r.solver.residual << " |\n"
+                  << std::defaultfloat;
+            }
+        IO::write_file_atomically(output_directory + "/locking.csv", csv.str());
+      }
+
+
+
+      template <int dim>
+      std::string
+      SceneRunner<dim>::probe_header() const
+      {
+        const char        *names[] = {"x", "y", "z"};
+        std::ostringstream h;
+        h << "method";
+        for (unsigned int d = 0; d < dim; ++d)
+          h << ',' << names[d];
+        if (!elasticity)
+          {
+            h << ",u_h";
+            for (unsigned int d = 0; d < dim; ++d)
+              h << ",du_h/d" << names[d];
+            h << ",u_exact\n";
+            return h.str();
+          }
+        for (unsigned int d = 0; d < dim; ++d)
+          h << ",u" << names[d] << "_h";
+        for (unsigned int a = 0; a < dim; ++a)
+          for (unsigned int b = a; b < dim; ++b)
+            h << ",sigma_" << names[a] << names[b];
+        h << ",von_mises";
+        for (unsigned int d = 0; d < dim; ++d)
+          h << ",u" << names[d] << "_exact";
+        h << '\n';
+        return h.str();
+      }
+
+
+
+      template <int dim>
+      void
       SceneRunner<dim>::run_method(MethodRecord &record)
       {
         dealii::Triangulation<dim> tria;
@@ -541,10 +868,12 @@ namespace meshblend
             std::map<std::string, std::vector<double>>       samples;
             std::unique_ptr<Spaces::ApproximationSpace<dim>> space;
             std::unique_ptr<Physics::DiffusionProblem<dim>>  problem;
+            std::unique_ptr<Physics::ElasticityProblem<dim>> elastic;
             for (unsigned int repeat = 0; repeat < scene.timing_repeats;
                  ++repeat)
               {
                 problem.reset();
+                elastic.reset();
                 space.reset();
                 auto start = Clock::now();
                 refine(level, tria);
@@ -552,9 +881,21 @@ namespace meshblend
                 start                      = Clock::now();
                 space                      = make_space(record.choice, tria);
                 const double space_seconds = seconds_since(start);
-                problem = std::make_unique<Physics::DiffusionProblem<dim>>(
-                  tria, *space, data, settings_for(record.choice));
-                lr.results = problem->run();
+                if (elasticity)
+                  {
+                    elastic = std::make_unique<Physics::ElasticityProblem<dim>>(
+                      tria,
+                      *space,
+                      edata,
+                      elasticity_settings_for(record.choice));
+                    lr.results = elastic->run();
+                  }
+                else
+                  {
+                    problem = std::make_unique<Physics::DiffusionProblem<dim>>(
+                      tria, *space, data, settings_for(record.choice));
+                    lr.results = problem->run();
+                  }
                 auto &s    = lr.results.seconds;
                 s["mesh"]  = mesh_seconds;
                 s["space"] = space_seconds;
@@ -574,9 +915,12 @@ namespace meshblend
                   << space->name() << ".\n";
             if (record.label.empty())
               record.label =
-                space->name() + (record.choice.name.rfind("efg-", 0) == 0
-                                   ? record.choice.name.substr(3)
-                                   : "");
+                space->name() +
+                (record.choice.name.rfind("efg-", 0) == 0
+                   ? record.choice.name.substr(3)
+                   : "") +
+                (scene.poisson_sweep.empty() ? ""
+                                             : "-nu" + short_number(record.nu));
             if (const auto *h =
                   dynamic_cast<const Spaces::HybridSpace<dim> *>(space.get()))
               {
@@ -604,28 +948,21 @@ namespace meshblend
             if (scene.vtu)
               {
                 const auto start = Clock::now();
-                write_level_output(
-                  record, level, tria, *space, problem->solution());
+                write_level_output(record,
+                                   level,
+                                   tria,
+                                   *space,
+                                   elastic ? elastic->solution()
+                                           : problem->solution(),
+                                   elastic.get());
                 lr.seconds["output"] = seconds_since(start);
               }
             if (level + 1 == scene.refinements && !probe_points.empty())
-              for (const auto &p : Postprocess::evaluate_at_points(
-                     tria, *space, problem->solution(), probe_points))
-                {
-                  std::vector<double> row;
-                  for (unsigned int d = 0; d < dim; ++d)
-                    row.push_back(p.point[d]);
-                  row.push_back(p.value);
-                  for (unsigned int d = 0; d < dim; ++d)
-                    row.push_back(p.gradient[d]);
-                  row.push_back(exact
-                                  ? exact->value(p.point)
-                                  : std::numeric_limits<double>::quiet_NaN());
-                  record.probes.push_back(row);
-                }
+              evaluate_probes(
+                record, tria, *space, problem.get(), elastic.get());
             record.levels.push_back(lr);
           }
-        if (record.levels.size() >= 2 && exact)
+        if (record.levels.size() >= 2 && exact_solution())
           {
             std::vector<double> hs, l2, h1;
             for (const auto &lr : record.levels)
@@ -661,7 +998,8 @@ namespace meshblend
         const unsigned int                     level,
         const dealii::Triangulation<dim>      &tria,
         const Spaces::ApproximationSpace<dim> &space,
-        const dealii::Vector<double>          &solution)
+        const dealii::Vector<double>          &solution,
+        const Physics::ElasticityProblem<dim> *elastic)
       {
         // The zone of every cell: 0 FE, 1 transition, 2 meshfree.
         dealii::Vector<float> zone(tria.n_active_cells());
@@ -671,25 +1009,70 @@ namespace meshblend
         for (const auto &cell : tria.active_cell_iterators())
           zone[cell->active_cell_index()] =
             hybrid ? static_cast<float>(hybrid->zone(cell)) : (efg ? 2.f : 0.f);
-        Postprocess::write_vtu(tria,
-                               space,
-                               solution,
-                               exact.get(),
-                               output_directory + "/" + record.label +
-                                 "_level" + std::to_string(level) + ".vtu",
-                               scene.subdivisions,
-                               {{"zone", zone}});
+        const std::string filename = output_directory + "/" + record.label +
+                                     "_level" + std::to_string(level) + ".vtu";
+        if (elastic)
+          {
+            // Displacement, its error, the stresses and von Mises.
+            const char              *axes[] = {"x", "y", "z"};
+            std::vector<std::string> names(dim, "displacement");
+            if (exact_u)
+              for (unsigned int d = 0; d < dim; ++d)
+                names.push_back("error");
+            for (unsigned int a = 0; a < dim; ++a)
+              for (unsigned int b = a; b < dim; ++b)
+                names.push_back(std::string("sigma_") + axes[a] + axes[b]);
+            names.push_back("von_mises");
+            const auto evaluate =
+              [this, elastic](const dealii::Point<dim>                  &x,
+                              const dealii::types::material_id           m,
+                              const std::vector<double>                 &u,
+                              const std::vector<dealii::Tensor<1, dim>> &g,
+                              std::vector<double> &fields) {
+                unsigned int k = 0;
+                for (unsigned int d = 0; d < dim; ++d)
+                  fields[k++] = u[d];
+                if (exact_u)
+                  for (unsigned int d = 0; d < dim; ++d)
+                    fields[k++] = u[d] - exact_u->value(x, d);
+                dealii::Tensor<2, dim> grad;
+                for (unsigned int d = 0; d < dim; ++d)
+                  grad[d] = g[d];
+                const auto sigma = elastic->stress(grad, m);
+                for (unsigned int a = 0; a < dim; ++a)
+                  for (unsigned int b = a; b < dim; ++b)
+                    fields[k++] = sigma[a][b];
+                fields[k] = von_mises(sigma, m);
+              };
+            Postprocess::write_fields_vtu<dim>(tria,
+                                               space,
+                                               solution,
+                                               dim,
+                                               names,
+                                               evaluate,
+                                               filename,
+                                               scene.subdivisions,
+                                               {{"zone", zone}});
+          }
+        else
+          Postprocess::write_vtu(tria,
+                                 space,
+                                 solution,
+                                 exact.get(),
+                                 filename,
+                                 scene.subdivisions,
+                                 {{"zone", zone}});
         if (level + 1 != scene.refinements || !(hybrid || efg))
           return;
         const auto &cloud = hybrid ? hybrid->particles() : efg->particles();
         const unsigned int     first = hybrid ? hybrid->n_fe_dofs() : 0;
         dealii::Vector<double> parameters(cloud.size());
         for (unsigned int j = 0; j < cloud.size(); ++j)
-          parameters[j] = solution[first + j];
+          parameters[j] = elastic ? 0. : solution[first + j];
         Postprocess::write_particles_vtu(cloud,
                                          output_directory + "/" + record.label +
                                            "_particles.vtu",
-                                         &parameters);
+                                         elastic ? nullptr : &parameters);
       }
 
 
@@ -707,12 +1090,12 @@ namespace meshblend
                 table.add_value("cells", r.n_cells);
                 table.add_value("dofs", r.n_dofs);
                 table.add_value("h", r.h);
-                if (exact)
+                if (exact_solution())
                   {
                     table.add_value("L2", r.l2);
                     table.add_value("H1", r.h1);
                   }
-                if (!scene.dirichlet_ids.empty() && data.dirichlet)
+                if (!essential_ids().empty())
                   table.add_value("boundary max", r.boundary_max);
                 table.add_value("iterations", r.solver.iterations);
                 table.add_value("seconds", lr.seconds.at("total"));
@@ -721,14 +1104,14 @@ namespace meshblend
             table.set_precision("h", 3);
             table.set_precision("seconds", 3);
             for (const char *column : {"L2", "H1", "boundary max"})
-              if ((exact || std::string(column) == "boundary max") &&
+              if ((exact_solution() || std::string(column) == "boundary max") &&
                   !(std::string(column) == "boundary max" &&
-                    scene.dirichlet_ids.empty()))
+                    essential_ids().empty()))
                 {
                   table.set_scientific(column, true);
                   table.set_precision(column, 3);
                 }
-            if (exact && record.levels.size() > 1)
+            if (exact_solution() && record.levels.size() > 1)
               for (const char *column : {"L2", "H1"})
                 table.evaluate_convergence_rates(
                   column,
@@ -806,7 +1189,7 @@ namespace meshblend
         const std::vector<std::pair<std::string, bool>> &checks) const
       {
         const auto errors = [this](const double x) {
-          return exact ? json_number(x) : std::string("null");
+          return exact_solution() ? json_number(x) : std::string("null");
         };
         std::ostringstream j;
         j << "{\n  \"scene\": {\"title\": " << json_string(scene.title)
@@ -845,8 +1228,8 @@ namespace meshblend
                   << ", \"H1\": " << errors(r.h1)
                   << ", \"energy\": " << errors(r.energy)
                   << ", \"dirichlet_boundary_max\": "
-                  << (scene.dirichlet_ids.empty() ? std::string("null")
-                                                  : json_number(r.boundary_max))
+                  << (essential_ids().empty() ? std::string("null")
+                                              : json_number(r.boundary_max))
                   << "},\n       \"solver\": {\"name\": "
                   << json_string(r.solver.solver)
                   << ", \"iterations\": " << r.solver.iterations
@@ -942,9 +1325,8 @@ namespace meshblend
             if (scene.max_probe_error >= 0)
               {
                 double worst_probe = 0;
-                for (const auto &row : record.probes)
-                  worst_probe =
-                    std::max(worst_probe, std::abs(row[dim] - row.back()));
+                for (const double e : record.probe_errors)
+                  worst_probe = std::max(worst_probe, e);
                 add(lab,
                     "max |u_h - u| at the probe points <= " +
                       text(scene.max_probe_error),
@@ -1010,7 +1392,7 @@ namespace meshblend
         IO::write_file_atomically(output_directory + "/error_vs_runtime.csv",
                                   csv_table());
         const std::string gnuplot = MESHBLEND_GNUPLOT;
-        if (gnuplot.empty() || !exact)
+        if (gnuplot.empty() || !exact_solution())
           {
             out << "note: no error_vs_runtime.png (gnuplot not found at "
                    "configure time or no exact solution).\n";
@@ -1071,15 +1453,31 @@ namespace meshblend
             << (mesh_path.empty() ? "deal.II hyper_cube" : mesh_path) << ", "
             << coarse.n_active_cells() << " coarse cells, " << scene.refinements
             << " level(s)\n";
-        for (const auto &choice : scene.methods)
+        // One pass over the methods per Poisson ratio of a sweep (elasticity);
+        // the expressions are parsed again for each, as they may use nu.
+        std::vector<double> ratios{current_nu};
+        if (elasticity && !scene.poisson_sweep.empty())
+          ratios = scene.poisson_sweep;
+        for (const double nu : ratios)
           {
-            MethodRecord record;
-            record.choice = choice;
-            run_method(record);
-            records.push_back(std::move(record));
+            if (elasticity && nu != current_nu)
+              {
+                current_nu = nu;
+                setup_elasticity_data();
+              }
+            for (const auto &choice : scene.methods)
+              {
+                MethodRecord record;
+                record.choice = choice;
+                record.nu     = nu;
+                run_method(record);
+                records.push_back(std::move(record));
+              }
           }
         print_tables();
         const auto checks = check_expectations();
+        if (elasticity && !scene.poisson_sweep.empty())
+          write_locking_table();
 
         // Tables after all solves succeeded, summary.json last.
         if (scene.refinements > 1)
@@ -1088,14 +1486,7 @@ namespace meshblend
         if (!probe_points.empty())
           {
             std::ostringstream csv;
-            const char        *names[] = {"x", "y", "z"};
-            csv << "method";
-            for (unsigned int d = 0; d < dim; ++d)
-              csv << ',' << names[d];
-            csv << ",u_h";
-            for (unsigned int d = 0; d < dim; ++d)
-              csv << ",du_h/d" << names[d];
-            csv << ",u_exact\n" << std::setprecision(12);
+            csv << probe_header() << std::setprecision(12);
             for (const auto &record : records)
               for (const auto &row : record.probes)
                 {

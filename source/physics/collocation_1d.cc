@@ -13,16 +13,16 @@ namespace meshblend
     Collocation1D::Collocation1D(const Meshfree::ParticleCloud<1> &cloud,
                                  const Meshfree::Kernel<1>        &kernel,
                                  const unsigned int                degree)
-      : cloud(cloud)
-      , search(cloud, kernel.shape())
-      , evaluator(cloud,
-                  kernel,
-                  Meshfree::ShapeFunctionEvaluator<1>::AdditionalData(
-                    Meshfree::Correction::mls,
-                    degree))
+        : cloud(cloud)
+        , search(cloud, kernel.shape())
+        , evaluator(cloud,
+                    kernel,
+                    Meshfree::ShapeFunctionEvaluator<1>::AdditionalData(
+                      Meshfree::Correction::mls, degree))
     {
       AssertThrow(cloud.size() >= 2,
-                  dealii::ExcMessage("Collocation needs at least two particles."));
+                  dealii::ExcMessage(
+                    "Collocation needs at least two particles."));
       for (unsigned int j = 1; j < cloud.size(); ++j)
         AssertThrow(cloud.position(j)[0] > cloud.position(j - 1)[0],
                     dealii::ExcMessage("Collocation particles must be sorted "
@@ -76,12 +76,12 @@ namespace meshblend
                 row.entries[m] = k.a * d2 + k.b * d1 + k.c * psi;
               dsp.add(i, ids[m]);
             }
-          row.rhs = (end && end->type != EndCondition::none) ? end->value :
-                                                                f.value(x);
+          row.rhs =
+            (end && end->type != EndCondition::none) ? end->value : f.value(x);
         }
       dealii::TrilinosWrappers::SparseMatrix matrix;
       matrix.reinit(dsp);
-      const auto all = dealii::complete_index_set(n);
+      const auto                            all = dealii::complete_index_set(n);
       dealii::TrilinosWrappers::MPI::Vector rhs(all, MPI_COMM_WORLD),
         u(all, MPI_COMM_WORLD);
       for (unsigned int i = 0; i < n; ++i)

@@ -40,14 +40,17 @@ namespace meshblend
 
       // Mesh
       /// A gmsh .msh file, or empty for the deal.II generator below.
-      std::string            mesh_file;
-      std::string            generator              = "hyper_cube";
-      unsigned int           generator_subdivisions = 4;
-      double                 generator_left = 0, generator_right = 1;
-      unsigned int           initial_refinement = 0;
-      unsigned int           refinements        = 1; ///< number of levels
-      std::set<unsigned int> spherical_boundary_ids;
-      std::vector<double>    spherical_center;
+      std::string  mesh_file;
+      std::string  generator              = "hyper_cube";
+      unsigned int generator_subdivisions = 4;
+      double       generator_left = 0, generator_right = 1;
+      /// hyper_rectangle: corners and cells per direction.
+      std::vector<double>       lower_corner, upper_corner;
+      std::vector<unsigned int> rectangle_subdivisions;
+      unsigned int              initial_refinement = 0;
+      unsigned int              refinements        = 1; ///< number of levels
+      std::set<unsigned int>    spherical_boundary_ids;
+      std::vector<double>       spherical_center;
 
       // Equation: -div(kappa grad u) + c u = f, u = g, kappa du/dn = h.
       std::map<std::string, double>  constants;
