@@ -8,6 +8,7 @@
 
 #include <meshblend/linear_algebra/linear_solver.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iomanip>
 #include <sstream>
@@ -118,6 +119,17 @@ namespace meshblend
                   dealii::ExcMessage("The linear solve produced NaN or Inf; "
                                      "the system matrix is singular or "
                                      "badly scaled."));
+      // A backward-stable factorisation leaves a residual near round-off;
+      // far above it, the matrix is singular to working precision and x is
+      // not a solution, whatever it looks like.
+      AssertThrow(report.residual <= std::max(1e-6, 10 * settings.tolerance),
+                  dealii::ExcMessage(
+                    "The " + report.solver +
+                    " solve left a relative residual of " +
+                    std::to_string(report.residual) +
+                    ": the system is singular to working precision (check "
+                    "the boundary conditions, the moment-matrix condition "
+                    "numbers in summary.json, and nu close to 0.5)."));
       return report;
     }
   } // namespace LinearAlgebra
