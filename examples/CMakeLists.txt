@@ -221,3 +221,23 @@ add_test(NAME bad-input.scene.unwritable_output
     ${_meshblend} --quiet --output ${_scene_out}/a_file/output)
 set_tests_properties(bad-input.scene.unwritable_output
   PROPERTIES LABELS bad-input TIMEOUT 60)
+
+# The stability suite (examples/scenes/stability): the report program runs
+# every case of cases.txt; each case is also a verification test of its own.
+add_executable(stability_report stability_report/stability_report.cc)
+target_link_libraries(stability_report meshblend)
+deal_ii_setup_target(stability_report)
+add_dependencies(stability_report meshes)
+set(_cases_file ${_scene_dir}/stability/cases.txt)
+target_compile_definitions(stability_report PRIVATE
+  MESHBLEND_STABILITY_CASES="${_cases_file}")
+file(STRINGS ${_cases_file} _case_lines REGEX "^[a-z]")
+foreach(_line ${_case_lines})
+  string(REGEX REPLACE " *\\|.*" "" _case "${_line}")
+  add_test(NAME verification.stability.${_case}
+    COMMAND stability_report --case ${_case}
+      --output ${CMAKE_CURRENT_BINARY_DIR}/stability)
+  set_tests_properties(verification.stability.${_case}
+    PROPERTIES LABELS verification TIMEOUT 300)
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_cases_file})

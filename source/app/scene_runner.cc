@@ -175,7 +175,8 @@ namespace meshblend
       public:
         SceneRunner(const Scene       &scene,
                     const std::string &output_directory,
-                    std::ostream      &out);
+                    std::ostream      &out,
+                    SceneReport       *report);
 
         int
         run();
@@ -264,6 +265,7 @@ namespace meshblend
         std::unique_ptr<dealii::FunctionParser<dim>> exact_u, body_force,
           displacement, traction;
         Physics::ElasticityData<dim>                edata;
+        SceneReport                                *report;
         std::vector<MethodRecord>                   records;
         std::vector<std::pair<double, std::string>> pvd_records;
       };
@@ -273,12 +275,14 @@ namespace meshblend
       template <int dim>
       SceneRunner<dim>::SceneRunner(const Scene       &scene,
                                     const std::string &output_directory,
-                                    std::ostream      &out)
+                                    std::ostream      &out,
+                                    SceneReport       *report)
           : scene(scene)
           , output_directory(output_directory)
           , out(out)
           , elasticity(scene.equation == "elasticity")
           , current_nu(scene.poisson_ratio)
+          , report(report)
       {}
 
 
@@ -1194,7 +1198,7 @@ namespace meshblend
         std::ostringstream j;
         j << "{\n  \"scene\": {\"title\": " << json_string(scene.title)
           << ", \"dimension\": " << dim << ", \"mesh\": "
-          << json_string(mesh_path.empty() ? "hyper_cube" : mesh_path)
+          << json_string(mesh_path.empty() ? scene.generator : mesh_path)
           << ", \"levels\": " << scene.refinements
           << ", \"timing_repeats\": " << scene.timing_repeats << "},\n"
           << "  \"methods\": [";
@@ -1236,6 +1240,7 @@ namespace meshblend
                   << ", \"residual\": " << json_number(r.solver.residual)
                   << "},\n       \"max_condition_number\": "
                   << json_number(r.max_condition_number)
+                  << ",\n       \"min_covering_particles\": " << r.min_covering
                   << ",\n       \"seconds\": {";
                 bool first = true;
                 for (const auto &[phase, seconds] : lr.seconds)
@@ -1450,9 +1455,9 @@ namespace meshblend
         if (!scene.title.empty())
           out << scene.title << "\n";
         out << "mesh: "
-            << (mesh_path.empty() ? "deal.II hyper_cube" : mesh_path) << ", "
-            << coarse.n_active_cells() << " coarse cells, " << scene.refinements
-            << " level(s)\n";
+            << (mesh_path.empty() ? "deal.II " + scene.generator : mesh_path)
+            << ", " << coarse.n_active_cells() << " coarse cells, "
+            << scene.refinements << " level(s)\n";
         // One pass over the methods per Poisson ratio of a sweep (elasticity);
         // the expressions are parsed again for each, as they may use nu.
         std::vector<double> ratios{current_nu};
@@ -1502,6 +1507,26 @@ namespace meshblend
           write_error_vs_runtime_plot();
         IO::write_file_atomically(output_directory + "/summary.json",
                                   summary_json(checks));
+        if (report)
+          {
+            report->checks = checks;
+            for (const auto &record : records)
+              {
+                const auto   &r = record.levels.back().results;
+                MethodOutcome o;
+                o.method               = record.label;
+                o.dofs                 = r.n_dofs;
+                o.l2                   = r.l2;
+                o.h1                   = r.h1;
+                o.rate_l2              = record.rate_l2;
+                o.rate_h1              = record.rate_h1;
+                o.iterations           = r.solver.iterations;
+                o.residual             = r.solver.residual;
+                o.max_condition_number = r.max_condition_number;
+                o.min_covering         = r.min_covering;
+                report->methods.push_back(o);
+              }
+          }
 
         bool passed = true;
         if (!checks.empty())
@@ -1523,7 +1548,10 @@ namespace meshblend
 
 
     int
-    run_scene(const Scene &scene, const RunOptions &options, std::ostream &out)
+    run_scene(const Scene      &scene,
+              const RunOptions &options,
+              std::ostream     &out,
+              SceneReport      *report)
     {
       const std::string directory = options.output_directory.empty()
                                       ? scene.output_directory
@@ -1531,11 +1559,11 @@ namespace meshblend
       switch (scene.dimension)
         {
           case 1:
-            return SceneRunner<1>(scene, directory, out).run();
+            return SceneRunner<1>(scene, directory, out, report).run();
           case 2:
-            return SceneRunner<2>(scene, directory, out).run();
+            return SceneRunner<2>(scene, directory, out, report).run();
           default:
-            return SceneRunner<3>(scene, directory, out).run();
+            return SceneRunner<3>(scene, directory, out, report).run();
         }
     }
   } // namespace App

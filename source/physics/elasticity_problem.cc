@@ -383,6 +383,7 @@ namespace meshblend
       system_matrix.compress(dealii::VectorOperation::add);
       system_rhs.compress(dealii::VectorOperation::add);
       results.max_condition_number = space.max_condition_number();
+      results.min_covering         = space.min_covering_particles();
     }
 
 

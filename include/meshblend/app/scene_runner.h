@@ -17,6 +17,24 @@ namespace meshblend
       std::string output_directory;
     };
 
+    /// The finest level of one method, for reports over many scenes.
+    struct MethodOutcome
+    {
+      std::string   method;
+      unsigned long dofs = 0;
+      double        l2 = 0, h1 = 0, rate_l2 = 0, rate_h1 = 0;
+      unsigned int  iterations = 0;
+      double        residual = 0, max_condition_number = 0;
+      unsigned int  min_covering = 0;
+    };
+
+    /// What a scene run found: per method, and its expectations.
+    struct SceneReport
+    {
+      std::vector<MethodOutcome>                methods;
+      std::vector<std::pair<std::string, bool>> checks;
+    };
+
     /**
      * Runs a scene: reads or generates the mesh, checks every input before
      * any work (mesh, boundary ids, expressions, probe points, output
@@ -31,7 +49,10 @@ namespace meshblend
      * as they were.
      */
     int
-    run_scene(const Scene &scene, const RunOptions &options, std::ostream &out);
+    run_scene(const Scene      &scene,
+              const RunOptions &options,
+              std::ostream     &out,
+              SceneReport      *report = nullptr);
 
     /// Where a relative mesh or data file of a scene is looked up, in order.
     std::vector<std::string>

@@ -28,6 +28,8 @@ namespace meshblend
       double boundary_max = 0; ///< max |u_h - g| on Gamma_D
       LinearAlgebra::SolverReport solver;
       double                      max_condition_number = 0;
+      /// The fewest particles covering a point with a moment matrix.
+      unsigned int min_covering = 0;
       /// Wall time per phase and "total".
       std::map<std::string, double> seconds;
       /// Problem-specific outputs (e.g. a tip deflection), by name.

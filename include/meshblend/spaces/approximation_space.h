@@ -92,6 +92,14 @@ namespace meshblend
         return {};
       }
 
+      /// The fewest particles that covered a point where a moment matrix
+      /// was needed (0 for FE, or when none was).
+      virtual unsigned int
+      min_covering_particles() const
+      {
+        return 0;
+      }
+
       /// The largest moment-matrix condition number met (0 for FE).
       virtual double
       max_condition_number() const

@@ -12,6 +12,7 @@
 #include <meshblend/spaces/approximation_space.h>
 #include <meshblend/spaces/cached_fe_values.h>
 
+#include <limits>
 #include <memory>
 
 namespace meshblend
@@ -119,6 +120,12 @@ namespace meshblend
       max_condition_number() const override
       {
         return evaluator->max_condition_number();
+      }
+      unsigned int
+      min_covering_particles() const override
+      {
+        const auto n = evaluator->min_covering_count();
+        return n == std::numeric_limits<unsigned int>::max() ? 0 : n;
       }
       std::map<std::string, double>
       phase_seconds() const override
