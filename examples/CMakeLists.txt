@@ -191,6 +191,7 @@ set(_bad_scenes
   "exact_solution_syntax%%Equation/Exact solution = 'sin\\(pi\\*x' is not a valid expression.*Missing parenthesis%%--set^^Equation/Exact solution=sin(pi*x"
   "boundary_id_not_in_mesh%%boundary id 7 is not in the mesh, whose boundary ids are: 1 5%%--set^^Equation/Dirichlet boundary ids=1, 7"
   "negative_diffusion%%Diffusion coefficient is -1.* it must be positive%%--set^^Equation/Diffusion coefficient=-1"
+  "nan_diffusion%%Diffusion coefficient is -?nan at .* it must be positive and finite%%--set^^Equation/Diffusion coefficient=sqrt(-1)"
   "probe_outside%%probe point \\(5 5\\) is not inside the mesh%%--set^^Output/Probe points=5, 5"
   "vci_with_nitsche%%VCI = true works where Dirichlet data are constraints%%--set^^Method/VCI=true"
   )
