@@ -41,6 +41,7 @@ set(MESHBLEND_SOURCES
   source/physics/collocation_1d.cc
   source/physics/diffusion_problem.cc
   source/physics/elasticity_problem.cc
+  source/physics/solve_results.cc
   source/postprocess/convergence_rate.cc
   source/postprocess/particle_output.cc
   source/postprocess/solution_output.cc

@@ -499,18 +499,7 @@ namespace meshblend
         dealii::TimerOutput::Scope t(timer, "errors");
         compute_errors();
       }
-      results.seconds =
-        timer.get_summary_data(dealii::TimerOutput::total_wall_time);
-      double total = 0;
-      for (const auto &phase : results.seconds)
-        total += phase.second;
-      results.seconds["total"] = total;
-      // Finer phases: the linear solver's split, and the space's own work
-      // (neighbour search and shape functions) inside assembly and errors.
-      results.seconds["preconditioner"]    = results.solver.setup_seconds;
-      results.seconds["solver iterations"] = results.solver.solve_seconds;
-      for (const auto &[phase, seconds] : space.phase_seconds())
-        results.seconds[phase] = seconds;
+      record_seconds(timer, space.phase_seconds(), results);
       return results;
     }
 

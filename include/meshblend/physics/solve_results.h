@@ -3,6 +3,7 @@
 
 #include <deal.II/base/config.h>
 
+#include <deal.II/base/timer.h>
 #include <deal.II/base/types.h>
 
 #include <meshblend/linear_algebra/linear_solver.h>
@@ -35,6 +36,17 @@ namespace meshblend
       /// Problem-specific outputs (e.g. a tip deflection), by name.
       std::map<std::string, double> quantities;
     };
+
+    /**
+     * Fills results.seconds from the problem's phase @p timer: every phase,
+     * their "total", and the finer splits inside them (the linear solver's
+     * preconditioner and iterations from results.solver, and the space's
+     * own @p space_phases such as neighbour search and shape functions).
+     */
+    void
+    record_seconds(const dealii::TimerOutput           &timer,
+                   const std::map<std::string, double> &space_phases,
+                   SolveResults                        &results);
   } // namespace Physics
 } // namespace meshblend
 
