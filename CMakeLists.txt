@@ -42,6 +42,8 @@ set(MESHBLEND_SOURCES
   source/physics/diffusion_problem.cc
   source/physics/elasticity_problem.cc
   source/physics/solve_results.cc
+  source/physics/wave_problem.cc
+  source/physics/collocation_wave_1d.cc
   source/postprocess/convergence_rate.cc
   source/postprocess/particle_output.cc
   source/postprocess/solution_output.cc
@@ -50,6 +52,9 @@ set(MESHBLEND_SOURCES
   source/spaces/fe_space.cc
   source/spaces/hybrid_space.cc
   source/spaces/vertex_particles.cc
+  source/time/critical_time_step.cc
+  source/time/leap_frog.cc
+  source/time/semi_discrete_wave.cc
   )
 
 add_library(meshblend ${MESHBLEND_SOURCES})

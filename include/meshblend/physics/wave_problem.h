@@ -1,0 +1,130 @@
+#ifndef meshblend_physics_wave_problem_h
+#define meshblend_physics_wave_problem_h
+
+#include <deal.II/base/config.h>
+
+#include <deal.II/base/function.h>
+
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
+
+#include <deal.II/grid/tria.h>
+
+#include <meshblend/spaces/approximation_space.h>
+#include <meshblend/time/semi_discrete_wave.h>
+
+#include <memory>
+#include <set>
+#include <string>
+
+namespace meshblend
+{
+  namespace Physics
+  {
+    enum class MassMatrix
+    {
+      /// M_ij = int phi_i phi_j: one direct solve per step (factored once).
+      consistent,
+      /// Row sums of the consistent one on the diagonal (refused when a row
+      /// sum is not positive, which happens for some higher-order spaces).
+      lumped
+    };
+
+    MassMatrix
+    mass_matrix_from_string(const std::string &name);
+
+    /**
+     * u_tt = div(c^2 grad u) in Omega, u = 0 on the fixed parts, c^2 du/dn = 0
+     * on the free rest of the boundary. @p speed null means c = 1.
+     */
+    template <int dim>
+    struct WaveData
+    {
+      const dealii::Function<dim>         *speed = nullptr;
+      std::set<dealii::types::boundary_id> fixed_ids;
+    };
+
+    struct WaveSettings
+    {
+      MassMatrix   mass              = MassMatrix::consistent;
+      unsigned int quadrature_points = 0; ///< 0: the space's default
+    };
+
+    /**
+     * The Galerkin semi-discrete wave equation M u'' + K u = 0 on any
+     * approximation space (FEM, hybrid; DESIGN §0): fixed parts are exact
+     * homogeneous constraints, so the space must have boundary DoFs there.
+     * The matrices are assembled once in the constructor; apply() is then
+     * one product with K and one solve with the factored M (or a diagonal
+     * scaling for the lumped mass).
+     */
+    template <int dim>
+    class WaveProblem : public Time::SemiDiscreteWave
+    {
+    public:
+      WaveProblem(const dealii::Triangulation<dim>      &triangulation,
+                  const Spaces::ApproximationSpace<dim> &space,
+                  const WaveData<dim>                   &data,
+                  const WaveSettings                    &settings);
+
+      std::string
+      name() const override;
+      unsigned int
+      size() const override;
+      void
+      apply(const dealii::Vector<double> &x,
+            dealii::Vector<double>       &y) const override;
+      double
+      mass_product(const dealii::Vector<double> &v,
+                   const dealii::Vector<double> &w) const override;
+      double
+      stiffness_product(const dealii::Vector<double> &u,
+                        const dealii::Vector<double> &w) const override;
+      bool
+      is_symmetric() const override
+      {
+        return true;
+      }
+      const Neighbours &
+      neighbours() const override;
+      const std::vector<bool> &
+      fixed() const override
+      {
+        return fixed_dofs;
+      }
+
+      /// The L2 projection of @p f (consistent mass), zero on fixed parts.
+      void
+      project(const dealii::Function<dim> &f,
+              dealii::Vector<double>      &coefficients) const;
+      /// ||u_h - u||_L2 with @p exact at its current time.
+      double
+      l2_error(const dealii::Vector<double> &coefficients,
+               const dealii::Function<dim>  &exact) const;
+
+    private:
+      void
+      assemble();
+
+      const dealii::Triangulation<dim>      &triangulation;
+      const Spaces::ApproximationSpace<dim> &space;
+      WaveData<dim>                          data;
+      WaveSettings                           settings;
+      unsigned int                           n_q;
+
+      dealii::AffineConstraints<double>                       constraints;
+      dealii::TrilinosWrappers::SparseMatrix                  mass, stiffness;
+      dealii::Vector<double>                                  lumped_inverse;
+      std::vector<bool>                                       fixed_dofs;
+      dealii::SolverControl                                   direct_control;
+      std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> mass_solver;
+      mutable dealii::TrilinosWrappers::MPI::Vector           rhs, result;
+      mutable std::unique_ptr<Neighbours>                     graph;
+    };
+  } // namespace Physics
+} // namespace meshblend
+
+#endif

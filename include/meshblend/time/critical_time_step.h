@@ -1,0 +1,37 @@
+#ifndef meshblend_time_critical_time_step_h
+#define meshblend_time_critical_time_step_h
+
+#include <meshblend/time/semi_discrete_wave.h>
+
+namespace meshblend
+{
+  namespace Time
+  {
+    struct CriticalTimeStep
+    {
+      /// The largest |eigenvalue| of L found.
+      double lambda_max = 0;
+      /// 2 / sqrt(lambda_max): leap-frog is stable below it.
+      double       dt         = 0;
+      unsigned int iterations = 0;
+      /// Relative change of the estimate over the last iterations.
+      double change = 0;
+    };
+
+    /**
+     * The critical leap-frog step of u'' = -L u, 2 / sqrt(lambda_max(L)),
+     * by power iteration from a fixed pseudo-random start (so that runs
+     * repeat). The estimate approaches lambda_max from below, so the step
+     * it gives is an upper bound that tightens with the iterations; the
+     * iteration stops when the estimate changes by less than
+     * @p tolerance (relative) over 20 iterations, or after
+     * @p max_iterations. A scene's CFL number is the safety margin on top.
+     */
+    CriticalTimeStep
+    critical_time_step(const SemiDiscreteWave &system,
+                       double                  tolerance      = 1e-6,
+                       unsigned int            max_iterations = 20000);
+  } // namespace Time
+} // namespace meshblend
+
+#endif

@@ -1,0 +1,315 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/quadrature_lib.h>
+
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/full_matrix.h>
+
+#include <meshblend/io/progress.h>
+#include <meshblend/physics/wave_problem.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace meshblend
+{
+  namespace Physics
+  {
+    MassMatrix
+    mass_matrix_from_string(const std::string &name)
+    {
+      if (name == "consistent")
+        return MassMatrix::consistent;
+      AssertThrow(name == "lumped",
+                  dealii::ExcMessage("Unknown mass matrix '" + name +
+                                     "'; use consistent or lumped."));
+      return MassMatrix::lumped;
+    }
+
+
+
+    template <int dim>
+    WaveProblem<dim>::WaveProblem(
+      const dealii::Triangulation<dim>      &triangulation,
+      const Spaces::ApproximationSpace<dim> &space,
+      const WaveData<dim>                   &data,
+      const WaveSettings                    &settings)
+        : triangulation(triangulation)
+        , space(space)
+        , data(data)
+        , settings(settings)
+        , n_q(settings.quadrature_points > 0
+                ? settings.quadrature_points
+                : space.default_quadrature_points())
+    {
+      const auto ids = triangulation.get_boundary_ids();
+      for (const auto id : data.fixed_ids)
+        AssertThrow(std::find(ids.begin(), ids.end(), id) != ids.end(),
+                    dealii::ExcMessage(
+                      "The fixed boundary id " +
+                      std::to_string(static_cast<unsigned int>(id)) +
+                      " does not exist in the mesh."));
+      AssertThrow(data.fixed_ids.empty() || space.has_boundary_dofs(),
+                  dealii::ExcMessage(
+                    "The space '" + space.name() +
+                    "' has no boundary DoFs, so it cannot hold a fixed "
+                    "boundary exactly; use fem or hybrid for waves."));
+      assemble();
+    }
+
+
+
+    template <int dim>
+    std::string
+    WaveProblem<dim>::name() const
+    {
+      return space.name() +
+             (settings.mass == MassMatrix::lumped ? "-lumped" : "");
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    WaveProblem<dim>::size() const
+    {
+      return space.n_dofs();
+    }
+
+
+
+    template <int dim>
+    void
+    WaveProblem<dim>::assemble()
+    {
+      const unsigned int n = space.n_dofs();
+      constraints.clear();
+      if (!data.fixed_ids.empty())
+        space.make_dirichlet_constraints(data.fixed_ids,
+                                         dealii::Functions::ZeroFunction<dim>(),
+                                         constraints);
+      constraints.close();
+      fixed_dofs.assign(n, false);
+      for (unsigned int i = 0; i < n; ++i)
+        fixed_dofs[i] = constraints.is_constrained(i);
+
+      dealii::DynamicSparsityPattern               dsp(n, n);
+      std::vector<dealii::types::global_dof_index> dofs;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        {
+          space.get_dof_indices(cell, dofs);
+          constraints.add_entries_local_to_global(dofs, dsp, false);
+        }
+      mass.reinit(dsp);
+      stiffness.reinit(dsp);
+
+      const dealii::QGauss<dim>  quadrature(n_q);
+      Spaces::CellShapeData<dim> cd;
+      dealii::FullMatrix<double> Mc, Kc;
+      dealii::Vector<double>     row_sums(n);
+      IO::Progress progress("  assembly", triangulation.n_active_cells());
+      for (const auto &cell : triangulation.active_cell_iterators())
+        {
+          progress.update(cell->active_cell_index() + 1);
+          space.reinit(cell, quadrature, cd);
+          const unsigned int m = cd.n_dofs();
+          Mc.reinit(m, m);
+          Kc.reinit(m, m);
+          for (unsigned int q = 0; q < cd.n_points(); ++q)
+            {
+              const double c =
+                data.speed ? data.speed->value(cd.points[q]) : 1.0;
+              const double c2 = c * c * cd.JxW[q];
+              for (unsigned int i = 0; i < m; ++i)
+                {
+                  const double phi_i  = cd.value(i, q) * cd.JxW[q];
+                  const auto   grad_i = cd.gradient(i, q) * c2;
+                  for (unsigned int j = 0; j < m; ++j)
+                    {
+                      Mc(i, j) += phi_i * cd.value(j, q);
+                      Kc(i, j) += grad_i * cd.gradient(j, q);
+                    }
+                }
+            }
+          constraints.distribute_local_to_global(Mc, cd.dofs, mass);
+          // Row sums before the fixed DoFs are eliminated: int phi_i.
+          for (unsigned int i = 0; i < m; ++i)
+            for (unsigned int j = 0; j < m; ++j)
+              row_sums[cd.dofs[i]] += Mc(i, j);
+          constraints.distribute_local_to_global(Kc, cd.dofs, stiffness);
+        }
+      mass.compress(dealii::VectorOperation::add);
+      stiffness.compress(dealii::VectorOperation::add);
+
+      const dealii::IndexSet all = dealii::complete_index_set(n);
+      rhs.reinit(all, MPI_COMM_WORLD);
+      result.reinit(all, MPI_COMM_WORLD);
+
+      if (settings.mass == MassMatrix::lumped)
+        {
+          lumped_inverse.reinit(n);
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              if (fixed_dofs[i])
+                {
+                  lumped_inverse[i] = 0;
+                  continue;
+                }
+              const double       row_sum = row_sums[i];
+              std::ostringstream message;
+              message << "The lumped mass of DoF " << i << " of the space '"
+                      << space.name() << "' is " << row_sum
+                      << ": row-sum lumping needs positive row sums (shape "
+                         "functions with a positive integral). Use Wave/Mass "
+                         "= consistent, or a degree-1 space.";
+              AssertThrow(row_sum > 0 && std::isfinite(row_sum),
+                          dealii::ExcMessage(message.str()));
+              lumped_inverse[i] = 1. / row_sum;
+            }
+        }
+      // The consistent mass is needed for projections in any case.
+      mass_solver = std::make_unique<dealii::TrilinosWrappers::SolverDirect>(
+        direct_control);
+      mass_solver->initialize(mass);
+    }
+
+
+
+    template <int dim>
+    void
+    WaveProblem<dim>::apply(const dealii::Vector<double> &x,
+                            dealii::Vector<double>       &y) const
+    {
+      y.reinit(x.size());
+      stiffness.vmult(y, x);
+      if (settings.mass == MassMatrix::lumped)
+        y.scale(lumped_inverse);
+      else
+        {
+          rhs = y;
+          mass_solver->solve(result, rhs);
+          y = result;
+        }
+      for (unsigned int i = 0; i < y.size(); ++i)
+        if (fixed_dofs[i])
+          y[i] = 0;
+    }
+
+
+
+    template <int dim>
+    double
+    WaveProblem<dim>::mass_product(const dealii::Vector<double> &v,
+                                   const dealii::Vector<double> &w) const
+    {
+      if (settings.mass == MassMatrix::lumped)
+        {
+          double sum = 0;
+          for (unsigned int i = 0; i < v.size(); ++i)
+            if (!fixed_dofs[i])
+              sum += v[i] * w[i] / lumped_inverse[i];
+          return sum;
+        }
+      dealii::Vector<double> Mw(w.size());
+      mass.vmult(Mw, w);
+      return v * Mw;
+    }
+
+
+
+    template <int dim>
+    double
+    WaveProblem<dim>::stiffness_product(const dealii::Vector<double> &u,
+                                        const dealii::Vector<double> &w) const
+    {
+      dealii::Vector<double> Kw(w.size());
+      stiffness.vmult(Kw, w);
+      return u * Kw;
+    }
+
+
+
+    template <int dim>
+    const Time::SemiDiscreteWave::Neighbours &
+    WaveProblem<dim>::neighbours() const
+    {
+      if (!graph)
+        {
+          graph                = std::make_unique<Neighbours>();
+          const unsigned int n = size();
+          graph->indices.resize(n);
+          graph->weights.resize(n);
+          for (unsigned int i = 0; i < n; ++i)
+            for (auto entry = mass.begin(i); entry != mass.end(i); ++entry)
+              if (entry->column() != i && !fixed_dofs[entry->column()] &&
+                  entry->value() != 0)
+                {
+                  graph->indices[i].push_back(entry->column());
+                  graph->weights[i].push_back(std::abs(entry->value()));
+                }
+        }
+      return *graph;
+    }
+
+
+
+    template <int dim>
+    void
+    WaveProblem<dim>::project(const dealii::Function<dim> &f,
+                              dealii::Vector<double>      &coefficients) const
+    {
+      const dealii::QGauss<dim>  quadrature(n_q);
+      Spaces::CellShapeData<dim> cd;
+      dealii::Vector<double>     b(size()), local;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        {
+          space.reinit(cell, quadrature, cd);
+          local.reinit(cd.n_dofs());
+          for (unsigned int q = 0; q < cd.n_points(); ++q)
+            {
+              const double fx = f.value(cd.points[q]) * cd.JxW[q];
+              for (unsigned int i = 0; i < cd.n_dofs(); ++i)
+                local[i] += fx * cd.value(i, q);
+            }
+          constraints.distribute_local_to_global(local, cd.dofs, b);
+        }
+      rhs = b;
+      mass_solver->solve(result, rhs);
+      coefficients = result;
+      for (unsigned int i = 0; i < coefficients.size(); ++i)
+        if (fixed_dofs[i])
+          coefficients[i] = 0;
+    }
+
+
+
+    template <int dim>
+    double
+    WaveProblem<dim>::l2_error(const dealii::Vector<double> &coefficients,
+                               const dealii::Function<dim>  &exact) const
+    {
+      const dealii::QGauss<dim>  quadrature(n_q + 1);
+      Spaces::CellShapeData<dim> cd;
+      double                     sum = 0;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        {
+          space.reinit(cell, quadrature, cd);
+          for (unsigned int q = 0; q < cd.n_points(); ++q)
+            {
+              double uh = 0;
+              for (unsigned int i = 0; i < cd.n_dofs(); ++i)
+                uh += cd.value(i, q) * coefficients[cd.dofs[i]];
+              const double e = uh - exact.value(cd.points[q]);
+              sum += e * e * cd.JxW[q];
+            }
+        }
+      return std::sqrt(sum);
+    }
+
+
+
+    template class WaveProblem<1>;
+    template class WaveProblem<2>;
+    template class WaveProblem<3>;
+  } // namespace Physics
+} // namespace meshblend
