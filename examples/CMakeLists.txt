@@ -160,7 +160,7 @@ set_tests_properties(verification.scene.default
 
 # --print-parameters writes a scene that reads back as the same scene, and
 # the built-in default scene is the shipped plate_hybrid_fem_efg.prm.
-file(GLOB _all_scenes ${_scene_dir}/*.prm)
+file(GLOB _all_scenes ${_scene_dir}/*.prm ${_scene_dir}/wave/*.prm)
 add_test(NAME verification.scene.print_parameters_round_trip
   COMMAND ${PROJECT_SOURCE_DIR}/tests/print_parameters_roundtrip.sh
     ${_meshblend} ${_scene_out}/round_trip
@@ -242,3 +242,68 @@ foreach(_line ${_case_lines})
     PROPERTIES LABELS verification TIMEOUT 300)
 endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_cases_file})
+
+# Waves (examples/scenes/wave): each scene is a verification test of its
+# own, except the run above the critical step, which must stop.
+set(_wave_dir ${_scene_dir}/wave)
+file(GLOB _wave_scenes RELATIVE ${_wave_dir} CONFIGURE_DEPENDS ${_wave_dir}/*.prm)
+list(REMOVE_ITEM _wave_scenes string_unstable_at_1.1_critical.prm)
+string(REPLACE ".prm" "" _wave_scenes "${_wave_scenes}")
+foreach(_scene ${_wave_scenes})
+  add_test(NAME verification.wave.${_scene}
+    COMMAND meshblend_program ${_wave_dir}/${_scene}.prm --quiet
+      --output ${_scene_out}/wave_${_scene})
+  set_tests_properties(verification.wave.${_scene}
+    PROPERTIES LABELS verification TIMEOUT 300)
+endforeach()
+# Collocation is not symmetric and has no exact invariant: its nodal energy
+# holds within 1e-3 at 0.9 x critical for a smooth start (the mixed start
+# of the scene makes it oscillate by 5%; see the scene).
+add_test(NAME verification.wave.string_energy_collocation_smooth_start
+  COMMAND meshblend_program ${_wave_dir}/string_energy_at_0.9_critical.prm
+    --quiet --set "Method/Compare=collocation:2"
+    --set "Wave/Initial displacement=sin(pi*x)"
+    --output ${_scene_out}/wave_energy_collocation)
+set_tests_properties(verification.wave.string_energy_collocation_smooth_start
+  PROPERTIES LABELS verification TIMEOUT 300)
+# At 1.1 x critical every discretization is caught and stopped, and keeps
+# the energy history up to the stop.
+foreach(_case "fem:1|fem-q1" "hybrid:1|hybrid-q1-mls-1"
+    "hybrid:2|hybrid-q2-mls-2" "collocation:2|collocation-2")
+  string(REPLACE "|" ";" _parts "${_case}")
+  list(GET _parts 0 _method)
+  list(GET _parts 1 _label)
+  string(REPLACE ":" "_" _name "${_method}")
+  add_test(NAME verification.wave.unstable_at_1.1_critical_${_name}
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_failure_writes.sh
+      "The run of ${_label} is unstable: at t = .* the total energy has grown to"
+      ${_scene_out}/wave_unstable_${_name}/energy_${_label}.csv
+      ${_meshblend} ${_wave_dir}/string_unstable_at_1.1_critical.prm --quiet
+      --set "Method/Compare=${_method}"
+      --output ${_scene_out}/wave_unstable_${_name})
+  set_tests_properties(verification.wave.unstable_at_1.1_critical_${_name}
+    PROPERTIES LABELS verification TIMEOUT 300)
+endforeach()
+set(_bad_waves
+  "step_above_critical%%Unstable time step: the time step .* of fem-q1 on level 0 is above its critical step .* set Wave/Allow unstable = true%%${_wave_dir}/string_unstable_at_1.1_critical.prm^^--set^^Wave/Allow unstable=false"
+  "seed_smooth_step%%Unstable time step: the time step 0.00025 \\(Wave/Time step\\) of collocation-2 on level 0 is above its critical step%%${_wave_dir}/seed_string_smooth.prm^^--set^^Wave/Time step=2.5e-4"
+  "efg_method%%'efg-nitsche' cannot hold a fixed boundary exactly%%${_wave_dir}/string_time_convergence.prm^^--set^^Method/Compare=efg-nitsche"
+  "collocation_in_2d%%collocation is the 1D string%%${_wave_dir}/membrane_square.prm^^--set^^Method/Compare=collocation:2"
+  "collocation_degree_1%%collocation is the 1D string with MLS of degree 2%%${_wave_dir}/string_time_convergence.prm^^--set^^Method/Compare=collocation:1"
+  "wave_speed%%Wave/Wave speed must be positive%%${_wave_dir}/string_time_convergence.prm^^--set^^Wave/Wave speed=0"
+  "nonzero_fixed_data%%Waves hold their fixed parts at u = 0%%${_wave_dir}/string_time_convergence.prm^^--set^^Equation/Dirichlet data=1"
+  "lumped_mass_nonpositive%%The lumped mass of DoF [0-9]+ of the space 'hybrid-q2-mls-2' is -.*Use Wave/Mass = consistent%%${_wave_dir}/membrane_square.prm^^--set^^Wave/Mass=lumped^^--set^^Method/Compare=hybrid:2^^--set^^Mesh/Refinements=1^^--set^^Expectations/Min L2 rate=-1"
+  "initial_data_syntax%%Wave/Initial velocity = 'sin\\(x' is not a valid expression in x,t%%${_wave_dir}/string_time_convergence.prm^^--set^^Wave/Initial velocity=sin(x"
+  )
+foreach(_entry ${_bad_waves})
+  string(REPLACE "%%" ";" _parts "${_entry}")
+  list(GET _parts 0 _name)
+  list(GET _parts 1 _regex)
+  list(GET _parts 2 _args)
+  string(REPLACE "^^" ";" _args "${_args}")
+  add_test(NAME bad-input.wave.${_name}
+    COMMAND ${_keeps} ${_scene_out}/bad_wave_${_name} "${_regex}"
+      ${_meshblend} ${_args} --quiet --output ${_scene_out}/bad_wave_${_name})
+  set_tests_properties(bad-input.wave.${_name}
+    PROPERTIES LABELS bad-input TIMEOUT 60)
+endforeach()

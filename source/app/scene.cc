@@ -21,7 +21,10 @@ namespace meshblend
                                                   "efg-penalty",
                                                   "efg-lagrange",
                                                   "hybrid",
-                                                  "hybrid-rkpm"};
+                                                  "hybrid-rkpm",
+                                                  "hybrid-smoothed",
+                                                  "collocation",
+                                                  "collocation-smoothed"};
 
       /// Declares an entry whose documentation ends with its allowed values,
       /// so that --print-parameters shows the range next to every entry.
@@ -97,9 +100,10 @@ namespace meshblend
       declare(prm,
               "Equation",
               "diffusion",
-              Selection("diffusion|elasticity"),
+              Selection("diffusion|elasticity|wave"),
               "diffusion: the entries of section Equation; elasticity: those "
-              "of section Elasticity.");
+              "of section Elasticity; wave: those of section Wave (fixed "
+              "parts are Equation/Dirichlet boundary ids).");
       prm.leave_subsection();
 
       prm.enter_subsection("Mesh");
@@ -294,6 +298,95 @@ namespace meshblend
               "Boundary ids with sigma n = t (others: traction free).");
       prm.leave_subsection();
 
+      prm.enter_subsection("Wave");
+      declare(prm, "Wave speed", "1", Double(0), "c in u_tt = c^2 lap u.");
+      declare(prm,
+              "Initial displacement",
+              "0",
+              Anything(),
+              "u(x, 0), an expression in x (y, z) and the constants.");
+      declare(prm, "Initial velocity", "0", Anything(), "u_t(x, 0).");
+      declare(prm,
+              "Exact solution",
+              "",
+              Anything(),
+              "u(x, t), in x (y, z) and t: L2 errors at the end time. Empty: "
+              "none.");
+      declare(prm, "End time", "1", Double(0), "The run ends here.");
+      declare(prm,
+              "Number of steps",
+              "0",
+              Integer(0),
+              "Run this many steps of each method's own step instead (the end "
+              "time is then steps times dt). 0: use End time.");
+      declare(prm,
+              "Time step",
+              "0",
+              Double(0),
+              "The leap-frog step (shortened to end on the end time); it "
+              "must lie below the computed critical step. 0: CFL times the "
+              "critical step of each method and level.");
+      declare(prm,
+              "CFL",
+              "0.5",
+              Double(0),
+              "The step as a fraction of the critical one (when Time step "
+              "= 0); above 1 is unstable.");
+      declare(prm,
+              "Time refinements",
+              "0",
+              Integer(0, 8),
+              "Halve the step this many times on the finest level and fit "
+              "the rate of |u_dt - u_dt/2| (temporal convergence).");
+      declare(prm,
+              "Mass",
+              "consistent",
+              Selection("consistent|lumped"),
+              "Galerkin mass matrix; lumped is row-sum lumping (refused "
+              "where a row sum is not positive).");
+      declare(prm,
+              "Allow unstable",
+              "false",
+              Bool(),
+              "Run a step above the critical one anyway; the run then stops "
+              "with a message when the energy grows beyond the bound.");
+      declare(prm,
+              "Energy growth bound",
+              "10",
+              Double(1),
+              "Total energy over its initial value at which a run is called "
+              "unstable and stopped.");
+      declare(prm,
+              "Output every",
+              "0",
+              Integer(0),
+              "VTU of the finest level every N steps (and the first and "
+              "last). 0: first and last only.");
+      declare(prm,
+              "Energy every",
+              "1",
+              Integer(1),
+              "Rows of energy_<method>.csv: every N steps.");
+      declare(prm,
+              "Smoothing parameter",
+              "0.1",
+              Double(0, 0.5),
+              "alpha of conservative smoothing (Wen, Hicks & Swegle): "
+              "v_i += alpha sum_j w_ij (v_j - v_i) / sum_j w_ij after every "
+              "step, for the *-smoothed methods.");
+      declare(prm,
+              "Profile times",
+              "",
+              List(Double(0)),
+              "Times at which the finest level's u_h is sampled for "
+              "profiles.csv, the plot and the oscillation table (1D).");
+      declare(prm,
+              "Critical step iterations",
+              "20000",
+              Integer(10),
+              "Most power iterations for the critical step.");
+      prm.leave_subsection();
+
       prm.enter_subsection("Method");
       declare(prm,
               "Compare",
@@ -303,7 +396,10 @@ namespace meshblend
               "(else Degree below). fem: FE_Q; efg-*: pure element-free "
               "Galerkin with Dirichlet data by Nitsche, penalty or Lagrange "
               "multipliers; hybrid: FE band at the Dirichlet boundary and "
-              "MLS particles inside; hybrid-rkpm: the same with RKPM.");
+              "MLS particles inside; hybrid-rkpm: the same with RKPM. For "
+              "waves also collocation (1D strong form, degree 2) and "
+              "collocation-smoothed / hybrid-smoothed (with conservative "
+              "smoothing).");
       declare(prm,
               "Degree",
               "1",
@@ -481,6 +577,34 @@ namespace meshblend
               "solution)." +
                 off);
       declare(prm,
+              "Time rate",
+              "-1",
+              Double(),
+              "Expected fitted temporal rate (2 for leap-frog), within Rate "
+              "tolerance." +
+                off);
+      declare(prm,
+              "Min time rate",
+              "-1",
+              Double(),
+              "Lower bound on the fitted temporal rate (Wave/Time "
+              "refinements)." +
+                off);
+      declare(prm,
+              "Max energy drift",
+              "-1",
+              Double(),
+              "Bound on max_n |E_n / E_0 - 1| (waves; the leap-frog "
+              "invariant for Galerkin methods)." +
+                off);
+      declare(prm,
+              "Smoothing reduces oscillation",
+              "false",
+              Bool(),
+              "Check that every *-smoothed wave method has less energy in "
+              "the upper third of the spectrum than its unsmoothed twin at "
+              "the last profile time (needs Wave/Profile times).");
+      declare(prm,
               "Hybrid boundary equals FEM",
               "false",
               Bool(),
@@ -614,6 +738,29 @@ namespace meshblend
       reaction_per_material  = id_map(prm.get("Reaction per material"));
       prm.leave_subsection();
 
+      prm.enter_subsection("Wave");
+      wave_speed           = prm.get_double("Wave speed");
+      initial_displacement = prm.get("Initial displacement");
+      initial_velocity     = prm.get("Initial velocity");
+      wave_exact           = prm.get("Exact solution");
+      end_time             = prm.get_double("End time");
+      time_step            = prm.get_double("Time step");
+      cfl                  = prm.get_double("CFL");
+      time_refinements     = prm.get_integer("Time refinements");
+      n_steps              = prm.get_integer("Number of steps");
+      mass                 = prm.get("Mass");
+      allow_unstable       = prm.get_bool("Allow unstable");
+      energy_growth_bound  = prm.get_double("Energy growth bound");
+      output_every         = prm.get_integer("Output every");
+      energy_every         = prm.get_integer("Energy every");
+      smoothing            = prm.get_double("Smoothing parameter");
+      profile_times.clear();
+      for (const auto &v :
+           dealii::Utilities::split_string_list(prm.get("Profile times")))
+        profile_times.push_back(dealii::Utilities::string_to_double(v));
+      power_iterations = prm.get_integer("Critical step iterations");
+      prm.leave_subsection();
+
       prm.enter_subsection("Method");
       const unsigned int degree = prm.get_integer("Degree");
       methods.clear();
@@ -679,6 +826,11 @@ namespace meshblend
       min_boundary_error         = prm.get_double("Min boundary error");
       hybrid_boundary_equals_fem = prm.get_bool("Hybrid boundary equals FEM");
       max_probe_error            = prm.get_double("Max probe error");
+      expected_time_rate         = prm.get_double("Time rate");
+      min_time_rate              = prm.get_double("Min time rate");
+      max_energy_drift           = prm.get_double("Max energy drift");
+      smoothing_reduces_oscillation =
+        prm.get_bool("Smoothing reduces oscillation");
       prm.leave_subsection();
     }
 
@@ -746,13 +898,70 @@ namespace meshblend
                       m.name +
                       "'; remove it from Method/Compare or set VCI "
                       "to false."));
-      AssertThrow(equation == "elasticity" ||
+      const bool wave = equation == "wave";
+      for (const auto &m : methods)
+        {
+          const bool wave_only =
+            m.name.rfind("collocation", 0) == 0 || m.name == "hybrid-smoothed";
+          AssertThrow(wave || !wave_only,
+                      dealii::ExcMessage(
+                        "Method/Compare: '" + m.name +
+                        "' is a method for Problem/Equation = wave."));
+          AssertThrow(!wave || m.name == "fem" ||
+                        m.name.rfind("hybrid", 0) == 0 || wave_only,
+                      dealii::ExcMessage(
+                        "Method/Compare: '" + m.name +
+                        "' cannot hold a fixed boundary exactly; waves run "
+                        "with fem, hybrid, hybrid-rkpm, hybrid-smoothed, "
+                        "collocation and collocation-smoothed."));
+          AssertThrow(m.name.rfind("collocation", 0) != 0 ||
+                        (dimension == 1 && m.degree == 2),
+                      dealii::ExcMessage(
+                        "Method/Compare: collocation is the 1D string with "
+                        "MLS of degree 2 (Problem/Dimension = 1, "
+                        "collocation:2)."));
+        }
+      if (wave)
+        {
+          AssertThrow(wave_speed > 0,
+                      dealii::ExcMessage("Wave/Wave speed must be positive."));
+          AssertThrow(end_time > 0,
+                      dealii::ExcMessage("Wave/End time must be positive."));
+          AssertThrow(time_step > 0 || cfl > 0,
+                      dealii::ExcMessage("Give Wave/Time step or a positive "
+                                         "Wave/CFL."));
+          AssertThrow(dirichlet_data.empty() || dirichlet_data == "0",
+                      dealii::ExcMessage(
+                        "Waves hold their fixed parts at u = 0: leave "
+                        "Equation/Dirichlet data empty or 0."));
+          AssertThrow((min_time_rate < 0 && expected_time_rate < 0) ||
+                        time_refinements >= 2,
+                      dealii::ExcMessage("Expectations/Min time rate needs "
+                                         "Wave/Time refinements >= 2."));
+          AssertThrow(!smoothing_reduces_oscillation ||
+                        (!profile_times.empty() && dimension == 1),
+                      dealii::ExcMessage(
+                        "Expectations/Smoothing reduces oscillation needs "
+                        "Wave/Profile times of a 1D string."));
+          AssertThrow((min_l2_rate < 0 && max_l2_error < 0) ||
+                        !wave_exact.empty(),
+                      dealii::ExcMessage("Expectations on L2 errors of a "
+                                         "wave need Wave/Exact solution."));
+        }
+      else
+        AssertThrow(min_time_rate < 0 && expected_time_rate < 0 &&
+                      max_energy_drift < 0,
+                    dealii::ExcMessage(
+                      "Expectations/Time rate, Min time rate and Max energy "
+                      "drift are "
+                      "for Problem/Equation = wave."));
+      AssertThrow(equation == "elasticity" || wave ||
                     !(dirichlet_ids.empty() && exact_solution.empty() &&
                       right_hand_side == "0"),
                   dealii::ExcMessage(
                     "The scene has no Dirichlet boundary, no right-hand side "
                     "and no exact solution: there is nothing to solve."));
-      AssertThrow(dirichlet_ids.empty() || !exact_solution.empty() ||
+      AssertThrow(wave || dirichlet_ids.empty() || !exact_solution.empty() ||
                     !dirichlet_data.empty(),
                   dealii::ExcMessage(
                     "Equation/Dirichlet boundary ids are given but neither "

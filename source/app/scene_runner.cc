@@ -8,6 +8,7 @@
 #include <deal.II/grid/tria.h>
 
 #include <meshblend/app/scene_runner.h>
+#include <meshblend/app/wave_runner.h>
 #include <meshblend/io/atomic_file.h>
 #include <meshblend/io/error_message.h>
 #include <meshblend/io/mesh_reader.h>
@@ -189,7 +190,8 @@ namespace meshblend
         std::unique_ptr<dealii::FunctionParser<dim>>
         expression(const std::string &entry,
                    const std::string &text,
-                   unsigned int       n_components = 1) const;
+                   unsigned int       n_components   = 1,
+                   bool               time_dependent = false) const;
         /// Parses the elasticity expressions for the current Poisson ratio
         /// (they may use the constants E, nu, lambda and mu).
         void
@@ -291,7 +293,8 @@ namespace meshblend
       std::unique_ptr<dealii::FunctionParser<dim>>
       SceneRunner<dim>::expression(const std::string &entry,
                                    const std::string &text,
-                                   const unsigned int n_components) const
+                                   const unsigned int n_components,
+                                   const bool         time_dependent) const
       {
         // Fourth-order differences for gradients of the exact solution;
         // the step is relative to the mesh size so that scaled domains work.
@@ -334,7 +337,11 @@ namespace meshblend
           dim == 1 ? "x" : (dim == 2 ? "x,y" : "x,y,z");
         try
           {
-            f->initialize(variables, parts, constants);
+            // A time-dependent parser takes t as its last variable.
+            f->initialize(time_dependent ? variables + ",t" : variables,
+                          parts,
+                          constants,
+                          time_dependent);
             f->value(dealii::Point<dim>()); // muparser parses lazily
           }
         catch (const std::exception &e)
@@ -343,6 +350,7 @@ namespace meshblend
                         dealii::ExcMessage(entry + " = '" + text +
                                            "' is not a valid expression in " +
                                            variables +
+                                           (time_dependent ? ",t" : "") +
                                            " and the scene's constants:\n" +
                                            IO::error_message(e)));
           }
@@ -504,7 +512,8 @@ namespace meshblend
           {
             check_ids(scene.dirichlet_ids, "Equation/Dirichlet boundary ids");
             check_ids(scene.neumann_ids, "Equation/Neumann boundary ids");
-            setup_diffusion_data();
+            if (scene.equation == "diffusion")
+              setup_diffusion_data();
           }
 
         // Probe points from the scene and from a file.
@@ -1458,6 +1467,26 @@ namespace meshblend
             << (mesh_path.empty() ? "deal.II " + scene.generator : mesh_path)
             << ", " << coarse.n_active_cells() << " coarse cells, "
             << scene.refinements << " level(s)\n";
+        if (scene.equation == "wave")
+          {
+            WaveSceneContext<dim> context{
+              scene,
+              output_directory,
+              out,
+              coarse,
+              [this](const unsigned int level, dealii::Triangulation<dim> &t) {
+                refine(level, t);
+              },
+              [this](const MethodChoice               &c,
+                     const dealii::Triangulation<dim> &t) {
+                return make_space(c, t);
+              },
+              [this](const std::string &entry, const std::string &text) {
+                return expression(entry, text, 1, true);
+              },
+              report};
+            return run_wave_scene(context);
+          }
         // One pass over the methods per Poisson ratio of a sweep (elasticity);
         // the expressions are parsed again for each, as they may use nu.
         std::vector<double> ratios{current_nu};

@@ -79,18 +79,21 @@ namespace meshblend
               slopes.set(i, j, d1);
               collocated.set(i, j, end_rows[i] && !fixed_end ? d1 : psi);
               curvatures.set(i, j, end_rows[i] ? 0. : speed * speed * d2);
-              // Symmetric tent weights for conservative smoothing.
-              const double r = 0.5 * (cloud.radii(i)[0] + cloud.radii(j)[0]);
-              const double w = 1 - std::abs(cloud.position(j)[0] - x[0]) / r;
-              if (j != i && w > 0 && !end_rows[j])
-                {
-                  graph.indices[i].push_back(j);
-                  graph.weights[i].push_back(w);
-                }
             }
         }
       for (auto *m : {&collocated, &values, &slopes, &curvatures})
         m->compress(dealii::VectorOperation::insert);
+      // Conservative smoothing in its classic 1D form: the nearest
+      // neighbours with equal weights, which damps mode k of N by
+      // alpha (1 - cos(k pi / N)) per step, so the smooth part of the
+      // string is barely touched.
+      for (unsigned int i = 1; i + 1 < n; ++i)
+        for (const unsigned int j : {i - 1, i + 1})
+          if (!end_rows[j])
+            {
+              graph.indices[i].push_back(j);
+              graph.weights[i].push_back(1.);
+            }
 
       const auto all = dealii::complete_index_set(n);
       rhs.reinit(all, MPI_COMM_WORLD);

@@ -79,6 +79,22 @@ namespace meshblend
       std::map<unsigned int, std::vector<bool>> displacement_parts;
       std::set<unsigned int>                    traction_ids;
 
+      // Wave: u_tt = c^2 lap u, u = 0 on the fixed parts (Equation/Dirichlet
+      // boundary ids), free (du/dn = 0) on the rest of the boundary.
+      double              wave_speed           = 1;
+      std::string         initial_displacement = "0", initial_velocity = "0";
+      std::string         wave_exact; ///< in x (y, z) and t; empty: none
+      double              end_time = 1, time_step = 0, cfl = 0.5;
+      unsigned int        time_refinements    = 0;
+      unsigned int        n_steps             = 0; ///< 0: from end_time
+      std::string         mass                = "consistent";
+      bool                allow_unstable      = false;
+      double              energy_growth_bound = 10;
+      unsigned int        output_every = 0, energy_every = 1;
+      double              smoothing = 0.1;
+      std::vector<double> profile_times;
+      unsigned int        power_iterations = 20000;
+
       // Method
       std::vector<MethodChoice> methods;
       double                    dilation      = 0; ///< 0: the space's default
@@ -117,6 +133,8 @@ namespace meshblend
       double max_boundary_error = -1, min_boundary_error = -1;
       bool   hybrid_boundary_equals_fem = false;
       double max_probe_error            = -1;
+      double expected_time_rate = -1, min_time_rate = -1, max_energy_drift = -1;
+      bool   smoothing_reduces_oscillation = false;
 
       /// The directory relative file names are looked up in first.
       std::string scene_directory = ".";
