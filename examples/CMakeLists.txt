@@ -187,12 +187,16 @@ set(_bad_scenes
   "out_of_range%%Mesh/Refinements=99.*does not match the given pattern ..Integer range 1...12%%--set^^Mesh/Refinements=99"
   "unknown_set_entry%%Mesh/Bogus=1.*not yet declared%%--set^^Mesh/Bogus=1"
   "unknown_method%%does not match.*Selection fem\\|fem:1%%--set^^Method/Compare=fem, magic"
+  "curves_only_mesh%%square_outline.msh' holds no 2D cells, only lower-dimensional elements%%--set^^Mesh/Mesh file=square_outline.msh"
   "missing_mesh%%mesh file '/nonexistent/plate.msh' does not exist%%--set^^Mesh/Mesh file=/nonexistent/plate.msh"
   "exact_solution_syntax%%Equation/Exact solution = 'sin\\(pi\\*x' is not a valid expression.*Missing parenthesis%%--set^^Equation/Exact solution=sin(pi*x"
   "boundary_id_not_in_mesh%%boundary id 7 is not in the mesh, whose boundary ids are: 1 5%%--set^^Equation/Dirichlet boundary ids=1, 7"
   "negative_diffusion%%Diffusion coefficient is -1.* it must be positive%%--set^^Equation/Diffusion coefficient=-1"
   "nan_diffusion%%Diffusion coefficient is -?nan at .* it must be positive and finite%%--set^^Equation/Diffusion coefficient=sqrt(-1)"
   "probe_outside%%probe point \\(5 5\\) is not inside the mesh%%--set^^Output/Probe points=5, 5"
+  "particle_outside_domain%%outside_particles.txt:3: the particle lies outside the domain%%${_scene_dir}/stability/irregular_particles.prm^^--set^^Particles/File=${PROJECT_SOURCE_DIR}/tests/data/outside_particles.txt"
+  "solver_does_not_converge%%cg-amg solver did not converge: after 2 iterations%%${_scene_dir}/stability/irregular_particles.prm^^--set^^Solver/Type=cg-amg^^--set^^Solver/Max iterations=2^^--set^^Mesh/Refinements=5"
+  "grading_needs_a_box%%Mesh/Grading maps the mesh's bounding box onto itself, so it needs a box domain%%--set^^Mesh/Grading=1"
   "vci_with_nitsche%%VCI = true works where Dirichlet data are constraints%%--set^^Method/VCI=true"
   )
 foreach(_entry ${_bad_scenes})

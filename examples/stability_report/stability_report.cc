@@ -11,8 +11,12 @@
  * Each line of the cases file reads
  *   name | scene.prm | Section/Entry=value; ... | expectation
  * where the scene is relative to the cases file, and the expectation is
- * "pass" (the scene's own Expectations hold) or "error: TEXT" (the run must
- * stop with a message containing TEXT, e.g. a singular moment matrix).
+ * "pass" (the scene's own Expectations hold), "error: TEXT" (the run must
+ * stop with a message containing TEXT, e.g. a singular moment matrix), or
+ * "same as: CASE scaled S" (scale invariance: the scene is CASE on a domain
+ * scaled by S, and every method's relative errors, L2 / S^(d/2) and
+ * H1 / S^(d/2 - 1) for a solution of unit amplitude, must equal CASE's to
+ * 1e-8 relative; CASE is run first when it has not been).
  */
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
@@ -23,9 +27,12 @@
 #include <meshblend/io/error_message.h>
 #include <meshblend/io/progress.h>
 
+#include <cmath>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #ifndef MESHBLEND_STABILITY_CASES
@@ -69,11 +76,13 @@ namespace
              dealii::Utilities::split_string_list(fields[2], ';'))
           c.overrides.push_back(o);
         AssertThrow(c.expectation == "pass" ||
-                      c.expectation.rfind("error:", 0) == 0,
+                      c.expectation.rfind("error:", 0) == 0 ||
+                      c.expectation.rfind("same as:", 0) == 0,
                     dealii::ExcMessage(filename + ", line " +
                                        std::to_string(number) +
-                                       ": the expectation is 'pass' or "
-                                       "'error: TEXT'."));
+                                       ": the expectation is 'pass', "
+                                       "'error: TEXT' or 'same as: CASE "
+                                       "scaled S'."));
         cases.push_back(c);
       }
     return cases;
@@ -104,37 +113,99 @@ main(int argc, char **argv)
       IO::Progress::set_enabled(false);
       std::ostringstream csv, md;
       csv << "case,method,dofs,l2,h1,rate_l2,rate_h1,iterations,residual,"
-             "max_condition_number,min_covering_particles,expectation,"
+             "max_condition_number,min_covering_particles,overshoot,"
+             "expectation,"
              "result\n"
           << std::setprecision(6);
       md << "| case | method | DoFs | L2 | H1 | L2 rate | H1 rate | it. | "
-            "cond(M) max | min cover | expected | result |\n"
-         << "|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+            "cond(M) max | min cover | overshoot | expected | result |\n"
+         << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
          << std::setprecision(3);
-      bool all_passed = true, found = false;
-      for (const auto &c : read_cases(cases_file))
+      bool       all_passed = true, found = false;
+      const auto cases = read_cases(cases_file);
+      struct Outcome
+      {
+        App::SceneReport report;
+        std::string      error, log;
+        int              status    = 0;
+        unsigned int     dimension = 2;
+      };
+      std::map<std::string, Outcome>                     outcomes;
+      const std::function<const Outcome &(const Case &)> run =
+        [&](const Case &c) -> const Outcome & {
+        if (const auto it = outcomes.find(c.name); it != outcomes.end())
+          return it->second;
+        Outcome            o;
+        std::ostringstream log;
+        try
+          {
+            const auto      scene = App::read_scene(c.scene, c.overrides);
+            App::RunOptions options;
+            options.output_directory = output + "/" + c.name;
+            o.dimension              = scene.dimension;
+            o.status = App::run_scene(scene, options, log, &o.report);
+          }
+        catch (const std::exception &e)
+          {
+            o.error = IO::error_message(e);
+          }
+        o.log                   = log.str();
+        return outcomes[c.name] = o;
+      };
+      for (const auto &c : cases)
         {
           if (!only.empty() && c.name != only)
             continue;
-          found = true;
-          App::SceneReport   report;
-          std::string        error;
-          int                status = 0;
-          std::ostringstream log;
-          try
-            {
-              const auto      scene = App::read_scene(c.scene, c.overrides);
-              App::RunOptions options;
-              options.output_directory = output + "/" + c.name;
-              status = App::run_scene(scene, options, log, &report);
-            }
-          catch (const std::exception &e)
-            {
-              error = IO::error_message(e);
-            }
-          bool passed;
+          found                     = true;
+          const Outcome     &o      = run(c);
+          const auto        &report = o.report;
+          const std::string &error  = o.error;
+          const int          status = o.status;
+          bool               passed;
+          std::string        comparison;
           if (c.expectation == "pass")
             passed = error.empty() && status == 0;
+          else if (c.expectation.rfind("same as:", 0) == 0)
+            {
+              // "same as: CASE scaled S"
+              std::istringstream words(c.expectation.substr(8));
+              std::string        reference_name, scaled;
+              double             scale = 0;
+              words >> reference_name >> scaled >> scale;
+              AssertThrow(scaled == "scaled" && scale > 0,
+                          dealii::ExcMessage("Case " + c.name +
+                                             ": expected 'same as: CASE "
+                                             "scaled S', got '" +
+                                             c.expectation + "'."));
+              const Case *reference = nullptr;
+              for (const auto &other : cases)
+                if (other.name == reference_name)
+                  reference = &other;
+              AssertThrow(reference,
+                          dealii::ExcMessage("Case " + c.name +
+                                             ": no case named '" +
+                                             reference_name + "'."));
+              const Outcome &r = run(*reference);
+              passed = error.empty() && status == 0 && r.error.empty() &&
+                       r.report.methods.size() == report.methods.size();
+              std::ostringstream differences;
+              differences << std::setprecision(2);
+              const double d = o.dimension;
+              for (unsigned int m = 0; passed && m < report.methods.size(); ++m)
+                {
+                  const auto  &a = report.methods[m];
+                  const auto  &b = r.report.methods[m];
+                  const double l2 =
+                    std::abs(a.l2 / std::pow(scale, d / 2) / b.l2 - 1);
+                  const double h1 =
+                    std::abs(a.h1 / std::pow(scale, d / 2 - 1) / b.h1 - 1);
+                  differences << ' ' << a.method << " L2 " << l2 << " H1 "
+                              << h1;
+                  passed = passed && l2 <= 1e-8 && h1 <= 1e-8;
+                }
+              comparison = "relative differences to " + reference_name + ":" +
+                           differences.str();
+            }
           else
             {
               const std::string text =
@@ -145,18 +216,20 @@ main(int argc, char **argv)
           const std::string result =
             std::string(passed ? "PASS" : "FAIL") +
             (error.empty() ? "" : " (stopped with a message)");
-          std::cout << result << "  " << c.name << '\n';
+          std::cout << result << "  " << c.name
+                    << (comparison.empty() ? "" : "  (" + comparison + ")")
+                    << '\n';
           if (!passed)
-            std::cout << log.str() << (error.empty() ? "" : error + "\n");
+            std::cout << o.log << (error.empty() ? "" : error + "\n");
           for (const auto &[what, ok] : report.checks)
             if (!ok)
               std::cout << "  FAIL " << what << '\n';
           if (report.methods.empty())
             {
-              csv << c.name << ",,,,,,,,,,," << c.expectation << ',' << result
+              csv << c.name << ",,,,,,,,,,,," << c.expectation << ',' << result
                   << '\n';
-              md << "| " << c.name << " | - | | | | | | | | | " << c.expectation
-                 << " | " << result << " |\n";
+              md << "| " << c.name << " | - | | | | | | | | | | "
+                 << c.expectation << " | " << result << " |\n";
             }
           for (const auto &m : report.methods)
             {
@@ -164,14 +237,16 @@ main(int argc, char **argv)
                   << ',' << m.h1 << ',' << m.rate_l2 << ',' << m.rate_h1 << ','
                   << m.iterations << ',' << m.residual << ','
                   << m.max_condition_number << ',' << m.min_covering << ','
-                  << c.expectation << ',' << result << '\n';
+                  << m.overshoot << ',' << c.expectation << ',' << result
+                  << '\n';
               md << "| " << c.name << " | " << m.method << " | " << m.dofs
                  << " | " << std::scientific << m.l2 << " | " << m.h1 << " | "
                  << std::fixed << std::setprecision(2) << m.rate_l2 << " | "
                  << m.rate_h1 << " | " << m.iterations << " | "
                  << std::scientific << std::setprecision(1)
                  << m.max_condition_number << " | " << m.min_covering << " | "
-                 << c.expectation << " | " << result << " |\n"
+                 << m.overshoot << " | " << c.expectation << " | " << result
+                 << " |\n"
                  << std::defaultfloat << std::setprecision(3);
             }
         }

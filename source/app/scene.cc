@@ -167,6 +167,15 @@ namespace meshblend
               "0, 0, 0",
               List(Double(), 1, 3),
               "Centre of those circles (the first dim numbers are used).");
+      declare(prm,
+              "Grading",
+              "0",
+              Double(0, 4),
+              "Grades a box domain's mesh (on every level, after refining) "
+              "towards its lower corner: each box coordinate t goes to "
+              "t^(1 + grading), so that cells and vertex particles cluster "
+              "there (the far cells grow to 1 + grading times the uniform "
+              "size). 0: off.");
       prm.leave_subsection();
 
       prm.enter_subsection("Equation");
@@ -570,6 +579,13 @@ namespace meshblend
               Double(),
               "Lower bound on it (a visible error, e.g. Nitsche)." + off);
       declare(prm,
+              "Max overshoot",
+              "-1",
+              Double(),
+              "Bound on how far u_h leaves the range of the exact solution "
+              "(max u_h - max u, min u - min u_h) on every level." +
+                off);
+      declare(prm,
               "Max probe error",
               "-1",
               Double(),
@@ -716,6 +732,7 @@ namespace meshblend
       for (const auto &c : dealii::Utilities::split_string_list(
              prm.get("Spherical boundary center")))
         spherical_center.push_back(dealii::Utilities::string_to_double(c));
+      grading = prm.get_double("Grading");
       prm.leave_subsection();
 
       prm.enter_subsection("Equation");
@@ -826,6 +843,7 @@ namespace meshblend
       min_boundary_error         = prm.get_double("Min boundary error");
       hybrid_boundary_equals_fem = prm.get_bool("Hybrid boundary equals FEM");
       max_probe_error            = prm.get_double("Max probe error");
+      max_overshoot              = prm.get_double("Max overshoot");
       expected_time_rate         = prm.get_double("Time rate");
       min_time_rate              = prm.get_double("Min time rate");
       max_energy_drift           = prm.get_double("Max energy drift");

@@ -499,6 +499,20 @@ namespace meshblend
               }
         };
         check_ids(scene.spherical_boundary_ids, "Mesh/Spherical boundary ids");
+        if (scene.grading > 0)
+          {
+            const auto box = dealii::GridTools::compute_bounding_box(coarse);
+            double     measure = 0;
+            for (const auto &cell : coarse.active_cell_iterators())
+              measure += cell->measure();
+            AssertThrow(std::abs(measure / box.volume() - 1) < 1e-10 &&
+                          scene.spherical_boundary_ids.empty(),
+                        dealii::ExcMessage(
+                          "Mesh/Grading maps the mesh's bounding box onto "
+                          "itself, so it needs a box domain without curved "
+                          "boundaries; this mesh fills only part of its "
+                          "bounding box."));
+          }
         if (elasticity)
           {
             std::set<unsigned int> ids;
@@ -589,6 +603,25 @@ namespace meshblend
               IO::attach_spherical_boundary(tria, id, centre);
           }
         tria.refine_global(level + scene.initial_refinement);
+        if (scene.grading > 0)
+          {
+            // The check in check_inputs() made sure the mesh fills its box.
+            const auto   box = dealii::GridTools::compute_bounding_box(coarse);
+            const double p   = 1 + scene.grading;
+            dealii::GridTools::transform(
+              [&box, p](const dealii::Point<dim> &x) {
+                dealii::Point<dim> y;
+                for (unsigned int d = 0; d < dim; ++d)
+                  {
+                    const double t =
+                      (x[d] - box.lower_bound(d)) / box.side_length(d);
+                    y[d] = box.lower_bound(d) +
+                           box.side_length(d) * std::pow(std::max(t, 0.), p);
+                  }
+                return y;
+              },
+              tria);
+          }
       }
 
 
@@ -1243,6 +1276,7 @@ namespace meshblend
                   << ", \"dirichlet_boundary_max\": "
                   << (essential_ids().empty() ? std::string("null")
                                               : json_number(r.boundary_max))
+                  << ", \"overshoot\": " << errors(r.overshoot)
                   << "},\n       \"solver\": {\"name\": "
                   << json_string(r.solver.solver)
                   << ", \"iterations\": " << r.solver.iterations
@@ -1353,6 +1387,15 @@ namespace meshblend
                 worst = std::max(worst, lr.results.boundary_max);
                 best  = std::min(best, lr.results.boundary_max);
               }
+            double overshoot = 0;
+            for (const auto &lr : record.levels)
+              overshoot = std::max(overshoot, lr.results.overshoot);
+            if (scene.max_overshoot >= 0)
+              add(lab,
+                  "overshoot beyond the exact range <= " +
+                    text(scene.max_overshoot) + " on every level",
+                  overshoot,
+                  overshoot <= scene.max_overshoot);
             if (scene.max_boundary_error >= 0)
               add(lab,
                   "Dirichlet boundary error <= " +
@@ -1553,6 +1596,8 @@ namespace meshblend
                 o.residual             = r.solver.residual;
                 o.max_condition_number = r.max_condition_number;
                 o.min_covering         = r.min_covering;
+                for (const auto &lr : record.levels)
+                  o.overshoot = std::max(o.overshoot, lr.results.overshoot);
                 report->methods.push_back(o);
               }
           }

@@ -18,9 +18,10 @@ namespace meshblend
               dealii::Triangulation<dim> &triangulation)
     {
       AssertThrow(std::filesystem::is_regular_file(path),
-                  dealii::ExcMessage("The mesh file '" + path +
-                                     "' does not exist. Check the name and path "
-                                     "(in a scene: Mesh/Mesh file)."));
+                  dealii::ExcMessage(
+                    "The mesh file '" + path +
+                    "' does not exist. Check the name and path "
+                    "(in a scene: Mesh/Mesh file)."));
       std::ifstream in(path);
       AssertThrow(in.good(),
                   dealii::ExcMessage("The mesh file '" + path +
@@ -33,6 +34,16 @@ namespace meshblend
       catch (const std::exception &e)
         {
           triangulation.clear();
+          AssertThrow(
+            std::string(e.what()).find("did not find any cells") ==
+              std::string::npos,
+            dealii::ExcMessage(
+              "The mesh file '" + path + "' holds no " + std::to_string(dim) +
+              "D cells, only lower-dimensional elements (a "
+              "surface or curve mesh). Mesh the volume: gmsh -" +
+              std::to_string(dim) + " with a Physical " +
+              (dim == 3 ? "Volume" : (dim == 2 ? "Surface" : "Curve")) +
+              " for the cells."));
           AssertThrow(false,
                       dealii::ExcMessage(
                         "The mesh file '" + path + "' is not a readable " +

@@ -8,7 +8,9 @@
 #include <meshblend/io/progress.h>
 #include <meshblend/physics/diffusion_problem.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace meshblend
@@ -419,6 +421,8 @@ namespace meshblend
       const dealii::QGauss<dim - 1> face_quadrature(8);
       Spaces::CellShapeData<dim>    cd;
       double                        l2 = 0, h1 = 0, energy = 0, boundary = 0;
+      double u_min = std::numeric_limits<double>::max(), u_max = -u_min;
+      double uh_min = u_min, uh_max = u_max;
       for (const auto &cell : triangulation.active_cell_iterators())
         {
           if (data.exact)
@@ -433,8 +437,13 @@ namespace meshblend
                       u += solution_vector[cd.dofs[i]] * cd.value(i, q);
                       grad += solution_vector[cd.dofs[i]] * cd.gradient(i, q);
                     }
-                  const auto  &x = cd.points[q];
-                  const double e = u - data.exact->value(x);
+                  const auto  &x       = cd.points[q];
+                  const double exact_u = data.exact->value(x);
+                  const double e       = u - exact_u;
+                  u_min                = std::min(u_min, exact_u);
+                  u_max                = std::max(u_max, exact_u);
+                  uh_min               = std::min(uh_min, u);
+                  uh_max               = std::max(uh_max, u);
                   const double e2 =
                     (grad - data.exact->gradient(x)).norm_square();
                   l2 += e * e * cd.JxW[q];
@@ -456,9 +465,12 @@ namespace meshblend
                     double u = 0;
                     for (unsigned int i = 0; i < cd.n_dofs(); ++i)
                       u += solution_vector[cd.dofs[i]] * cd.value(i, q);
-                    boundary = std::max(boundary,
-                                        std::abs(u - data.dirichlet->value(
-                                                       cd.points[q])));
+                    const double g = data.dirichlet->value(cd.points[q]);
+                    boundary       = std::max(boundary, std::abs(u - g));
+                    // The range of u includes its boundary values: a layer's
+                    // extreme sits on the boundary, between Gauss points.
+                    u_min = std::min(u_min, g);
+                    u_max = std::max(u_max, g);
                   }
               }
         }
@@ -466,6 +478,8 @@ namespace meshblend
       results.h1           = std::sqrt(h1);
       results.energy       = std::sqrt(energy);
       results.boundary_max = boundary;
+      results.overshoot =
+        data.exact ? std::max({0., uh_max - u_max, u_min - uh_min}) : 0.;
     }
 
 

@@ -55,16 +55,21 @@ namespace meshblend
           dealii::Triangulation<dim> refined;
           refined.copy_triangulation(triangulation);
           refined.refine_global(settings.particle_refinement);
-          cloud = vertex_particles(refined,
-                                   settings.dilation,
-                                   settings.perturbation,
-                                   settings.seed);
+          cloud =
+            vertex_particles(refined,
+                             settings.dilation,
+                             settings.perturbation,
+                             settings.seed,
+                             {},
+                             settings.shape == Meshfree::SupportShape::box);
         }
       else
         cloud = vertex_particles(triangulation,
                                  settings.dilation,
                                  settings.perturbation,
-                                 settings.seed);
+                                 settings.seed,
+                                 {},
+                                 settings.shape == Meshfree::SupportShape::box);
       search =
         std::make_unique<Meshfree::NeighbourSearch<dim>>(cloud, settings.shape);
       evaluator = std::make_unique<Meshfree::ShapeFunctionEvaluator<dim>>(

@@ -136,7 +136,12 @@ namespace meshblend
           fe_node_positions[compact_index[i]] = support_points[i];
 
       // Particles: every vertex that is not an FE node.
-      cloud = vertex_particles(triangulation, settings.dilation, 0, 1, in_band);
+      cloud = vertex_particles(triangulation,
+                               settings.dilation,
+                               0,
+                               1,
+                               in_band,
+                               settings.shape == Meshfree::SupportShape::box);
       search =
         std::make_unique<Meshfree::NeighbourSearch<dim>>(cloud, settings.shape);
       evaluator = std::make_unique<Meshfree::ShapeFunctionEvaluator<dim>>(

@@ -15,18 +15,25 @@ namespace meshblend
                      const double                      dilation,
                      const double                      perturbation,
                      const unsigned int                seed,
-                     const std::vector<bool>          &skip)
+                     const std::vector<bool>          &skip,
+                     const bool                        per_direction)
     {
       Meshfree::ParticleCloud<dim> cloud;
       // Nodal spacing per vertex: the largest cell size around it, so that
       // every cell the vertex touches lies well inside its support.
-      const auto         &vertices = mesh.get_vertices();
-      std::vector<double> spacing(vertices.size(), 0.);
-      std::vector<double> volume(vertices.size(), 0.);
-      std::vector<bool>   on_boundary(vertices.size(), false);
+      const auto                         &vertices = mesh.get_vertices();
+      std::vector<double>                 spacing(vertices.size(), 0.);
+      std::vector<double>                 volume(vertices.size(), 0.);
+      std::vector<bool>                   on_boundary(vertices.size(), false);
+      std::vector<dealii::Tensor<1, dim>> extent(vertices.size());
       for (const auto &cell : mesh.active_cell_iterators())
         {
-          const double h = cell->diameter() / std::sqrt(double(dim));
+          const double h    = cell->diameter() / std::sqrt(double(dim));
+          const auto   bbox = cell->bounding_box();
+          for (const unsigned int v : cell->vertex_indices())
+            for (unsigned int d = 0; d < dim; ++d)
+              extent[cell->vertex_index(v)][d] =
+                std::max(extent[cell->vertex_index(v)][d], bbox.side_length(d));
           for (const unsigned int v : cell->vertex_indices())
             {
               spacing[cell->vertex_index(v)] =
@@ -49,7 +56,10 @@ namespace meshblend
             if (perturbation > 0 && !on_boundary[v])
               for (unsigned int k = 0; k < dim; ++k)
                 x[k] += perturbation * spacing[v] * shift(generator);
-            cloud.add(x, dilation * spacing[v], volume[v]);
+            if (per_direction)
+              cloud.add(x, dilation * extent[v], volume[v]);
+            else
+              cloud.add(x, dilation * spacing[v], volume[v]);
           }
       return cloud;
     }
@@ -61,18 +71,21 @@ namespace meshblend
                      double,
                      double,
                      unsigned int,
-                     const std::vector<bool> &);
+                     const std::vector<bool> &,
+                     bool);
     template Meshfree::ParticleCloud<2>
     vertex_particles(const dealii::Triangulation<2> &,
                      double,
                      double,
                      unsigned int,
-                     const std::vector<bool> &);
+                     const std::vector<bool> &,
+                     bool);
     template Meshfree::ParticleCloud<3>
     vertex_particles(const dealii::Triangulation<3> &,
                      double,
                      double,
                      unsigned int,
-                     const std::vector<bool> &);
+                     const std::vector<bool> &,
+                     bool);
   } // namespace Spaces
 } // namespace meshblend

@@ -48,6 +48,7 @@ namespace meshblend
       std::vector<double>       lower_corner, upper_corner;
       std::vector<unsigned int> rectangle_subdivisions;
       unsigned int              initial_refinement = 0;
+      double                    grading            = 0;
       unsigned int              refinements        = 1; ///< number of levels
       std::set<unsigned int>    spherical_boundary_ids;
       std::vector<double>       spherical_center;
@@ -131,6 +132,7 @@ namespace meshblend
       double min_l2_rate = -1, min_h1_rate = -1;
       double max_l2_error = -1, max_h1_error = -1;
       double max_boundary_error = -1, min_boundary_error = -1;
+      double max_overshoot              = -1;
       bool   hybrid_boundary_equals_fem = false;
       double max_probe_error            = -1;
       double expected_time_rate = -1, min_time_rate = -1, max_energy_drift = -1;

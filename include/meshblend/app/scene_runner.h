@@ -26,6 +26,7 @@ namespace meshblend
       unsigned int  iterations = 0;
       double        residual = 0, max_condition_number = 0;
       unsigned int  min_covering = 0;
+      double        overshoot    = 0;
     };
 
     /// What a scene run found: per method, and its expectations.

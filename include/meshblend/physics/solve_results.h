@@ -27,6 +27,11 @@ namespace meshblend
       /// Against the exact solution: L2 norm, H1 seminorm, energy norm.
       double l2 = 0, h1 = 0, energy = 0;
       double boundary_max = 0; ///< max |u_h - g| on Gamma_D
+      /// How far u_h, at the error quadrature points, leaves the range
+      /// [min u, max u] of the exact solution there and of the Dirichlet
+      /// data on the boundary (0 when it stays inside): the over- and
+      /// undershoot at a boundary or interior layer.
+      double                      overshoot = 0;
       LinearAlgebra::SolverReport solver;
       double                      max_condition_number = 0;
       /// The fewest particles covering a point with a moment matrix.

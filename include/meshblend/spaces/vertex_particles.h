@@ -23,14 +23,20 @@ namespace meshblend
      * inside its support, and nodal volume the share of the adjacent cells'
      * measures. Interior particles are moved by up to perturbation * h_j per
      * direction with a generator seeded by @p seed; boundary particles stay.
+     *
+     * With @p per_direction (box supports) the half-width in direction d is
+     * dilation times the largest extent in d of the adjacent cells' bounding
+     * boxes instead: on stretched cells an isotropic radius follows the long
+     * side, so a box would reach over many rows of particles across it.
      */
     template <int dim>
     Meshfree::ParticleCloud<dim>
     vertex_particles(const dealii::Triangulation<dim> &mesh,
                      double                            dilation,
-                     double                            perturbation = 0,
-                     unsigned int                      seed         = 1,
-                     const std::vector<bool>          &skip         = {});
+                     double                            perturbation  = 0,
+                     unsigned int                      seed          = 1,
+                     const std::vector<bool>          &skip          = {},
+                     bool                              per_direction = false);
 
     /**
      * The box whose meeting particle supports live on @p cell: the
