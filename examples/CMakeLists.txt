@@ -20,6 +20,15 @@ add_test(NAME benchmark-smoke.shape_function_throughput
     --csv ${CMAKE_CURRENT_BINARY_DIR}/benchmarks/shape_function_throughput.csv)
 set_tests_properties(benchmark-smoke.shape_function_throughput
   PROPERTIES LABELS benchmark-smoke TIMEOUT 300)
+# Instruction counts (callgrind) of the shape-function kernel and of a small
+# hybrid assembly: regressions show without wall-clock noise.
+add_test(NAME benchmark-smoke.instruction_counts
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/instruction_counts.sh
+    ${CMAKE_CURRENT_BINARY_DIR}/benchmarks/instruction_counts.csv
+    $<TARGET_FILE:shape_function_throughput> $<TARGET_FILE:meshblend_program>
+    ${PROJECT_SOURCE_DIR}/tests/data/instruction_count_scene.prm)
+set_tests_properties(benchmark-smoke.instruction_counts
+  PROPERTIES LABELS benchmark-smoke TIMEOUT 300)
 
 add_executable(diffusion_convergence diffusion_convergence/diffusion_convergence.cc)
 target_link_libraries(diffusion_convergence meshblend)

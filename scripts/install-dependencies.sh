@@ -11,6 +11,7 @@ packages=(
   libgtest-dev            # unit tests
   gnuplot-nox             # PNG plots written by the examples
   openmpi-bin             # mpirun for the mpi tests
+  valgrind                # callgrind instruction counts (benchmark-smoke)
 )
 
 missing=()

@@ -8,6 +8,8 @@
  *   shape_function_throughput                     # full run, CSV to stdout dir
  *   shape_function_throughput --cells 20 --csv out.csv   # the smoke test
  *
+ * Each rate is the best of --repeats passes (5; 3D degree 2 runs once).
+ *
  * Timings are wall-clock and machine dependent: this is a benchmark, not a
  * test; the smoke test only checks that it runs and writes its CSV.
  */
@@ -21,6 +23,7 @@
 #include <chrono>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 using namespace meshblend;
@@ -30,7 +33,9 @@ namespace
 {
   template <int dim>
   std::string
-  measure(const unsigned int degree, const unsigned int n_cells_per_direction)
+  measure(const unsigned int degree,
+          const unsigned int n_cells_per_direction,
+          const unsigned int repeats)
   {
     const unsigned int            n = n_cells_per_direction;
     std::array<unsigned int, dim> intervals;
@@ -49,38 +54,45 @@ namespace
     const dealii::QGauss<dim>   gauss(degree + 2);
     const double                spacing = 1.0 / n;
 
-    double       pairs   = 0;
     unsigned int n_cells = 1;
     for (unsigned int k = 0; k < dim; ++k)
       n_cells *= n;
     std::vector<dealii::Point<dim>> points(gauss.size());
-    const auto                      start = std::chrono::steady_clock::now();
-    for (unsigned int c = 0; c < n_cells; ++c)
+    // The best of a few passes: a single pass of 2D degree 1 lasts about
+    // 0.15 s, where scheduler noise alone moves the rate by 10 %.
+    double pairs = 0, seconds = std::numeric_limits<double>::max();
+    for (unsigned int pass = 0; pass < repeats; ++pass)
       {
-        dealii::Point<dim> lo;
-        unsigned int       rest = c;
-        for (unsigned int k = 0; k < dim; ++k)
+        pairs            = 0;
+        const auto start = std::chrono::steady_clock::now();
+        for (unsigned int c = 0; c < n_cells; ++c)
           {
-            lo[k] = (rest % n) * spacing;
-            rest /= n;
+            dealii::Point<dim> lo;
+            unsigned int       rest = c;
+            for (unsigned int k = 0; k < dim; ++k)
+              {
+                lo[k] = (rest % n) * spacing;
+                rest /= n;
+              }
+            dealii::Point<dim> hi = lo, centre = lo;
+            for (unsigned int k = 0; k < dim; ++k)
+              {
+                hi[k] += spacing;
+                centre[k] += 0.5 * spacing;
+              }
+            for (unsigned int q = 0; q < gauss.size(); ++q)
+              for (unsigned int k = 0; k < dim; ++k)
+                points[q][k] = lo[k] + spacing * gauss.point(q)[k];
+            const auto ids = search.particles_meeting(
+              dealii::BoundingBox<dim>(std::make_pair(lo, hi)));
+            eval.reinit(points, ids, centre, -1, values | gradients);
+            pairs += double(points.size()) * ids.size();
           }
-        dealii::Point<dim> hi = lo, centre = lo;
-        for (unsigned int k = 0; k < dim; ++k)
-          {
-            hi[k] += spacing;
-            centre[k] += 0.5 * spacing;
-          }
-        for (unsigned int q = 0; q < gauss.size(); ++q)
-          for (unsigned int k = 0; k < dim; ++k)
-            points[q][k] = lo[k] + spacing * gauss.point(q)[k];
-        const auto ids = search.particles_meeting(
-          dealii::BoundingBox<dim>(std::make_pair(lo, hi)));
-        eval.reinit(points, ids, centre, -1, values | gradients);
-        pairs += double(points.size()) * ids.size();
+        seconds = std::min(seconds,
+                           std::chrono::duration<double>(
+                             std::chrono::steady_clock::now() - start)
+                             .count());
       }
-    const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-        .count();
     std::ostringstream row;
     row << dim << ',' << degree << ',' << n_cells << ',' << gauss.size() << ','
         << std::setprecision(6) << pairs << ',' << seconds << ','
@@ -99,8 +111,9 @@ main(int argc, char **argv)
   try
     {
       dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-      unsigned int cells = 0; // 0: the full sizes below
-      std::string  csv   = "output/benchmarks/shape_function_throughput.csv";
+      unsigned int cells   = 0; // 0: the full sizes below
+      unsigned int repeats = 5;
+      std::string  csv     = "output/benchmarks/shape_function_throughput.csv";
       for (int i = 1; i < argc; ++i)
         {
           const std::string arg = argv[i];
@@ -108,10 +121,12 @@ main(int argc, char **argv)
             cells = std::stoi(argv[++i]);
           else if (arg == "--csv" && i + 1 < argc)
             csv = argv[++i];
+          else if (arg == "--repeats" && i + 1 < argc)
+            repeats = std::max(1, std::stoi(argv[++i]));
           else
             {
               std::cerr << "usage: shape_function_throughput [--cells N] "
-                           "[--csv FILE]\n";
+                           "[--repeats R] [--csv FILE]\n";
               return arg == "--help" ? 0 : 1;
             }
         }
@@ -120,8 +135,11 @@ main(int argc, char **argv)
         "dim,degree,cells,points_per_cell,pairs,seconds,pairs_per_second\n";
       for (const unsigned int degree : {1u, 2u})
         {
-          table += measure<2>(degree, cells ? cells : 100);
-          table += measure<3>(degree, cells ? std::max(2u, cells / 4) : 16);
+          table += measure<2>(degree, cells ? cells : 100, repeats);
+          // 3D degree 2 takes 9 s a pass: once is enough for it.
+          table += measure<3>(degree,
+                              cells ? std::max(2u, cells / 4) : 16,
+                              degree == 2 ? 1 : repeats);
         }
       IO::write_file_atomically(csv, table);
       std::cout << "Wrote " << csv << '\n';

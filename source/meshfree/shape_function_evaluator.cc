@@ -246,24 +246,41 @@ namespace meshblend
               if (w[k] == 0)
                 continue;
               ++n_cover;
-              const Eigen::Map<const Vector> pk(&p_particles[k * m], m);
-              const Matrix                   ppt = pk * pk.transpose();
-              M += w[k] * ppt;
+              // The moment matrices are symmetric: accumulate the lower
+              // triangle only (LDLT reads no more) and mirror it below.
+              const double *pk = &p_particles[k * m];
               if (want_gradients)
-                {
-                  dw[k] = kv.gradient * factor;
-                  for (unsigned int d = 0; d < dim; ++d)
-                    dM[d] += dw[k][d] * ppt;
-                }
+                dw[k] = kv.gradient * factor;
               if (want_hessians)
-                {
-                  d2w[k] = kv.hessian * factor;
-                  for (unsigned int d = 0; d < dim; ++d)
-                    for (unsigned int e = d; e < dim; ++e)
-                      d2M[d][e] += d2w[k][d][e] * ppt;
-                }
+                d2w[k] = kv.hessian * factor;
+              for (unsigned int a = 0; a < m; ++a)
+                for (unsigned int c = 0; c <= a; ++c)
+                  {
+                    const double pp = pk[a] * pk[c];
+                    M(a, c) += w[k] * pp;
+                    if (want_gradients)
+                      for (unsigned int d = 0; d < dim; ++d)
+                        dM[d](a, c) += dw[k][d] * pp;
+                    if (want_hessians)
+                      for (unsigned int d = 0; d < dim; ++d)
+                        for (unsigned int e = d; e < dim; ++e)
+                          d2M[d][e](a, c) += d2w[k][d][e] * pp;
+                  }
             }
-          covering[q] = n_cover;
+          covering[q]       = n_cover;
+          const auto mirror = [m](Matrix &A) {
+            for (unsigned int a = 0; a < m; ++a)
+              for (unsigned int c = 0; c < a; ++c)
+                A(c, a) = A(a, c);
+          };
+          mirror(M);
+          if (want_gradients)
+            for (unsigned int d = 0; d < dim; ++d)
+              mirror(dM[d]);
+          if (want_hessians)
+            for (unsigned int d = 0; d < dim; ++d)
+              for (unsigned int e = d; e < dim; ++e)
+                mirror(d2M[d][e]);
 
           // Never invert M with fewer particles than basis terms; Eigen's
           // LDLT passes over zero pivots (its solve then acts as a
@@ -318,16 +335,21 @@ namespace meshblend
             {
               if (w[k] == 0)
                 continue;
-              const Eigen::Map<const Vector> pk(&p_particles[k * m], m);
-              const double                   pa = pk.dot(alpha);
-              const unsigned int             qk = q * n + k;
-              psi[qk]                           = w[k] * pa;
+              const double                  *pk_raw = &p_particles[k * m];
+              const Eigen::Map<const Vector> pk(pk_raw, m);
+              double                         pa = 0;
+              for (unsigned int a = 0; a < m; ++a)
+                pa += pk_raw[a] * alpha[a];
+              const unsigned int qk = q * n + k;
+              psi[qk]               = w[k] * pa;
               if (!want_gradients)
                 continue;
               double pda[dim];
               for (unsigned int d = 0; d < dim; ++d)
                 {
-                  pda[d]          = pk.dot(dalpha[d]);
+                  pda[d] = 0;
+                  for (unsigned int a = 0; a < m; ++a)
+                    pda[d] += pk_raw[a] * dalpha[d][a];
                   grad_psi[qk][d] = dw[k][d] * pa + w[k] * pda[d];
                 }
               if (!want_hessians)
