@@ -11,6 +11,7 @@
 #include <meshblend/app/wave_runner.h>
 #include <meshblend/io/atomic_file.h>
 #include <meshblend/io/error_message.h>
+#include <meshblend/io/gnuplot.h>
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/physics/diffusion_problem.h>
@@ -1485,16 +1486,10 @@ namespace meshblend
             script << '\n';
           }
         script << "unset multiplot\n";
-        IO::write_file_atomically(output_directory + "/error_vs_runtime.gp",
-                                  script.str());
-        const std::string command = "cd '" + output_directory + "' && '" +
-                                    gnuplot +
-                                    "' error_vs_runtime.gp > /dev/null 2>&1";
-        AssertThrow(std::system(command.c_str()) == 0,
-                    dealii::ExcMessage("gnuplot failed on " + output_directory +
-                                       "/error_vs_runtime.gp."));
-        std::filesystem::rename(output_directory + "/error_vs_runtime.png.tmp",
-                                output_directory + "/error_vs_runtime.png");
+        IO::run_gnuplot(gnuplot,
+                        output_directory,
+                        "error_vs_runtime",
+                        script.str());
       }
 
 

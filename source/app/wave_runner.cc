@@ -4,6 +4,7 @@
 
 #include <meshblend/app/wave_runner.h>
 #include <meshblend/io/atomic_file.h>
+#include <meshblend/io/gnuplot.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/meshfree/kernel.h>
 #include <meshblend/meshfree/particle_cloud.h>
@@ -854,14 +855,7 @@ namespace meshblend
             script << (first ? "0 notitle" : "") << '\n';
           }
         script << "unset multiplot\n";
-        IO::write_file_atomically(directory + "/profiles.gp", script.str());
-        const std::string command = "cd '" + directory + "' && '" + gnuplot +
-                                    "' profiles.gp > /dev/null 2>&1";
-        AssertThrow(std::system(command.c_str()) == 0,
-                    dealii::ExcMessage("gnuplot failed on " + directory +
-                                       "/profiles.gp."));
-        std::filesystem::rename(directory + "/profiles.png.tmp",
-                                directory + "/profiles.png");
+        IO::run_gnuplot(gnuplot, directory, "profiles", script.str());
       }
 
 

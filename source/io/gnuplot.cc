@@ -1,0 +1,29 @@
+#include <deal.II/base/exceptions.h>
+
+#include <meshblend/io/atomic_file.h>
+#include <meshblend/io/gnuplot.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace meshblend
+{
+  namespace IO
+  {
+    void
+    run_gnuplot(const std::string &gnuplot,
+                const std::string &directory,
+                const std::string &stem,
+                const std::string &script)
+    {
+      write_file_atomically(directory + "/" + stem + ".gp", script);
+      const std::string command = "cd '" + directory + "' && '" + gnuplot +
+                                  "' " + stem + ".gp > /dev/null 2>&1";
+      AssertThrow(std::system(command.c_str()) == 0,
+                  dealii::ExcMessage("gnuplot failed on " + directory + "/" +
+                                     stem + ".gp."));
+      std::filesystem::rename(directory + "/" + stem + ".png.tmp",
+                              directory + "/" + stem + ".png");
+    }
+  } // namespace IO
+} // namespace meshblend
