@@ -208,18 +208,25 @@ set(_bad_scenes
   "grading_needs_a_box%%Mesh/Grading maps the mesh's bounding box onto itself, so it needs a box domain%%--set^^Mesh/Grading=1"
   "vci_with_nitsche%%VCI = true works where Dirichlet data are constraints%%--set^^Method/VCI=true"
   )
-foreach(_entry ${_bad_scenes})
-  string(REPLACE "%%" ";" _parts "${_entry}")
-  list(GET _parts 0 _name)
-  list(GET _parts 1 _regex)
-  list(GET _parts 2 _args)
-  string(REPLACE "^^" ";" _args "${_args}")
-  add_test(NAME bad-input.scene.${_name}
-    COMMAND ${_keeps} ${_scene_out}/bad_${_name} "${_regex}"
-      ${_meshblend} ${_args} --quiet --output ${_scene_out}/bad_${_name})
-  set_tests_properties(bad-input.scene.${_name}
-    PROPERTIES LABELS bad-input TIMEOUT 60)
-endforeach()
+# One bad-input test per entry "name%%regex%%arguments" (arguments joined by
+# "^^"): the meshblend program must fail with a message matching regex and
+# leave an earlier summary.json in its output directory untouched.
+function(meshblend_bad_scene_tests _prefix)
+  foreach(_entry ${ARGN})
+    string(REPLACE "%%" ";" _parts "${_entry}")
+    list(GET _parts 0 _name)
+    list(GET _parts 1 _regex)
+    list(GET _parts 2 _args)
+    string(REPLACE "^^" ";" _args "${_args}")
+    add_test(NAME bad-input.${_prefix}.${_name}
+      COMMAND ${_keeps} ${_scene_out}/bad_${_prefix}_${_name} "${_regex}"
+        ${_meshblend} ${_args} --quiet
+        --output ${_scene_out}/bad_${_prefix}_${_name})
+    set_tests_properties(bad-input.${_prefix}.${_name}
+      PROPERTIES LABELS bad-input TIMEOUT 60)
+  endforeach()
+endfunction()
+meshblend_bad_scene_tests(scene ${_bad_scenes})
 # Elasticity: nu = 0.5 is refused with what to do instead.
 add_test(NAME bad-input.scene.incompressible_poisson_ratio
   COMMAND ${_keeps} ${_scene_out}/bad_nu
@@ -308,15 +315,4 @@ set(_bad_waves
   "lumped_mass_nonpositive%%The lumped mass of DoF [0-9]+ of the space 'hybrid-q2-mls-2' is -.*Use Wave/Mass = consistent%%${_wave_dir}/membrane_square.prm^^--set^^Wave/Mass=lumped^^--set^^Method/Compare=hybrid:2^^--set^^Mesh/Refinements=1^^--set^^Expectations/Min L2 rate=-1"
   "initial_data_syntax%%Wave/Initial velocity = 'sin\\(x' is not a valid expression in x,t%%${_wave_dir}/string_time_convergence.prm^^--set^^Wave/Initial velocity=sin(x"
   )
-foreach(_entry ${_bad_waves})
-  string(REPLACE "%%" ";" _parts "${_entry}")
-  list(GET _parts 0 _name)
-  list(GET _parts 1 _regex)
-  list(GET _parts 2 _args)
-  string(REPLACE "^^" ";" _args "${_args}")
-  add_test(NAME bad-input.wave.${_name}
-    COMMAND ${_keeps} ${_scene_out}/bad_wave_${_name} "${_regex}"
-      ${_meshblend} ${_args} --quiet --output ${_scene_out}/bad_wave_${_name})
-  set_tests_properties(bad-input.wave.${_name}
-    PROPERTIES LABELS bad-input TIMEOUT 60)
-endforeach()
+meshblend_bad_scene_tests(wave ${_bad_waves})
