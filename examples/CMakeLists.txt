@@ -197,6 +197,8 @@ set(_bad_scenes
   "unknown_set_entry%%Mesh/Bogus=1.*not yet declared%%--set^^Mesh/Bogus=1"
   "unknown_method%%does not match.*Selection fem\\|fem:1%%--set^^Method/Compare=fem, magic"
   "curves_only_mesh%%square_outline.msh' holds no 2D cells, only lower-dimensional elements%%--set^^Mesh/Mesh file=square_outline.msh"
+  "truncated_mesh%%truncated.msh' is not a readable 2D gmsh mesh%%--set^^Mesh/Mesh file=${PROJECT_SOURCE_DIR}/tests/data/truncated.msh"
+  "dilation_below_minimum%%moment matrix cannot be inverted%%${_scene_dir}/stability/irregular_particles.prm^^--set^^Method/Dilation=1.2^^--set^^Method/Degree=2"
   "missing_mesh%%mesh file '/nonexistent/plate.msh' does not exist%%--set^^Mesh/Mesh file=/nonexistent/plate.msh"
   "exact_solution_syntax%%Equation/Exact solution = 'sin\\(pi\\*x' is not a valid expression.*Missing parenthesis%%--set^^Equation/Exact solution=sin(pi*x"
   "boundary_id_not_in_mesh%%boundary id 7 is not in the mesh, whose boundary ids are: 1 5%%--set^^Equation/Dirichlet boundary ids=1, 7"

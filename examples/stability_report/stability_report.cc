@@ -112,14 +112,16 @@ main(int argc, char **argv)
         }
       IO::Progress::set_enabled(false);
       std::ostringstream csv, md;
-      csv << "case,method,dofs,l2,h1,rate_l2,rate_h1,iterations,residual,"
+      csv << "case,parameters,method,dofs,l2,h1,rate_l2,rate_h1,iterations,"
+             "residual,"
              "max_condition_number,min_covering_particles,overshoot,"
              "expectation,"
              "result\n"
           << std::setprecision(6);
-      md << "| case | method | DoFs | L2 | H1 | L2 rate | H1 rate | it. | "
-            "cond(M) max | min cover | overshoot | expected | result |\n"
-         << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+      md << "| case | parameters | method | DoFs | L2 | H1 | L2 rate | H1 rate "
+            "| it. | cond(M) max | min cover | overshoot | expected | result "
+            "|\n"
+         << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
          << std::setprecision(3);
       bool       all_passed = true, found = false;
       const auto cases = read_cases(cases_file);
@@ -224,6 +226,11 @@ main(int argc, char **argv)
           for (const auto &[what, ok] : report.checks)
             if (!ok)
               std::cout << "  FAIL " << what << '\n';
+          // The case's overrides, as the table's parameters column.
+          std::string parameters;
+          for (const auto &o : c.overrides)
+            parameters += (parameters.empty() ? "" : "; ") + o;
+          const std::string csv_parameters = "\"" + parameters + "\"";
           if (report.methods.empty())
             {
               csv << c.name << ",,,,,,,,,,,," << c.expectation << ',' << result
@@ -233,17 +240,17 @@ main(int argc, char **argv)
             }
           for (const auto &m : report.methods)
             {
-              csv << c.name << ',' << m.method << ',' << m.dofs << ',' << m.l2
-                  << ',' << m.h1 << ',' << m.rate_l2 << ',' << m.rate_h1 << ','
-                  << m.iterations << ',' << m.residual << ','
-                  << m.max_condition_number << ',' << m.min_covering << ','
-                  << m.overshoot << ',' << c.expectation << ',' << result
-                  << '\n';
-              md << "| " << c.name << " | " << m.method << " | " << m.dofs
-                 << " | " << std::scientific << m.l2 << " | " << m.h1 << " | "
-                 << std::fixed << std::setprecision(2) << m.rate_l2 << " | "
-                 << m.rate_h1 << " | " << m.iterations << " | "
-                 << std::scientific << std::setprecision(1)
+              csv << c.name << ',' << csv_parameters << ',' << m.method << ','
+                  << m.dofs << ',' << m.l2 << ',' << m.h1 << ',' << m.rate_l2
+                  << ',' << m.rate_h1 << ',' << m.iterations << ','
+                  << m.residual << ',' << m.max_condition_number << ','
+                  << m.min_covering << ',' << m.overshoot << ','
+                  << c.expectation << ',' << result << '\n';
+              md << "| " << c.name << " | " << parameters << " | " << m.method
+                 << " | " << m.dofs << " | " << std::scientific << m.l2 << " | "
+                 << m.h1 << " | " << std::fixed << std::setprecision(2)
+                 << m.rate_l2 << " | " << m.rate_h1 << " | " << m.iterations
+                 << " | " << std::scientific << std::setprecision(1)
                  << m.max_condition_number << " | " << m.min_covering << " | "
                  << m.overshoot << " | " << c.expectation << " | " << result
                  << " |\n"
