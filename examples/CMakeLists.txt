@@ -169,7 +169,8 @@ set_tests_properties(verification.scene.default
 
 # --print-parameters writes a scene that reads back as the same scene, and
 # the built-in default scene is the shipped plate_hybrid_fem_efg.prm.
-file(GLOB _all_scenes ${_scene_dir}/*.prm ${_scene_dir}/wave/*.prm)
+file(GLOB _all_scenes ${_scene_dir}/*.prm ${_scene_dir}/wave/*.prm
+  ${_scene_dir}/benchmarks/*.prm)
 add_test(NAME verification.scene.print_parameters_round_trip
   COMMAND ${PROJECT_SOURCE_DIR}/tests/print_parameters_roundtrip.sh
     ${_meshblend} ${_scene_out}/round_trip
@@ -186,6 +187,16 @@ add_test(NAME benchmark-smoke.error_vs_runtime
       --set Mesh/Refinements=2 --set "Output/Timing repeats=2"
       --output ${_scene_out}/error_vs_runtime)
 set_tests_properties(benchmark-smoke.error_vs_runtime
+  PROPERTIES LABELS benchmark-smoke TIMEOUT 300)
+
+# The AMG scaling benchmark, small: its first two levels (1.7e4 and 6.6e4
+# DoFs) must run and write convergence.csv with iterations and memory.
+add_test(NAME benchmark-smoke.amg_scaling
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh
+    ${_scene_out}/amg_scaling "convergence.csv summary.json"
+    ${_meshblend} ${_scene_dir}/benchmarks/amg_scaling.prm --quiet
+      --set Mesh/Refinements=2 --output ${_scene_out}/amg_scaling)
+set_tests_properties(benchmark-smoke.amg_scaling
   PROPERTIES LABELS benchmark-smoke TIMEOUT 300)
 
 # Bad scene input: a non-zero exit, a message naming the problem, and the

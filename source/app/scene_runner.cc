@@ -12,6 +12,7 @@
 #include <meshblend/io/atomic_file.h>
 #include <meshblend/io/error_message.h>
 #include <meshblend/io/gnuplot.h>
+#include <meshblend/io/memory.h>
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/physics/diffusion_problem.h>
@@ -156,6 +157,8 @@ namespace meshblend
         unsigned long                 fe_dofs = 0, particle_dofs = 0;
         std::array<unsigned int, 3>   zones{{0, 0, 0}};
         std::map<std::string, double> seconds; ///< medians over repeats
+        /// Peak resident memory of the process after this level [MiB].
+        double peak_memory_mb = 0;
       };
 
       struct MethodRecord
@@ -1007,6 +1010,7 @@ namespace meshblend
             if (level + 1 == scene.refinements && !probe_points.empty())
               evaluate_probes(
                 record, tria, *space, problem.get(), elastic.get());
+            lr.peak_memory_mb = IO::peak_resident_memory_mb();
             record.levels.push_back(lr);
           }
         if (record.levels.size() >= 2 && exact_solution())
@@ -1199,7 +1203,8 @@ namespace meshblend
       {
         std::ostringstream csv;
         csv << "method,base,degree,level,cells,dofs,fe_dofs,particles,h,l2,h1,"
-               "energy,boundary_max,solver,iterations,residual";
+               "energy,boundary_max,solver,iterations,residual,peak_memory_mb,"
+               "bytes_per_dof";
         for (const auto &phase : phase_columns)
           {
             std::string name = phase;
@@ -1217,7 +1222,9 @@ namespace meshblend
                   << lr.particle_dofs << ',' << r.h << ',' << r.l2 << ','
                   << r.h1 << ',' << r.energy << ',' << r.boundary_max << ','
                   << r.solver.solver << ',' << r.solver.iterations << ','
-                  << r.solver.residual;
+                  << r.solver.residual << ',' << lr.peak_memory_mb << ','
+                  << lr.peak_memory_mb * 1048576. /
+                       std::max<double>(1, r.n_dofs);
               for (const auto &phase : phase_columns)
                 {
                   const auto it = lr.seconds.find(phase);
@@ -1285,6 +1292,8 @@ namespace meshblend
                   << "},\n       \"max_condition_number\": "
                   << json_number(r.max_condition_number)
                   << ",\n       \"min_covering_particles\": " << r.min_covering
+                  << ",\n       \"peak_memory_mb\": "
+                  << json_number(lr.peak_memory_mb)
                   << ",\n       \"seconds\": {";
                 bool first = true;
                 for (const auto &[phase, seconds] : lr.seconds)
