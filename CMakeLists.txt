@@ -30,6 +30,7 @@ set(MESHBLEND_SOURCES
   source/io/atomic_file.cc
   source/io/error_message.cc
   source/io/gnuplot.cc
+  source/io/json.cc
   source/io/memory.cc
   source/io/mesh_reader.cc
   source/io/progress.cc

@@ -12,6 +12,7 @@
 #include <meshblend/io/atomic_file.h>
 #include <meshblend/io/error_message.h>
 #include <meshblend/io/gnuplot.h>
+#include <meshblend/io/json.h>
 #include <meshblend/io/memory.h>
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
@@ -106,30 +107,8 @@ namespace meshblend
         return name;
       }
 
-      /// A JSON number (null for inf and NaN, which JSON lacks).
-      std::string
-      json_number(const double x)
-      {
-        if (!std::isfinite(x))
-          return "null";
-        std::ostringstream s;
-        s << std::setprecision(10) << x;
-        return s.str();
-      }
-
-      std::string
-      json_string(const std::string &text)
-      {
-        std::string s = "\"";
-        for (const char c : text)
-          if (c == '"' || c == '\\')
-            s += std::string("\\") + c;
-          else if (c == '\n')
-            s += "\\n";
-          else
-            s += c;
-        return s + "\"";
-      }
+      using IO::json_number;
+      using IO::json_string;
 
       /// A number as a short label ("0.4999", "1e+04").
       std::string

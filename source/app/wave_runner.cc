@@ -5,6 +5,7 @@
 #include <meshblend/app/wave_runner.h>
 #include <meshblend/io/atomic_file.h>
 #include <meshblend/io/gnuplot.h>
+#include <meshblend/io/json.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/meshfree/kernel.h>
 #include <meshblend/meshfree/particle_cloud.h>
@@ -45,15 +46,8 @@ namespace meshblend
         return std::chrono::duration<double>(Clock::now() - start).count();
       }
 
-      std::string
-      json_number(const double x)
-      {
-        if (!std::isfinite(x))
-          return "null";
-        std::ostringstream s;
-        s << std::setprecision(10) << x;
-        return s.str();
-      }
+      using IO::json_number;
+      using IO::json_string;
 
       /// One method on one level.
       struct WaveRecord
@@ -943,15 +937,17 @@ namespace meshblend
         const std::vector<std::pair<std::string, bool>> &checks) const
       {
         std::ostringstream j;
-        j << "{\n  \"title\": \"" << scene.title << "\",\n"
+        j << "{\n  \"title\": " << json_string(scene.title) << ",\n"
           << "  \"equation\": \"wave\",\n  \"dimension\": " << dim << ",\n"
           << "  \"wave_speed\": " << json_number(scene.wave_speed) << ",\n"
           << "  \"end_time\": " << json_number(scene.end_time) << ",\n"
-          << "  \"mass\": \"" << scene.mass << "\",\n  \"methods\": [\n";
+          << "  \"mass\": " << json_string(scene.mass)
+          << ",\n  \"methods\": [\n";
         for (unsigned int i = 0; i < methods.size(); ++i)
           {
             const auto &m = methods[i];
-            j << "    {\"method\": \"" << m.label << "\", \"smoothing\": "
+            j << "    {\"method\": " << json_string(m.label)
+              << ", \"smoothing\": "
               << json_number(m.smoothed ? scene.smoothing : 0)
               << ", \"rate_l2\": " << json_number(m.rate_l2)
               << ", \"time_rate\": " << json_number(m.time_rate)
@@ -985,9 +981,9 @@ namespace meshblend
           }
         j << "  ],\n  \"expectations\": [\n";
         for (unsigned int i = 0; i < checks.size(); ++i)
-          j << "    {\"check\": \"" << checks[i].first
-            << "\", \"passed\": " << (checks[i].second ? "true" : "false")
-            << "}" << (i + 1 < checks.size() ? "," : "") << '\n';
+          j << "    {\"check\": " << json_string(checks[i].first)
+            << ", \"passed\": " << (checks[i].second ? "true" : "false") << "}"
+            << (i + 1 < checks.size() ? "," : "") << '\n';
         j << "  ]\n}\n";
         return j.str();
       }

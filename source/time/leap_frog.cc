@@ -64,15 +64,18 @@ namespace meshblend
       const auto record = [&](const unsigned int            step,
                               const dealii::Vector<double> &velocity) {
         EnergyRecord r;
-        r.step      = step;
-        r.time      = step * dt;
-        r.kinetic   = 0.5 * system.mass_product(velocity, velocity);
-        r.strain    = 0.5 * system.stiffness_product(u, u);
-        r.invariant = symmetric
-                        ? 0.5 * system.mass_product(v_half, v_half) +
-                            0.5 * (system.stiffness_product(u, u) +
-                                   dt * system.stiffness_product(u, v_half))
-                        : std::numeric_limits<double>::quiet_NaN();
+        r.step    = step;
+        r.time    = step * dt;
+        r.kinetic = 0.5 * system.mass_product(velocity, velocity);
+        // u.Ku once: the strain energy and the invariant both need it, and
+        // each product is a matrix-vector product (or two solves for
+        // collocation) in every step.
+        const double uKu = system.stiffness_product(u, u);
+        r.strain         = 0.5 * uKu;
+        r.invariant =
+          symmetric ? 0.5 * system.mass_product(v_half, v_half) +
+                        0.5 * (uKu + dt * system.stiffness_product(u, v_half))
+                    : std::numeric_limits<double>::quiet_NaN();
         return r;
       };
 
