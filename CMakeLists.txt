@@ -46,6 +46,7 @@ set(MESHBLEND_SOURCES
   source/physics/diffusion_problem.cc
   source/physics/elasticity_problem.cc
   source/physics/solve_results.cc
+  source/physics/variationally_consistent_integration.cc
   source/physics/wave_problem.cc
   source/physics/collocation_wave_1d.cc
   source/postprocess/convergence_rate.cc

@@ -20,6 +20,16 @@ add_test(NAME benchmark-smoke.shape_function_throughput
     --csv ${CMAKE_CURRENT_BINARY_DIR}/benchmarks/shape_function_throughput.csv)
 set_tests_properties(benchmark-smoke.shape_function_throughput
   PROPERTIES LABELS benchmark-smoke TIMEOUT 300)
+add_executable(assembly_benchmark benchmarks/assembly_benchmark.cc)
+target_link_libraries(assembly_benchmark meshblend)
+deal_ii_setup_target(assembly_benchmark)
+add_test(NAME benchmark-smoke.assembly_benchmark
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh
+    ${CMAKE_CURRENT_BINARY_DIR}/benchmarks "assembly_benchmark.csv"
+    $<TARGET_FILE:assembly_benchmark> --cells 16 --repeats 1
+    --csv ${CMAKE_CURRENT_BINARY_DIR}/benchmarks/assembly_benchmark.csv)
+set_tests_properties(benchmark-smoke.assembly_benchmark
+  PROPERTIES LABELS benchmark-smoke TIMEOUT 300)
 # Instruction counts (callgrind) of the shape-function kernel and of a small
 # hybrid assembly: regressions show without wall-clock noise.
 add_test(NAME benchmark-smoke.instruction_counts
@@ -93,12 +103,12 @@ add_test(NAME bad-input.diffusion.hybrid_dilation_too_small
   COMMAND ${_expect_failure} "cannot be inverted .* transition zone"
     $<TARGET_FILE:diffusion_convergence> --case square --method hybrid
     --dilation 1.8 --initial-refinement 1 --levels 1 ${_meshes_arg})
-add_test(NAME bad-input.diffusion.vci_with_nitsche
-  COMMAND ${_expect_failure} "VCI is implemented for Dirichlet data imposed as constraints"
-    $<TARGET_FILE:diffusion_convergence> --case square --method efg-nitsche
+add_test(NAME bad-input.diffusion.vci_with_multipliers
+  COMMAND ${_expect_failure} "VCI is implemented with Dirichlet data imposed as constraints, by penalty or by Nitsche, not with Lagrange multipliers"
+    $<TARGET_FILE:diffusion_convergence> --case square --method efg-lagrange
     --vci on --levels 1 ${_meshes_arg})
 set_tests_properties(bad-input.diffusion.missing_mesh bad-input.diffusion.unwritable_output
-  bad-input.diffusion.vci_with_nitsche
+  bad-input.diffusion.vci_with_multipliers
   bad-input.diffusion.hybrid_dilation_too_small
   bad-input.diffusion.unknown_method bad-input.diffusion.dilation_too_small
   bad-input.diffusion.truncated_mesh bad-input.diffusion.unknown_boundary_id
@@ -143,6 +153,15 @@ add_test(NAME verification.scene.probe_file
       --set "Output/Probe file=${PROJECT_SOURCE_DIR}/tests/data/probe_points_2d.txt"
       --output ${_scene_out}/probe_file)
 set_tests_properties(verification.scene.probe_file
+  PROPERTIES LABELS verification TIMEOUT 300)
+
+# The quadratic patch test against the Gauss order: with VCI exact at every
+# order, without VCI not at any; the errors go to patch_test_quadrature.csv.
+add_test(NAME verification.scene.patch_test_quadrature
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/patch_test_quadrature.sh ${_meshblend}
+    ${_scene_dir}/patch_test_quadratic_vci_lshape.prm
+    ${_scene_out}/patch_test_quadrature "2 4 8 16")
+set_tests_properties(verification.scene.patch_test_quadrature
   PROPERTIES LABELS verification TIMEOUT 300)
 
 # The locking study: every method at four Poisson ratios; it must run
@@ -219,7 +238,7 @@ set(_bad_scenes
   "particle_outside_domain%%outside_particles.txt:3: the particle lies outside the domain%%${_scene_dir}/stability/irregular_particles.prm^^--set^^Particles/File=${PROJECT_SOURCE_DIR}/tests/data/outside_particles.txt"
   "solver_does_not_converge%%cg-amg solver did not converge: after 2 iterations%%${_scene_dir}/stability/irregular_particles.prm^^--set^^Solver/Type=cg-amg^^--set^^Solver/Max iterations=2^^--set^^Mesh/Refinements=5"
   "grading_needs_a_box%%Mesh/Grading maps the mesh's bounding box onto itself, so it needs a box domain%%--set^^Mesh/Grading=1"
-  "vci_with_nitsche%%VCI = true works where Dirichlet data are constraints%%--set^^Method/VCI=true"
+  "vci_with_multipliers%%VCI = true works with Dirichlet data as constraints, penalty or Nitsche, not with 'efg-lagrange'%%--set^^Method/Compare=efg-lagrange^^--set^^Method/VCI=true"
   )
 # One bad-input test per entry "name%%regex%%arguments" (arguments joined by
 # "^^"): the meshblend program must fail with a message matching regex and

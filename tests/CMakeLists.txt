@@ -9,6 +9,7 @@ add_executable(meshblend_unit_tests
   unit/test_neighbour_search.cc
   unit/test_shape_function_evaluator.cc
   unit/test_sph_estimate.cc
+  unit/test_vci.cc
   unit/test_wave.cc
   )
 target_link_libraries(meshblend_unit_tests meshblend GTest::gtest)

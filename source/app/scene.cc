@@ -450,7 +450,9 @@ namespace meshblend
               "VCI",
               "false",
               Bool(),
-              "Linear variationally consistent integration (fem, hybrid).");
+              "Variationally consistent integration to the degree of the "
+              "method (linear or quadratic patch test exact on any cells; "
+              "fem, hybrid, hybrid-rkpm, efg-nitsche, efg-penalty).");
       declare(prm,
               "Quadrature points",
               "0",
@@ -498,6 +500,13 @@ namespace meshblend
               "5000",
               Integer(1),
               "Iteration limit; exceeding it is an error.");
+      declare(prm,
+              "Assembly threads",
+              "0",
+              Integer(0, 1),
+              "0: assemble cell by cell through WorkStream on deal.II's "
+              "thread pool (every core, or DEAL_II_NUM_THREADS); 1: "
+              "assemble serially. The matrix is the same either way.");
       prm.leave_subsection();
 
       prm.enter_subsection("Output");
@@ -808,9 +817,10 @@ namespace meshblend
       prm.leave_subsection();
 
       prm.enter_subsection("Solver");
-      solver         = prm.get("Type");
-      tolerance      = prm.get_double("Tolerance");
-      max_iterations = prm.get_integer("Max iterations");
+      solver           = prm.get("Type");
+      tolerance        = prm.get_double("Tolerance");
+      max_iterations   = prm.get_integer("Max iterations");
+      assembly_threads = prm.get_integer("Assembly threads");
       prm.leave_subsection();
 
       prm.enter_subsection("Output");
@@ -896,10 +906,11 @@ namespace meshblend
                       dealii::ExcMessage("Elasticity/Traction from exact needs "
                                          "an Exact displacement."));
           for (const auto &m : methods)
-            AssertThrow(m.name != "efg-lagrange" && !vci,
+            AssertThrow(m.name != "efg-lagrange",
                         dealii::ExcMessage(
                           "Elasticity is implemented with constraints (fem, "
-                          "hybrid), nitsche and penalty, without VCI."));
+                          "hybrid), nitsche and penalty, not with Lagrange "
+                          "multipliers."));
         }
       for (const auto &m : methods)
         AssertThrow(m.degree <= 2 || m.name == "fem",
@@ -909,10 +920,10 @@ namespace meshblend
                       ": particle bases go up to degree 2; use degree 1 or 2 "
                       "(degree 3 is available for fem only)."));
       for (const auto &m : methods)
-        AssertThrow(!vci || m.name == "fem" || m.name.rfind("hybrid", 0) == 0,
+        AssertThrow(!vci || m.name != "efg-lagrange",
                     dealii::ExcMessage(
-                      "Method/VCI = true works where Dirichlet data are "
-                      "constraints (fem, hybrid, hybrid-rkpm), not with '" +
+                      "Method/VCI = true works with Dirichlet data as "
+                      "constraints, penalty or Nitsche, not with '" +
                       m.name +
                       "'; remove it from Method/Compare or set VCI "
                       "to false."));

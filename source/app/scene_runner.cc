@@ -692,6 +692,7 @@ namespace meshblend
         s.solver.type           = scene.solver;
         s.solver.tolerance      = scene.tolerance;
         s.solver.max_iterations = scene.max_iterations;
+        s.threads               = scene.assembly_threads;
         return s;
       }
 
@@ -802,6 +803,8 @@ namespace meshblend
         s.method            = diffusion.method;
         s.penalty           = diffusion.penalty;
         s.nitsche           = diffusion.nitsche;
+        s.vci               = diffusion.vci;
+        s.threads           = diffusion.threads;
         s.quadrature_points = diffusion.quadrature_points;
         s.solver            = diffusion.solver;
         return s;

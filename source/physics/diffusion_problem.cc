@@ -1,6 +1,7 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/timer.h>
+#include <deal.II/base/work_stream.h>
 
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
@@ -67,9 +68,12 @@ namespace meshblend
         , data(data)
         , settings(settings)
     {
-      n_q_cell = settings.quadrature_points > 0
-                   ? settings.quadrature_points
-                   : space.default_quadrature_points();
+      n_q_cell =
+        settings.quadrature_points > 0 ? settings.quadrature_points
+        : settings.vci
+          ? quadrature_points_with_vci(space.default_quadrature_points(),
+                                       space.degree())
+          : space.default_quadrature_points();
 
       const auto ids = triangulation.get_boundary_ids();
       const auto check =
@@ -95,12 +99,11 @@ namespace meshblend
       AssertThrow(data.dirichlet_ids.empty() || data.dirichlet,
                   dealii::ExcMessage("Dirichlet boundary ids are given but "
                                      "no Dirichlet data."));
-      AssertThrow(!settings.vci ||
-                    settings.method == DirichletMethod::constraints,
+      AssertThrow(!settings.vci || settings.method != DirichletMethod::lagrange,
                   dealii::ExcMessage(
-                    "VCI is implemented for Dirichlet data imposed as "
-                    "constraints (FEM, hybrid), not with penalty, Nitsche "
-                    "or multipliers."));
+                    "VCI is implemented with Dirichlet data imposed as "
+                    "constraints, by penalty or by Nitsche, not with "
+                    "Lagrange multipliers."));
       AssertThrow(settings.method != DirichletMethod::constraints ||
                     data.dirichlet_ids.empty() || space.has_boundary_dofs(),
                   dealii::ExcMessage(
@@ -165,12 +168,20 @@ namespace meshblend
       // Multipliers are numbered after the space's DoFs, one per Dirichlet
       // boundary face, in the order of the cell loop (assembly repeats it).
       dealii::types::global_dof_index n_multipliers = 0;
+      first_multiplier.clear();
       if (settings.method == DirichletMethod::lagrange)
-        for (const auto &cell : triangulation.active_cell_iterators())
-          for (const unsigned int f : cell->face_indices())
-            if (cell->face(f)->at_boundary() &&
-                is_dirichlet(cell->face(f)->boundary_id()))
-              ++n_multipliers;
+        {
+          first_multiplier.resize(triangulation.n_active_cells());
+          for (const auto &cell : triangulation.active_cell_iterators())
+            {
+              first_multiplier[cell->active_cell_index()] =
+                space.n_dofs() + n_multipliers;
+              for (const unsigned int f : cell->face_indices())
+                if (cell->face(f)->at_boundary() &&
+                    is_dirichlet(cell->face(f)->boundary_id()))
+                  ++n_multipliers;
+            }
+        }
       const auto n = space.n_dofs() + n_multipliers;
       constraints.clear();
       if (settings.method == DirichletMethod::constraints &&
@@ -217,171 +228,231 @@ namespace meshblend
 
 
 
+    namespace internal
+    {
+      /// What one WorkStream worker reuses from cell to cell.
+      template <int dim>
+      struct AssemblyScratch
+      {
+        Spaces::CellShapeData<dim>          cd, fd;
+        std::vector<dealii::Tensor<1, dim>> test_gradients;
+      };
+
+      /// The local systems of one cell: the cell's own and its boundary
+      /// faces'. Parts are reused; only the first n_parts are valid.
+      struct AssemblyCopy
+      {
+        struct Part
+        {
+          dealii::FullMatrix<double>                   A;
+          dealii::Vector<double>                       b;
+          std::vector<dealii::types::global_dof_index> dofs;
+        };
+        std::vector<Part> parts;
+        unsigned int      n_parts = 0;
+
+        Part &
+        next(const unsigned int n)
+        {
+          if (n_parts == parts.size())
+            parts.emplace_back();
+          Part &p = parts[n_parts++];
+          p.A.reinit(n, n);
+          p.b.reinit(n);
+          return p;
+        }
+      };
+    } // namespace internal
+
+    using internal::AssemblyCopy;
+    using internal::AssemblyScratch;
+
+
+
     template <int dim>
     void
-    DiffusionProblem<dim>::assemble_system()
+    DiffusionProblem<dim>::assemble_cell(const cell_iterator  &cell,
+                                         AssemblyScratch<dim> &scratch,
+                                         AssemblyCopy         &copy) const
     {
       const dealii::QGauss<dim>     quadrature(n_q_cell);
       const dealii::QGauss<dim - 1> face_quadrature(n_q_cell);
-      Spaces::CellShapeData<dim>    cd, fd;
-      dealii::FullMatrix<double>    A;
-      dealii::Vector<double>        b;
-      auto                          next_multiplier = space.n_dofs();
-      IO::Progress progress("  assembly", triangulation.n_active_cells());
+      auto                         &cd = scratch.cd;
+      auto                         &fd = scratch.fd;
+      copy.n_parts                     = 0;
 
-      for (const auto &cell : triangulation.active_cell_iterators())
+      space.reinit(cell, quadrature, cd);
+      const unsigned int n    = cd.n_dofs();
+      auto              &part = copy.next(n);
+      auto              &A    = part.A;
+      auto              &b    = part.b;
+      part.dofs               = cd.dofs;
+      // The test gradients: VCI-corrected ones make the matrix
+      // non-symmetric; without VCI only the lower triangle is summed and
+      // then mirrored.
+      const bool  symmetric = !vci.active();
+      const auto *test      = &cd.gradients;
+      if (!symmetric)
         {
-          progress.update(cell->active_cell_index() + 1);
-          space.reinit(cell, quadrature, cd);
-          const unsigned int n = cd.n_dofs();
-          A.reinit(n, n);
-          b.reinit(n);
-          for (unsigned int q = 0; q < cd.n_points(); ++q)
+          vci.corrected_gradients(cd, scratch.test_gradients);
+          test = &scratch.test_gradients;
+        }
+      for (unsigned int q = 0; q < cd.n_points(); ++q)
+        {
+          const auto  &x  = cd.points[q];
+          const double k  = kappa(x, cell->material_id()) * cd.JxW[q];
+          const double c  = reaction(x, cell->material_id()) * cd.JxW[q];
+          const double fx = data.source ? data.source->value(x) * cd.JxW[q] : 0;
+          const dealii::Tensor<1, dim> *grad      = &cd.gradients[q * n];
+          const dealii::Tensor<1, dim> *grad_test = &(*test)[q * n];
+          const double                 *phi       = &cd.values[q * n];
+          for (unsigned int i = 0; i < n; ++i)
             {
-              const auto  &x = cd.points[q];
-              const double k = kappa(x, cell->material_id()) * cd.JxW[q];
-              const double c = reaction(x, cell->material_id()) * cd.JxW[q];
-              const double fx =
-                data.source ? data.source->value(x) * cd.JxW[q] : 0;
-              for (unsigned int i = 0; i < n; ++i)
+              const unsigned int           j_end    = symmetric ? i + 1 : n;
+              const dealii::Tensor<1, dim> k_grad_i = k * grad_test[i];
+              double                      *row      = &A(i, 0);
+              if (c != 0.)
                 {
-                  const double phi_i = cd.value(i, q);
-                  // The (possibly VCI-corrected) test gradient.
-                  const dealii::Tensor<1, dim> grad_i =
-                    vci_correction.empty()
-                      ? cd.gradient(i, q)
-                      : cd.gradient(i, q) + phi_i * vci_correction[cd.dofs[i]];
-                  for (unsigned int j = 0; j < n; ++j)
-                    A(i, j) += k * (grad_i * cd.gradient(j, q)) +
-                               c * phi_i * cd.value(j, q);
-                  b(i) += fx * phi_i;
+                  const double c_phi_i = c * phi[i];
+                  for (unsigned int j = 0; j < j_end; ++j)
+                    row[j] += k_grad_i * grad[j] + c_phi_i * phi[j];
                 }
-            }
-          constraints.distribute_local_to_global(
-            A, b, cd.dofs, system_matrix, system_rhs);
-
-          if (!cell->at_boundary())
-            continue;
-          for (const unsigned int f : cell->face_indices())
-            {
-              if (!cell->face(f)->at_boundary())
-                continue;
-              const auto id      = cell->face(f)->boundary_id();
-              const bool neumann = data.neumann && data.neumann_ids.count(id);
-              const bool weak_bc =
-                is_dirichlet(id) &&
-                settings.method != DirichletMethod::constraints;
-              if (!neumann && !weak_bc)
-                continue;
-              space.reinit_face(cell, f, face_quadrature, fd);
-              const bool lagrange =
-                weak_bc && settings.method == DirichletMethod::lagrange;
-              // With multipliers the face's local system gets one more row
-              // and column: the multiplier of this face.
-              // The multiplier joins fd.dofs only after the loop below, since
-              // fd's values are indexed with its own DoF count.
-              const unsigned int n_shape = fd.n_dofs();
-              const unsigned int m       = lagrange ? n_shape + 1 : n_shape;
-              A.reinit(m, m);
-              b.reinit(m);
-              const double h = cell->diameter() / std::sqrt(double(dim));
-              for (unsigned int q = 0; q < fd.n_points(); ++q)
-                {
-                  const auto  &x   = fd.points[q];
-                  const double JxW = fd.JxW[q];
-                  if (neumann)
-                    {
-                      const double hx = data.neumann->value(x) * JxW;
-                      for (unsigned int i = 0; i < m; ++i)
-                        b(i) += hx * fd.value(i, q);
-                      continue;
-                    }
-                  const double g = data.dirichlet->value(x);
-                  if (lagrange)
-                    {
-                      for (unsigned int i = 0; i < n_shape; ++i)
-                        {
-                          const double phi_i = fd.value(i, q);
-                          A(i, m - 1) += phi_i * JxW;
-                          A(m - 1, i) += phi_i * JxW;
-                        }
-                      b(m - 1) += g * JxW;
-                      continue;
-                    }
-                  const double k = kappa(x, cell->material_id());
-                  const double beta =
-                    (settings.method == DirichletMethod::penalty
-                       ? settings.penalty
-                       : settings.nitsche) *
-                    k / h;
-                  for (unsigned int i = 0; i < m; ++i)
-                    {
-                      const double phi_i = fd.value(i, q);
-                      const double dn_i =
-                        k * (fd.gradient(i, q) * fd.normals[q]);
-                      for (unsigned int j = 0; j < m; ++j)
-                        {
-                          const double phi_j = fd.value(j, q);
-                          double       a     = beta * phi_i * phi_j;
-                          if (settings.method == DirichletMethod::nitsche)
-                            a -=
-                              dn_i * phi_j +
-                              k * (fd.gradient(j, q) * fd.normals[q]) * phi_i;
-                          A(i, j) += a * JxW;
-                        }
-                      double r = beta * g * phi_i;
-                      if (settings.method == DirichletMethod::nitsche)
-                        r -= dn_i * g;
-                      b(i) += r * JxW;
-                    }
-                }
-              if (lagrange)
-                fd.dofs.push_back(next_multiplier++);
-              constraints.distribute_local_to_global(
-                A, b, fd.dofs, system_matrix, system_rhs);
+              else
+                for (unsigned int j = 0; j < j_end; ++j)
+                  row[j] += k_grad_i * grad[j];
+              b(i) += fx * phi[i];
             }
         }
-      system_matrix.compress(dealii::VectorOperation::add);
-      system_rhs.compress(dealii::VectorOperation::add);
-      results.max_condition_number = space.max_condition_number();
-      results.min_covering         = space.min_covering_particles();
+      if (symmetric)
+        for (unsigned int i = 0; i < n; ++i)
+          for (unsigned int j = 0; j < i; ++j)
+            A(j, i) = A(i, j);
+
+      if (!cell->at_boundary())
+        return;
+      auto next_multiplier = settings.method == DirichletMethod::lagrange
+                               ? first_multiplier[cell->active_cell_index()]
+                               : 0;
+      for (const unsigned int f : cell->face_indices())
+        {
+          if (!cell->face(f)->at_boundary())
+            continue;
+          const auto id      = cell->face(f)->boundary_id();
+          const bool neumann = data.neumann && data.neumann_ids.count(id);
+          const bool weak_bc =
+            is_dirichlet(id) && settings.method != DirichletMethod::constraints;
+          if (!neumann && !weak_bc)
+            continue;
+          space.reinit_face(cell, f, face_quadrature, fd);
+          const bool lagrange =
+            weak_bc && settings.method == DirichletMethod::lagrange;
+          // With multipliers the face's local system gets one more row
+          // and column: the multiplier of this face, numbered in cell order
+          // by setup_system().
+          const unsigned int n_shape = fd.n_dofs();
+          const unsigned int m       = lagrange ? n_shape + 1 : n_shape;
+          auto              &face    = copy.next(m);
+          auto              &Af      = face.A;
+          auto              &bf      = face.b;
+          face.dofs                  = fd.dofs;
+          if (lagrange)
+            face.dofs.push_back(next_multiplier++);
+          const double h = cell->diameter() / std::sqrt(double(dim));
+          for (unsigned int q = 0; q < fd.n_points(); ++q)
+            {
+              const auto  &x   = fd.points[q];
+              const double JxW = fd.JxW[q];
+              if (neumann)
+                {
+                  const double hx = data.neumann->value(x) * JxW;
+                  for (unsigned int i = 0; i < n_shape; ++i)
+                    bf(i) += hx * fd.value(i, q);
+                  continue;
+                }
+              const double g = data.dirichlet->value(x);
+              if (lagrange)
+                {
+                  for (unsigned int i = 0; i < n_shape; ++i)
+                    {
+                      const double phi_i = fd.value(i, q);
+                      Af(i, m - 1) += phi_i * JxW;
+                      Af(m - 1, i) += phi_i * JxW;
+                    }
+                  bf(m - 1) += g * JxW;
+                  continue;
+                }
+              const double k    = kappa(x, cell->material_id());
+              const double beta = (settings.method == DirichletMethod::penalty
+                                     ? settings.penalty
+                                     : settings.nitsche) *
+                                  k / h;
+              for (unsigned int i = 0; i < m; ++i)
+                {
+                  const double phi_i = fd.value(i, q);
+                  const double dn_i  = k * (fd.gradient(i, q) * fd.normals[q]);
+                  for (unsigned int j = 0; j < m; ++j)
+                    {
+                      const double phi_j = fd.value(j, q);
+                      double       a     = beta * phi_i * phi_j;
+                      if (settings.method == DirichletMethod::nitsche)
+                        a -= dn_i * phi_j +
+                             k * (fd.gradient(j, q) * fd.normals[q]) * phi_i;
+                      Af(i, j) += a * JxW;
+                    }
+                  double r = beta * g * phi_i;
+                  if (settings.method == DirichletMethod::nitsche)
+                    r -= dn_i * g;
+                  bf(i) += r * JxW;
+                }
+            }
+        }
     }
 
 
 
     template <int dim>
     void
-    DiffusionProblem<dim>::compute_vci_corrections()
+    DiffusionProblem<dim>::assemble_system()
     {
-      const unsigned int                  n = space.n_dofs();
-      const dealii::QGauss<dim>           quadrature(n_q_cell);
-      const dealii::QGauss<dim - 1>       face_quadrature(n_q_cell);
-      std::vector<double>                 integral(n, 0.);
-      std::vector<dealii::Tensor<1, dim>> defect(n); // boundary - domain
-      Spaces::CellShapeData<dim>          cd;
-      for (const auto &cell : triangulation.active_cell_iterators())
+      IO::Progress progress("  assembly", triangulation.n_active_cells());
+      unsigned int done = 0;
+      // The copier runs on one thread at a time, in cell order, so the
+      // matrix is the same for any number of threads.
+      const auto copier = [&](const AssemblyCopy &copy) {
+        for (unsigned int p = 0; p < copy.n_parts; ++p)
+          constraints.distribute_local_to_global(copy.parts[p].A,
+                                                 copy.parts[p].b,
+                                                 copy.parts[p].dofs,
+                                                 system_matrix,
+                                                 system_rhs);
+        progress.update(++done);
+      };
+      const auto worker = [this](const cell_iterator  &cell,
+                                 AssemblyScratch<dim> &scratch,
+                                 AssemblyCopy         &copy) {
+        assemble_cell(cell, scratch, copy);
+      };
+      if (settings.threads == 1)
         {
-          space.reinit(cell, quadrature, cd);
-          for (unsigned int q = 0; q < cd.n_points(); ++q)
-            for (unsigned int i = 0; i < cd.n_dofs(); ++i)
-              {
-                integral[cd.dofs[i]] += cd.value(i, q) * cd.JxW[q];
-                defect[cd.dofs[i]] -= cd.gradient(i, q) * cd.JxW[q];
-              }
-          for (const unsigned int f : cell->face_indices())
-            if (cell->face(f)->at_boundary())
-              {
-                space.reinit_face(cell, f, face_quadrature, cd);
-                for (unsigned int q = 0; q < cd.n_points(); ++q)
-                  for (unsigned int i = 0; i < cd.n_dofs(); ++i)
-                    defect[cd.dofs[i]] +=
-                      cd.value(i, q) * cd.normals[q] * cd.JxW[q];
-              }
+          AssemblyScratch<dim> scratch;
+          AssemblyCopy         copy;
+          for (const auto &cell : triangulation.active_cell_iterators())
+            {
+              worker(cell, scratch, copy);
+              copier(copy);
+            }
         }
-      vci_correction.assign(n, dealii::Tensor<1, dim>());
-      for (unsigned int i = 0; i < n; ++i)
-        if (std::abs(integral[i]) > 0)
-          vci_correction[i] = defect[i] / integral[i];
+      else
+        dealii::WorkStream::run(triangulation.begin_active(),
+                                triangulation.end(),
+                                worker,
+                                copier,
+                                AssemblyScratch<dim>(),
+                                AssemblyCopy());
+      system_matrix.compress(dealii::VectorOperation::add);
+      system_rhs.compress(dealii::VectorOperation::add);
+      results.max_condition_number = space.max_condition_number();
+      results.min_covering         = space.min_covering_particles();
     }
 
 
@@ -486,6 +557,36 @@ namespace meshblend
 
     template <int dim>
     DiffusionResults
+    DiffusionProblem<dim>::assemble_only()
+    {
+      dealii::TimerOutput timer(MPI_COMM_WORLD,
+                                std::cout,
+                                dealii::TimerOutput::never,
+                                dealii::TimerOutput::wall_times);
+      {
+        dealii::TimerOutput::Scope t(timer, "setup");
+        setup_system();
+      }
+      if (settings.vci)
+        {
+          dealii::TimerOutput::Scope t(timer, "vci");
+          vci.initialize(triangulation,
+                         space,
+                         n_q_cell,
+                         std::clamp(space.degree(), 1u, 2u));
+        }
+      {
+        dealii::TimerOutput::Scope t(timer, "assembly");
+        assemble_system();
+      }
+      record_seconds(timer, space.phase_seconds(), results);
+      return results;
+    }
+
+
+
+    template <int dim>
+    DiffusionResults
     DiffusionProblem<dim>::run()
     {
       dealii::TimerOutput timer(MPI_COMM_WORLD,
@@ -499,7 +600,10 @@ namespace meshblend
       if (settings.vci)
         {
           dealii::TimerOutput::Scope t(timer, "vci");
-          compute_vci_corrections();
+          vci.initialize(triangulation,
+                         space,
+                         n_q_cell,
+                         std::clamp(space.degree(), 1u, 2u));
         }
       {
         dealii::TimerOutput::Scope t(timer, "assembly");

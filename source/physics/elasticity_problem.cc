@@ -1,5 +1,6 @@
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/timer.h>
+#include <deal.II/base/work_stream.h>
 
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 
@@ -67,9 +68,12 @@ namespace meshblend
         , data(data)
         , settings(settings)
     {
-      n_q_cell                  = settings.quadrature_points > 0
-                                    ? settings.quadrature_points
-                                    : space.default_quadrature_points();
+      n_q_cell =
+        settings.quadrature_points > 0 ? settings.quadrature_points
+        : settings.vci
+          ? quadrature_points_with_vci(space.default_quadrature_points(),
+                                       space.degree())
+          : space.default_quadrature_points();
       const auto check_material = [](const ElasticMaterial &m,
                                      const std::string     &where) {
         std::ostringstream s;
@@ -236,150 +240,216 @@ namespace meshblend
     {
       const dealii::QGauss<dim>     quadrature(n_q_cell);
       const dealii::QGauss<dim - 1> face_quadrature(n_q_cell);
-      Spaces::CellShapeData<dim>    cd, fd;
-      dealii::FullMatrix<double>    A;
-      dealii::Vector<double>        b, force(dim), load(dim), g(dim);
-      std::vector<dealii::types::global_dof_index> vector_dofs;
       IO::Progress progress("  assembly", triangulation.n_active_cells());
       const bool   weak = settings.method != DirichletMethod::constraints;
 
-      const auto lift = [&vector_dofs](const Spaces::CellShapeData<dim> &d) {
-        vector_dofs.resize(dim * d.n_dofs());
-        for (unsigned int i = 0; i < d.n_dofs(); ++i)
-          for (unsigned int c = 0; c < dim; ++c)
-            vector_dofs[dim * i + c] = dim * d.dofs[i] + c;
+      // What one WorkStream worker reuses from cell to cell.
+      struct Scratch
+      {
+        Spaces::CellShapeData<dim>                   cd, fd;
+        std::vector<dealii::Tensor<1, dim>>          test_gradients;
+        dealii::FullMatrix<double>                   A;
+        dealii::Vector<double>                       b, force, load, g;
+        std::vector<dealii::types::global_dof_index> vector_dofs;
+        Scratch()
+            : force(dim)
+            , load(dim)
+            , g(dim)
+        {}
+      };
+      // The local systems of one cell and its boundary faces; parts are
+      // reused, the first n are valid.
+      struct Copy
+      {
+        std::vector<dealii::FullMatrix<double>>                   A;
+        std::vector<dealii::Vector<double>>                       b;
+        std::vector<std::vector<dealii::types::global_dof_index>> dofs;
+        unsigned int                                              n = 0;
       };
 
-      for (const auto &cell : triangulation.active_cell_iterators())
-        {
-          progress.update(cell->active_cell_index() + 1);
-          const auto [lambda, mu] = lame(cell->material_id());
-          space.reinit(cell, quadrature, cd);
-          const unsigned int n = cd.n_dofs();
-          A.reinit(dim * n, dim * n);
-          b.reinit(dim * n);
-          for (unsigned int q = 0; q < cd.n_points(); ++q)
+      const auto worker = [&](const cell_iterator &cell,
+                              Scratch             &scratch,
+                              Copy                &copy) {
+        auto &cd             = scratch.cd;
+        auto &fd             = scratch.fd;
+        auto &test_gradients = scratch.test_gradients;
+        auto &A              = scratch.A;
+        auto &b              = scratch.b;
+        auto &force          = scratch.force;
+        auto &load           = scratch.load;
+        auto &g              = scratch.g;
+        auto &vector_dofs    = scratch.vector_dofs;
+        copy.n               = 0;
+        const auto lift = [&vector_dofs](const Spaces::CellShapeData<dim> &d) {
+          vector_dofs.resize(dim * d.n_dofs());
+          for (unsigned int i = 0; i < d.n_dofs(); ++i)
+            for (unsigned int c = 0; c < dim; ++c)
+              vector_dofs[dim * i + c] = dim * d.dofs[i] + c;
+        };
+        const auto emit = [&]() {
+          if (copy.n == copy.A.size())
             {
-              const double JxW = cd.JxW[q];
-              if (data.body_force)
-                data.body_force->vector_value(cd.points[q], force);
-              for (unsigned int i = 0; i < n; ++i)
-                {
-                  const auto &gi = cd.gradient(i, q);
-                  for (unsigned int j = 0; j < n; ++j)
-                    {
-                      const auto  &gj = cd.gradient(j, q);
-                      const double gg = mu * (gi * gj);
-                      for (unsigned int c = 0; c < dim; ++c)
-                        for (unsigned int d = 0; d < dim; ++d)
-                          A(dim * i + c, dim * j + d) +=
-                            (lambda * gi[c] * gj[d] + mu * gi[d] * gj[c] +
-                             (c == d ? gg : 0.)) *
-                            JxW;
-                    }
-                  if (data.body_force)
-                    for (unsigned int c = 0; c < dim; ++c)
-                      b(dim * i + c) += force[c] * cd.value(i, q) * JxW;
-                }
+              copy.A.emplace_back();
+              copy.b.emplace_back();
+              copy.dofs.emplace_back();
             }
-          lift(cd);
-          constraints.distribute_local_to_global(
-            A, b, vector_dofs, system_matrix, system_rhs);
+          copy.A[copy.n]    = A;
+          copy.b[copy.n]    = b;
+          copy.dofs[copy.n] = vector_dofs;
+          ++copy.n;
+        };
+        const auto [lambda, mu] = lame(cell->material_id());
+        space.reinit(cell, quadrature, cd);
+        const unsigned int n = cd.n_dofs();
+        A.reinit(dim * n, dim * n);
+        b.reinit(dim * n);
+        // The (possibly VCI-corrected) test gradients.
+        vci.corrected_gradients(cd, test_gradients);
+        for (unsigned int q = 0; q < cd.n_points(); ++q)
+          {
+            const double JxW = cd.JxW[q];
+            if (data.body_force)
+              data.body_force->vector_value(cd.points[q], force);
+            for (unsigned int i = 0; i < n; ++i)
+              {
+                const auto &gi = test_gradients[q * n + i];
+                for (unsigned int j = 0; j < n; ++j)
+                  {
+                    const auto  &gj = cd.gradient(j, q);
+                    const double gg = mu * (gi * gj);
+                    for (unsigned int c = 0; c < dim; ++c)
+                      for (unsigned int d = 0; d < dim; ++d)
+                        A(dim * i + c, dim * j + d) +=
+                          (lambda * gi[c] * gj[d] + mu * gi[d] * gj[c] +
+                           (c == d ? gg : 0.)) *
+                          JxW;
+                  }
+                if (data.body_force)
+                  for (unsigned int c = 0; c < dim; ++c)
+                    b(dim * i + c) += force[c] * cd.value(i, q) * JxW;
+              }
+          }
+        lift(cd);
+        emit();
 
-          if (!cell->at_boundary())
-            continue;
-          for (const unsigned int f : cell->face_indices())
-            {
-              if (!cell->face(f)->at_boundary())
-                continue;
-              const auto id       = cell->face(f)->boundary_id();
-              const bool traction = data.traction_ids.count(id) > 0 &&
-                                    (data.traction || data.traction_from_exact);
-              const auto dirichlet = data.dirichlet_parts.find(id);
-              const bool weak_bc =
-                weak && dirichlet != data.dirichlet_parts.end();
-              if (!traction && !weak_bc)
-                continue;
-              space.reinit_face(cell, f, face_quadrature, fd);
-              const unsigned int m = fd.n_dofs();
-              A.reinit(dim * m, dim * m);
-              b.reinit(dim * m);
-              const double h    = cell->diameter() / std::sqrt(double(dim));
-              const double beta = (settings.method == DirichletMethod::penalty
-                                     ? settings.penalty
-                                     : settings.nitsche) *
-                                  (lambda + 2 * mu) / h;
-              for (unsigned int q = 0; q < fd.n_points(); ++q)
-                {
-                  const auto  &x   = fd.points[q];
-                  const auto  &nq  = fd.normals[q];
-                  const double JxW = fd.JxW[q];
-                  if (traction)
-                    {
-                      if (data.traction_from_exact)
-                        {
-                          dealii::Tensor<2, dim> grad;
-                          for (unsigned int c = 0; c < dim; ++c)
-                            grad[c] = data.exact->gradient(x, c);
-                          const auto t = stress(grad, cell->material_id()) * nq;
-                          for (unsigned int c = 0; c < dim; ++c)
-                            load[c] = t[c];
-                        }
-                      else
-                        data.traction->vector_value(x, load);
-                      for (unsigned int i = 0; i < m; ++i)
+        if (!cell->at_boundary())
+          return;
+        for (const unsigned int f : cell->face_indices())
+          {
+            if (!cell->face(f)->at_boundary())
+              continue;
+            const auto id       = cell->face(f)->boundary_id();
+            const bool traction = data.traction_ids.count(id) > 0 &&
+                                  (data.traction || data.traction_from_exact);
+            const auto dirichlet = data.dirichlet_parts.find(id);
+            const bool weak_bc =
+              weak && dirichlet != data.dirichlet_parts.end();
+            if (!traction && !weak_bc)
+              continue;
+            space.reinit_face(cell, f, face_quadrature, fd);
+            const unsigned int m = fd.n_dofs();
+            A.reinit(dim * m, dim * m);
+            b.reinit(dim * m);
+            const double h = cell->diameter() / std::sqrt(double(dim));
+            const double beta =
+              (settings.method == DirichletMethod::penalty ? settings.penalty
+                                                           : settings.nitsche) *
+              (lambda + 2 * mu) / h;
+            for (unsigned int q = 0; q < fd.n_points(); ++q)
+              {
+                const auto  &x   = fd.points[q];
+                const auto  &nq  = fd.normals[q];
+                const double JxW = fd.JxW[q];
+                if (traction)
+                  {
+                    if (data.traction_from_exact)
+                      {
+                        dealii::Tensor<2, dim> grad;
                         for (unsigned int c = 0; c < dim; ++c)
-                          b(dim * i + c) += load[c] * fd.value(i, q) * JxW;
-                      continue;
-                    }
-                  const auto &mask = dirichlet->second;
-                  data.dirichlet->vector_value(x, g);
-                  const bool nitsche =
-                    settings.method == DirichletMethod::nitsche;
-                  for (unsigned int i = 0; i < m; ++i)
-                    {
-                      const double phi_i = fd.value(i, q);
-                      const auto  &gi    = fd.gradient(i, q);
-                      for (unsigned int a = 0; a < dim; ++a)
-                        {
-                          double r = mask[a] ? beta * g[a] * phi_i : 0.;
-                          if (nitsche)
-                            for (unsigned int c = 0; c < dim; ++c)
-                              if (mask[c])
-                                r -= g[c] *
-                                     shape_traction(gi, nq, a, c, lambda, mu);
-                          b(dim * i + a) += r * JxW;
-                          for (unsigned int j = 0; j < m; ++j)
-                            {
-                              const double phi_j = fd.value(j, q);
-                              const auto  &gj    = fd.gradient(j, q);
-                              for (unsigned int bb = 0; bb < dim; ++bb)
-                                {
-                                  double v = (a == bb && mask[a])
-                                               ? beta * phi_i * phi_j
-                                               : 0.;
-                                  if (nitsche)
-                                    {
-                                      if (mask[a])
-                                        v -=
-                                          phi_i * shape_traction(
-                                                    gj, nq, bb, a, lambda, mu);
-                                      if (mask[bb])
-                                        v -=
-                                          phi_j * shape_traction(
-                                                    gi, nq, a, bb, lambda, mu);
-                                    }
-                                  A(dim * i + a, dim * j + bb) += v * JxW;
-                                }
-                            }
-                        }
-                    }
-                }
-              lift(fd);
-              constraints.distribute_local_to_global(
-                A, b, vector_dofs, system_matrix, system_rhs);
+                          grad[c] = data.exact->gradient(x, c);
+                        const auto t = stress(grad, cell->material_id()) * nq;
+                        for (unsigned int c = 0; c < dim; ++c)
+                          load[c] = t[c];
+                      }
+                    else
+                      data.traction->vector_value(x, load);
+                    for (unsigned int i = 0; i < m; ++i)
+                      for (unsigned int c = 0; c < dim; ++c)
+                        b(dim * i + c) += load[c] * fd.value(i, q) * JxW;
+                    continue;
+                  }
+                const auto &mask = dirichlet->second;
+                data.dirichlet->vector_value(x, g);
+                const bool nitsche =
+                  settings.method == DirichletMethod::nitsche;
+                for (unsigned int i = 0; i < m; ++i)
+                  {
+                    const double phi_i = fd.value(i, q);
+                    const auto  &gi    = fd.gradient(i, q);
+                    for (unsigned int a = 0; a < dim; ++a)
+                      {
+                        double r = mask[a] ? beta * g[a] * phi_i : 0.;
+                        if (nitsche)
+                          for (unsigned int c = 0; c < dim; ++c)
+                            if (mask[c])
+                              r -=
+                                g[c] * shape_traction(gi, nq, a, c, lambda, mu);
+                        b(dim * i + a) += r * JxW;
+                        for (unsigned int j = 0; j < m; ++j)
+                          {
+                            const double phi_j = fd.value(j, q);
+                            const auto  &gj    = fd.gradient(j, q);
+                            for (unsigned int bb = 0; bb < dim; ++bb)
+                              {
+                                double v = (a == bb && mask[a])
+                                             ? beta * phi_i * phi_j
+                                             : 0.;
+                                if (nitsche)
+                                  {
+                                    if (mask[a])
+                                      v -= phi_i * shape_traction(
+                                                     gj, nq, bb, a, lambda, mu);
+                                    if (mask[bb])
+                                      v -= phi_j * shape_traction(
+                                                     gi, nq, a, bb, lambda, mu);
+                                  }
+                                A(dim * i + a, dim * j + bb) += v * JxW;
+                              }
+                          }
+                      }
+                  }
+              }
+            lift(fd);
+            emit();
+          }
+      };
+
+      unsigned int done = 0;
+      // The copier runs on one thread at a time, in cell order, so the
+      // matrix is the same for any number of threads.
+      const auto copier = [&](const Copy &copy) {
+        for (unsigned int p = 0; p < copy.n; ++p)
+          constraints.distribute_local_to_global(
+            copy.A[p], copy.b[p], copy.dofs[p], system_matrix, system_rhs);
+        progress.update(++done);
+      };
+      if (settings.threads == 1)
+        {
+          Scratch scratch;
+          Copy    copy;
+          for (const auto &cell : triangulation.active_cell_iterators())
+            {
+              worker(cell, scratch, copy);
+              copier(copy);
             }
         }
+      else
+        dealii::WorkStream::run(triangulation.begin_active(),
+                                triangulation.end(),
+                                worker,
+                                copier,
+                                Scratch(),
+                                Copy());
       system_matrix.compress(dealii::VectorOperation::add);
       system_rhs.compress(dealii::VectorOperation::add);
       results.max_condition_number = space.max_condition_number();
@@ -394,8 +464,14 @@ namespace meshblend
     {
       dealii::TrilinosWrappers::MPI::Vector x(system_rhs);
       x = 0;
+      // VCI makes the system non-symmetric: GMRES where CG would be chosen.
+      auto solver = settings.solver;
+      if (settings.vci && (solver.type == "cg-amg" ||
+                           (solver.type == "auto" &&
+                            system_matrix.m() > solver.max_direct_size)))
+        solver.type = "gmres-amg";
       results.solver =
-        LinearAlgebra::solve(system_matrix, x, system_rhs, settings.solver);
+        LinearAlgebra::solve(system_matrix, x, system_rhs, solver);
       for (dealii::types::global_dof_index i = 0; i < solution_vector.size();
            ++i)
         solution_vector[i] = x[i];
@@ -493,6 +569,11 @@ namespace meshblend
       }
       {
         dealii::TimerOutput::Scope t(timer, "assembly");
+        if (settings.vci)
+          vci.initialize(triangulation,
+                         space,
+                         n_q_cell,
+                         std::clamp(space.degree(), 1u, 2u));
         assemble_system();
       }
       {

@@ -32,9 +32,13 @@ namespace meshblend
         , mapping_q(s.mapping_degree)
         , geometry_fe(1)
         , kernel(s.kernel, s.shape)
-        , geometry(mapping_q,
-                   geometry_fe,
-                   dealii::update_quadrature_points | dealii::update_JxW_values)
+        , scratch([this]() {
+          return std::make_unique<MeshfreeScratch<dim>>(
+            mapping_q,
+            geometry_fe,
+            dealii::update_quadrature_points | dealii::update_JxW_values,
+            *evaluator);
+        })
     {
       if (settings.dilation <= 0)
         settings.dilation = default_dilation(settings.degree);
@@ -155,20 +159,22 @@ namespace meshblend
     void
     EFGSpace<dim>::evaluate(const cell_iterator                   &cell,
                             const std::vector<dealii::Point<dim>> &points,
+                            MeshfreeScratch<dim>                  &thread,
                             CellShapeData<dim>                    &data) const
     {
-      using Clock    = std::chrono::steady_clock;
-      const auto t0  = Clock::now();
+      auto &evaluator = thread.evaluator;
+      using Clock     = std::chrono::steady_clock;
+      const auto t0   = Clock::now();
       const auto ids = search->particles_meeting(particle_query_box<dim>(cell));
       const auto t1  = Clock::now();
-      evaluator->set_context("cell " + cell->id().to_string());
-      evaluator->reinit(points,
-                        ids,
-                        cell->center(),
-                        -1,
-                        Meshfree::values | Meshfree::gradients);
-      search_seconds += std::chrono::duration<double>(t1 - t0).count();
-      shape_function_seconds +=
+      evaluator.set_context("cell " + cell->id().to_string());
+      evaluator.reinit(points,
+                       ids,
+                       cell->center(),
+                       -1,
+                       Meshfree::values | Meshfree::gradients);
+      thread.search_seconds += std::chrono::duration<double>(t1 - t0).count();
+      thread.shape_function_seconds +=
         std::chrono::duration<double>(Clock::now() - t1).count();
       const unsigned int n = ids.size(), nq = points.size();
       data.dofs.assign(ids.begin(), ids.end());
@@ -177,8 +183,8 @@ namespace meshblend
       for (unsigned int q = 0; q < nq; ++q)
         for (unsigned int k = 0; k < n; ++k)
           {
-            data.values[q * n + k]    = evaluator->value(q, k);
-            data.gradients[q * n + k] = evaluator->gradient(q, k);
+            data.values[q * n + k]    = evaluator.value(q, k);
+            data.gradients[q * n + k] = evaluator.gradient(q, k);
           }
     }
 
@@ -190,8 +196,9 @@ namespace meshblend
                           const dealii::Quadrature<dim> &quadrature,
                           CellShapeData<dim>            &data) const
     {
-      copy_geometry(geometry.reinit(cell, quadrature), false, data);
-      evaluate(cell, data.points, data);
+      auto &thread = scratch.get();
+      copy_geometry(thread.fe_values.reinit(cell, quadrature), false, data);
+      evaluate(cell, data.points, thread, data);
     }
 
 
@@ -203,8 +210,11 @@ namespace meshblend
                                const dealii::Quadrature<dim - 1> &quadrature,
                                CellShapeData<dim>                &data) const
     {
-      copy_geometry(geometry.reinit(cell, face, quadrature), true, data);
-      evaluate(cell, data.points, data);
+      auto &thread = scratch.get();
+      copy_geometry(thread.fe_values.reinit(cell, face, quadrature),
+                    true,
+                    data);
+      evaluate(cell, data.points, thread, data);
     }
 
 

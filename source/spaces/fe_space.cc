@@ -16,11 +16,13 @@ namespace meshblend
         : fe(degree)
         , mapping_q(degree)
         , dof_handler(triangulation)
-        , fe_values(mapping_q,
-                    fe,
-                    dealii::update_values | dealii::update_gradients |
-                      dealii::update_quadrature_points |
-                      dealii::update_JxW_values)
+        , fe_values([this]() {
+          return std::make_unique<CachedFEValues<dim>>(
+            mapping_q,
+            fe,
+            dealii::update_values | dealii::update_gradients |
+              dealii::update_quadrature_points | dealii::update_JxW_values);
+        })
     {
       dof_handler.distribute_dofs(fe);
     }
@@ -88,7 +90,9 @@ namespace meshblend
                          CellShapeData<dim>            &data) const
     {
       const auto dof_cell = to_dof_cell(cell);
-      copy_shape_functions(fe_values.reinit(dof_cell, quadrature), false, data);
+      copy_shape_functions(fe_values.get().reinit(dof_cell, quadrature),
+                           false,
+                           data);
       dof_cell->get_dof_indices(data.dofs);
     }
 
@@ -102,7 +106,7 @@ namespace meshblend
                               CellShapeData<dim>                &data) const
     {
       const auto dof_cell = to_dof_cell(cell);
-      copy_shape_functions(fe_values.reinit(dof_cell, face, quadrature),
+      copy_shape_functions(fe_values.get().reinit(dof_cell, face, quadrature),
                            true,
                            data);
       dof_cell->get_dof_indices(data.dofs);

@@ -50,11 +50,14 @@ namespace meshblend
         , mapping_q(std::max(1u, s.degree))
         , dof_handler(triangulation)
         , kernel(s.kernel, s.shape)
-        , fe_values(mapping_q,
-                    fe,
-                    dealii::update_values | dealii::update_gradients |
-                      dealii::update_quadrature_points |
-                      dealii::update_JxW_values)
+        , scratch([this]() {
+          return std::make_unique<MeshfreeScratch<dim>>(
+            mapping_q,
+            fe,
+            dealii::update_values | dealii::update_gradients |
+              dealii::update_quadrature_points | dealii::update_JxW_values,
+            *evaluator);
+        })
     {
       AssertThrow(settings.degree == 1 || settings.degree == 2,
                   dealii::ExcMessage("The hybrid space is built for degree 1 "
@@ -238,8 +241,10 @@ namespace meshblend
     HybridSpace<dim>::fill(const cell_iterator             &cell,
                            const dealii::FEValuesBase<dim> &values,
                            const bool                       with_normals,
+                           MeshfreeScratch<dim>            &thread,
                            CellShapeData<dim>              &data) const
     {
+      auto &evaluator = thread.evaluator;
       copy_geometry(values, with_normals, data);
       const unsigned int                           nq = data.n_points();
       std::vector<dealii::types::global_dof_index> fe_dofs;
@@ -270,16 +275,17 @@ namespace meshblend
                     part.gradients[q * nk + a] = values.shape_grad(local[a], q);
                   }
             }
-          evaluator->set_context("cell " + cell->id().to_string() + ", " +
-                                 to_string(zone(cell)) + " zone");
-          evaluator->reinit(data.points,
-                            ids,
-                            cell->center(),
-                            -1,
-                            Meshfree::values | Meshfree::gradients,
-                            nk > 0 ? &part : nullptr);
-          search_seconds += std::chrono::duration<double>(t1 - t0).count();
-          shape_function_seconds +=
+          evaluator.set_context("cell " + cell->id().to_string() + ", " +
+                                to_string(zone(cell)) + " zone");
+          evaluator.reinit(data.points,
+                           ids,
+                           cell->center(),
+                           -1,
+                           Meshfree::values | Meshfree::gradients,
+                           nk > 0 ? &part : nullptr);
+          thread.search_seconds +=
+            std::chrono::duration<double>(t1 - t0).count();
+          thread.shape_function_seconds +=
             std::chrono::duration<double>(Clock::now() - t1).count();
         }
 
@@ -298,8 +304,8 @@ namespace meshblend
             }
           for (unsigned int k = 0; k < ids.size(); ++k)
             {
-              data.values[q * n + nk + k]    = evaluator->value(q, k);
-              data.gradients[q * n + nk + k] = evaluator->gradient(q, k);
+              data.values[q * n + nk + k]    = evaluator.value(q, k);
+              data.gradients[q * n + nk + k] = evaluator.gradient(q, k);
             }
         }
     }
@@ -313,7 +319,12 @@ namespace meshblend
                              CellShapeData<dim>            &data) const
     {
       const auto dof_cell = to_dof_cell(cell);
-      fill(cell, fe_values.reinit(dof_cell, quadrature), false, data);
+      auto      &thread   = scratch.get();
+      fill(cell,
+           thread.fe_values.reinit(dof_cell, quadrature),
+           false,
+           thread,
+           data);
     }
 
 
@@ -326,7 +337,12 @@ namespace meshblend
                                   CellShapeData<dim>                &data) const
     {
       const auto dof_cell = to_dof_cell(cell);
-      fill(cell, fe_values.reinit(dof_cell, face, quadrature), true, data);
+      auto      &thread   = scratch.get();
+      fill(cell,
+           thread.fe_values.reinit(dof_cell, face, quadrature),
+           true,
+           thread,
+           data);
     }
 
 

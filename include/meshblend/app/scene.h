@@ -114,9 +114,10 @@ namespace meshblend
       std::string  particle_file;
 
       // Solver
-      std::string  solver         = "auto";
-      double       tolerance      = 1e-12;
-      unsigned int max_iterations = 5000;
+      std::string  solver           = "auto";
+      double       tolerance        = 1e-12;
+      unsigned int max_iterations   = 5000;
+      unsigned int assembly_threads = 0;
 
       // Output
       std::string                      output_directory = "output";

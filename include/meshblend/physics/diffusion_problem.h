@@ -14,6 +14,7 @@
 
 #include <meshblend/linear_algebra/linear_solver.h>
 #include <meshblend/physics/solve_results.h>
+#include <meshblend/physics/variationally_consistent_integration.h>
 #include <meshblend/spaces/approximation_space.h>
 
 #include <map>
@@ -78,17 +79,22 @@ namespace meshblend
       /// than for FE. 100 is safe for dilations up to 3.5.
       double nitsche = 100;
       /**
-       * Variationally consistent integration (Chen, Hillman & Ruter 2013):
-       * test gradients grad psi_I + xi_I psi_I with a constant xi_I per DoF
-       * chosen so that the discrete divergence identity
-       * int grad~psi_I = int_boundary psi_I n holds under the Gauss rule,
-       * which makes the linear patch test exact on any background cells.
+       * Variationally consistent integration (Chen, Hillman & Ruter 2013) to
+       * the degree of the space (linear for degree 1, quadratic for degree 2
+       * and above): corrected test gradients that make the patch test of
+       * that degree exact on any background cells and keep the optimal rate
+       * on fine levels (see VariationallyConsistentIntegration).
        * Petrov-Galerkin (the matrix is not symmetric): solved directly or
-       * with GMRES. Only with Dirichlet data imposed as constraints.
+       * with GMRES. With constraints, penalty or Nitsche; not with
+       * multipliers.
        */
       bool vci = false;
       /// Gauss points per direction on cells; 0: the space's default.
-      unsigned int                  quadrature_points = 0;
+      unsigned int quadrature_points = 0;
+      /// Assembly threads: 1 runs the cell loop serially; any other value
+      /// runs it through WorkStream on deal.II's thread pool (all cores,
+      /// or DEAL_II_NUM_THREADS).
+      unsigned int                  threads = 0;
       LinearAlgebra::SolverSettings solver;
     };
 
@@ -99,10 +105,20 @@ namespace meshblend
      * The diffusion problem on any approximation space, in the shape of
      * deal.II's step-6: setup_system, assemble_system, solve, compute_errors.
      */
+    namespace internal
+    {
+      template <int dim>
+      struct AssemblyScratch;
+      struct AssemblyCopy;
+    } // namespace internal
+
     template <int dim>
     class DiffusionProblem
     {
     public:
+      using cell_iterator =
+        typename dealii::Triangulation<dim>::active_cell_iterator;
+
       DiffusionProblem(const dealii::Triangulation<dim>      &triangulation,
                        const Spaces::ApproximationSpace<dim> &space,
                        const DiffusionData<dim>              &data,
@@ -111,6 +127,14 @@ namespace meshblend
       /// Sets up, assembles, solves and (with an exact solution) measures.
       DiffusionResults
       run();
+
+      /**
+       * Sets up and assembles (with VCI where asked) but does not solve:
+       * for benchmarks of the assembly. The seconds of the phases are in
+       * the results.
+       */
+      DiffusionResults
+      assemble_only();
 
       /// The coefficient vector (FE DoF values or particle parameters).
       const dealii::Vector<double> &
@@ -124,13 +148,16 @@ namespace meshblend
       setup_system();
       void
       assemble_system();
+      /// The local systems of @p cell and its boundary faces (one
+      /// WorkStream worker call).
+      void
+      assemble_cell(const cell_iterator            &cell,
+                    internal::AssemblyScratch<dim> &scratch,
+                    internal::AssemblyCopy         &copy) const;
       void
       solve();
       void
       compute_errors();
-      /// The VCI corrections xi_I of every DoF of the space.
-      void
-      compute_vci_corrections();
 
       double
       kappa(const dealii::Point<dim> &x, dealii::types::material_id m) const;
@@ -145,12 +172,14 @@ namespace meshblend
       DiffusionSettings                      settings;
       unsigned int                           n_q_cell;
 
-      dealii::AffineConstraints<double>      constraints;
-      dealii::TrilinosWrappers::SparseMatrix system_matrix;
-      dealii::TrilinosWrappers::MPI::Vector  system_rhs;
-      dealii::Vector<double>                 solution_vector;
-      std::vector<dealii::Tensor<1, dim>>    vci_correction;
-      DiffusionResults                       results;
+      dealii::AffineConstraints<double>       constraints;
+      dealii::TrilinosWrappers::SparseMatrix  system_matrix;
+      dealii::TrilinosWrappers::MPI::Vector   system_rhs;
+      dealii::Vector<double>                  solution_vector;
+      VariationallyConsistentIntegration<dim> vci;
+      /// The first multiplier index of every cell's Dirichlet faces.
+      std::vector<dealii::types::global_dof_index> first_multiplier;
+      DiffusionResults                             results;
     };
   } // namespace Physics
 } // namespace meshblend

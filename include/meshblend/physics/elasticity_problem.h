@@ -16,6 +16,7 @@
 #include <meshblend/linear_algebra/linear_solver.h>
 #include <meshblend/physics/diffusion_problem.h>
 #include <meshblend/physics/solve_results.h>
+#include <meshblend/physics/variationally_consistent_integration.h>
 #include <meshblend/spaces/approximation_space.h>
 
 #include <map>
@@ -68,7 +69,14 @@ namespace meshblend
       DirichletMethod method  = DirichletMethod::constraints;
       double          penalty = 1e4; ///< beta of beta E / h
       double          nitsche = 100; ///< beta of the symmetric Nitsche term
-      unsigned int    quadrature_points = 0;
+      /// Variationally consistent integration to the space's degree for
+      /// the test gradients (see DiffusionSettings::vci); the integration
+      /// constraint is the same per gradient component, so the scalar
+      /// corrections serve every displacement component.
+      bool         vci               = false;
+      unsigned int quadrature_points = 0;
+      /// Assembly threads (see DiffusionSettings::threads).
+      unsigned int                  threads = 0;
       LinearAlgebra::SolverSettings solver;
     };
 
@@ -82,6 +90,9 @@ namespace meshblend
     class ElasticityProblem
     {
     public:
+      using cell_iterator =
+        typename dealii::Triangulation<dim>::active_cell_iterator;
+
       ElasticityProblem(const dealii::Triangulation<dim>      &triangulation,
                         const Spaces::ApproximationSpace<dim> &space,
                         const ElasticityData<dim>             &data,
@@ -122,11 +133,12 @@ namespace meshblend
       ElasticitySettings                     settings;
       unsigned int                           n_q_cell;
 
-      dealii::AffineConstraints<double>      constraints;
-      dealii::TrilinosWrappers::SparseMatrix system_matrix;
-      dealii::TrilinosWrappers::MPI::Vector  system_rhs;
-      dealii::Vector<double>                 solution_vector;
-      SolveResults                           results;
+      dealii::AffineConstraints<double>       constraints;
+      dealii::TrilinosWrappers::SparseMatrix  system_matrix;
+      dealii::TrilinosWrappers::MPI::Vector   system_rhs;
+      dealii::Vector<double>                  solution_vector;
+      VariationallyConsistentIntegration<dim> vci;
+      SolveResults                            results;
     };
   } // namespace Physics
 } // namespace meshblend

@@ -9,6 +9,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q.h>
 
+#include <meshblend/parallel/per_thread.h>
 #include <meshblend/spaces/approximation_space.h>
 #include <meshblend/spaces/cached_fe_values.h>
 
@@ -89,10 +90,11 @@ namespace meshblend
       typename dealii::DoFHandler<dim>::active_cell_iterator
       to_dof_cell(const cell_iterator &cell) const;
 
-      dealii::FE_Q<dim>           fe;
-      dealii::MappingQ<dim>       mapping_q;
-      dealii::DoFHandler<dim>     dof_handler;
-      mutable CachedFEValues<dim> fe_values;
+      dealii::FE_Q<dim>       fe;
+      dealii::MappingQ<dim>   mapping_q;
+      dealii::DoFHandler<dim> dof_handler;
+      /// One FEValues per thread: reinit() may run in WorkStream workers.
+      Parallel::PerThread<CachedFEValues<dim>> fe_values;
       /// Copies the shape values and gradients from @p values into @p data.
       void
       copy_shape_functions(const dealii::FEValuesBase<dim> &values,

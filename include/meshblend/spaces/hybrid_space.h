@@ -13,6 +13,7 @@
 #include <meshblend/spaces/approximation_space.h>
 #include <meshblend/spaces/cached_fe_values.h>
 #include <meshblend/spaces/efg_space.h>
+#include <meshblend/spaces/meshfree_scratch.h>
 
 #include <limits>
 #include <memory>
@@ -120,19 +121,17 @@ namespace meshblend
       double
       max_condition_number() const override
       {
-        return evaluator->max_condition_number();
+        return Spaces::max_condition_number(scratch);
       }
       unsigned int
       min_covering_particles() const override
       {
-        const auto n = evaluator->min_covering_count();
-        return n == std::numeric_limits<unsigned int>::max() ? 0 : n;
+        return Spaces::min_covering_particles(scratch);
       }
       std::map<std::string, double>
       phase_seconds() const override
       {
-        return {{"search", search_seconds},
-                {"shape functions", shape_function_seconds}};
+        return Spaces::phase_seconds(scratch);
       }
 
       Zone
@@ -171,6 +170,7 @@ namespace meshblend
       fill(const cell_iterator             &cell,
            const dealii::FEValuesBase<dim> &fe_values,
            bool                             with_normals,
+           MeshfreeScratch<dim>            &thread,
            CellShapeData<dim>              &data) const;
       /// The compact FE indices of @p cell's kept local DoFs (the FE
       /// nodes), their local numbers, and their indices in the full FE_Q
@@ -197,10 +197,9 @@ namespace meshblend
       Meshfree::ParticleCloud<dim>                    cloud;
       Meshfree::Kernel<dim>                           kernel;
       std::unique_ptr<Meshfree::NeighbourSearch<dim>> search;
-      mutable std::unique_ptr<Meshfree::ShapeFunctionEvaluator<dim>> evaluator;
-      mutable CachedFEValues<dim>                                    fe_values;
-      mutable double search_seconds         = 0;
-      mutable double shape_function_seconds = 0;
+      /// Copied into every thread's scratch.
+      std::unique_ptr<Meshfree::ShapeFunctionEvaluator<dim>> evaluator;
+      Parallel::PerThread<MeshfreeScratch<dim>>              scratch;
     };
   } // namespace Spaces
 } // namespace meshblend

@@ -1,0 +1,204 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/quadrature_lib.h>
+
+#include <deal.II/lac/full_matrix.h>
+
+#include <meshblend/io/progress.h>
+#include <meshblend/physics/variationally_consistent_integration.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace meshblend
+{
+  namespace Physics
+  {
+    template <int dim>
+    bool
+    is_present(const Spaces::CellShapeData<dim> &data, const unsigned int i)
+    {
+      for (unsigned int q = 0; q < data.n_points(); ++q)
+        if (data.value(i, q) != 0. || data.gradient(i, q).norm_square() != 0.)
+          return true;
+      return false;
+    }
+
+
+
+    template <int dim>
+    void
+    VariationallyConsistentIntegration<dim>::monomials(
+      const unsigned int dof, const dealii::Point<dim> &x, double *q) const
+    {
+      q[0] = 1.;
+      if (order >= 2)
+        for (unsigned int d = 0; d < dim; ++d)
+          q[1 + d] = (x[d] - centre[dof][d]) / scale[dof];
+    }
+
+
+
+    template <int dim>
+    void
+    VariationallyConsistentIntegration<dim>::initialize(
+      const dealii::Triangulation<dim>      &triangulation,
+      const Spaces::ApproximationSpace<dim> &space,
+      const unsigned int                     n_points,
+      const unsigned int                     exactness)
+    {
+      AssertThrow(exactness == 1 || exactness == 2,
+                  dealii::ExcMessage(
+                    "Variationally consistent integration is built for "
+                    "exactness degree 1 or 2; got " +
+                    std::to_string(exactness) + "."));
+      order                                = exactness;
+      const unsigned int            n_dofs = space.n_dofs();
+      const unsigned int            n      = n_monomials();
+      const dealii::QGauss<dim>     quadrature(n_points);
+      const dealii::QGauss<dim - 1> face_quadrature(n_points);
+
+      centre.assign(n_dofs, dealii::Point<dim>());
+      scale.assign(n_dofs, 0.);
+      // Per DoF: the moment matrix of the q_a over its cells, and the
+      // defect (boundary term minus domain terms) of every identity.
+      std::vector<double>                 moments(n_dofs * n * n, 0.);
+      std::vector<dealii::Tensor<1, dim>> defect(n_dofs * n);
+
+      const auto touch =
+        [&](const dealii::types::global_dof_index dof,
+            const typename dealii::Triangulation<dim>::active_cell_iterator
+              &cell) {
+          if (scale[dof] == 0.)
+            {
+              centre[dof] = cell->center();
+              scale[dof]  = cell->diameter();
+            }
+        };
+
+      Spaces::CellShapeData<dim> cd;
+      double                     q[dim + 1];
+      IO::Progress progress("  VCI", triangulation.n_active_cells());
+      for (const auto &cell : triangulation.active_cell_iterators())
+        {
+          progress.update(cell->active_cell_index() + 1);
+          space.reinit(cell, quadrature, cd);
+          for (unsigned int i = 0; i < cd.n_dofs(); ++i)
+            {
+              if (!is_present(cd, i))
+                continue;
+              const auto dof = cd.dofs[i];
+              touch(dof, cell);
+              double                 *m = &moments[dof * n * n];
+              dealii::Tensor<1, dim> *r = &defect[dof * n];
+              for (unsigned int p = 0; p < cd.n_points(); ++p)
+                {
+                  monomials(dof, cd.points[p], q);
+                  const double w   = cd.JxW[p];
+                  const double psi = cd.value(i, p);
+                  const auto  &g   = cd.gradient(i, p);
+                  for (unsigned int a = 0; a < n; ++a)
+                    {
+                      for (unsigned int b = 0; b < n; ++b)
+                        m[a * n + b] += q[a] * q[b] * w;
+                      // - int d_i psi q_a - int psi d_i q_a
+                      r[a] -= g * (q[a] * w);
+                      if (a > 0)
+                        r[a][a - 1] -= psi * w / scale[dof];
+                    }
+                }
+            }
+          if (!cell->at_boundary())
+            continue;
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary())
+              {
+                space.reinit_face(cell, f, face_quadrature, cd);
+                for (unsigned int i = 0; i < cd.n_dofs(); ++i)
+                  {
+                    const auto dof = cd.dofs[i];
+                    touch(dof, cell);
+                    dealii::Tensor<1, dim> *r = &defect[dof * n];
+                    for (unsigned int p = 0; p < cd.n_points(); ++p)
+                      {
+                        monomials(dof, cd.points[p], q);
+                        const double psi_w = cd.value(i, p) * cd.JxW[p];
+                        for (unsigned int a = 0; a < n; ++a)
+                          r[a] += cd.normals[p] * (psi_w * q[a]);
+                      }
+                  }
+              }
+        }
+
+      xi.assign(n_dofs * n, dealii::Tensor<1, dim>());
+      dealii::FullMatrix<double> M(n, n);
+      for (unsigned int dof = 0; dof < n_dofs; ++dof)
+        {
+          const double *m = &moments[dof * n * n];
+          if (m[0] <= 0.)
+            continue; // never present: nothing to correct
+          for (unsigned int a = 0; a < n; ++a)
+            for (unsigned int b = 0; b < n; ++b)
+              M(a, b) = m[a * n + b];
+          // The q_a are linear and the DoF's cells hold at least one full
+          // Gauss rule, so M is symmetric positive definite.
+          M.gauss_jordan();
+          for (unsigned int a = 0; a < n; ++a)
+            for (unsigned int b = 0; b < n; ++b)
+              xi[dof * n + a] += M(a, b) * defect[dof * n + b];
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    VariationallyConsistentIntegration<dim>::corrected_gradients(
+      const Spaces::CellShapeData<dim>    &data,
+      std::vector<dealii::Tensor<1, dim>> &gradients) const
+    {
+      gradients = data.gradients;
+      if (!active())
+        return;
+      const unsigned int n  = n_monomials();
+      const unsigned int nd = data.n_dofs();
+      double             q[dim + 1];
+      for (unsigned int i = 0; i < nd; ++i)
+        {
+          const auto dof = data.dofs[i];
+          Assert(dof < scale.size(), dealii::ExcInternalError());
+          if (scale[dof] == 0. || !is_present(data, i))
+            continue;
+          for (unsigned int p = 0; p < data.n_points(); ++p)
+            {
+              monomials(dof, data.points[p], q);
+              for (unsigned int a = 0; a < n; ++a)
+                gradients[p * nd + i] += q[a] * xi[dof * n + a];
+            }
+        }
+    }
+
+
+
+    template <int dim>
+    double
+    VariationallyConsistentIntegration<dim>::max_correction() const
+    {
+      double m = 0;
+      for (const auto &x : xi)
+        m = std::max(m, x.norm());
+      return m;
+    }
+
+
+
+    template class VariationallyConsistentIntegration<1>;
+    template class VariationallyConsistentIntegration<2>;
+    template class VariationallyConsistentIntegration<3>;
+    template bool
+    is_present(const Spaces::CellShapeData<1> &, unsigned int);
+    template bool
+    is_present(const Spaces::CellShapeData<2> &, unsigned int);
+    template bool
+    is_present(const Spaces::CellShapeData<3> &, unsigned int);
+  } // namespace Physics
+} // namespace meshblend
