@@ -164,6 +164,51 @@ add_test(NAME verification.scene.patch_test_quadrature
 set_tests_properties(verification.scene.patch_test_quadrature
   PROPERTIES LABELS verification TIMEOUT 300)
 
+# MPI: scenes of the verification suite on two ranks give the errors of the
+# serial run (gmsh meshes, a curved boundary, 3D, quadratic VCI, CG + AMG).
+set(_mpi_compare ${PROJECT_SOURCE_DIR}/tests/mpi_compare.sh ${_meshblend})
+foreach(_case
+    "hybrid_q1_square%%hybrid_q1_square.prm%%1e-10"
+    "efg_nitsche_1_plate%%efg_nitsche_1_plate.prm%%1e-10"
+    "cube_fem_and_hybrid%%cube_hybrid.prm%%1e-10"
+    "fem_two_materials%%two_materials.prm%%1e-10"
+    "patch_test_quadratic_vci%%patch_test_quadratic_vci_lshape.prm%%1e-10"
+    "hybrid_q1_square_cg_amg%%hybrid_q1_square.prm%%1e-6%%--set^^Solver/Type=cg-amg")
+  string(REPLACE "%%" ";" _parts "${_case}")
+  list(GET _parts 0 _name)
+  list(GET _parts 1 _file)
+  list(GET _parts 2 _tolerance)
+  set(_extra)
+  list(LENGTH _parts _n)
+  if(_n GREATER 3)
+    list(GET _parts 3 _extra)
+    string(REPLACE "^^" ";" _extra "${_extra}")
+  endif()
+  add_test(NAME mpi.${_name}
+    COMMAND ${_mpi_compare} ${_scene_dir}/${_file} ${_scene_out}/mpi_${_name}
+      2 ${_tolerance} ${_extra})
+  set_tests_properties(mpi.${_name} PROPERTIES LABELS mpi TIMEOUT 300
+    PROCESSORS 2)
+endforeach()
+# What is not distributed yet says so and stops, on every rank.
+add_test(NAME mpi.elasticity_is_refused
+  COMMAND ${_expect_failure} "runs on one process; on 2 MPI ranks only diffusion is distributed"
+    mpirun --allow-run-as-root --oversubscribe -np 2 ${_meshblend}
+    ${_scene_dir}/elasticity_patch_fem.prm --quiet
+    --output ${_scene_out}/mpi_elasticity_is_refused)
+set_tests_properties(mpi.elasticity_is_refused PROPERTIES LABELS mpi
+  TIMEOUT 120 PROCESSORS 2)
+# The strong-scaling benchmark, small: two levels on one and two ranks.
+add_test(NAME benchmark-smoke.strong_scaling
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh
+    ${CMAKE_CURRENT_BINARY_DIR}/benchmarks "strong_scaling.csv"
+    ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/strong_scaling.sh ${_meshblend}
+    ${_scene_dir}/benchmarks/strong_scaling.prm
+    ${CMAKE_CURRENT_BINARY_DIR}/benchmarks/strong_scaling.csv "1 2"
+    --set Mesh/Refinements=2)
+set_tests_properties(benchmark-smoke.strong_scaling PROPERTIES
+  LABELS benchmark-smoke TIMEOUT 300 PROCESSORS 2)
+
 # The locking study: every method at four Poisson ratios; it must run
 # (no solver failure, no non-finite error) and write locking.csv.
 add_test(NAME verification.scene.locking_square

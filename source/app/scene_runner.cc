@@ -1613,9 +1613,21 @@ namespace meshblend
               std::ostream     &out,
               SceneReport      *report)
     {
-      const std::string directory = options.output_directory.empty()
-                                      ? scene.output_directory
-                                      : options.output_directory;
+      const std::string  directory = options.output_directory.empty()
+                                       ? scene.output_directory
+                                       : options.output_directory;
+      const unsigned int ranks =
+        dealii::Utilities::MPI::job_supports_mpi()
+          ? dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD)
+          : 1;
+      AssertThrow(ranks == 1 || scene.equation == "diffusion",
+                  dealii::ExcMessage(
+                    "Problem/Equation = " + scene.equation +
+                    " runs on one "
+                    "process; on " +
+                    std::to_string(ranks) +
+                    " MPI ranks only diffusion is distributed so far. Run "
+                    "it without mpirun."));
       switch (scene.dimension)
         {
           case 1:

@@ -1,4 +1,5 @@
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
 
 #include <meshblend/io/atomic_file.h>
 
@@ -26,9 +27,21 @@ namespace meshblend
 
 
 
+    bool
+    is_output_rank()
+    {
+      return !dealii::Utilities::MPI::job_supports_mpi() ||
+             dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    }
+
+
+
     void
     write_file_atomically(const std::string &path, const std::string &content)
     {
+      // Every rank holds the same results; rank 0 writes them.
+      if (!is_output_rank())
+        return;
       const std::filesystem::path target(path);
       if (target.has_parent_path())
         ensure_directory(target.parent_path().string());

@@ -1,12 +1,12 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/timer.h>
-#include <deal.II/base/work_stream.h>
 
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
 
 #include <meshblend/io/progress.h>
+#include <meshblend/parallel/cell_loop.h>
 #include <meshblend/physics/diffusion_problem.h>
 
 #include <algorithm>
@@ -67,6 +67,7 @@ namespace meshblend
         , space(space)
         , data(data)
         , settings(settings)
+        , partition(triangulation.n_active_cells(), settings.mpi_communicator)
     {
       n_q_cell =
         settings.quadrature_points > 0 ? settings.quadrature_points
@@ -191,12 +192,39 @@ namespace meshblend
                                          constraints);
       constraints.close();
 
+      // On several ranks a DoF belongs to the rank of the first cell (in
+      // cell order) it lives on; every rank computes the same map.
+      const bool                parallel = partition.size() > 1;
+      constexpr unsigned int    unowned  = static_cast<unsigned int>(-1);
+      std::vector<unsigned int> dof_owner(parallel ? n : 0, unowned);
+      const auto                claim = [&](const auto        &dofs_of_cell,
+                             const unsigned int cell_index) {
+        if (parallel)
+          for (const auto dof : dofs_of_cell)
+            if (dof_owner[dof] == unowned)
+              dof_owner[dof] = partition.owner(cell_index);
+      };
+
       dealii::DynamicSparsityPattern               dsp(n, n);
       std::vector<dealii::types::global_dof_index> dofs;
+      if (parallel)
+        {
+          // Balance the blocks by the cost of a cell: its local matrix
+          // (n^2) and its shape functions (n), for n functions on it.
+          std::vector<double> cost(triangulation.n_active_cells());
+          for (const auto &cell : triangulation.active_cell_iterators())
+            {
+              space.get_dof_indices(cell, dofs);
+              const double m                  = dofs.size();
+              cost[cell->active_cell_index()] = m * m + 8 * m;
+            }
+          partition.balance(cost);
+        }
       for (const auto &cell : triangulation.active_cell_iterators())
         {
           space.get_dof_indices(cell, dofs);
           constraints.add_entries_local_to_global(dofs, dsp, false);
+          claim(dofs, cell->active_cell_index());
         }
       if (n_multipliers > 0)
         {
@@ -209,11 +237,24 @@ namespace meshblend
                   space.get_dof_indices(cell, dofs);
                   dofs.push_back(multiplier++);
                   constraints.add_entries_local_to_global(dofs, dsp, false);
+                  claim(dofs, cell->active_cell_index());
                 }
         }
-      system_matrix.reinit(dsp);
-      const dealii::IndexSet all = dealii::complete_index_set(n);
-      system_rhs.reinit(all, MPI_COMM_WORLD);
+      owned_dofs = dealii::complete_index_set(n);
+      if (parallel)
+        {
+          owned_dofs.clear();
+          owned_dofs.set_size(n);
+          for (dealii::types::global_dof_index i = 0; i < n; ++i)
+            if (dof_owner[i] == partition.this_rank() ||
+                (dof_owner[i] == unowned && partition.this_rank() == 0))
+              owned_dofs.add_index(i);
+          owned_dofs.compress();
+          system_matrix.reinit(owned_dofs, owned_dofs, dsp, partition.comm());
+        }
+      else
+        system_matrix.reinit(dsp);
+      system_rhs.reinit(owned_dofs, partition.comm());
       solution_vector.reinit(n);
       results.n_dofs        = n;
       results.n_multipliers = n_multipliers;
@@ -415,10 +456,8 @@ namespace meshblend
     DiffusionProblem<dim>::assemble_system()
     {
       IO::Progress progress("  assembly", triangulation.n_active_cells());
-      unsigned int done = 0;
-      // The copier runs on one thread at a time, in cell order, so the
-      // matrix is the same for any number of threads.
-      const auto copier = [&](const AssemblyCopy &copy) {
+      unsigned int done   = 0;
+      const auto   copier = [&](const AssemblyCopy &copy) {
         for (unsigned int p = 0; p < copy.n_parts; ++p)
           constraints.distribute_local_to_global(copy.parts[p].A,
                                                  copy.parts[p].b,
@@ -430,29 +469,28 @@ namespace meshblend
       const auto worker = [this](const cell_iterator  &cell,
                                  AssemblyScratch<dim> &scratch,
                                  AssemblyCopy         &copy) {
-        assemble_cell(cell, scratch, copy);
+        copy.n_parts = 0;
+        if (partition.is_mine(cell->active_cell_index()))
+          assemble_cell(cell, scratch, copy);
       };
-      if (settings.threads == 1)
-        {
-          AssemblyScratch<dim> scratch;
-          AssemblyCopy         copy;
-          for (const auto &cell : triangulation.active_cell_iterators())
-            {
-              worker(cell, scratch, copy);
-              copier(copy);
-            }
-        }
-      else
-        dealii::WorkStream::run(triangulation.begin_active(),
-                                triangulation.end(),
-                                worker,
-                                copier,
-                                AssemblyScratch<dim>(),
-                                AssemblyCopy());
+      Parallel::run_cell_loop(triangulation,
+                              settings.threads,
+                              worker,
+                              copier,
+                              AssemblyScratch<dim>(),
+                              AssemblyCopy());
       system_matrix.compress(dealii::VectorOperation::add);
       system_rhs.compress(dealii::VectorOperation::add);
-      results.max_condition_number = space.max_condition_number();
-      results.min_covering         = space.min_covering_particles();
+      results.max_condition_number =
+        dealii::Utilities::MPI::max(space.max_condition_number(),
+                                    partition.comm());
+      // 0 means "no meshfree point on this rank".
+      const unsigned int covering = space.min_covering_particles();
+      results.min_covering        = dealii::Utilities::MPI::min(
+        covering > 0 ? covering : std::numeric_limits<unsigned int>::max(),
+        partition.comm());
+      if (results.min_covering == std::numeric_limits<unsigned int>::max())
+        results.min_covering = 0;
     }
 
 
@@ -474,9 +512,20 @@ namespace meshblend
         solver.type = "gmres-amg";
       results.solver =
         LinearAlgebra::solve(system_matrix, x, system_rhs, solver);
-      for (dealii::types::global_dof_index i = 0; i < solution_vector.size();
-           ++i)
-        solution_vector[i] = x[i];
+      if (partition.size() == 1)
+        for (dealii::types::global_dof_index i = 0; i < solution_vector.size();
+             ++i)
+          solution_vector[i] = x[i];
+      else
+        {
+          // Every rank gets the whole coefficient vector: each contributes
+          // the entries it owns.
+          std::vector<double> full(solution_vector.size(), 0.);
+          for (const auto i : owned_dofs)
+            full[i] = x[i];
+          dealii::Utilities::MPI::sum(full, partition.comm(), full);
+          std::copy(full.begin(), full.end(), solution_vector.begin());
+        }
       constraints.distribute(solution_vector);
     }
 
@@ -496,6 +545,8 @@ namespace meshblend
       double uh_min = u_min, uh_max = u_max;
       for (const auto &cell : triangulation.active_cell_iterators())
         {
+          if (!partition.is_mine(cell->active_cell_index()))
+            continue;
           if (data.exact)
             {
               space.reinit(cell, quadrature, cd);
@@ -545,12 +596,47 @@ namespace meshblend
                   }
               }
         }
+      if (partition.size() > 1)
+        {
+          const MPI_Comm comm = partition.comm();
+          l2                  = dealii::Utilities::MPI::sum(l2, comm);
+          h1                  = dealii::Utilities::MPI::sum(h1, comm);
+          energy              = dealii::Utilities::MPI::sum(energy, comm);
+          boundary            = dealii::Utilities::MPI::max(boundary, comm);
+          u_max               = dealii::Utilities::MPI::max(u_max, comm);
+          uh_max              = dealii::Utilities::MPI::max(uh_max, comm);
+          u_min               = dealii::Utilities::MPI::min(u_min, comm);
+          uh_min              = dealii::Utilities::MPI::min(uh_min, comm);
+        }
       results.l2           = std::sqrt(l2);
       results.h1           = std::sqrt(h1);
       results.energy       = std::sqrt(energy);
       results.boundary_max = boundary;
       results.overshoot =
         data.exact ? std::max({0., uh_max - u_max, u_min - uh_min}) : 0.;
+    }
+
+
+
+    template <int dim>
+    void
+    DiffusionProblem<dim>::set_up_and_assemble(dealii::TimerOutput &timer)
+    {
+      {
+        dealii::TimerOutput::Scope t(timer, "setup");
+        setup_system();
+      }
+      if (settings.vci)
+        {
+          dealii::TimerOutput::Scope t(timer, "vci");
+          vci.initialize(triangulation,
+                         space,
+                         n_q_cell,
+                         std::clamp(space.degree(), 1u, 2u),
+                         &partition);
+        }
+      dealii::TimerOutput::Scope t(timer, "assembly");
+      assemble_system();
     }
 
 
@@ -563,22 +649,7 @@ namespace meshblend
                                 std::cout,
                                 dealii::TimerOutput::never,
                                 dealii::TimerOutput::wall_times);
-      {
-        dealii::TimerOutput::Scope t(timer, "setup");
-        setup_system();
-      }
-      if (settings.vci)
-        {
-          dealii::TimerOutput::Scope t(timer, "vci");
-          vci.initialize(triangulation,
-                         space,
-                         n_q_cell,
-                         std::clamp(space.degree(), 1u, 2u));
-        }
-      {
-        dealii::TimerOutput::Scope t(timer, "assembly");
-        assemble_system();
-      }
+      set_up_and_assemble(timer);
       record_seconds(timer, space.phase_seconds(), results);
       return results;
     }
@@ -593,22 +664,7 @@ namespace meshblend
                                 std::cout,
                                 dealii::TimerOutput::never,
                                 dealii::TimerOutput::wall_times);
-      {
-        dealii::TimerOutput::Scope t(timer, "setup");
-        setup_system();
-      }
-      if (settings.vci)
-        {
-          dealii::TimerOutput::Scope t(timer, "vci");
-          vci.initialize(triangulation,
-                         space,
-                         n_q_cell,
-                         std::clamp(space.degree(), 1u, 2u));
-        }
-      {
-        dealii::TimerOutput::Scope t(timer, "assembly");
-        assemble_system();
-      }
+      set_up_and_assemble(timer);
       {
         dealii::TimerOutput::Scope t(timer, "solve");
         solve();

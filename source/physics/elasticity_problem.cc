@@ -1,10 +1,10 @@
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/timer.h>
-#include <deal.II/base/work_stream.h>
 
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 
 #include <meshblend/io/progress.h>
+#include <meshblend/parallel/cell_loop.h>
 #include <meshblend/physics/elasticity_problem.h>
 
 #include <algorithm>
@@ -424,32 +424,15 @@ namespace meshblend
           }
       };
 
-      unsigned int done = 0;
-      // The copier runs on one thread at a time, in cell order, so the
-      // matrix is the same for any number of threads.
-      const auto copier = [&](const Copy &copy) {
+      unsigned int done   = 0;
+      const auto   copier = [&](const Copy &copy) {
         for (unsigned int p = 0; p < copy.n; ++p)
           constraints.distribute_local_to_global(
             copy.A[p], copy.b[p], copy.dofs[p], system_matrix, system_rhs);
         progress.update(++done);
       };
-      if (settings.threads == 1)
-        {
-          Scratch scratch;
-          Copy    copy;
-          for (const auto &cell : triangulation.active_cell_iterators())
-            {
-              worker(cell, scratch, copy);
-              copier(copy);
-            }
-        }
-      else
-        dealii::WorkStream::run(triangulation.begin_active(),
-                                triangulation.end(),
-                                worker,
-                                copier,
-                                Scratch(),
-                                Copy());
+      Parallel::run_cell_loop(
+        triangulation, settings.threads, worker, copier, Scratch(), Copy());
       system_matrix.compress(dealii::VectorOperation::add);
       system_rhs.compress(dealii::VectorOperation::add);
       results.max_condition_number = space.max_condition_number();

@@ -44,7 +44,8 @@ namespace meshblend
       const dealii::Triangulation<dim>      &triangulation,
       const Spaces::ApproximationSpace<dim> &space,
       const unsigned int                     n_points,
-      const unsigned int                     exactness)
+      const unsigned int                     exactness,
+      const Parallel::CellPartition         *partition)
     {
       AssertThrow(exactness == 1 || exactness == 2,
                   dealii::ExcMessage(
@@ -75,12 +76,28 @@ namespace meshblend
             }
         };
 
+      if (partition && partition->size() > 1)
+        {
+          // The monomials of a DoF must be the same on every rank: centre
+          // them at the first cell that lists the DoF, in global cell order.
+          // (The correction field itself does not depend on this choice.)
+          std::vector<dealii::types::global_dof_index> dofs;
+          for (const auto &cell : triangulation.active_cell_iterators())
+            {
+              space.get_dof_indices(cell, dofs);
+              for (const auto dof : dofs)
+                touch(dof, cell);
+            }
+        }
+
       Spaces::CellShapeData<dim> cd;
       double                     q[dim + 1];
       IO::Progress progress("  VCI", triangulation.n_active_cells());
       for (const auto &cell : triangulation.active_cell_iterators())
         {
           progress.update(cell->active_cell_index() + 1);
+          if (partition && !partition->is_mine(cell->active_cell_index()))
+            continue;
           space.reinit(cell, quadrature, cd);
           for (unsigned int i = 0; i < cd.n_dofs(); ++i)
             {
@@ -129,6 +146,20 @@ namespace meshblend
               }
         }
 
+      if (partition && partition->size() > 1)
+        {
+          // Sum the integrals of all ranks.
+          const MPI_Comm comm = partition->comm();
+          dealii::Utilities::MPI::sum(moments, comm, moments);
+          std::vector<double> flat(defect.size() * dim);
+          for (unsigned int k = 0; k < defect.size(); ++k)
+            for (unsigned int d = 0; d < dim; ++d)
+              flat[k * dim + d] = defect[k][d];
+          dealii::Utilities::MPI::sum(flat, comm, flat);
+          for (unsigned int k = 0; k < defect.size(); ++k)
+            for (unsigned int d = 0; d < dim; ++d)
+              defect[k][d] = flat[k * dim + d];
+        }
       xi.assign(n_dofs * n, dealii::Tensor<1, dim>());
       dealii::FullMatrix<double> M(n, n);
       for (unsigned int dof = 0; dof < n_dofs; ++dof)

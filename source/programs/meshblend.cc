@@ -6,10 +6,12 @@
 
 #include <meshblend/app/scene.h>
 #include <meshblend/app/scene_runner.h>
+#include <meshblend/io/atomic_file.h>
 #include <meshblend/io/error_message.h>
 #include <meshblend/io/progress.h>
 
 #include <iostream>
+#include <streambuf>
 #include <string>
 #include <vector>
 
@@ -58,6 +60,23 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(
     argc, argv, dealii::numbers::invalid_unsigned_int);
+  // Under mpirun every rank runs the scene; rank 0 speaks and writes.
+  // (A stream buffer that accepts and drops everything: the stream stays
+  // good, so writers that check it do not fail.)
+  struct Discard : std::streambuf
+  {
+    int
+    overflow(int c) override
+    {
+      return c;
+    }
+  };
+  static Discard silent;
+  if (!meshblend::IO::is_output_rank())
+    {
+      std::cout.rdbuf(&silent);
+      meshblend::IO::Progress::set_enabled(false);
+    }
   try
     {
       std::string                scene_file;

@@ -17,6 +17,11 @@ namespace meshblend
     void
     write_file_atomically(const std::string &path, const std::string &content);
 
+    /// Whether this process writes files: rank 0 of MPI_COMM_WORLD (or the
+    /// only process). write_file_atomically() does nothing elsewhere.
+    bool
+    is_output_rank();
+
     /// Creates @p directory (and parents) or throws saying why it cannot.
     void
     ensure_directory(const std::string &directory);

@@ -4,6 +4,7 @@
 #include <deal.II/base/config.h>
 
 #include <deal.II/base/function.h>
+#include <deal.II/base/timer.h>
 
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
@@ -13,6 +14,7 @@
 #include <deal.II/grid/tria.h>
 
 #include <meshblend/linear_algebra/linear_solver.h>
+#include <meshblend/parallel/cell_partition.h>
 #include <meshblend/physics/solve_results.h>
 #include <meshblend/physics/variationally_consistent_integration.h>
 #include <meshblend/spaces/approximation_space.h>
@@ -94,7 +96,14 @@ namespace meshblend
       /// Assembly threads: 1 runs the cell loop serially; any other value
       /// runs it through WorkStream on deal.II's thread pool (all cores,
       /// or DEAL_II_NUM_THREADS).
-      unsigned int                  threads = 0;
+      unsigned int threads = 0;
+      /**
+       * The ranks that share the work. Every rank holds the whole mesh and
+       * particle cloud; each assembles and integrates the errors on its
+       * block of cells (Parallel::CellPartition), owns the matrix rows of
+       * the DoFs first met in its cells, and gets the whole solution back.
+       */
+      MPI_Comm                      mpi_communicator = MPI_COMM_WORLD;
       LinearAlgebra::SolverSettings solver;
     };
 
@@ -144,6 +153,10 @@ namespace meshblend
       }
 
     private:
+      /// setup_system(), the VCI corrections if asked, assemble_system(),
+      /// each timed in @p timer.
+      void
+      set_up_and_assemble(dealii::TimerOutput &timer);
       void
       setup_system();
       void
@@ -179,7 +192,10 @@ namespace meshblend
       VariationallyConsistentIntegration<dim> vci;
       /// The first multiplier index of every cell's Dirichlet faces.
       std::vector<dealii::types::global_dof_index> first_multiplier;
-      DiffusionResults                             results;
+      /// This rank's cells, and the matrix rows it owns.
+      Parallel::CellPartition partition;
+      dealii::IndexSet        owned_dofs;
+      DiffusionResults        results;
     };
   } // namespace Physics
 } // namespace meshblend

@@ -8,6 +8,7 @@
 
 #include <deal.II/grid/tria.h>
 
+#include <meshblend/parallel/cell_partition.h>
 #include <meshblend/spaces/approximation_space.h>
 #include <meshblend/spaces/cell_shape_data.h>
 
@@ -58,13 +59,15 @@ namespace meshblend
        * Computes the corrections of every DoF of @p space for Gauss rules of
        * @p n_points per direction on cells and faces (the assembly's rules),
        * so that polynomials up to degree @p order (1 or 2) are integrated
-       * consistently.
+       * consistently. With a @p partition, each rank integrates its own
+       * cells and the sums are shared, so every rank gets all corrections.
        */
       void
       initialize(const dealii::Triangulation<dim>      &triangulation,
                  const Spaces::ApproximationSpace<dim> &space,
                  unsigned int                           n_points,
-                 unsigned int                           order);
+                 unsigned int                           order,
+                 const Parallel::CellPartition         *partition = nullptr);
 
       /// Whether initialize() was called.
       bool

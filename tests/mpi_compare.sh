@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Runs a scene serially and on NP MPI ranks and compares the errors of every
+# method and level (L2, H1, Dirichlet boundary) from convergence.csv: they
+# must agree to the relative tolerance TOL. Errors that are at round-off in
+# both runs (below 1e-10: the exactness cases) agree by definition; their
+# digits are noise. Also checks that the parallel run wrote a summary.json.
+# usage: mpi_compare.sh MESHBLEND SCENE DIR NP TOL [meshblend options...]
+set -u
+meshblend=$1
+scene=$2
+directory=$3
+np=$4
+tolerance=$5
+shift 5
+rm -rf "$directory/serial" "$directory/parallel"
+mkdir -p "$directory"
+if ! "$meshblend" "$scene" --quiet --output "$directory/serial" "$@" \
+     > "$directory/serial.log" 2>&1; then
+  echo "mpi_compare: the serial run failed:" >&2
+  cat "$directory/serial.log" >&2
+  exit 1
+fi
+if ! mpirun --allow-run-as-root --oversubscribe -np "$np" \
+     "$meshblend" "$scene" --quiet --output "$directory/parallel" "$@" \
+     > "$directory/parallel.log" 2>&1; then
+  echo "mpi_compare: the run on $np ranks failed:" >&2
+  cat "$directory/parallel.log" >&2
+  exit 1
+fi
+if [ ! -s "$directory/parallel/summary.json" ]; then
+  echo "mpi_compare: the run on $np ranks wrote no summary.json" >&2
+  exit 1
+fi
+awk -F, -v tol="$tolerance" -v np="$np" '
+  function abs(x) { return x < 0 ? -x : x }
+  FNR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+  NR == FNR { key = $1 "," $4; for (c in wanted) serial[key, c] = $col[c]; next }
+  {
+    key = $1 "," $4; ++rows
+    for (c in wanted) {
+      s = serial[key, c]; p = $col[c]
+      if (s == "") { print "FAIL " key ": no serial row"; bad = 1; continue }
+      if (abs(s) < 1e-10 && abs(p) < 1e-10) { ++roundoff; continue }
+      d = abs(s - p) / abs(s)
+      if (d > worst) worst = d
+      if (d > tol) { printf "FAIL %s %s: serial %s, %d ranks %s (relative %.2e)\n", key, c, s, np, p, d; bad = 1 }
+    }
+  }
+  BEGIN { wanted["l2"]; wanted["h1"]; wanted["boundary_max"] }
+  END {
+    if (rows == 0) { print "FAIL: no rows compared"; exit 1 }
+    printf "mpi_compare: %d rows, largest relative difference %.2e (tolerance %s); %d values at round-off in both\n", rows, worst, tol, roundoff
+    exit bad
+  }' "$directory/serial/convergence.csv" "$directory/parallel/convergence.csv"
