@@ -198,6 +198,16 @@ add_test(NAME mpi.elasticity_is_refused
     --output ${_scene_out}/mpi_elasticity_is_refused)
 set_tests_properties(mpi.elasticity_is_refused PROPERTIES LABELS mpi
   TIMEOUT 120 PROCESSORS 2)
+# A failure that one rank finds in its own cells stops every rank, with the
+# message, instead of leaving the others waiting.
+add_test(NAME mpi.singular_moment_matrix_stops_all_ranks
+  COMMAND ${_expect_failure} "moment matrix cannot be inverted"
+    mpirun --allow-run-as-root --oversubscribe -np 2 ${_meshblend}
+    ${_scene_dir}/stability/irregular_particles.prm --quiet
+    --set Method/Dilation=1.2 --set Method/Degree=2
+    --output ${_scene_out}/mpi_singular_moment_matrix)
+set_tests_properties(mpi.singular_moment_matrix_stops_all_ranks PROPERTIES
+  LABELS mpi TIMEOUT 120 PROCESSORS 2)
 # The strong-scaling benchmark, small: two levels on one and two ranks.
 add_test(NAME benchmark-smoke.strong_scaling
   COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh

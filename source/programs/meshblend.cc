@@ -129,6 +129,14 @@ main(int argc, char **argv)
     {
       std::cerr << "meshblend: error: " << meshblend::IO::error_message(e)
                 << '\n';
+      // A failure found by one rank alone (a singular moment matrix in its
+      // cells, say) would leave the others waiting in a collective call:
+      // stop them all.
+      if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1)
+        {
+          std::cerr << std::flush;
+          MPI_Abort(MPI_COMM_WORLD, 2);
+        }
       return 2;
     }
 }
