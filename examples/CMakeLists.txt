@@ -208,6 +208,17 @@ add_test(NAME mpi.singular_moment_matrix_stops_all_ranks
     --output ${_scene_out}/mpi_singular_moment_matrix)
 set_tests_properties(mpi.singular_moment_matrix_stops_all_ranks PROPERTIES
   LABELS mpi TIMEOUT 120 PROCESSORS 2)
+# Output that runs a program after writing (the gnuplot picture) is done by
+# rank 0 alone: two ranks must finish and leave the picture.
+add_test(NAME mpi.error_vs_runtime_plot
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh ${_scene_out}/mpi_error_vs_runtime
+    "summary.json error_vs_runtime.csv error_vs_runtime.png"
+    mpirun --allow-run-as-root --oversubscribe -np 2 ${_meshblend}
+    ${_scene_dir}/error_vs_runtime.prm --quiet --set Mesh/Refinements=2
+    --set "Output/Timing repeats=1" --set "Method/Compare=fem, hybrid"
+    --output ${_scene_out}/mpi_error_vs_runtime)
+set_tests_properties(mpi.error_vs_runtime_plot PROPERTIES LABELS mpi
+  TIMEOUT 120 PROCESSORS 2)
 # The strong-scaling benchmark, small: two levels on one and two ranks.
 add_test(NAME benchmark-smoke.strong_scaling
   COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh

@@ -16,6 +16,10 @@ namespace meshblend
                 const std::string &stem,
                 const std::string &script)
     {
+      // The script is written by the output rank only (see
+      // write_file_atomically), so only that rank may plot it.
+      if (!is_output_rank())
+        return;
       write_file_atomically(directory + "/" + stem + ".gp", script);
       const std::string command = "cd '" + directory + "' && '" + gnuplot +
                                   "' " + stem + ".gp > /dev/null 2>&1";
