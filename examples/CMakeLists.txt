@@ -229,6 +229,17 @@ add_test(NAME benchmark-smoke.strong_scaling
     --set Mesh/Refinements=2)
 set_tests_properties(benchmark-smoke.strong_scaling PROPERTIES
   LABELS benchmark-smoke TIMEOUT 300 PROCESSORS 2)
+# The solver comparison, small: AMG sweeps 2 and 6, direct MUMPS and KLU.
+add_test(NAME benchmark-smoke.solver_settings
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh
+    ${CMAKE_CURRENT_BINARY_DIR}/benchmarks "solver_settings.csv"
+    ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/solver_settings.sh ${_meshblend}
+    ${_scene_dir}/benchmarks/amg_scaling.prm
+    ${CMAKE_CURRENT_BINARY_DIR}/benchmarks/solver_settings.csv
+    "Solver/AMG smoother sweeps=2;Solver/AMG smoother sweeps=6;Solver/Type=direct&Solver/Direct solver=klu;Solver/Type=direct"
+    --set Mesh/Refinements=1)
+set_tests_properties(benchmark-smoke.solver_settings PROPERTIES
+  LABELS benchmark-smoke TIMEOUT 300)
 
 # The locking study: every method at four Poisson ratios; it must run
 # (no solver failure, no non-finite error) and write locking.csv.
@@ -304,6 +315,7 @@ set(_bad_scenes
   "particle_outside_domain%%outside_particles.txt:3: the particle lies outside the domain%%${_scene_dir}/stability/irregular_particles.prm^^--set^^Particles/File=${PROJECT_SOURCE_DIR}/tests/data/outside_particles.txt"
   "solver_does_not_converge%%cg-amg solver did not converge: after 2 iterations%%${_scene_dir}/stability/irregular_particles.prm^^--set^^Solver/Type=cg-amg^^--set^^Solver/Max iterations=2^^--set^^Mesh/Refinements=5"
   "grading_needs_a_box%%Mesh/Grading maps the mesh's bounding box onto itself, so it needs a box domain%%--set^^Mesh/Grading=1"
+  "probe_stress_needs_elasticity%%Expectations/Max probe stress error and Min probe stress rate need Problem/Equation = elasticity%%--set^^Output/Probe points=0, 1.5^^--set^^Expectations/Max probe stress error=0.1"
   "vci_with_multipliers%%VCI = true works with Dirichlet data as constraints, penalty or Nitsche, not with 'efg-lagrange'%%--set^^Method/Compare=efg-lagrange^^--set^^Method/VCI=true"
   )
 # One bad-input test per entry "name%%regex%%arguments" (arguments joined by

@@ -2,7 +2,8 @@
 # committed. MESHBLEND_MESH_DIR is where programs and tests find them.
 set(MESHBLEND_MESH_DIR ${CMAKE_CURRENT_BINARY_DIR} PARENT_SCOPE)
 set(_meshes)
-set(_geo_names interval kirsch_quarter l_shape plate_with_hole square square_outline two_materials
+set(_geo_names interval kirsch_quarter l_shape plate_with_hole square square_outline
+  square_unstructured two_materials
   unit_cube)
 foreach(_geo_name ${_geo_names})
   set(_geo ${CMAKE_CURRENT_SOURCE_DIR}/${_geo_name}.geo)

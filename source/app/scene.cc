@@ -488,8 +488,31 @@ namespace meshblend
               "Type",
               "auto",
               Selection("auto|direct|cg-amg|gmres-amg"),
-              "auto: Amesos KLU up to 40000 DoFs, else CG + ML AMG (GMRES for "
-              "non-symmetric systems).");
+              "auto: the direct solver up to 40000 DoFs, else CG + ML AMG "
+              "(GMRES for non-symmetric systems).");
+      declare(prm,
+              "Direct solver",
+              "mumps",
+              Selection("mumps|klu"),
+              "The Amesos direct solver: MUMPS (multifrontal; 3 to 4 times "
+              "faster than KLU on meshfree matrices) or KLU.");
+      declare(prm,
+              "AMG smoother sweeps",
+              "2",
+              Integer(1, 20),
+              "Chebyshev smoother degree of the ML AMG. More sweeps cut the "
+              "iterations on meshfree matrices, not the run time.");
+      declare(prm,
+              "AMG aggregation threshold",
+              "1e-4",
+              Double(0, 1),
+              "Strength-of-connection threshold of the ML AMG aggregation.");
+      declare(prm,
+              "AMG details",
+              "false",
+              Bool(),
+              "Let ML print its hierarchy (levels, aggregates, smoother) to "
+              "stdout.");
       declare(prm,
               "Tolerance",
               "1e-12",
@@ -600,6 +623,21 @@ namespace meshblend
               Double(),
               "Bound on max |u_h - u| at the probe points (needs an exact "
               "solution)." +
+                off);
+      declare(prm,
+              "Max probe stress error",
+              "-1",
+              Double(),
+              "Elasticity: bound on the finest level's max |sigma_h - "
+              "sigma(u)| over the probe points and stress components (needs "
+              "an exact displacement; sigma(u) from its gradient)." +
+                off);
+      declare(prm,
+              "Min probe stress rate",
+              "-1",
+              Double(),
+              "Elasticity: lower bound on the fitted rate (finest three "
+              "levels, against h) of that probe stress error." +
                 off);
       declare(prm,
               "Time rate",
@@ -817,10 +855,14 @@ namespace meshblend
       prm.leave_subsection();
 
       prm.enter_subsection("Solver");
-      solver           = prm.get("Type");
-      tolerance        = prm.get_double("Tolerance");
-      max_iterations   = prm.get_integer("Max iterations");
-      assembly_threads = prm.get_integer("Assembly threads");
+      solver                    = prm.get("Type");
+      direct_solver             = prm.get("Direct solver");
+      amg_sweeps                = prm.get_integer("AMG smoother sweeps");
+      amg_aggregation_threshold = prm.get_double("AMG aggregation threshold");
+      amg_details               = prm.get_bool("AMG details");
+      tolerance                 = prm.get_double("Tolerance");
+      max_iterations            = prm.get_integer("Max iterations");
+      assembly_threads          = prm.get_integer("Assembly threads");
       prm.leave_subsection();
 
       prm.enter_subsection("Output");
@@ -853,6 +895,8 @@ namespace meshblend
       min_boundary_error         = prm.get_double("Min boundary error");
       hybrid_boundary_equals_fem = prm.get_bool("Hybrid boundary equals FEM");
       max_probe_error            = prm.get_double("Max probe error");
+      max_probe_stress_error     = prm.get_double("Max probe stress error");
+      min_probe_stress_rate      = prm.get_double("Min probe stress rate");
       max_overshoot              = prm.get_double("Max overshoot");
       expected_time_rate         = prm.get_double("Time rate");
       min_time_rate              = prm.get_double("Min time rate");
@@ -1045,9 +1089,18 @@ namespace meshblend
                   dealii::ExcMessage(
                     "Expectations/Max probe error needs an exact solution "
                     "and probe points (Output/Probe points or Probe file)."));
+      AssertThrow((max_probe_stress_error < 0 && min_probe_stress_rate < 0) ||
+                    (equation == "elasticity" && !exact_displacement.empty() &&
+                     (!probe_points.empty() || !probe_file.empty())),
+                  dealii::ExcMessage(
+                    "Expectations/Max probe stress error and Min probe stress "
+                    "rate need Problem/Equation = elasticity, an "
+                    "Elasticity/Exact displacement and probe points "
+                    "(Output/Probe points or Probe file)."));
       AssertThrow(refinements >= 2 ||
                     (expected_l2_rate < 0 && expected_h1_rate < 0 &&
-                     min_l2_rate < 0 && min_h1_rate < 0),
+                     min_l2_rate < 0 && min_h1_rate < 0 &&
+                     min_probe_stress_rate < 0),
                   dealii::ExcMessage(
                     "Expectations on rates need Mesh/Refinements >= 2."));
     }

@@ -138,6 +138,9 @@ namespace meshblend
         std::map<std::string, double> seconds; ///< medians over repeats
         /// Peak resident memory of the process after this level [MiB].
         double peak_memory_mb = 0;
+        /// Elasticity with an exact solution and probe points: the largest
+        /// |sigma_h - sigma(u)| over the probes and stress components.
+        double probe_stress_error = std::numeric_limits<double>::quiet_NaN();
       };
 
       struct MethodRecord
@@ -146,6 +149,8 @@ namespace meshblend
         std::string              label;
         std::vector<LevelRecord> levels;
         double                   rate_l2 = 0, rate_h1 = 0;
+        /// Fitted rate of LevelRecord::probe_stress_error (NaN without it).
+        double rate_probe_stress = std::numeric_limits<double>::quiet_NaN();
         /// The Poisson ratio of this run (elasticity).
         double nu = 0;
         /// probes.csv rows of the finest level, and |u_h - u| there
@@ -203,13 +208,21 @@ namespace meshblend
         essential_ids() const;
         void
         run_method(MethodRecord &record);
-        /// probes.csv rows and errors of the finest level.
-        void
+        /// probes.csv rows and errors of this level (they replace those of
+        /// the coarser one); returns the largest stress error at the probes
+        /// (elasticity with an exact solution, NaN otherwise).
+        double
         evaluate_probes(MethodRecord                          &record,
                         const dealii::Triangulation<dim>      &tria,
                         const Spaces::ApproximationSpace<dim> &space,
                         const Physics::DiffusionProblem<dim>  *diffusion,
                         const Physics::ElasticityProblem<dim> *elastic) const;
+        /// Whether probe stresses are compared with an exact solution.
+        bool
+        has_probe_stress() const
+        {
+          return elasticity && exact_u && !probe_points.empty();
+        }
         /// The header of probes.csv.
         std::string
         probe_header() const;
@@ -685,21 +698,25 @@ namespace meshblend
           s.method = Physics::DirichletMethod::lagrange;
         else
           s.method = Physics::DirichletMethod::constraints;
-        s.penalty               = scene.penalty;
-        s.nitsche               = scene.nitsche;
-        s.vci                   = scene.vci;
-        s.quadrature_points     = scene.quadrature_points;
-        s.solver.type           = scene.solver;
-        s.solver.tolerance      = scene.tolerance;
-        s.solver.max_iterations = scene.max_iterations;
-        s.threads               = scene.assembly_threads;
+        s.penalty                          = scene.penalty;
+        s.nitsche                          = scene.nitsche;
+        s.vci                              = scene.vci;
+        s.quadrature_points                = scene.quadrature_points;
+        s.solver.type                      = scene.solver;
+        s.solver.direct                    = scene.direct_solver;
+        s.solver.amg_sweeps                = scene.amg_sweeps;
+        s.solver.amg_aggregation_threshold = scene.amg_aggregation_threshold;
+        s.solver.amg_details               = scene.amg_details;
+        s.solver.tolerance                 = scene.tolerance;
+        s.solver.max_iterations            = scene.max_iterations;
+        s.threads                          = scene.assembly_threads;
         return s;
       }
 
 
 
       template <int dim>
-      void
+      double
       SceneRunner<dim>::evaluate_probes(
         MethodRecord                          &record,
         const dealii::Triangulation<dim>      &tria,
@@ -708,6 +725,8 @@ namespace meshblend
         const Physics::ElasticityProblem<dim> *elastic) const
       {
         const double nan = std::numeric_limits<double>::quiet_NaN();
+        record.probes.clear();
+        record.probe_errors.clear();
         if (!elastic)
           {
             for (const auto &p : Postprocess::evaluate_at_points(
@@ -724,10 +743,11 @@ namespace meshblend
                 record.probes.push_back(row);
                 record.probe_errors.push_back(std::abs(p.value - u));
               }
-            return;
+            return nan;
           }
         // One scalar evaluation per component of the interleaved solution.
-        const auto            &solution = elastic->solution();
+        double                 worst_stress = 0;
+        const auto            &solution     = elastic->solution();
         dealii::Vector<double> component(space.n_dofs());
         std::vector<std::vector<Postprocess::PointValue<dim>>> values;
         for (unsigned int c = 0; c < dim; ++c)
@@ -751,11 +771,12 @@ namespace meshblend
               dealii::GridTools::find_active_cell_around_point(space.mapping(),
                                                                tria,
                                                                x);
-            const auto sigma = elastic->stress(grad, cell.first->material_id());
+            const auto material = cell.first->material_id();
+            const auto sigma    = elastic->stress(grad, material);
             for (unsigned int a = 0; a < dim; ++a)
               for (unsigned int b = a; b < dim; ++b)
                 row.push_back(sigma[a][b]);
-            row.push_back(von_mises(sigma, cell.first->material_id()));
+            row.push_back(von_mises(sigma, material));
             double error = 0;
             for (unsigned int c = 0; c < dim; ++c)
               {
@@ -763,9 +784,27 @@ namespace meshblend
                 row.push_back(u);
                 error = std::max(error, std::abs(values[c][k].value - u));
               }
+            if (exact_u)
+              {
+                // sigma of the exact displacement (its gradient by the
+                // parser's finite differences, accurate to about 1e-8).
+                dealii::Tensor<2, dim> exact_grad;
+                for (unsigned int c = 0; c < dim; ++c)
+                  exact_grad[c] = exact_u->gradient(x, c);
+                const auto exact_sigma = elastic->stress(exact_grad, material);
+                for (unsigned int a = 0; a < dim; ++a)
+                  for (unsigned int b = a; b < dim; ++b)
+                    {
+                      row.push_back(exact_sigma[a][b]);
+                      worst_stress =
+                        std::max(worst_stress,
+                                 std::abs(sigma[a][b] - exact_sigma[a][b]));
+                    }
+              }
             record.probes.push_back(row);
             record.probe_errors.push_back(exact_u ? error : nan);
           }
+        return exact_u ? worst_stress : nan;
       }
 
 
@@ -879,6 +918,10 @@ namespace meshblend
         h << ",von_mises";
         for (unsigned int d = 0; d < dim; ++d)
           h << ",u" << names[d] << "_exact";
+        if (exact_u)
+          for (unsigned int a = 0; a < dim; ++a)
+            for (unsigned int b = a; b < dim; ++b)
+              h << ",sigma_" << names[a] << names[b] << "_exact";
         h << '\n';
         return h.str();
       }
@@ -989,8 +1032,8 @@ namespace meshblend
                                    elastic.get());
                 lr.seconds["output"] = seconds_since(start);
               }
-            if (level + 1 == scene.refinements && !probe_points.empty())
-              evaluate_probes(
+            if (!probe_points.empty())
+              lr.probe_stress_error = evaluate_probes(
                 record, tria, *space, problem.get(), elastic.get());
             lr.peak_memory_mb = IO::peak_resident_memory_mb();
             record.levels.push_back(lr);
@@ -1006,6 +1049,13 @@ namespace meshblend
               }
             record.rate_l2 = Postprocess::fitted_rate(hs, l2);
             record.rate_h1 = Postprocess::fitted_rate(hs, h1);
+            if (has_probe_stress())
+              {
+                std::vector<double> stress;
+                for (const auto &lr : record.levels)
+                  stress.push_back(lr.probe_stress_error);
+                record.rate_probe_stress = Postprocess::fitted_rate(hs, stress);
+              }
           }
         if (scene.vtu)
           {
@@ -1130,6 +1180,8 @@ namespace meshblend
                   }
                 if (!essential_ids().empty())
                   table.add_value("boundary max", r.boundary_max);
+                if (has_probe_stress())
+                  table.add_value("probe stress", lr.probe_stress_error);
                 table.add_value("iterations", r.solver.iterations);
                 table.add_value("seconds", lr.seconds.at("total"));
               }
@@ -1144,6 +1196,11 @@ namespace meshblend
                   table.set_scientific(column, true);
                   table.set_precision(column, 3);
                 }
+            if (has_probe_stress())
+              {
+                table.set_scientific("probe stress", true);
+                table.set_precision("probe stress", 3);
+              }
             if (exact_solution() && record.levels.size() > 1)
               for (const char *column : {"L2", "H1"})
                 table.evaluate_convergence_rates(
@@ -1186,7 +1243,7 @@ namespace meshblend
         std::ostringstream csv;
         csv << "method,base,degree,level,cells,dofs,fe_dofs,particles,h,l2,h1,"
                "energy,boundary_max,solver,iterations,residual,peak_memory_mb,"
-               "bytes_per_dof";
+               "bytes_per_dof,probe_stress_error";
         for (const auto &phase : phase_columns)
           {
             std::string name = phase;
@@ -1206,7 +1263,8 @@ namespace meshblend
                   << r.solver.solver << ',' << r.solver.iterations << ','
                   << r.solver.residual << ',' << lr.peak_memory_mb << ','
                   << lr.peak_memory_mb * 1048576. /
-                       std::max<double>(1, r.n_dofs);
+                       std::max<double>(1, r.n_dofs)
+                  << ',' << lr.probe_stress_error;
               for (const auto &phase : phase_columns)
                 {
                   const auto it = lr.seconds.find(phase);
@@ -1276,6 +1334,8 @@ namespace meshblend
                   << ",\n       \"min_covering_particles\": " << r.min_covering
                   << ",\n       \"peak_memory_mb\": "
                   << json_number(lr.peak_memory_mb)
+                  << ",\n       \"probe_stress_error\": "
+                  << json_number(lr.probe_stress_error)
                   << ",\n       \"seconds\": {";
                 bool first = true;
                 for (const auto &[phase, seconds] : lr.seconds)
@@ -1373,6 +1433,18 @@ namespace meshblend
                     worst_probe,
                     worst_probe <= scene.max_probe_error);
               }
+            if (scene.max_probe_stress_error >= 0)
+              add(lab,
+                  "finest max |sigma_h - sigma| at the probe points <= " +
+                    text(scene.max_probe_stress_error),
+                  record.levels.back().probe_stress_error,
+                  record.levels.back().probe_stress_error <=
+                    scene.max_probe_stress_error);
+            if (has_rates && scene.min_probe_stress_rate >= 0)
+              add(lab,
+                  "probe stress rate >= " + text(scene.min_probe_stress_rate),
+                  record.rate_probe_stress,
+                  record.rate_probe_stress >= scene.min_probe_stress_rate);
             double worst = 0, best = std::numeric_limits<double>::max();
             for (const auto &lr : record.levels)
               {
@@ -1542,10 +1614,10 @@ namespace meshblend
         if (elasticity && !scene.poisson_sweep.empty())
           write_locking_table();
 
-        // Tables after all solves succeeded, summary.json last.
-        if (scene.refinements > 1)
-          IO::write_file_atomically(output_directory + "/convergence.csv",
-                                    csv_table());
+        // Tables after all solves succeeded, summary.json last
+        // (convergence.csv also for one level: it holds the phase times).
+        IO::write_file_atomically(output_directory + "/convergence.csv",
+                                  csv_table());
         if (!probe_points.empty())
           {
             std::ostringstream csv;
@@ -1597,7 +1669,7 @@ namespace meshblend
             passed = passed && ok;
           }
         out << "\nwrote " << output_directory << "/summary.json"
-            << (scene.refinements > 1 ? ", convergence.csv" : "")
+            << ", convergence.csv"
             << (probe_points.empty() ? "" : ", probes.csv")
             << (scene.error_vs_runtime ? ", error_vs_runtime.{csv,png}" : "")
             << (scene.vtu ? ", VTU/PVD per method" : "") << '\n';

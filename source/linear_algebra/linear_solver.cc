@@ -47,6 +47,9 @@ namespace meshblend
                   dealii::ExcMessage("Unknown solver '" + settings.type +
                                      "'; use auto, direct, cg-amg or "
                                      "gmres-amg."));
+      AssertThrow(settings.direct == "mumps" || settings.direct == "klu",
+                  dealii::ExcMessage("Unknown direct solver '" +
+                                     settings.direct + "'; use mumps or klu."));
       SolverReport report;
       report.solver                = type;
       const double          target = settings.tolerance * b.l2_norm();
@@ -64,7 +67,7 @@ namespace meshblend
           dealii::TrilinosWrappers::SolverDirect direct(
             control,
             dealii::TrilinosWrappers::SolverDirect::AdditionalData(
-              false, "Amesos_Klu"));
+              false, settings.direct == "klu" ? "Amesos_Klu" : "Amesos_Mumps"));
           direct.initialize(A);
           report.setup_seconds = since(t0);
           t0                   = Clock::now();
@@ -78,8 +81,17 @@ namespace meshblend
           dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
           data.elliptic              = true;
           data.higher_order_elements = true;
-          data.smoother_sweeps       = 2;
-          data.aggregation_threshold = 1e-4;
+          data.smoother_sweeps       = settings.amg_sweeps;
+          data.aggregation_threshold = settings.amg_aggregation_threshold;
+          data.output_details        = settings.amg_details;
+          if (settings.components > 1)
+            {
+              // One constant mode per component of the interleaved field.
+              data.constant_modes.assign(settings.components,
+                                         std::vector<bool>(A.m(), false));
+              for (unsigned int i = 0; i < A.m(); ++i)
+                data.constant_modes[i % settings.components][i] = true;
+            }
           amg.initialize(A, data);
           report.setup_seconds = since(t0);
           t0                   = Clock::now();

@@ -539,63 +539,91 @@ namespace meshblend
       // The boundary error is sampled at the same points for every method,
       // so that methods of one degree can be compared point by point.
       const dealii::QGauss<dim - 1> face_quadrature(8);
-      Spaces::CellShapeData<dim>    cd;
-      double                        l2 = 0, h1 = 0, energy = 0, boundary = 0;
-      double u_min = std::numeric_limits<double>::max(), u_max = -u_min;
-      double uh_min = u_min, uh_max = u_max;
-      for (const auto &cell : triangulation.active_cell_iterators())
-        {
-          if (!partition.is_mine(cell->active_cell_index()))
-            continue;
-          if (data.exact)
+      // One cell's share; the copier adds the shares in cell order, so the
+      // errors do not depend on the number of threads.
+      struct Share
+      {
+        double l2 = 0, h1 = 0, energy = 0, boundary = 0;
+        double u_min  = std::numeric_limits<double>::max();
+        double u_max  = -std::numeric_limits<double>::max();
+        double uh_min = std::numeric_limits<double>::max();
+        double uh_max = -std::numeric_limits<double>::max();
+      };
+      Share      total;
+      const auto worker = [&](const cell_iterator        &cell,
+                              Spaces::CellShapeData<dim> &cd,
+                              Share                      &share) {
+        share = Share();
+        if (!partition.is_mine(cell->active_cell_index()))
+          return;
+        if (data.exact)
+          {
+            space.reinit(cell, quadrature, cd);
+            for (unsigned int q = 0; q < cd.n_points(); ++q)
+              {
+                double                 u = 0;
+                dealii::Tensor<1, dim> grad;
+                for (unsigned int i = 0; i < cd.n_dofs(); ++i)
+                  {
+                    u += solution_vector[cd.dofs[i]] * cd.value(i, q);
+                    grad += solution_vector[cd.dofs[i]] * cd.gradient(i, q);
+                  }
+                const auto  &x       = cd.points[q];
+                const double exact_u = data.exact->value(x);
+                const double e       = u - exact_u;
+                share.u_min          = std::min(share.u_min, exact_u);
+                share.u_max          = std::max(share.u_max, exact_u);
+                share.uh_min         = std::min(share.uh_min, u);
+                share.uh_max         = std::max(share.uh_max, u);
+                const double e2 =
+                  (grad - data.exact->gradient(x)).norm_square();
+                share.l2 += e * e * cd.JxW[q];
+                share.h1 += e2 * cd.JxW[q];
+                share.energy += (kappa(x, cell->material_id()) * e2 +
+                                 reaction(x, cell->material_id()) * e * e) *
+                                cd.JxW[q];
+              }
+          }
+        if (!cell->at_boundary())
+          return;
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary() &&
+              is_dirichlet(cell->face(f)->boundary_id()))
             {
-              space.reinit(cell, quadrature, cd);
+              space.reinit_face(cell, f, face_quadrature, cd);
               for (unsigned int q = 0; q < cd.n_points(); ++q)
                 {
-                  double                 u = 0;
-                  dealii::Tensor<1, dim> grad;
+                  double u = 0;
                   for (unsigned int i = 0; i < cd.n_dofs(); ++i)
-                    {
-                      u += solution_vector[cd.dofs[i]] * cd.value(i, q);
-                      grad += solution_vector[cd.dofs[i]] * cd.gradient(i, q);
-                    }
-                  const auto  &x       = cd.points[q];
-                  const double exact_u = data.exact->value(x);
-                  const double e       = u - exact_u;
-                  u_min                = std::min(u_min, exact_u);
-                  u_max                = std::max(u_max, exact_u);
-                  uh_min               = std::min(uh_min, u);
-                  uh_max               = std::max(uh_max, u);
-                  const double e2 =
-                    (grad - data.exact->gradient(x)).norm_square();
-                  l2 += e * e * cd.JxW[q];
-                  h1 += e2 * cd.JxW[q];
-                  energy += (kappa(x, cell->material_id()) * e2 +
-                             reaction(x, cell->material_id()) * e * e) *
-                            cd.JxW[q];
+                    u += solution_vector[cd.dofs[i]] * cd.value(i, q);
+                  const double g = data.dirichlet->value(cd.points[q]);
+                  share.boundary = std::max(share.boundary, std::abs(u - g));
+                  // The range of u includes its boundary values: a layer's
+                  // extreme sits on the boundary, between Gauss points.
+                  share.u_min = std::min(share.u_min, g);
+                  share.u_max = std::max(share.u_max, g);
                 }
             }
-          if (!cell->at_boundary())
-            continue;
-          for (const unsigned int f : cell->face_indices())
-            if (cell->face(f)->at_boundary() &&
-                is_dirichlet(cell->face(f)->boundary_id()))
-              {
-                space.reinit_face(cell, f, face_quadrature, cd);
-                for (unsigned int q = 0; q < cd.n_points(); ++q)
-                  {
-                    double u = 0;
-                    for (unsigned int i = 0; i < cd.n_dofs(); ++i)
-                      u += solution_vector[cd.dofs[i]] * cd.value(i, q);
-                    const double g = data.dirichlet->value(cd.points[q]);
-                    boundary       = std::max(boundary, std::abs(u - g));
-                    // The range of u includes its boundary values: a layer's
-                    // extreme sits on the boundary, between Gauss points.
-                    u_min = std::min(u_min, g);
-                    u_max = std::max(u_max, g);
-                  }
-              }
-        }
+      };
+      const auto copier = [&total](const Share &share) {
+        total.l2 += share.l2;
+        total.h1 += share.h1;
+        total.energy += share.energy;
+        total.boundary = std::max(total.boundary, share.boundary);
+        total.u_min    = std::min(total.u_min, share.u_min);
+        total.u_max    = std::max(total.u_max, share.u_max);
+        total.uh_min   = std::min(total.uh_min, share.uh_min);
+        total.uh_max   = std::max(total.uh_max, share.uh_max);
+      };
+      Parallel::run_cell_loop(triangulation,
+                              settings.threads,
+                              worker,
+                              copier,
+                              Spaces::CellShapeData<dim>(),
+                              Share());
+      double l2 = total.l2, h1 = total.h1, energy = total.energy;
+      double boundary = total.boundary, u_min = total.u_min,
+             u_max = total.u_max, uh_min = total.uh_min, uh_max = total.uh_max;
       if (partition.size() > 1)
         {
           const MPI_Comm comm = partition.comm();

@@ -453,6 +453,7 @@ namespace meshblend
                            (solver.type == "auto" &&
                             system_matrix.m() > solver.max_direct_size)))
         solver.type = "gmres-amg";
+      solver.components = dim;
       results.solver =
         LinearAlgebra::solve(system_matrix, x, system_rhs, solver);
       for (dealii::types::global_dof_index i = 0; i < solution_vector.size();

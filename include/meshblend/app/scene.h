@@ -114,10 +114,14 @@ namespace meshblend
       std::string  particle_file;
 
       // Solver
-      std::string  solver           = "auto";
-      double       tolerance        = 1e-12;
-      unsigned int max_iterations   = 5000;
-      unsigned int assembly_threads = 0;
+      std::string  solver                    = "auto";
+      std::string  direct_solver             = "mumps";
+      unsigned int amg_sweeps                = 2;
+      double       amg_aggregation_threshold = 1e-4;
+      bool         amg_details               = false;
+      double       tolerance                 = 1e-12;
+      unsigned int max_iterations            = 5000;
+      unsigned int assembly_threads          = 0;
 
       // Output
       std::string                      output_directory = "output";
@@ -136,6 +140,8 @@ namespace meshblend
       double max_overshoot              = -1;
       bool   hybrid_boundary_equals_fem = false;
       double max_probe_error            = -1;
+      double max_probe_stress_error     = -1;
+      double min_probe_stress_rate      = -1;
       double expected_time_rate = -1, min_time_rate = -1, max_energy_drift = -1;
       bool   smoothing_reduces_oscillation = false;
 

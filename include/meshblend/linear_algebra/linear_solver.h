@@ -15,12 +15,31 @@ namespace meshblend
     /// Which solver to use and when to stop.
     struct SolverSettings
     {
-      /// "auto" (direct up to max_direct_size DoFs, else cg-amg), "direct"
-      /// (Amesos KLU), "cg-amg" (CG + ML AMG, SPD systems) or "gmres-amg".
-      std::string  type            = "auto";
+      /// "auto" (direct up to max_direct_size DoFs, else cg-amg), "direct",
+      /// "cg-amg" (CG + ML AMG, SPD systems) or "gmres-amg".
+      std::string type = "auto";
+      /// The Amesos direct solver: "mumps" (multifrontal, the default: the
+      /// meshfree matrices, with their wide stencils, factorise 3 to 4 times
+      /// faster than with KLU) or "klu".
+      std::string  direct          = "mumps";
       double       tolerance       = 1e-12; ///< relative to |b|
       unsigned int max_iterations  = 5000;
       unsigned int max_direct_size = 40000;
+
+      /// ML AMG smoother sweeps (the Chebyshev degree). More sweeps cut the
+      /// hybrid's CG iterations (375 to 150 at 6) but not its run time
+      /// (examples/results/amg_smoother_sweeps_hybrid1.csv), so 2 it is.
+      unsigned int amg_sweeps = 2;
+      /// ML AMG aggregation threshold (drop tolerance of the strength of
+      /// connection).
+      double amg_aggregation_threshold = 1e-4;
+      /// Unknowns per node of an interleaved vector field (elasticity:
+      /// dim, DoF i is component i % components). ML then aggregates nodes,
+      /// not scalar DoFs, and keeps one constant mode per component.
+      unsigned int components = 1;
+      /// Let ML print its hierarchy (levels, aggregates, smoother, set-up
+      /// times) to stdout, to see what the AMG made of a matrix.
+      bool amg_details = false;
     };
 
     /// What a solve did, for tables and summary files.
@@ -29,8 +48,8 @@ namespace meshblend
       std::string  solver;
       unsigned int iterations = 0;
       double       residual   = 0; ///< final |b - A x| / |b|
-      /// Wall time to set up the preconditioner (AMG) or factorise (KLU),
-      /// and of the iterations or the triangular solves.
+      /// Wall time to set up the preconditioner (AMG) or factorise (MUMPS or
+      /// KLU), and of the iterations or the triangular solves.
       double setup_seconds = 0, solve_seconds = 0;
     };
 
