@@ -494,7 +494,7 @@ namespace meshblend
               "Direct solver",
               "mumps",
               Selection("mumps|klu"),
-              "The Amesos direct solver: MUMPS (multifrontal; 3 to 4 times "
+              "The Amesos direct solver: MUMPS (multifrontal; 2.6 to 3.5 times "
               "faster than KLU on meshfree matrices) or KLU.");
       declare(prm,
               "AMG smoother sweeps",

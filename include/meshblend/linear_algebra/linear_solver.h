@@ -19,8 +19,8 @@ namespace meshblend
       /// "cg-amg" (CG + ML AMG, SPD systems) or "gmres-amg".
       std::string type = "auto";
       /// The Amesos direct solver: "mumps" (multifrontal, the default: the
-      /// meshfree matrices, with their wide stencils, factorise 3 to 4 times
-      /// faster than with KLU) or "klu".
+      /// meshfree matrices, with their wide stencils, factorise 2.6 to 3.5
+      /// times faster than with KLU) or "klu".
       std::string  direct          = "mumps";
       double       tolerance       = 1e-12; ///< relative to |b|
       unsigned int max_iterations  = 5000;
