@@ -470,11 +470,22 @@ namespace meshblend
     {
       const dealii::QGauss<dim>     quadrature(n_q_cell + 2);
       const dealii::QGauss<dim - 1> face_quadrature(8);
-      Spaces::CellShapeData<dim>    cd;
-      dealii::Vector<double>        exact_value(dim), g(dim);
-      double                        l2 = 0, h1 = 0, energy = 0, boundary = 0;
-      for (const auto &cell : triangulation.active_cell_iterators())
-        {
+      struct Scratch
+      {
+        Spaces::CellShapeData<dim> cd;
+        dealii::Vector<double>     exact_value{dim}, g{dim};
+      };
+      // One cell's share; the copier adds the shares in cell order, so the
+      // errors do not depend on the number of threads.
+      struct Share
+      {
+        double l2 = 0, h1 = 0, energy = 0, boundary = 0;
+      };
+      Share      total;
+      const auto worker =
+        [&](const cell_iterator &cell, Scratch &scratch, Share &share) {
+          share    = Share();
+          auto &cd = scratch.cd;
           if (data.exact)
             {
               space.reinit(cell, quadrature, cd);
@@ -491,22 +502,22 @@ namespace meshblend
                         grad[c] += coefficient * cd.gradient(i, q);
                       }
                   const auto &x = cd.points[q];
-                  data.exact->vector_value(x, exact_value);
+                  data.exact->vector_value(x, scratch.exact_value);
                   for (unsigned int c = 0; c < dim; ++c)
                     {
-                      u[c] -= exact_value[c];
+                      u[c] -= scratch.exact_value[c];
                       grad[c] -= data.exact->gradient(x, c);
                     }
-                  l2 += u.norm_square() * cd.JxW[q];
-                  h1 += grad.norm_square() * cd.JxW[q];
-                  energy +=
+                  share.l2 += u.norm_square() * cd.JxW[q];
+                  share.h1 += grad.norm_square() * cd.JxW[q];
+                  share.energy +=
                     dealii::scalar_product(stress(grad, cell->material_id()),
                                            dealii::symmetrize(grad)) *
                     cd.JxW[q];
                 }
             }
           if (!cell->at_boundary())
-            continue;
+            return;
           for (const unsigned int f : cell->face_indices())
             {
               if (!cell->face(f)->at_boundary())
@@ -518,7 +529,7 @@ namespace meshblend
               space.reinit_face(cell, f, face_quadrature, cd);
               for (unsigned int q = 0; q < cd.n_points(); ++q)
                 {
-                  data.dirichlet->vector_value(cd.points[q], g);
+                  data.dirichlet->vector_value(cd.points[q], scratch.g);
                   for (unsigned int c = 0; c < dim; ++c)
                     if (part->second[c])
                       {
@@ -526,15 +537,26 @@ namespace meshblend
                         for (unsigned int i = 0; i < cd.n_dofs(); ++i)
                           u += solution_vector[dim * cd.dofs[i] + c] *
                                cd.value(i, q);
-                        boundary = std::max(boundary, std::abs(u - g[c]));
+                        share.boundary =
+                          std::max(share.boundary, std::abs(u - scratch.g[c]));
                       }
                 }
             }
-        }
-      results.l2           = std::sqrt(l2);
-      results.h1           = std::sqrt(h1);
-      results.energy       = std::sqrt(energy);
-      results.boundary_max = boundary;
+        };
+      const auto copier = [&total](const Share &share) {
+        total.l2 += share.l2;
+        total.h1 += share.h1;
+        total.energy += share.energy;
+        total.boundary = std::max(total.boundary, share.boundary);
+      };
+      Parallel::run_cell_loop(
+        triangulation, settings.threads, worker, copier, Scratch(), Share());
+      const double l2 = total.l2, h1 = total.h1, energy = total.energy,
+                   boundary = total.boundary;
+      results.l2            = std::sqrt(l2);
+      results.h1            = std::sqrt(h1);
+      results.energy        = std::sqrt(energy);
+      results.boundary_max  = boundary;
     }
 
 
