@@ -219,6 +219,23 @@ add_test(NAME mpi.error_vs_runtime_plot
     --output ${_scene_out}/mpi_error_vs_runtime)
 set_tests_properties(mpi.error_vs_runtime_plot PROPERTIES LABELS mpi
   TIMEOUT 120 PROCESSORS 2)
+# Parallel VTU: every rank writes the cells it owns, rank 0 the PVTU record
+# that lists the pieces, and the PVD names the records.
+set(_pieces)
+foreach(_level 0 1)
+  list(APPEND _pieces hybrid-q1-mls-1_level${_level}.pvtu
+    hybrid-q1-mls-1_level${_level}.0000.vtu
+    hybrid-q1-mls-1_level${_level}.0001.vtu)
+endforeach()
+string(REPLACE ";" " " _pieces "${_pieces}")
+add_test(NAME mpi.parallel_vtu_pieces
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh ${_scene_out}/mpi_pvtu
+    "summary.json hybrid-q1-mls-1.pvd ${_pieces}"
+    mpirun --allow-run-as-root --oversubscribe -np 2 ${_meshblend}
+    ${_scene_dir}/hybrid_q1_square.prm --quiet --set Mesh/Refinements=2
+    --output ${_scene_out}/mpi_pvtu)
+set_tests_properties(mpi.parallel_vtu_pieces PROPERTIES LABELS mpi
+  TIMEOUT 120 PROCESSORS 2)
 # The strong-scaling benchmark, small: two levels on one and two ranks.
 add_test(NAME benchmark-smoke.strong_scaling
   COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh

@@ -16,6 +16,7 @@
 #include <meshblend/io/memory.h>
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
+#include <meshblend/parallel/partition_by_cost.h>
 #include <meshblend/physics/diffusion_problem.h>
 #include <meshblend/physics/elasticity_problem.h>
 #include <meshblend/postprocess/convergence_rate.h>
@@ -932,7 +933,28 @@ namespace meshblend
       void
       SceneRunner<dim>::run_method(MethodRecord &record)
       {
-        dealii::Triangulation<dim> tria;
+        // On several ranks the mesh is deal.II's parallel::shared
+        // triangulation: every rank holds all of it, and its subdomain ids
+        // (METIS, weighted by cost once the space exists) say which rank
+        // assembles, integrates and writes which cell.
+        std::unique_ptr<dealii::Triangulation<dim>>   mesh;
+        dealii::parallel::shared::Triangulation<dim> *shared = nullptr;
+        if (dealii::Utilities::MPI::job_supports_mpi() &&
+            dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1)
+          {
+            auto p =
+              std::make_unique<dealii::parallel::shared::Triangulation<dim>>(
+                MPI_COMM_WORLD,
+                dealii::Triangulation<dim>::none,
+                false,
+                dealii::parallel::shared::Triangulation<
+                  dim>::partition_custom_signal);
+            shared = p.get();
+            mesh   = std::move(p);
+          }
+        else
+          mesh = std::make_unique<dealii::Triangulation<dim>>();
+        dealii::Triangulation<dim> &tria = *mesh;
         for (unsigned int level = 0; level < scene.refinements; ++level)
           {
             IO::Progress::message(record.choice.name + " (degree " +
@@ -952,9 +974,11 @@ namespace meshblend
                 space.reset();
                 auto start = Clock::now();
                 refine(level, tria);
-                const double mesh_seconds  = seconds_since(start);
-                start                      = Clock::now();
-                space                      = make_space(record.choice, tria);
+                const double mesh_seconds = seconds_since(start);
+                start                     = Clock::now();
+                space                     = make_space(record.choice, tria);
+                if (shared)
+                  Parallel::partition_by_cost(*shared, *space);
                 const double space_seconds = seconds_since(start);
                 if (elasticity)
                   {
@@ -1061,9 +1085,11 @@ namespace meshblend
           {
             std::vector<std::pair<double, std::string>> files;
             for (unsigned int level = 0; level < scene.refinements; ++level)
-              files.emplace_back(level,
-                                 record.label + "_level" +
-                                   std::to_string(level) + ".vtu");
+              files.emplace_back(
+                level,
+                Postprocess::vtu_file_name(tria,
+                                           record.label + "_level" +
+                                             std::to_string(level)));
             std::ostringstream pvd;
             dealii::DataOutBase::write_pvd_record(pvd, files);
             IO::write_file_atomically(output_directory + "/" + record.label +

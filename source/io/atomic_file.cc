@@ -40,8 +40,16 @@ namespace meshblend
     write_file_atomically(const std::string &path, const std::string &content)
     {
       // Every rank holds the same results; rank 0 writes them.
-      if (!is_output_rank())
-        return;
+      if (is_output_rank())
+        write_file_atomically_on_this_rank(path, content);
+    }
+
+
+
+    void
+    write_file_atomically_on_this_rank(const std::string &path,
+                                       const std::string &content)
+    {
       const std::filesystem::path target(path);
       if (target.has_parent_path())
         ensure_directory(target.parent_path().string());

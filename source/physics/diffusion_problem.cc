@@ -67,7 +67,7 @@ namespace meshblend
         , space(space)
         , data(data)
         , settings(settings)
-        , partition(triangulation.n_active_cells(), settings.mpi_communicator)
+        , partition(triangulation, settings.mpi_communicator)
     {
       n_q_cell =
         settings.quadrature_points > 0 ? settings.quadrature_points
@@ -207,7 +207,7 @@ namespace meshblend
 
       dealii::DynamicSparsityPattern               dsp(n, n);
       std::vector<dealii::types::global_dof_index> dofs;
-      if (parallel)
+      if (parallel && !partition.from_triangulation())
         {
           // Balance the blocks by the cost of a cell: its local matrix
           // (n^2) and its shape functions (n), for n functions on it.

@@ -10,16 +10,87 @@
 
 #include <deal.II/numerics/data_out.h>
 
+#include <deal.II/distributed/tria_base.h>
+
 #include <meshblend/io/atomic_file.h>
 #include <meshblend/postprocess/solution_output.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <sstream>
 
 namespace meshblend
 {
   namespace Postprocess
   {
+    namespace
+    {
+      /// The ranks that share @p triangulation (1 for a serial one).
+      template <int dim>
+      unsigned int
+      n_pieces(const dealii::Triangulation<dim> &triangulation)
+      {
+        const auto *parallel =
+          dynamic_cast<const dealii::parallel::TriangulationBase<dim> *>(
+            &triangulation);
+        return parallel ? dealii::Utilities::MPI::n_mpi_processes(
+                            parallel->get_communicator())
+                        : 1;
+      }
+
+      /**
+       * One VTU, or on a parallel triangulation one piece per rank (its
+       * locally owned cells: DataOut's default selection) and, from rank
+       * 0, the PVTU record that lists them.
+       */
+      template <int dim>
+      void
+      write_pieces(const dealii::DataOut<dim>       &data_out,
+                   const dealii::Triangulation<dim> &triangulation,
+                   const std::string                &filename)
+      {
+        std::ostringstream vtu;
+        data_out.write_vtu(vtu);
+        const unsigned int n = n_pieces(triangulation);
+        if (n == 1)
+          {
+            IO::write_file_atomically(filename, vtu.str());
+            return;
+          }
+        const auto  stem = std::filesystem::path(filename).replace_extension();
+        const auto  base = stem.filename().string();
+        const auto &comm =
+          dynamic_cast<const dealii::parallel::TriangulationBase<dim> &>(
+            triangulation)
+            .get_communicator();
+        const unsigned int rank =
+          dealii::Utilities::MPI::this_mpi_process(comm);
+        const auto piece = [&base](const unsigned int r) {
+          return base + "." + dealii::Utilities::int_to_string(r, 4) + ".vtu";
+        };
+        IO::write_file_atomically_on_this_rank(
+          (stem.parent_path() / piece(rank)).string(), vtu.str());
+        std::vector<std::string> pieces;
+        for (unsigned int r = 0; r < n; ++r)
+          pieces.push_back(piece(r));
+        std::ostringstream pvtu;
+        data_out.write_pvtu_record(pvtu, pieces);
+        IO::write_file_atomically(stem.string() + ".pvtu", pvtu.str());
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    std::string
+    vtu_file_name(const dealii::Triangulation<dim> &triangulation,
+                  const std::string                &stem)
+    {
+      return stem + (n_pieces(triangulation) > 1 ? ".pvtu" : ".vtu");
+    }
+
+
+
     template <int dim>
     void
     write_vtu(const dealii::Triangulation<dim>      &triangulation,
@@ -46,6 +117,9 @@ namespace meshblend
         fe.n_dofs_per_cell());
       for (const auto &cell : dof_handler.active_cell_iterators())
         {
+          // Other ranks write the cells they own.
+          if (!cell->is_locally_owned())
+            continue;
           const typename dealii::Triangulation<dim>::active_cell_iterator
             tria_cell(&triangulation, cell->level(), cell->index());
           space.reinit(tria_cell, points, data);
@@ -74,9 +148,7 @@ namespace meshblend
       data_out.build_patches(space.mapping(),
                              subdivisions,
                              dealii::DataOut<dim>::curved_inner_cells);
-      std::ostringstream vtu;
-      data_out.write_vtu(vtu);
-      IO::write_file_atomically(filename, vtu.str());
+      write_pieces(data_out, triangulation, filename);
     }
 
 
@@ -115,6 +187,9 @@ namespace meshblend
       std::vector<double> per_point;
       for (const auto &cell : dof_handler.active_cell_iterators())
         {
+          // Other ranks write the cells they own.
+          if (!cell->is_locally_owned())
+            continue;
           const typename dealii::Triangulation<dim>::active_cell_iterator
             tria_cell(&triangulation, cell->level(), cell->index());
           space.reinit(tria_cell, points, data);
@@ -172,9 +247,7 @@ namespace meshblend
       data_out.build_patches(space.mapping(),
                              subdivisions,
                              dealii::DataOut<dim>::curved_inner_cells);
-      std::ostringstream vtu;
-      data_out.write_vtu(vtu);
-      IO::write_file_atomically(filename, vtu.str());
+      write_pieces(data_out, triangulation, filename);
     }
 
 
@@ -229,6 +302,12 @@ namespace meshblend
 
 
 
+    template std::string
+    vtu_file_name(const dealii::Triangulation<1> &, const std::string &);
+    template std::string
+    vtu_file_name(const dealii::Triangulation<2> &, const std::string &);
+    template std::string
+    vtu_file_name(const dealii::Triangulation<3> &, const std::string &);
     template void
     write_vtu(
       const dealii::Triangulation<1> &,

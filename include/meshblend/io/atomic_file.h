@@ -17,6 +17,12 @@ namespace meshblend
     void
     write_file_atomically(const std::string &path, const std::string &content);
 
+    /// The same from whichever rank calls it: for the pieces of output
+    /// that every rank writes for its own cells.
+    void
+    write_file_atomically_on_this_rank(const std::string &path,
+                                       const std::string &content);
+
     /// Whether this process writes files: rank 0 of MPI_COMM_WORLD (or the
     /// only process). write_file_atomically() does nothing elsewhere.
     bool

@@ -5,6 +5,10 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <deal.II/grid/tria.h>
+
+#include <deal.II/distributed/tria_base.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -14,13 +18,16 @@ namespace meshblend
   namespace Parallel
   {
     /**
-     * Which MPI rank assembles which background cell. Every rank holds the
-     * whole (replicated) mesh and particle cloud, as with
-     * parallel::shared::Triangulation, and owns a contiguous block of the
-     * active cells in their active_cell_index order. For meshes refined
-     * globally from a coarse mesh that order follows the coarse cells and
-     * then their children recursively, so the blocks are compact patches,
-     * like deal.II's z-order partition.
+     * Which MPI rank assembles which background cell.
+     *
+     * On a parallel deal.II triangulation (the program's
+     * parallel::shared::Triangulation, partitioned by METIS with the cells'
+     * costs, see Parallel::partition_by_cost) a cell belongs to the rank of
+     * its subdomain id. On a serial triangulation shared by several ranks
+     * each rank owns a contiguous block of the active cells in their
+     * active_cell_index order, which for globally refined meshes are
+     * compact patches like deal.II's z-order partition; balance() moves the
+     * block boundaries by cost.
      *
      * On one rank (or with MPI_COMM_SELF) every cell is owned.
      */
@@ -35,6 +42,31 @@ namespace meshblend
           , rank(dealii::Utilities::MPI::this_mpi_process(communicator))
       {}
 
+      /// The partition of @p triangulation: its subdomain ids where it is a
+      /// parallel triangulation, else blocks of cells.
+      template <int dim>
+      CellPartition(const dealii::Triangulation<dim> &triangulation,
+                    const MPI_Comm                    communicator)
+          : CellPartition(triangulation.n_active_cells(), communicator)
+      {
+        if (n_ranks > 1 &&
+            dynamic_cast<const dealii::parallel::TriangulationBase<dim> *>(
+              &triangulation))
+          {
+            owners.resize(triangulation.n_active_cells());
+            for (const auto &cell : triangulation.active_cell_iterators())
+              owners[cell->active_cell_index()] = cell->subdomain_id();
+          }
+      }
+
+      /// Whether the cells' owners come from the triangulation (balance()
+      /// then leaves them alone).
+      bool
+      from_triangulation() const
+      {
+        return !owners.empty();
+      }
+
       /**
        * Moves the block boundaries so that every rank gets about the same
        * sum of @p weights (one per active cell, in active_cell_index
@@ -44,7 +76,7 @@ namespace meshblend
       void
       balance(const std::vector<double> &weights)
       {
-        if (n_ranks == 1 || weights.empty())
+        if (n_ranks == 1 || weights.empty() || from_triangulation())
           return;
         double total = 0;
         for (const double w : weights)
@@ -66,6 +98,8 @@ namespace meshblend
       unsigned int
       owner(const unsigned int active_cell_index) const
       {
+        if (!owners.empty())
+          return owners[active_cell_index];
         if (!first_cell.empty())
           return static_cast<unsigned int>(
                    std::upper_bound(first_cell.begin() + 1,
@@ -106,6 +140,8 @@ namespace meshblend
       unsigned int rank;
       /// After balance(): rank r owns cells [first_cell[r], first_cell[r+1]).
       std::vector<unsigned int> first_cell;
+      /// The subdomain id of every active cell of a parallel triangulation.
+      std::vector<unsigned int> owners;
     };
   } // namespace Parallel
 } // namespace meshblend

@@ -21,13 +21,26 @@ namespace meshblend
   namespace Postprocess
   {
     /**
+     * The file a PVD record should name for the output written to
+     * stem.vtu: stem.vtu itself, or on a parallel triangulation shared by
+     * several ranks stem.pvtu, the record of the ranks' pieces
+     * stem.RRRR.vtu.
+     */
+    template <int dim>
+    std::string
+    vtu_file_name(const dealii::Triangulation<dim> &triangulation,
+                  const std::string                &stem);
+
+    /**
      * Writes u_h of any space to a VTU file for ParaView: u_h is sampled at
      * the support points of FE_DGQ(max(1, degree)) on every background cell
      * (through the space's own shape data, so FE, EFG and the hybrid are
      * written alike), with the error u_h - u where @p exact is given and the
      * material id per cell, any further per-cell fields (e.g. the zone of
      * the hybrid), and patches subdivided @p subdivisions times along the
-     * space's mapping. The file is written atomically.
+     * space's mapping. The file is written atomically. On a parallel
+     * triangulation every rank writes its own cells into a piece and rank
+     * 0 the PVTU record (see vtu_file_name()).
      */
     template <int dim>
     void

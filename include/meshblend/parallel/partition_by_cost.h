@@ -1,0 +1,36 @@
+#ifndef meshblend_parallel_partition_by_cost_h
+#define meshblend_parallel_partition_by_cost_h
+
+#include <deal.II/base/config.h>
+
+#include <deal.II/distributed/shared_tria.h>
+
+#include <meshblend/spaces/approximation_space.h>
+
+namespace meshblend
+{
+  namespace Parallel
+  {
+    /**
+     * Partitions @p triangulation among its ranks with METIS
+     * (GridTools::partition_triangulation), each cell weighted by what it
+     * costs in @p space: n^2 + 8 n for the n shape functions on it (its
+     * local matrix and its shape functions). A meshfree cell of the
+     * hybrid carries about 50 functions against the FE band's 4 or 9, so a
+     * partition by cell count would leave the rank with the band idle.
+     *
+     * The triangulation must have been created with
+     * parallel::shared::Triangulation::partition_custom_signal: its cells
+     * then keep these subdomain ids until it is refined again. Every rank
+     * computes the same partition (METIS is deterministic on the same
+     * graph).
+     */
+    template <int dim>
+    void
+    partition_by_cost(
+      dealii::parallel::shared::Triangulation<dim> &triangulation,
+      const Spaces::ApproximationSpace<dim>        &space);
+  } // namespace Parallel
+} // namespace meshblend
+
+#endif
