@@ -42,6 +42,7 @@ set(MESHBLEND_SOURCES
   source/meshfree/polynomial_basis.cc
   source/meshfree/shape_function_evaluator.cc
   source/meshfree/sph_estimate.cc
+  source/parallel/dof_distribution.cc
   source/parallel/partition_by_cost.cc
   source/physics/collocation_1d.cc
   source/physics/diffusion_problem.cc

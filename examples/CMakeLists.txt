@@ -165,7 +165,11 @@ set_tests_properties(verification.scene.patch_test_quadrature
   PROPERTIES LABELS verification TIMEOUT 300)
 
 # MPI: scenes of the verification suite on two ranks give the errors of the
-# serial run (gmsh meshes, a curved boundary, 3D, quadratic VCI, CG + AMG).
+# serial run (gmsh meshes, a curved boundary, 3D, quadratic VCI, CG + AMG,
+# elasticity; the elastic benchmarks on three levels, whose rates their
+# scenes assert on four, so the rate bounds are off here; waves, whose time
+# step comes from the computed critical step, to 1e-8: the round-off of
+# some hundred steps reaches 6e-9 of the smallest error, 5e-5).
 set(_mpi_compare ${PROJECT_SOURCE_DIR}/tests/mpi_compare.sh ${_meshblend})
 foreach(_case
     "hybrid_q1_square%%hybrid_q1_square.prm%%1e-10"
@@ -173,7 +177,13 @@ foreach(_case
     "cube_fem_and_hybrid%%cube_hybrid.prm%%1e-10"
     "fem_two_materials%%two_materials.prm%%1e-10"
     "patch_test_quadratic_vci%%patch_test_quadratic_vci_lshape.prm%%1e-10"
-    "hybrid_q1_square_cg_amg%%hybrid_q1_square.prm%%1e-6%%--set^^Solver/Type=cg-amg")
+    "hybrid_q1_square_cg_amg%%hybrid_q1_square.prm%%1e-6%%--set^^Solver/Type=cg-amg"
+    "elasticity_patch_fem%%elasticity_patch_fem.prm%%1e-10"
+    "elasticity_patch_quadratic_vci%%elasticity_patch_quadratic_vci.prm%%1e-10"
+    "kirsch_plate%%kirsch_plate.prm%%1e-10%%--set^^Mesh/Refinements=3^^--set^^Expectations/Min L2 rate=-1^^--set^^Expectations/Min H1 rate=-1^^--set^^Expectations/Max probe stress error=-1^^--set^^Expectations/Min probe stress rate=-1"
+    "timoshenko_beam%%timoshenko_beam.prm%%1e-10%%--set^^Mesh/Refinements=3^^--set^^Expectations/Min L2 rate=-1^^--set^^Expectations/Min H1 rate=-1^^--set^^Expectations/Max probe error=-1"
+    "wave_membrane_square%%wave/membrane_square.prm%%1e-8"
+    "wave_string_fixed_free%%wave/string_fixed_free.prm%%1e-8")
   string(REPLACE "%%" ";" _parts "${_case}")
   list(GET _parts 0 _name)
   list(GET _parts 1 _file)
@@ -191,12 +201,13 @@ foreach(_case
     PROCESSORS 2)
 endforeach()
 # What is not distributed yet says so and stops, on every rank.
-add_test(NAME mpi.elasticity_is_refused
-  COMMAND ${_expect_failure} "runs on one process; on 2 MPI ranks only diffusion is distributed"
+add_test(NAME mpi.wave_smoothing_is_refused
+  COMMAND ${_expect_failure} "Conservative smoothing runs on one process"
     mpirun --allow-run-as-root --oversubscribe -np 2 ${_meshblend}
-    ${_scene_dir}/elasticity_patch_fem.prm --quiet
-    --output ${_scene_out}/mpi_elasticity_is_refused)
-set_tests_properties(mpi.elasticity_is_refused PROPERTIES LABELS mpi
+    ${_scene_dir}/wave/string_fixed_free.prm --quiet
+    --set "Method/Compare=hybrid-smoothed:1"
+    --output ${_scene_out}/mpi_wave_smoothing_is_refused)
+set_tests_properties(mpi.wave_smoothing_is_refused PROPERTIES LABELS mpi
   TIMEOUT 120 PROCESSORS 2)
 # A failure that one rank finds in its own cells stops every rank, with the
 # message, instead of leaving the others waiting.

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Runs a scene serially and on NP MPI ranks and compares the errors of every
-# method and level (L2, H1, Dirichlet boundary) from convergence.csv: they
-# must agree to the relative tolerance TOL. Errors that are at round-off in
+# method and level from convergence.csv (the columns l2, h1, boundary_max,
+# energy_drift and dt_critical that the table has: steady scenes have the
+# first three, wave scenes the last three): they must agree to the relative
+# tolerance TOL. Errors that are at round-off in
 # both runs (below 1e-10: the exactness cases) agree by definition; their
 # digits are noise. Also checks that the parallel run wrote a summary.json.
 # usage: mpi_compare.sh MESHBLEND SCENE DIR NP TOL [meshblend options...]
@@ -34,10 +36,12 @@ fi
 awk -F, -v tol="$tolerance" -v np="$np" '
   function abs(x) { return x < 0 ? -x : x }
   FNR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
-  NR == FNR { key = $1 "," $4; for (c in wanted) serial[key, c] = $col[c]; next }
+  NR == FNR { key = $1 "," $2 "," $4; for (c in wanted) if (c in col) serial[key, c] = $col[c]; next }
   {
-    key = $1 "," $4; ++rows
+    key = $1 "," $2 "," $4; ++rows
     for (c in wanted) {
+      if (!(c in col)) continue
+      ++compared
       s = serial[key, c]; p = $col[c]
       if (s == "") { print "FAIL " key ": no serial row"; bad = 1; continue }
       if (abs(s) < 1e-10 && abs(p) < 1e-10) { ++roundoff; continue }
@@ -46,9 +50,9 @@ awk -F, -v tol="$tolerance" -v np="$np" '
       if (d > tol) { printf "FAIL %s %s: serial %s, %d ranks %s (relative %.2e)\n", key, c, s, np, p, d; bad = 1 }
     }
   }
-  BEGIN { wanted["l2"]; wanted["h1"]; wanted["boundary_max"] }
+  BEGIN { wanted["l2"]; wanted["h1"]; wanted["boundary_max"]; wanted["energy_drift"]; wanted["dt_critical"] }
   END {
-    if (rows == 0) { print "FAIL: no rows compared"; exit 1 }
+    if (rows == 0 || compared == 0) { print "FAIL: no rows compared"; exit 1 }
     printf "mpi_compare: %d rows, largest relative difference %.2e (tolerance %s); %d values at round-off in both\n", rows, worst, tol, roundoff
     exit bad
   }' "$directory/serial/convergence.csv" "$directory/parallel/convergence.csv"

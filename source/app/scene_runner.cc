@@ -937,23 +937,7 @@ namespace meshblend
         // triangulation: every rank holds all of it, and its subdomain ids
         // (METIS, weighted by cost once the space exists) say which rank
         // assembles, integrates and writes which cell.
-        std::unique_ptr<dealii::Triangulation<dim>>   mesh;
-        dealii::parallel::shared::Triangulation<dim> *shared = nullptr;
-        if (dealii::Utilities::MPI::job_supports_mpi() &&
-            dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1)
-          {
-            auto p =
-              std::make_unique<dealii::parallel::shared::Triangulation<dim>>(
-                MPI_COMM_WORLD,
-                dealii::Triangulation<dim>::none,
-                false,
-                dealii::parallel::shared::Triangulation<
-                  dim>::partition_custom_signal);
-            shared = p.get();
-            mesh   = std::move(p);
-          }
-        else
-          mesh = std::make_unique<dealii::Triangulation<dim>>();
+        const auto                  mesh = Parallel::make_triangulation<dim>();
         dealii::Triangulation<dim> &tria = *mesh;
         for (unsigned int level = 0; level < scene.refinements; ++level)
           {
@@ -977,8 +961,7 @@ namespace meshblend
                 const double mesh_seconds = seconds_since(start);
                 start                     = Clock::now();
                 space                     = make_space(record.choice, tria);
-                if (shared)
-                  Parallel::partition_by_cost(*shared, *space);
+                Parallel::partition_by_cost(tria, *space);
                 const double space_seconds = seconds_since(start);
                 if (elasticity)
                   {
@@ -1711,21 +1694,9 @@ namespace meshblend
               std::ostream     &out,
               SceneReport      *report)
     {
-      const std::string  directory = options.output_directory.empty()
-                                       ? scene.output_directory
-                                       : options.output_directory;
-      const unsigned int ranks =
-        dealii::Utilities::MPI::job_supports_mpi()
-          ? dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD)
-          : 1;
-      AssertThrow(ranks == 1 || scene.equation == "diffusion",
-                  dealii::ExcMessage(
-                    "Problem/Equation = " + scene.equation +
-                    " runs on one "
-                    "process; on " +
-                    std::to_string(ranks) +
-                    " MPI ranks only diffusion is distributed so far. Run "
-                    "it without mpirun."));
+      const std::string directory = options.output_directory.empty()
+                                      ? scene.output_directory
+                                      : options.output_directory;
       switch (scene.dimension)
         {
           case 1:

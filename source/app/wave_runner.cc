@@ -9,6 +9,7 @@
 #include <meshblend/io/progress.h>
 #include <meshblend/meshfree/kernel.h>
 #include <meshblend/meshfree/particle_cloud.h>
+#include <meshblend/parallel/partition_by_cost.h>
 #include <meshblend/physics/collocation_wave_1d.h>
 #include <meshblend/physics/wave_problem.h>
 #include <meshblend/postprocess/convergence_rate.h>
@@ -118,7 +119,11 @@ namespace meshblend
       template <int dim>
       struct Discretization
       {
-        dealii::Triangulation<dim>                       tria;
+        /// Serial, or parallel::shared on several ranks (the Galerkin
+        /// matrices are then distributed; collocation runs on every rank).
+        std::unique_ptr<dealii::Triangulation<dim>> mesh =
+          Parallel::make_triangulation<dim>();
+        dealii::Triangulation<dim>                      &tria = *mesh;
         std::unique_ptr<Spaces::ApproximationSpace<dim>> space;
         std::unique_ptr<Physics::WaveProblem<dim>>       galerkin;
         Meshfree::ParticleCloud<1>                       cloud;
@@ -262,6 +267,7 @@ namespace meshblend
         if (runs.smoothed)
           choice.name = choice.name.substr(0, choice.name.size() - 9);
         d.space = context.make_space(choice, d.tria);
+        Parallel::partition_by_cost(d.tria, *d.space);
         Physics::WaveData<dim>                   data;
         dealii::Functions::ConstantFunction<dim> speed(scene.wave_speed);
         data.speed = &speed;
@@ -413,7 +419,7 @@ namespace meshblend
         // The energy history is streamed, so that a run stopped for
         // instability keeps every row up to the stop.
         std::ofstream energy;
-        if (finest)
+        if (finest && IO::is_output_rank())
           {
             energy.open(directory + "/energy_" + runs.label + ".csv");
             AssertThrow(energy,
@@ -427,10 +433,11 @@ namespace meshblend
                                      const double                  time,
                                      const dealii::Vector<double> &state) {
           std::ostringstream name;
-          name << runs.label << "-" << std::setw(6) << std::setfill('0') << step
-               << ".vtu";
-          write_vtu(d, state, time, directory + "/" + name.str());
-          pvd.emplace_back(time, name.str());
+          name << runs.label << "-" << std::setw(6) << std::setfill('0')
+               << step;
+          write_vtu(d, state, time, directory + "/" + name.str() + ".vtu");
+          pvd.emplace_back(time,
+                           Postprocess::vtu_file_name(d.tria, name.str()));
           std::ostringstream record;
           dealii::DataOutBase::write_pvd_record(record, pvd);
           IO::write_file_atomically(directory + "/" + runs.label + ".pvd",

@@ -10,10 +10,14 @@ namespace meshblend
   {
     template <int dim>
     void
-    partition_by_cost(
-      dealii::parallel::shared::Triangulation<dim> &triangulation,
-      const Spaces::ApproximationSpace<dim>        &space)
+    partition_by_cost(dealii::Triangulation<dim>            &mesh,
+                      const Spaces::ApproximationSpace<dim> &space)
     {
+      auto *shared =
+        dynamic_cast<dealii::parallel::shared::Triangulation<dim> *>(&mesh);
+      if (!shared)
+        return;
+      auto              &triangulation = *shared;
       const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(
         triangulation.get_communicator());
       if (n_ranks == 1)
@@ -38,14 +42,37 @@ namespace meshblend
                                                  triangulation);
     }
 
+    template <int dim>
+    std::unique_ptr<dealii::Triangulation<dim>>
+    make_triangulation(const MPI_Comm communicator)
+    {
+      if (dealii::Utilities::MPI::job_supports_mpi() &&
+          dealii::Utilities::MPI::n_mpi_processes(communicator) > 1)
+        return std::make_unique<dealii::parallel::shared::Triangulation<dim>>(
+          communicator,
+          dealii::Triangulation<dim>::none,
+          false,
+          dealii::parallel::shared::Triangulation<
+            dim>::partition_custom_signal);
+      return std::make_unique<dealii::Triangulation<dim>>();
+    }
+
+
+
     template void
-    partition_by_cost(dealii::parallel::shared::Triangulation<1> &,
+    partition_by_cost(dealii::Triangulation<1> &,
                       const Spaces::ApproximationSpace<1> &);
+    template std::unique_ptr<dealii::Triangulation<1>>
+      make_triangulation(MPI_Comm);
     template void
-    partition_by_cost(dealii::parallel::shared::Triangulation<2> &,
+    partition_by_cost(dealii::Triangulation<2> &,
                       const Spaces::ApproximationSpace<2> &);
+    template std::unique_ptr<dealii::Triangulation<2>>
+      make_triangulation(MPI_Comm);
     template void
-    partition_by_cost(dealii::parallel::shared::Triangulation<3> &,
+    partition_by_cost(dealii::Triangulation<3> &,
                       const Spaces::ApproximationSpace<3> &);
+    template std::unique_ptr<dealii::Triangulation<3>>
+      make_triangulation(MPI_Comm);
   } // namespace Parallel
 } // namespace meshblend

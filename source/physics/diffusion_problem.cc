@@ -7,6 +7,7 @@
 
 #include <meshblend/io/progress.h>
 #include <meshblend/parallel/cell_loop.h>
+#include <meshblend/parallel/dof_distribution.h>
 #include <meshblend/physics/diffusion_problem.h>
 
 #include <algorithm>
@@ -192,68 +193,56 @@ namespace meshblend
                                          constraints);
       constraints.close();
 
-      // On several ranks a DoF belongs to the rank of the first cell (in
-      // cell order) it lives on; every rank computes the same map.
-      const bool                parallel = partition.size() > 1;
-      constexpr unsigned int    unowned  = static_cast<unsigned int>(-1);
-      std::vector<unsigned int> dof_owner(parallel ? n : 0, unowned);
-      const auto                claim = [&](const auto        &dofs_of_cell,
-                             const unsigned int cell_index) {
-        if (parallel)
-          for (const auto dof : dofs_of_cell)
-            if (dof_owner[dof] == unowned)
-              dof_owner[dof] = partition.owner(cell_index);
-      };
-
-      dealii::DynamicSparsityPattern               dsp(n, n);
-      std::vector<dealii::types::global_dof_index> dofs;
-      if (parallel && !partition.from_triangulation())
-        {
-          // Balance the blocks by the cost of a cell: its local matrix
-          // (n^2) and its shape functions (n), for n functions on it.
-          std::vector<double> cost(triangulation.n_active_cells());
-          for (const auto &cell : triangulation.active_cell_iterators())
-            {
-              space.get_dof_indices(cell, dofs);
-              const double m                  = dofs.size();
-              cost[cell->active_cell_index()] = m * m + 8 * m;
-            }
-          partition.balance(cost);
-        }
-      for (const auto &cell : triangulation.active_cell_iterators())
-        {
+      // The local systems of a cell: its own, and with multipliers one per
+      // Dirichlet face with that face's multiplier (numbered in cell order).
+      std::vector<unsigned int> multiplier_home;
+      const auto                cell_systems =
+        [&](const cell_iterator &cell, auto &dofs, const auto &add) {
           space.get_dof_indices(cell, dofs);
-          constraints.add_entries_local_to_global(dofs, dsp, false);
-          claim(dofs, cell->active_cell_index());
-        }
-      if (n_multipliers > 0)
+          add(dofs);
+          if (n_multipliers == 0)
+            return;
+          auto multiplier = first_multiplier[cell->active_cell_index()];
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() &&
+                is_dirichlet(cell->face(f)->boundary_id()))
+              {
+                space.get_dof_indices(cell, dofs);
+                dofs.push_back(multiplier++);
+                add(dofs);
+              }
+        };
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (n_multipliers > 0)
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() &&
+                is_dirichlet(cell->face(f)->boundary_id()))
+              multiplier_home.push_back(cell->active_cell_index());
+
+      std::vector<dealii::types::global_dof_index> dofs;
+      if (partition.size() > 1)
         {
-          auto multiplier = space.n_dofs();
-          for (const auto &cell : triangulation.active_cell_iterators())
-            for (const unsigned int f : cell->face_indices())
-              if (cell->face(f)->at_boundary() &&
-                  is_dirichlet(cell->face(f)->boundary_id()))
-                {
-                  space.get_dof_indices(cell, dofs);
-                  dofs.push_back(multiplier++);
-                  constraints.add_entries_local_to_global(dofs, dsp, false);
-                  claim(dofs, cell->active_cell_index());
-                }
-        }
-      owned_dofs = dealii::complete_index_set(n);
-      if (parallel)
-        {
-          owned_dofs.clear();
-          owned_dofs.set_size(n);
-          for (dealii::types::global_dof_index i = 0; i < n; ++i)
-            if (dof_owner[i] == partition.this_rank() ||
-                (dof_owner[i] == unowned && partition.this_rank() == 0))
-              owned_dofs.add_index(i);
-          owned_dofs.compress();
-          system_matrix.reinit(owned_dofs, owned_dofs, dsp, partition.comm());
+          // Rows by the rank of each DoF's cell; sparsity from this
+          // rank's cells (Parallel::DofDistribution).
+          dof_distribution.reinit(
+            triangulation, space, partition, 1, multiplier_home);
+          owned_dofs = dof_distribution.owned();
+          dof_distribution.make_matrix(triangulation,
+                                       constraints,
+                                       cell_systems,
+                                       system_matrix);
         }
       else
-        system_matrix.reinit(dsp);
+        {
+          dealii::DynamicSparsityPattern dsp(n, n);
+          const auto                     add = [&](const auto &local) {
+            constraints.add_entries_local_to_global(local, dsp, false);
+          };
+          for (const auto &cell : triangulation.active_cell_iterators())
+            cell_systems(cell, dofs, add);
+          owned_dofs = dealii::complete_index_set(n);
+          system_matrix.reinit(dsp);
+        }
       system_rhs.reinit(owned_dofs, partition.comm());
       solution_vector.reinit(n);
       results.n_dofs        = n;
@@ -517,15 +506,9 @@ namespace meshblend
              ++i)
           solution_vector[i] = x[i];
       else
-        {
-          // Every rank gets the whole coefficient vector: each contributes
-          // the entries it owns.
-          std::vector<double> full(solution_vector.size(), 0.);
-          for (const auto i : owned_dofs)
-            full[i] = x[i];
-          dealii::Utilities::MPI::sum(full, partition.comm(), full);
-          std::copy(full.begin(), full.end(), solution_vector.begin());
-        }
+        // Every rank gets the whole coefficient vector, for rank 0's
+        // output of all particles and probes anywhere.
+        dof_distribution.gather(x, solution_vector);
       constraints.distribute(solution_vector);
     }
 

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace meshblend
@@ -67,6 +68,7 @@ namespace meshblend
         , space(space)
         , data(data)
         , settings(settings)
+        , partition(triangulation, settings.mpi_communicator)
     {
       n_q_cell =
         settings.quadrature_points > 0 ? settings.quadrature_points
@@ -210,19 +212,39 @@ namespace meshblend
           }
       constraints.close();
 
-      dealii::DynamicSparsityPattern               dsp(n, n);
       std::vector<dealii::types::global_dof_index> dofs, vector_dofs;
-      for (const auto &cell : triangulation.active_cell_iterators())
-        {
-          space.get_dof_indices(cell, dofs);
-          vector_dofs.resize(dim * dofs.size());
-          for (unsigned int i = 0; i < dofs.size(); ++i)
+      const auto                                   cell_system =
+        [&](const cell_iterator &cell, auto &scalar_dofs, const auto &add) {
+          space.get_dof_indices(cell, scalar_dofs);
+          vector_dofs.resize(dim * scalar_dofs.size());
+          for (unsigned int i = 0; i < scalar_dofs.size(); ++i)
             for (unsigned int c = 0; c < dim; ++c)
-              vector_dofs[dim * i + c] = dim * dofs[i] + c;
-          constraints.add_entries_local_to_global(vector_dofs, dsp, false);
+              vector_dofs[dim * i + c] = dim * scalar_dofs[i] + c;
+          add(vector_dofs);
+        };
+      if (partition.size() > 1)
+        {
+          // As for diffusion: rows by the rank of each node's cell, dim
+          // rows per node.
+          dof_distribution.reinit(triangulation, space, partition, dim);
+          owned_dofs = dof_distribution.owned();
+          dof_distribution.make_matrix(triangulation,
+                                       constraints,
+                                       cell_system,
+                                       system_matrix);
         }
-      system_matrix.reinit(dsp);
-      system_rhs.reinit(dealii::complete_index_set(n), MPI_COMM_WORLD);
+      else
+        {
+          dealii::DynamicSparsityPattern dsp(n, n);
+          const auto                     add = [&](const auto &local) {
+            constraints.add_entries_local_to_global(local, dsp, false);
+          };
+          for (const auto &cell : triangulation.active_cell_iterators())
+            cell_system(cell, dofs, add);
+          owned_dofs = dealii::complete_index_set(n);
+          system_matrix.reinit(dsp);
+        }
+      system_rhs.reinit(owned_dofs, partition.comm());
       solution_vector.reinit(n);
       results.n_dofs  = n;
       results.n_cells = triangulation.n_active_cells();
@@ -280,6 +302,8 @@ namespace meshblend
         auto &g              = scratch.g;
         auto &vector_dofs    = scratch.vector_dofs;
         copy.n               = 0;
+        if (!partition.is_mine(cell->active_cell_index()))
+          return;
         const auto lift = [&vector_dofs](const Spaces::CellShapeData<dim> &d) {
           vector_dofs.resize(dim * d.n_dofs());
           for (unsigned int i = 0; i < d.n_dofs(); ++i)
@@ -435,8 +459,16 @@ namespace meshblend
         triangulation, settings.threads, worker, copier, Scratch(), Copy());
       system_matrix.compress(dealii::VectorOperation::add);
       system_rhs.compress(dealii::VectorOperation::add);
-      results.max_condition_number = space.max_condition_number();
-      results.min_covering         = space.min_covering_particles();
+      results.max_condition_number =
+        dealii::Utilities::MPI::max(space.max_condition_number(),
+                                    partition.comm());
+      // 0 means "no meshfree point on this rank".
+      const unsigned int covering = space.min_covering_particles();
+      results.min_covering        = dealii::Utilities::MPI::min(
+        covering > 0 ? covering : std::numeric_limits<unsigned int>::max(),
+        partition.comm());
+      if (results.min_covering == std::numeric_limits<unsigned int>::max())
+        results.min_covering = 0;
     }
 
 
@@ -456,9 +488,12 @@ namespace meshblend
       solver.components = dim;
       results.solver =
         LinearAlgebra::solve(system_matrix, x, system_rhs, solver);
-      for (dealii::types::global_dof_index i = 0; i < solution_vector.size();
-           ++i)
-        solution_vector[i] = x[i];
+      if (partition.size() == 1)
+        for (dealii::types::global_dof_index i = 0; i < solution_vector.size();
+             ++i)
+          solution_vector[i] = x[i];
+      else
+        dof_distribution.gather(x, solution_vector);
       constraints.distribute(solution_vector);
     }
 
@@ -486,6 +521,8 @@ namespace meshblend
         [&](const cell_iterator &cell, Scratch &scratch, Share &share) {
           share    = Share();
           auto &cd = scratch.cd;
+          if (!partition.is_mine(cell->active_cell_index()))
+            return;
           if (data.exact)
             {
               space.reinit(cell, quadrature, cd);
@@ -551,12 +588,19 @@ namespace meshblend
       };
       Parallel::run_cell_loop(
         triangulation, settings.threads, worker, copier, Scratch(), Share());
-      const double l2 = total.l2, h1 = total.h1, energy = total.energy,
-                   boundary = total.boundary;
-      results.l2            = std::sqrt(l2);
-      results.h1            = std::sqrt(h1);
-      results.energy        = std::sqrt(energy);
-      results.boundary_max  = boundary;
+      double l2 = total.l2, h1 = total.h1, energy = total.energy,
+             boundary = total.boundary;
+      if (partition.size() > 1)
+        {
+          l2       = dealii::Utilities::MPI::sum(l2, partition.comm());
+          h1       = dealii::Utilities::MPI::sum(h1, partition.comm());
+          energy   = dealii::Utilities::MPI::sum(energy, partition.comm());
+          boundary = dealii::Utilities::MPI::max(boundary, partition.comm());
+        }
+      results.l2           = std::sqrt(l2);
+      results.h1           = std::sqrt(h1);
+      results.energy       = std::sqrt(energy);
+      results.boundary_max = boundary;
     }
 
 
@@ -579,7 +623,8 @@ namespace meshblend
           vci.initialize(triangulation,
                          space,
                          n_q_cell,
-                         std::clamp(space.degree(), 1u, 2u));
+                         std::clamp(space.degree(), 1u, 2u),
+                         &partition);
         assemble_system();
       }
       {

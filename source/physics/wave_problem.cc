@@ -41,6 +41,7 @@ namespace meshblend
         , n_q(settings.quadrature_points > 0
                 ? settings.quadrature_points
                 : space.default_quadrature_points())
+        , partition(triangulation, MPI_COMM_WORLD)
     {
       const auto ids = triangulation.get_boundary_ids();
       for (const auto id : data.fixed_ids)
@@ -93,15 +94,33 @@ namespace meshblend
       for (unsigned int i = 0; i < n; ++i)
         fixed_dofs[i] = constraints.is_constrained(i);
 
-      dealii::DynamicSparsityPattern               dsp(n, n);
       std::vector<dealii::types::global_dof_index> dofs;
-      for (const auto &cell : triangulation.active_cell_iterators())
+      const auto cell_system = [&](const auto &cell, auto &d, const auto &add) {
+        space.get_dof_indices(cell, d);
+        add(d);
+      };
+      dealii::IndexSet owned = dealii::complete_index_set(n);
+      if (distributed())
         {
-          space.get_dof_indices(cell, dofs);
-          constraints.add_entries_local_to_global(dofs, dsp, false);
+          dof_distribution.reinit(triangulation, space, partition);
+          owned = dof_distribution.owned();
+          for (auto *matrix : {&mass, &stiffness})
+            dof_distribution.make_matrix(triangulation,
+                                         constraints,
+                                         cell_system,
+                                         *matrix);
         }
-      mass.reinit(dsp);
-      stiffness.reinit(dsp);
+      else
+        {
+          dealii::DynamicSparsityPattern dsp(n, n);
+          const auto                     add = [&](const auto &local) {
+            constraints.add_entries_local_to_global(local, dsp, false);
+          };
+          for (const auto &cell : triangulation.active_cell_iterators())
+            cell_system(cell, dofs, add);
+          mass.reinit(dsp);
+          stiffness.reinit(dsp);
+        }
 
       const dealii::QGauss<dim>  quadrature(n_q);
       Spaces::CellShapeData<dim> cd;
@@ -111,6 +130,8 @@ namespace meshblend
       for (const auto &cell : triangulation.active_cell_iterators())
         {
           progress.update(cell->active_cell_index() + 1);
+          if (!partition.is_mine(cell->active_cell_index()))
+            continue;
           space.reinit(cell, quadrature, cd);
           const unsigned int m = cd.n_dofs();
           Mc.reinit(m, m);
@@ -141,9 +162,12 @@ namespace meshblend
       mass.compress(dealii::VectorOperation::add);
       stiffness.compress(dealii::VectorOperation::add);
 
-      const dealii::IndexSet all = dealii::complete_index_set(n);
-      rhs.reinit(all, MPI_COMM_WORLD);
-      result.reinit(all, MPI_COMM_WORLD);
+      if (distributed())
+        dealii::Utilities::MPI::sum(row_sums, partition.comm(), row_sums);
+      rhs.reinit(owned, partition.comm());
+      result.reinit(owned, partition.comm());
+      x_owned.reinit(owned, partition.comm());
+      y_owned.reinit(owned, partition.comm());
 
       if (settings.mass == MassMatrix::lumped)
         {
@@ -181,14 +205,31 @@ namespace meshblend
                             dealii::Vector<double>       &y) const
     {
       y.reinit(x.size());
-      stiffness.vmult(y, x);
-      if (settings.mass == MassMatrix::lumped)
-        y.scale(lumped_inverse);
+      if (distributed())
+        {
+          scatter(x, x_owned);
+          stiffness.vmult(rhs, x_owned);
+          if (settings.mass == MassMatrix::lumped)
+            {
+              for (const auto i : rhs.locally_owned_elements())
+                rhs[i] *= lumped_inverse[i];
+              result = rhs;
+            }
+          else
+            mass_solver->solve(result, rhs);
+          dof_distribution.gather(result, y);
+        }
       else
         {
-          rhs = y;
-          mass_solver->solve(result, rhs);
-          y = result;
+          stiffness.vmult(y, x);
+          if (settings.mass == MassMatrix::lumped)
+            y.scale(lumped_inverse);
+          else
+            {
+              rhs = y;
+              mass_solver->solve(result, rhs);
+              y = result;
+            }
         }
       for (unsigned int i = 0; i < y.size(); ++i)
         if (fixed_dofs[i])
@@ -210,6 +251,13 @@ namespace meshblend
               sum += v[i] * w[i] / lumped_inverse[i];
           return sum;
         }
+      if (distributed())
+        {
+          scatter(w, x_owned);
+          mass.vmult(y_owned, x_owned);
+          scatter(v, x_owned);
+          return x_owned * y_owned;
+        }
       dealii::Vector<double> Mw(w.size());
       mass.vmult(Mw, w);
       return v * Mw;
@@ -222,6 +270,13 @@ namespace meshblend
     WaveProblem<dim>::stiffness_product(const dealii::Vector<double> &u,
                                         const dealii::Vector<double> &w) const
     {
+      if (distributed())
+        {
+          scatter(w, x_owned);
+          stiffness.vmult(y_owned, x_owned);
+          scatter(u, x_owned);
+          return x_owned * y_owned;
+        }
       dealii::Vector<double> Kw(w.size());
       stiffness.vmult(Kw, w);
       return u * Kw;
@@ -230,9 +285,25 @@ namespace meshblend
 
 
     template <int dim>
+    void
+    WaveProblem<dim>::scatter(const dealii::Vector<double>          &x,
+                              dealii::TrilinosWrappers::MPI::Vector &y) const
+    {
+      for (const auto i : y.locally_owned_elements())
+        y[i] = x[i];
+      y.compress(dealii::VectorOperation::insert);
+    }
+
+
+
+    template <int dim>
     const Time::SemiDiscreteWave::Neighbours &
     WaveProblem<dim>::neighbours() const
     {
+      AssertThrow(!distributed(),
+                  dealii::ExcMessage(
+                    "Conservative smoothing runs on one process: it reads "
+                    "every row of the mass matrix. Run it without mpirun."));
       if (!graph)
         {
           graph                = std::make_unique<Neighbours>();
@@ -263,6 +334,8 @@ namespace meshblend
       dealii::Vector<double>     b(size()), local;
       for (const auto &cell : triangulation.active_cell_iterators())
         {
+          if (!partition.is_mine(cell->active_cell_index()))
+            continue;
           space.reinit(cell, quadrature, cd);
           local.reinit(cd.n_dofs());
           for (unsigned int q = 0; q < cd.n_points(); ++q)
@@ -273,9 +346,20 @@ namespace meshblend
             }
           constraints.distribute_local_to_global(local, cd.dofs, b);
         }
-      rhs = b;
-      mass_solver->solve(result, rhs);
-      coefficients = result;
+      if (distributed())
+        {
+          // The ranks' shares of b, summed, then this rank's rows.
+          dealii::Utilities::MPI::sum(b, partition.comm(), b);
+          scatter(b, rhs);
+          mass_solver->solve(result, rhs);
+          dof_distribution.gather(result, coefficients);
+        }
+      else
+        {
+          rhs = b;
+          mass_solver->solve(result, rhs);
+          coefficients = result;
+        }
       for (unsigned int i = 0; i < coefficients.size(); ++i)
         if (fixed_dofs[i])
           coefficients[i] = 0;
@@ -293,6 +377,8 @@ namespace meshblend
       double                     sum = 0;
       for (const auto &cell : triangulation.active_cell_iterators())
         {
+          if (!partition.is_mine(cell->active_cell_index()))
+            continue;
           space.reinit(cell, quadrature, cd);
           for (unsigned int q = 0; q < cd.n_points(); ++q)
             {
@@ -303,6 +389,8 @@ namespace meshblend
               sum += e * e * cd.JxW[q];
             }
         }
+      if (distributed())
+        sum = dealii::Utilities::MPI::sum(sum, partition.comm());
       return std::sqrt(sum);
     }
 

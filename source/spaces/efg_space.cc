@@ -219,6 +219,18 @@ namespace meshblend
 
 
 
+    template <int dim>
+    std::vector<dealii::Point<dim>>
+    EFGSpace<dim>::dof_positions() const
+    {
+      std::vector<dealii::Point<dim>> points(cloud.size());
+      for (unsigned int j = 0; j < cloud.size(); ++j)
+        points[j] = cloud.position(j);
+      return points;
+    }
+
+
+
     template class EFGSpace<1>;
     template class EFGSpace<2>;
     template class EFGSpace<3>;

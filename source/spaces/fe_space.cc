@@ -1,5 +1,7 @@
 #include <deal.II/base/exceptions.h>
 
+#include <deal.II/dofs/dof_tools.h>
+
 #include <deal.II/numerics/vector_tools.h>
 
 #include <meshblend/spaces/fe_space.h>
@@ -128,6 +130,19 @@ namespace meshblend
                                                        dof_handler,
                                                        map,
                                                        constraints);
+    }
+
+
+
+    template <int dim>
+    std::vector<dealii::Point<dim>>
+    FESpace<dim>::dof_positions() const
+    {
+      std::vector<dealii::Point<dim>> points(dof_handler.n_dofs());
+      dealii::DoFTools::map_dofs_to_support_points(mapping_q,
+                                                   dof_handler,
+                                                   points);
+      return points;
     }
 
 

@@ -381,6 +381,18 @@ namespace meshblend
 
 
 
+    template <int dim>
+    std::vector<dealii::Point<dim>>
+    HybridSpace<dim>::dof_positions() const
+    {
+      std::vector<dealii::Point<dim>> points(n_dofs());
+      for (dealii::types::global_dof_index i = 0; i < points.size(); ++i)
+        points[i] = dof_position(i);
+      return points;
+    }
+
+
+
     template class HybridSpace<1>;
     template class HybridSpace<2>;
     template class HybridSpace<3>;

@@ -26,8 +26,7 @@ namespace meshblend
      * its subdomain id. On a serial triangulation shared by several ranks
      * each rank owns a contiguous block of the active cells in their
      * active_cell_index order, which for globally refined meshes are
-     * compact patches like deal.II's z-order partition; balance() moves the
-     * block boundaries by cost.
+     * compact patches like deal.II's z-order partition.
      *
      * On one rank (or with MPI_COMM_SELF) every cell is owned.
      */
@@ -59,39 +58,11 @@ namespace meshblend
           }
       }
 
-      /// Whether the cells' owners come from the triangulation (balance()
-      /// then leaves them alone).
+      /// Whether the cells' owners come from the triangulation.
       bool
       from_triangulation() const
       {
         return !owners.empty();
-      }
-
-      /**
-       * Moves the block boundaries so that every rank gets about the same
-       * sum of @p weights (one per active cell, in active_cell_index
-       * order): the cost of a cell varies by far more than its count does
-       * (an FE cell of the hybrid against a meshfree one).
-       */
-      void
-      balance(const std::vector<double> &weights)
-      {
-        if (n_ranks == 1 || weights.empty() || from_triangulation())
-          return;
-        double total = 0;
-        for (const double w : weights)
-          total += w;
-        first_cell.assign(n_ranks + 1,
-                          static_cast<unsigned int>(weights.size()));
-        first_cell[0]    = 0;
-        double       sum = 0;
-        unsigned int r   = 1;
-        for (unsigned int c = 0; c < weights.size() && r < n_ranks; ++c)
-          {
-            sum += weights[c];
-            while (r < n_ranks && sum >= total * r / n_ranks)
-              first_cell[r++] = c + 1;
-          }
       }
 
       /// The rank that assembles the cell of this active_cell_index.
@@ -100,13 +71,6 @@ namespace meshblend
       {
         if (!owners.empty())
           return owners[active_cell_index];
-        if (!first_cell.empty())
-          return static_cast<unsigned int>(
-                   std::upper_bound(first_cell.begin() + 1,
-                                    first_cell.end() - 1,
-                                    active_cell_index) -
-                   first_cell.begin()) -
-                 1;
         return static_cast<unsigned int>(
           static_cast<std::uint64_t>(active_cell_index) * n_ranks / n_cells);
       }
@@ -138,8 +102,6 @@ namespace meshblend
       unsigned int n_cells;
       unsigned int n_ranks;
       unsigned int rank;
-      /// After balance(): rank r owns cells [first_cell[r], first_cell[r+1]).
-      std::vector<unsigned int> first_cell;
       /// The subdomain id of every active cell of a parallel triangulation.
       std::vector<unsigned int> owners;
     };

@@ -7,6 +7,8 @@
 
 #include <meshblend/spaces/approximation_space.h>
 
+#include <memory>
+
 namespace meshblend
 {
   namespace Parallel
@@ -19,17 +21,26 @@ namespace meshblend
      * hybrid carries about 50 functions against the FE band's 4 or 9, so a
      * partition by cell count would leave the rank with the band idle.
      *
-     * The triangulation must have been created with
-     * parallel::shared::Triangulation::partition_custom_signal: its cells
+     * The triangulation must have been created by make_triangulation()
+     * (partition_custom_signal): its cells
      * then keep these subdomain ids until it is refined again. Every rank
      * computes the same partition (METIS is deterministic on the same
      * graph).
      */
     template <int dim>
     void
-    partition_by_cost(
-      dealii::parallel::shared::Triangulation<dim> &triangulation,
-      const Spaces::ApproximationSpace<dim>        &space);
+    partition_by_cost(dealii::Triangulation<dim>            &triangulation,
+                      const Spaces::ApproximationSpace<dim> &space);
+
+    /**
+     * The program's mesh: on more than one rank of @p communicator a
+     * parallel::shared::Triangulation with partition_custom_signal (to be
+     * partitioned by partition_by_cost() once a space exists), else a
+     * serial one, which partition_by_cost() leaves alone.
+     */
+    template <int dim>
+    std::unique_ptr<dealii::Triangulation<dim>>
+    make_triangulation(MPI_Comm communicator = MPI_COMM_WORLD);
   } // namespace Parallel
 } // namespace meshblend
 

@@ -15,6 +15,7 @@
 
 #include <meshblend/linear_algebra/linear_solver.h>
 #include <meshblend/parallel/cell_partition.h>
+#include <meshblend/parallel/dof_distribution.h>
 #include <meshblend/physics/solve_results.h>
 #include <meshblend/physics/variationally_consistent_integration.h>
 #include <meshblend/spaces/approximation_space.h>
@@ -100,8 +101,10 @@ namespace meshblend
       /**
        * The ranks that share the work. Every rank holds the whole mesh and
        * particle cloud; each assembles and integrates the errors on its
-       * block of cells (Parallel::CellPartition), owns the matrix rows of
-       * the DoFs first met in its cells, and gets the whole solution back.
+       * cells (Parallel::CellPartition: the subdomain ids of a
+       * parallel::shared triangulation), owns the matrix rows of the DoFs
+       * that sit in them, holds the rows of its ghost layer
+       * (Parallel::DofDistribution), and gets the whole solution back.
        */
       MPI_Comm                      mpi_communicator = MPI_COMM_WORLD;
       LinearAlgebra::SolverSettings solver;
@@ -193,9 +196,10 @@ namespace meshblend
       /// The first multiplier index of every cell's Dirichlet faces.
       std::vector<dealii::types::global_dof_index> first_multiplier;
       /// This rank's cells, and the matrix rows it owns.
-      Parallel::CellPartition partition;
-      dealii::IndexSet        owned_dofs;
-      DiffusionResults        results;
+      Parallel::CellPartition   partition;
+      Parallel::DofDistribution dof_distribution;
+      dealii::IndexSet          owned_dofs;
+      DiffusionResults          results;
     };
   } // namespace Physics
 } // namespace meshblend

@@ -14,6 +14,8 @@
 #include <deal.II/grid/tria.h>
 
 #include <meshblend/linear_algebra/linear_solver.h>
+#include <meshblend/parallel/cell_partition.h>
+#include <meshblend/parallel/dof_distribution.h>
 #include <meshblend/physics/diffusion_problem.h>
 #include <meshblend/physics/solve_results.h>
 #include <meshblend/physics/variationally_consistent_integration.h>
@@ -76,7 +78,10 @@ namespace meshblend
       bool         vci               = false;
       unsigned int quadrature_points = 0;
       /// Assembly threads (see DiffusionSettings::threads).
-      unsigned int                  threads = 0;
+      unsigned int threads = 0;
+      /// The ranks that share the work (see
+      /// DiffusionSettings::mpi_communicator).
+      MPI_Comm                      mpi_communicator = MPI_COMM_WORLD;
       LinearAlgebra::SolverSettings solver;
     };
 
@@ -138,6 +143,9 @@ namespace meshblend
       dealii::TrilinosWrappers::MPI::Vector   system_rhs;
       dealii::Vector<double>                  solution_vector;
       VariationallyConsistentIntegration<dim> vci;
+      Parallel::CellPartition                 partition;
+      Parallel::DofDistribution               dof_distribution;
+      dealii::IndexSet                        owned_dofs;
       SolveResults                            results;
     };
   } // namespace Physics

@@ -13,6 +13,8 @@
 
 #include <deal.II/grid/tria.h>
 
+#include <meshblend/parallel/cell_partition.h>
+#include <meshblend/parallel/dof_distribution.h>
 #include <meshblend/spaces/approximation_space.h>
 #include <meshblend/time/semi_discrete_wave.h>
 
@@ -60,6 +62,12 @@ namespace meshblend
      * The matrices are assembled once in the constructor; apply() is then
      * one product with K and one solve with the factored M (or a diagonal
      * scaling for the lumped mass).
+     *
+     * On a parallel triangulation shared by several ranks the matrices
+     * are distributed like the steady problems' (Parallel::DofDistribution):
+     * each rank assembles its own cells, and every product runs on the
+     * distributed matrices. The state vectors stay whole on every rank, so
+     * the time loop runs unchanged on all of them.
      */
     template <int dim>
     class WaveProblem : public Time::SemiDiscreteWave
@@ -108,6 +116,16 @@ namespace meshblend
     private:
       void
       assemble();
+      /// Whether the ranks share the matrices.
+      bool
+      distributed() const
+      {
+        return partition.size() > 1;
+      }
+      /// This rank's entries of @p x into @p y.
+      void
+      scatter(const dealii::Vector<double>          &x,
+              dealii::TrilinosWrappers::MPI::Vector &y) const;
 
       const dealii::Triangulation<dim>      &triangulation;
       const Spaces::ApproximationSpace<dim> &space;
@@ -123,6 +141,9 @@ namespace meshblend
       std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> mass_solver;
       mutable dealii::TrilinosWrappers::MPI::Vector           rhs, result;
       mutable std::unique_ptr<Neighbours>                     graph;
+      Parallel::CellPartition                                 partition;
+      Parallel::DofDistribution                               dof_distribution;
+      mutable dealii::TrilinosWrappers::MPI::Vector           x_owned, y_owned;
     };
   } // namespace Physics
 } // namespace meshblend

@@ -4,6 +4,7 @@
 #include <deal.II/base/config.h>
 
 #include <deal.II/base/function.h>
+#include <deal.II/base/point.h>
 #include <deal.II/base/quadrature.h>
 
 #include <deal.II/lac/affine_constraints.h>
@@ -17,6 +18,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace meshblend
 {
@@ -83,6 +85,14 @@ namespace meshblend
         const std::set<dealii::types::boundary_id> &ids,
         const dealii::Function<dim>                &g,
         dealii::AffineConstraints<double>          &constraints) const;
+
+      /**
+       * Where each DoF sits, by global index: an FE node's support point or
+       * a particle's position. On several ranks a DoF belongs to the rank
+       * of the cell it sits in (Parallel::DofDistribution).
+       */
+      virtual std::vector<dealii::Point<dim>>
+      dof_positions() const = 0;
 
       /// Wall time of the space's own phases so far (for meshfree spaces:
       /// "search" and "shape functions"); empty for FE.

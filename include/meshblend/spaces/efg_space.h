@@ -127,6 +127,8 @@ namespace meshblend
       {
         return Spaces::min_covering_particles(scratch);
       }
+      std::vector<dealii::Point<dim>>
+      dof_positions() const override;
       std::map<std::string, double>
       phase_seconds() const override
       {

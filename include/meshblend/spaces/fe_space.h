@@ -68,6 +68,8 @@ namespace meshblend
                   unsigned int                       face,
                   const dealii::Quadrature<dim - 1> &quadrature,
                   CellShapeData<dim>                &data) const override;
+      std::vector<dealii::Point<dim>>
+      dof_positions() const override;
       bool
       has_boundary_dofs() const override
       {

@@ -1,0 +1,134 @@
+#ifndef meshblend_parallel_dof_distribution_h
+#define meshblend_parallel_dof_distribution_h
+
+#include <deal.II/base/config.h>
+
+#include <deal.II/base/index_set.h>
+
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/sparsity_tools.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
+
+#include <deal.II/grid/tria.h>
+
+#include <meshblend/parallel/cell_partition.h>
+#include <meshblend/spaces/approximation_space.h>
+
+#include <vector>
+
+namespace meshblend
+{
+  namespace Parallel
+  {
+    /**
+     * The rows of a global [FE | particle] system over the ranks of a
+     * CellPartition.
+     *
+     * Every DoF (an FE node or a particle, times the components of a vector
+     * field) belongs to the rank that owns the cell it sits in: its home
+     * cell, the first cell in active order that contains its position
+     * among the cells it lives on. The DoFs that live on a rank's own
+     * cells without being its own form the ghost layer: the particles
+     * whose supports reach into the rank's cells, so it is exactly as wide
+     * as the largest support radius. A rank builds the sparsity pattern of
+     * its own cells only, over its owned and ghost rows, and the rows of
+     * its ghosts travel to their owners (SparsityTools::
+     * distribute_sparsity_pattern), as in deal.II's step-40.
+     *
+     * Usage: reinit(), then make_matrix(); assemble on the cells where
+     * CellPartition::is_mine(); solve; gather().
+     */
+    class DofDistribution
+    {
+    public:
+      /**
+       * The space's DoFs times @p components (DoF components * i + c is
+       * component c of the space's DoF i), followed by @p extra_homes.size()
+       * further unknowns (Lagrange multipliers), each homed at the active
+       * cell index given for it.
+       */
+      template <int dim>
+      void
+      reinit(const dealii::Triangulation<dim>      &triangulation,
+             const Spaces::ApproximationSpace<dim> &space,
+             const CellPartition                   &partition,
+             unsigned int                           components  = 1,
+             const std::vector<unsigned int>       &extra_homes = {});
+
+      /// The rows this rank owns.
+      const dealii::IndexSet &
+      owned() const
+      {
+        return owned_dofs;
+      }
+      /// Owned DoFs and the ghost layer.
+      const dealii::IndexSet &
+      relevant() const
+      {
+        return relevant_dofs;
+      }
+      /// How many ghost DoFs this rank holds.
+      dealii::types::global_dof_index
+      n_ghosts() const
+      {
+        return relevant_dofs.n_elements() - owned_dofs.n_elements();
+      }
+
+      /**
+       * Sets up @p matrix over the owned rows from the couplings of this
+       * rank's cells: @p cell_dofs(cell, dofs) gives the system DoFs of
+       * a cell's local system (called for every owned cell, and must add
+       * any multipliers of that cell's local systems itself through
+       * @p add).
+       */
+      template <int dim, typename CellDofs>
+      void
+      make_matrix(const dealii::Triangulation<dim>        &triangulation,
+                  const dealii::AffineConstraints<double> &constraints,
+                  const CellDofs                          &cell_dofs,
+                  dealii::TrilinosWrappers::SparseMatrix  &matrix) const;
+
+      /// Every entry of the distributed @p x on every rank, in @p full.
+      void
+      gather(const dealii::TrilinosWrappers::MPI::Vector &x,
+             dealii::Vector<double>                      &full) const;
+
+    private:
+      MPI_Comm                        communicator = MPI_COMM_WORLD;
+      const CellPartition            *partition    = nullptr;
+      dealii::types::global_dof_index n_dofs       = 0;
+      dealii::IndexSet                owned_dofs, relevant_dofs;
+    };
+
+
+
+    template <int dim, typename CellDofs>
+    void
+    DofDistribution::make_matrix(
+      const dealii::Triangulation<dim>        &triangulation,
+      const dealii::AffineConstraints<double> &constraints,
+      const CellDofs                          &cell_dofs,
+      dealii::TrilinosWrappers::SparseMatrix  &matrix) const
+    {
+      dealii::DynamicSparsityPattern dsp(n_dofs, n_dofs, relevant_dofs);
+      std::vector<dealii::types::global_dof_index> dofs;
+      const auto                                   add =
+        [&](const std::vector<dealii::types::global_dof_index> &local) {
+          constraints.add_entries_local_to_global(local, dsp, false);
+        };
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (partition->is_mine(cell->active_cell_index()))
+          cell_dofs(cell, dofs, add);
+      dealii::SparsityTools::distribute_sparsity_pattern(dsp,
+                                                         owned_dofs,
+                                                         communicator,
+                                                         relevant_dofs);
+      matrix.reinit(owned_dofs, owned_dofs, dsp, communicator);
+    }
+  } // namespace Parallel
+} // namespace meshblend
+
+#endif

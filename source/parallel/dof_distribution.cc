@@ -1,0 +1,129 @@
+#include <deal.II/base/geometry_info.h>
+#include <deal.II/base/mpi.h>
+
+#include <deal.II/fe/mapping.h>
+
+#include <meshblend/parallel/dof_distribution.h>
+
+#include <algorithm>
+#include <limits>
+
+namespace meshblend
+{
+  namespace Parallel
+  {
+    template <int dim>
+    void
+    DofDistribution::reinit(const dealii::Triangulation<dim> &triangulation,
+                            const Spaces::ApproximationSpace<dim> &space,
+                            const CellPartition                   &cells,
+                            const unsigned int                     components,
+                            const std::vector<unsigned int>       &extra_homes)
+    {
+      communicator                 = cells.comm();
+      partition                    = &cells;
+      const auto n_space           = space.n_dofs();
+      n_dofs                       = components * n_space + extra_homes.size();
+      constexpr unsigned int none  = std::numeric_limits<unsigned int>::max();
+      const auto             where = space.dof_positions();
+      const auto            &mapping = space.mapping();
+
+      // The home cell of every space DoF: the first cell it lives on that
+      // contains its position (to a tolerance, for nodes on cell faces),
+      // else the first cell it lives on.
+      std::vector<unsigned int> home(n_space, none), first(n_space, none);
+      std::vector<dealii::types::global_dof_index> dofs;
+      dealii::IndexSet                             relevant(n_dofs);
+      std::vector<dealii::types::global_dof_index> mine;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        {
+          const unsigned int c = cell->active_cell_index();
+          space.get_dof_indices(cell, dofs);
+          auto box = cell->bounding_box();
+          box.extend(1e-10 * cell->diameter());
+          for (const auto i : dofs)
+            {
+              if (first[i] == none)
+                first[i] = c;
+              if (home[i] == none && box.point_inside(where[i]))
+                try
+                  {
+                    const auto unit =
+                      mapping.transform_real_to_unit_cell(cell, where[i]);
+                    if (dealii::GeometryInfo<dim>::is_inside_unit_cell(unit,
+                                                                       1e-8))
+                      home[i] = c;
+                  }
+                catch (
+                  const typename dealii::Mapping<dim>::ExcTransformationFailed
+                    &)
+                  {}
+            }
+          if (cells.is_mine(c))
+            for (const auto i : dofs)
+              for (unsigned int k = 0; k < components; ++k)
+                mine.push_back(components * i + k);
+        }
+      std::sort(mine.begin(), mine.end());
+      mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
+      relevant.add_indices(mine.begin(), mine.end());
+
+      owned_dofs.clear();
+      owned_dofs.set_size(n_dofs);
+      for (dealii::types::global_dof_index i = 0; i < n_space; ++i)
+        {
+          // A DoF on no cell at all (none is expected) goes to rank 0.
+          const unsigned int h = home[i] != none ? home[i] : first[i];
+          const bool         ours =
+            h != none ? cells.is_mine(h) : cells.this_rank() == 0;
+          if (ours)
+            owned_dofs.add_range(components * i, components * (i + 1));
+        }
+      for (unsigned int e = 0; e < extra_homes.size(); ++e)
+        if (cells.is_mine(extra_homes[e]))
+          {
+            owned_dofs.add_index(components * n_space + e);
+            relevant.add_index(components * n_space + e);
+          }
+      owned_dofs.compress();
+      relevant.add_indices(owned_dofs);
+      relevant.compress();
+      relevant_dofs = relevant;
+    }
+
+
+
+    void
+    DofDistribution::gather(const dealii::TrilinosWrappers::MPI::Vector &x,
+                            dealii::Vector<double> &full) const
+    {
+      std::vector<double> values(n_dofs, 0.);
+      for (const auto i : owned_dofs)
+        values[i] = x[i];
+      dealii::Utilities::MPI::sum(values, communicator, values);
+      full.reinit(n_dofs);
+      std::copy(values.begin(), values.end(), full.begin());
+    }
+
+
+
+    template void
+    DofDistribution::reinit(const dealii::Triangulation<1> &,
+                            const Spaces::ApproximationSpace<1> &,
+                            const CellPartition &,
+                            unsigned int,
+                            const std::vector<unsigned int> &);
+    template void
+    DofDistribution::reinit(const dealii::Triangulation<2> &,
+                            const Spaces::ApproximationSpace<2> &,
+                            const CellPartition &,
+                            unsigned int,
+                            const std::vector<unsigned int> &);
+    template void
+    DofDistribution::reinit(const dealii::Triangulation<3> &,
+                            const Spaces::ApproximationSpace<3> &,
+                            const CellPartition &,
+                            unsigned int,
+                            const std::vector<unsigned int> &);
+  } // namespace Parallel
+} // namespace meshblend
