@@ -230,6 +230,13 @@ add_test(NAME mpi.error_vs_runtime_plot
     --output ${_scene_out}/mpi_error_vs_runtime)
 set_tests_properties(mpi.error_vs_runtime_plot PROPERTIES LABELS mpi
   TIMEOUT 120 PROCESSORS 2)
+# The DoF distribution: owned DoFs add up, the meshfree ranks hold ghosts,
+# and the meshfree ghost layer is wider than FEM's.
+add_test(NAME mpi.ghost_layer
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi_ghost_layer.sh ${_meshblend}
+    ${_scene_dir}/hybrid_q1_square.prm ${_scene_out}/mpi_ghost_layer 2)
+set_tests_properties(mpi.ghost_layer PROPERTIES LABELS mpi TIMEOUT 120
+  PROCESSORS 2)
 # Parallel VTU: every rank writes the cells it owns, rank 0 the PVTU record
 # that lists the pieces, and the PVD names the records.
 set(_pieces)

@@ -1083,6 +1083,29 @@ namespace meshblend
 
 
 
+      /// The DoFs each rank owned and held as ghosts ("null" on one rank).
+      std::string
+      ranks_json(const Physics::SolveResults &r)
+      {
+        if (r.owned_dofs_per_rank.empty())
+          return "null";
+        std::ostringstream j;
+        const auto         list = [&j](const auto &values) {
+          j << '[';
+          for (unsigned int k = 0; k < values.size(); ++k)
+            j << (k ? ", " : "") << values[k];
+          j << ']';
+        };
+        j << "{\"owned_dofs\": ";
+        list(r.owned_dofs_per_rank);
+        j << ", \"ghost_dofs\": ";
+        list(r.ghost_dofs_per_rank);
+        j << '}';
+        return j.str();
+      }
+
+
+
       template <int dim>
       void
       SceneRunner<dim>::write_level_output(
@@ -1341,6 +1364,7 @@ namespace meshblend
                   << "},\n       \"max_condition_number\": "
                   << json_number(r.max_condition_number)
                   << ",\n       \"min_covering_particles\": " << r.min_covering
+                  << ",\n       \"ranks\": " << ranks_json(r)
                   << ",\n       \"peak_memory_mb\": "
                   << json_number(lr.peak_memory_mb)
                   << ",\n       \"probe_stress_error\": "

@@ -94,6 +94,20 @@ namespace meshblend
 
 
     void
+    DofDistribution::counts_per_rank(
+      std::vector<dealii::types::global_dof_index> &owned_per_rank,
+      std::vector<dealii::types::global_dof_index> &ghosts_per_rank) const
+    {
+      owned_per_rank =
+        dealii::Utilities::MPI::all_gather(communicator,
+                                           owned_dofs.n_elements());
+      ghosts_per_rank =
+        dealii::Utilities::MPI::all_gather(communicator, n_ghosts());
+    }
+
+
+
+    void
     DofDistribution::gather(const dealii::TrilinosWrappers::MPI::Vector &x,
                             dealii::Vector<double> &full) const
     {

@@ -227,6 +227,8 @@ namespace meshblend
           dof_distribution.reinit(
             triangulation, space, partition, 1, multiplier_home);
           owned_dofs = dof_distribution.owned();
+          dof_distribution.counts_per_rank(results.owned_dofs_per_rank,
+                                           results.ghost_dofs_per_rank);
           dof_distribution.make_matrix(triangulation,
                                        constraints,
                                        cell_systems,

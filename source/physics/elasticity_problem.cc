@@ -228,6 +228,8 @@ namespace meshblend
           // rows per node.
           dof_distribution.reinit(triangulation, space, partition, dim);
           owned_dofs = dof_distribution.owned();
+          dof_distribution.counts_per_rank(results.owned_dofs_per_rank,
+                                           results.ghost_dofs_per_rank);
           dof_distribution.make_matrix(triangulation,
                                        constraints,
                                        cell_system,

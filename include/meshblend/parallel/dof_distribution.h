@@ -91,6 +91,12 @@ namespace meshblend
                   const CellDofs                          &cell_dofs,
                   dealii::TrilinosWrappers::SparseMatrix  &matrix) const;
 
+      /// The owned and the ghost DoFs of every rank, on every rank.
+      void
+      counts_per_rank(
+        std::vector<dealii::types::global_dof_index> &owned_per_rank,
+        std::vector<dealii::types::global_dof_index> &ghosts_per_rank) const;
+
       /// Every entry of the distributed @p x on every rank, in @p full.
       void
       gather(const dealii::TrilinosWrappers::MPI::Vector &x,

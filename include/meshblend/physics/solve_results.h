@@ -10,6 +10,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 namespace meshblend
 {
@@ -38,6 +39,10 @@ namespace meshblend
       unsigned int min_covering = 0;
       /// Wall time per phase and "total".
       std::map<std::string, double> seconds;
+      /// On several ranks: the DoFs each rank owns and the ghost DoFs it
+      /// holds besides (Parallel::DofDistribution); empty on one.
+      std::vector<dealii::types::global_dof_index> owned_dofs_per_rank,
+        ghost_dofs_per_rank;
       /// Problem-specific outputs (e.g. a tip deflection), by name.
       std::map<std::string, double> quantities;
     };
