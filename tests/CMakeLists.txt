@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(meshblend_unit_tests
   unit/main.cc
   unit/test_hybrid_space.cc
+  unit/test_elasticity_fesystem.cc
   unit/test_kernel.cc
   unit/test_neighbour_search.cc
   unit/test_shape_function_evaluator.cc
