@@ -20,12 +20,18 @@ namespace meshblend
                             const unsigned int                     components,
                             const std::vector<unsigned int>       &extra_homes)
     {
-      communicator                 = cells.comm();
-      partition                    = &cells;
-      const auto n_space           = space.n_dofs();
-      n_dofs                       = components * n_space + extra_homes.size();
-      constexpr unsigned int none  = std::numeric_limits<unsigned int>::max();
-      const auto             where = space.dof_positions();
+      communicator       = cells.comm();
+      partition          = &cells;
+      const auto n_space = space.n_dofs();
+      n_dofs             = components * n_space + extra_homes.size();
+      if (cells.size() == 1)
+        {
+          owned_dofs    = dealii::complete_index_set(n_dofs);
+          relevant_dofs = owned_dofs;
+          return;
+        }
+      constexpr unsigned int none    = std::numeric_limits<unsigned int>::max();
+      const auto             where   = space.dof_positions();
       const auto            &mapping = space.mapping();
 
       // The home cell of every space DoF: the first cell it lives on that

@@ -219,32 +219,18 @@ namespace meshblend
                 is_dirichlet(cell->face(f)->boundary_id()))
               multiplier_home.push_back(cell->active_cell_index());
 
-      std::vector<dealii::types::global_dof_index> dofs;
+      // On several ranks: rows by the rank of each DoF's cell, sparsity
+      // from this rank's cells (Parallel::DofDistribution).
+      dof_distribution.reinit(
+        triangulation, space, partition, 1, multiplier_home);
+      owned_dofs = dof_distribution.owned();
       if (partition.size() > 1)
-        {
-          // Rows by the rank of each DoF's cell; sparsity from this
-          // rank's cells (Parallel::DofDistribution).
-          dof_distribution.reinit(
-            triangulation, space, partition, 1, multiplier_home);
-          owned_dofs = dof_distribution.owned();
-          dof_distribution.counts_per_rank(results.owned_dofs_per_rank,
-                                           results.ghost_dofs_per_rank);
-          dof_distribution.make_matrix(triangulation,
-                                       constraints,
-                                       cell_systems,
-                                       system_matrix);
-        }
-      else
-        {
-          dealii::DynamicSparsityPattern dsp(n, n);
-          const auto                     add = [&](const auto &local) {
-            constraints.add_entries_local_to_global(local, dsp, false);
-          };
-          for (const auto &cell : triangulation.active_cell_iterators())
-            cell_systems(cell, dofs, add);
-          owned_dofs = dealii::complete_index_set(n);
-          system_matrix.reinit(dsp);
-        }
+        dof_distribution.counts_per_rank(results.owned_dofs_per_rank,
+                                         results.ghost_dofs_per_rank);
+      dof_distribution.make_matrix(triangulation,
+                                   constraints,
+                                   cell_systems,
+                                   system_matrix);
       system_rhs.reinit(owned_dofs, partition.comm());
       solution_vector.reinit(n);
       results.n_dofs        = n;

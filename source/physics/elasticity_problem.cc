@@ -212,7 +212,7 @@ namespace meshblend
           }
       constraints.close();
 
-      std::vector<dealii::types::global_dof_index> dofs, vector_dofs;
+      std::vector<dealii::types::global_dof_index> vector_dofs;
       const auto                                   cell_system =
         [&](const cell_iterator &cell, auto &scalar_dofs, const auto &add) {
           space.get_dof_indices(cell, scalar_dofs);
@@ -222,30 +222,16 @@ namespace meshblend
               vector_dofs[dim * i + c] = dim * scalar_dofs[i] + c;
           add(vector_dofs);
         };
+      // As for diffusion, with dim rows per node.
+      dof_distribution.reinit(triangulation, space, partition, dim);
+      owned_dofs = dof_distribution.owned();
       if (partition.size() > 1)
-        {
-          // As for diffusion: rows by the rank of each node's cell, dim
-          // rows per node.
-          dof_distribution.reinit(triangulation, space, partition, dim);
-          owned_dofs = dof_distribution.owned();
-          dof_distribution.counts_per_rank(results.owned_dofs_per_rank,
-                                           results.ghost_dofs_per_rank);
-          dof_distribution.make_matrix(triangulation,
-                                       constraints,
-                                       cell_system,
-                                       system_matrix);
-        }
-      else
-        {
-          dealii::DynamicSparsityPattern dsp(n, n);
-          const auto                     add = [&](const auto &local) {
-            constraints.add_entries_local_to_global(local, dsp, false);
-          };
-          for (const auto &cell : triangulation.active_cell_iterators())
-            cell_system(cell, dofs, add);
-          owned_dofs = dealii::complete_index_set(n);
-          system_matrix.reinit(dsp);
-        }
+        dof_distribution.counts_per_rank(results.owned_dofs_per_rank,
+                                         results.ghost_dofs_per_rank);
+      dof_distribution.make_matrix(triangulation,
+                                   constraints,
+                                   cell_system,
+                                   system_matrix);
       system_rhs.reinit(owned_dofs, partition.comm());
       solution_vector.reinit(n);
       results.n_dofs  = n;

@@ -94,33 +94,17 @@ namespace meshblend
       for (unsigned int i = 0; i < n; ++i)
         fixed_dofs[i] = constraints.is_constrained(i);
 
-      std::vector<dealii::types::global_dof_index> dofs;
       const auto cell_system = [&](const auto &cell, auto &d, const auto &add) {
         space.get_dof_indices(cell, d);
         add(d);
       };
-      dealii::IndexSet owned = dealii::complete_index_set(n);
-      if (distributed())
-        {
-          dof_distribution.reinit(triangulation, space, partition);
-          owned = dof_distribution.owned();
-          for (auto *matrix : {&mass, &stiffness})
-            dof_distribution.make_matrix(triangulation,
-                                         constraints,
-                                         cell_system,
-                                         *matrix);
-        }
-      else
-        {
-          dealii::DynamicSparsityPattern dsp(n, n);
-          const auto                     add = [&](const auto &local) {
-            constraints.add_entries_local_to_global(local, dsp, false);
-          };
-          for (const auto &cell : triangulation.active_cell_iterators())
-            cell_system(cell, dofs, add);
-          mass.reinit(dsp);
-          stiffness.reinit(dsp);
-        }
+      dof_distribution.reinit(triangulation, space, partition);
+      const dealii::IndexSet &owned = dof_distribution.owned();
+      for (auto *matrix : {&mass, &stiffness})
+        dof_distribution.make_matrix(triangulation,
+                                     constraints,
+                                     cell_system,
+                                     *matrix);
 
       const dealii::QGauss<dim>  quadrature(n_q);
       Spaces::CellShapeData<dim> cd;

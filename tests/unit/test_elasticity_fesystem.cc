@@ -49,13 +49,12 @@ namespace
    * boundary, solved by UMFPACK.
    */
   void
-  solve_with_fesystem(const dealii::Triangulation<2> &tria,
-                      const unsigned int              degree,
-                      const unsigned int              n_q,
-                      const double                    lambda,
-                      const double                    mu,
-                      dealii::DoFHandler<2>          &dof_handler,
-                      dealii::Vector<double>         &u)
+  solve_with_fesystem(const unsigned int      degree,
+                      const unsigned int      n_q,
+                      const double            lambda,
+                      const double            mu,
+                      dealii::DoFHandler<2>  &dof_handler,
+                      dealii::Vector<double> &u)
   {
     const dealii::FESystem<2> fe(dealii::FE_Q<2>(degree), 2);
     dof_handler.distribute_dofs(fe);
@@ -155,7 +154,7 @@ TEST(ElasticityFESystem, InterleavedFeQEqualsFESystem)
       dealii::DoFHandler<2>  dof_handler(tria);
       dealii::Vector<double> reference;
       solve_with_fesystem(
-        tria, degree, degree + 2, lambda, mu, dof_handler, reference);
+        degree, degree + 2, lambda, mu, dof_handler, reference);
 
       std::vector<dealii::Point<2>> points;
       for (unsigned int i = 1; i < 10; ++i)

@@ -39,7 +39,8 @@ namespace meshblend
      * distribute_sparsity_pattern), as in deal.II's step-40.
      *
      * Usage: reinit(), then make_matrix(); assemble on the cells where
-     * CellPartition::is_mine(); solve; gather().
+     * CellPartition::is_mine(); solve; gather(). On one rank every DoF is
+     * owned and there are no ghosts.
      */
     class DofDistribution
     {
@@ -128,6 +129,11 @@ namespace meshblend
       for (const auto &cell : triangulation.active_cell_iterators())
         if (partition->is_mine(cell->active_cell_index()))
           cell_dofs(cell, dofs, add);
+      if (partition->size() == 1)
+        {
+          matrix.reinit(dsp);
+          return;
+        }
       dealii::SparsityTools::distribute_sparsity_pattern(dsp,
                                                          owned_dofs,
                                                          communicator,
