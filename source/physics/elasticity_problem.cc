@@ -447,16 +447,10 @@ namespace meshblend
         triangulation, settings.threads, worker, copier, Scratch(), Copy());
       system_matrix.compress(dealii::VectorOperation::add);
       system_rhs.compress(dealii::VectorOperation::add);
-      results.max_condition_number =
-        dealii::Utilities::MPI::max(space.max_condition_number(),
-                                    partition.comm());
-      // 0 means "no meshfree point on this rank".
-      const unsigned int covering = space.min_covering_particles();
-      results.min_covering        = dealii::Utilities::MPI::min(
-        covering > 0 ? covering : std::numeric_limits<unsigned int>::max(),
-        partition.comm());
-      if (results.min_covering == std::numeric_limits<unsigned int>::max())
-        results.min_covering = 0;
+      record_space_quality(space.max_condition_number(),
+                           space.min_covering_particles(),
+                           partition.comm(),
+                           results);
     }
 
 

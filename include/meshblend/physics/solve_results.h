@@ -3,6 +3,7 @@
 
 #include <deal.II/base/config.h>
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
 #include <deal.II/base/types.h>
 
@@ -57,6 +58,18 @@ namespace meshblend
     record_seconds(const dealii::TimerOutput           &timer,
                    const std::map<std::string, double> &space_phases,
                    SolveResults                        &results);
+
+    /**
+     * Sets results.max_condition_number and results.min_covering from
+     * this rank's @p condition_number and @p covering (the space's, after
+     * assembly), reduced over the ranks of @p communicator. A rank with no
+     * meshfree point reports covering 0, which is not a minimum.
+     */
+    void
+    record_space_quality(double        condition_number,
+                         unsigned int  covering,
+                         MPI_Comm      communicator,
+                         SolveResults &results);
   } // namespace Physics
 } // namespace meshblend
 
