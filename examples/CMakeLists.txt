@@ -166,15 +166,15 @@ set_tests_properties(verification.scene.patch_test_quadrature
 
 # MPI: scenes of the verification suite on two ranks give the errors of the
 # serial run (gmsh meshes, a curved boundary, 3D, quadratic VCI, CG + AMG,
-# elasticity; the elastic benchmarks on three levels, whose rates their
-# scenes assert on four, so the rate bounds are off here; waves, whose time
+# elasticity; the elastic benchmarks and the cube on fewer levels than
+# their scenes assert rates on, so the rate bounds are off here; waves, whose time
 # step comes from the computed critical step, to 1e-8: the round-off of
 # some hundred steps reaches 6e-9 of the smallest error, 5e-5).
 set(_mpi_compare ${PROJECT_SOURCE_DIR}/tests/mpi_compare.sh ${_meshblend})
 foreach(_case
     "hybrid_q1_square%%hybrid_q1_square.prm%%1e-10"
     "efg_nitsche_1_plate%%efg_nitsche_1_plate.prm%%1e-10"
-    "cube_fem_and_hybrid%%cube_hybrid.prm%%1e-10"
+    "cube_fem_and_hybrid%%cube_hybrid.prm%%1e-10%%--set^^Mesh/Refinements=2^^--set^^Expectations/L2 rate=-1^^--set^^Expectations/H1 rate=-1"
     "fem_two_materials%%two_materials.prm%%1e-10"
     "patch_test_quadratic_vci%%patch_test_quadratic_vci_lshape.prm%%1e-10"
     "hybrid_q1_square_cg_amg%%hybrid_q1_square.prm%%1e-6%%--set^^Solver/Type=cg-amg"
@@ -251,7 +251,8 @@ add_test(NAME mpi.parallel_vtu_pieces
     "summary.json hybrid-q1-mls-1.pvd ${_pieces}"
     mpirun --allow-run-as-root --oversubscribe -np 2 ${_meshblend}
     ${_scene_dir}/hybrid_q1_square.prm --quiet --set Mesh/Refinements=2
-    --output ${_scene_out}/mpi_pvtu)
+    --set "Method/Compare=hybrid:1" --set "Expectations/L2 rate=-1"
+    --set "Expectations/H1 rate=-1" --output ${_scene_out}/mpi_pvtu)
 set_tests_properties(mpi.parallel_vtu_pieces PROPERTIES LABELS mpi
   TIMEOUT 120 PROCESSORS 2)
 # The strong-scaling benchmark, small: two levels on one and two ranks.

@@ -311,7 +311,7 @@ namespace
         table.add_value("boundary max", r.boundary_max);
         table.add_value("iterations", r.solver.iterations);
         table.add_value("seconds", r.seconds.at("total"));
-        hs.push_back(r.h);
+        hs.push_back(Postprocess::mean_cell_size(r.n_cells, dim));
         l2s.push_back(r.l2);
         h1s.push_back(r.h1);
         worst_boundary = std::max(worst_boundary, r.boundary_max);

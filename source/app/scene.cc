@@ -436,6 +436,15 @@ namespace meshblend
               Integer(1, 20),
               "Layers of FE cells along the Dirichlet boundary (hybrid).");
       declare(prm,
+              "FE band width",
+              "0",
+              Double(0),
+              "Hybrid: the cells whose centre is closer than this to the "
+              "Dirichlet boundary are FE cells too, on every level, so that "
+              "the FE band keeps its size under refinement and the hybrid "
+              "converges at the rates of its parts. 0: only the FE layers "
+              "(a band that narrows with h).");
+      declare(prm,
               "Dirichlet penalty",
               "1e4",
               Double(0),
@@ -473,7 +482,7 @@ namespace meshblend
               "0",
               Double(0, 0.49),
               "Random interior particle displacement, as a fraction of the "
-              "spacing (EFG).");
+              "spacing (EFG and the hybrid's particles).");
       declare(prm, "Seed", "1", Integer(0), "Seed of that perturbation.");
       declare(prm,
               "File",
@@ -841,6 +850,7 @@ namespace meshblend
       kernel            = prm.get("Kernel");
       support_shape     = prm.get("Support shape");
       fe_layers         = prm.get_integer("FE layers");
+      fe_band_width     = prm.get_double("FE band width");
       penalty           = prm.get_double("Dirichlet penalty");
       nitsche           = prm.get_double("Nitsche parameter");
       vci               = prm.get_bool("VCI");

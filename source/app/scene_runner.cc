@@ -637,14 +637,17 @@ namespace meshblend
         if (choice.name.rfind("hybrid", 0) == 0 && !no_band)
           {
             Spaces::HybridSettings s;
-            s.degree      = choice.degree;
-            s.dilation    = scene.dilation;
-            s.kernel      = kernel;
-            s.shape       = shape;
-            s.n_fe_layers = scene.fe_layers;
-            s.correction  = choice.name == "hybrid-rkpm"
-                              ? Meshfree::Correction::rkpm
-                              : Meshfree::Correction::mls;
+            s.degree        = choice.degree;
+            s.dilation      = scene.dilation;
+            s.kernel        = kernel;
+            s.shape         = shape;
+            s.n_fe_layers   = scene.fe_layers;
+            s.fe_band_width = scene.fe_band_width;
+            s.perturbation  = scene.perturbation;
+            s.seed          = scene.seed;
+            s.correction    = choice.name == "hybrid-rkpm"
+                                ? Meshfree::Correction::rkpm
+                                : Meshfree::Correction::mls;
             return std::make_unique<Spaces::HybridSpace<dim>>(tria,
                                                               essential_ids(),
                                                               s);
@@ -1050,7 +1053,8 @@ namespace meshblend
             std::vector<double> hs, l2, h1;
             for (const auto &lr : record.levels)
               {
-                hs.push_back(lr.results.h);
+                hs.push_back(
+                  Postprocess::mean_cell_size(lr.results.n_cells, dim));
                 l2.push_back(lr.results.l2);
                 h1.push_back(lr.results.h1);
               }

@@ -29,5 +29,14 @@ namespace meshblend
         }
       return (n * sxy - sx * sy) / (n * sxx - sx * sx);
     }
+
+
+    double
+    mean_cell_size(const unsigned int n_cells, const unsigned int dim)
+    {
+      AssertThrow(n_cells > 0 && dim > 0,
+                  dealii::ExcMessage("A mean cell size needs cells."));
+      return std::pow(static_cast<double>(n_cells), -1.0 / dim);
+    }
   } // namespace Postprocess
 } // namespace meshblend

@@ -2,6 +2,7 @@
 
 #include <deal.II/dofs/dof_tools.h>
 
+#include <deal.II/numerics/rtree.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <meshblend/spaces/efg_space.h>
@@ -67,6 +68,14 @@ namespace meshblend
       AssertThrow(settings.n_fe_layers >= 1,
                   dealii::ExcMessage("The hybrid needs at least one layer of "
                                      "FE cells along the essential boundary."));
+      AssertThrow(settings.fe_band_width >= 0,
+                  dealii::ExcMessage("The FE band width must be >= 0 (0: "
+                                     "the band is the FE layers only)."));
+      AssertThrow(settings.perturbation >= 0 && settings.perturbation < 0.5,
+                  dealii::ExcMessage(
+                    "The particle perturbation must lie in [0, 0.5) of the "
+                    "spacing (got " +
+                    std::to_string(settings.perturbation) + ")."));
       AssertThrow(!essential_ids.empty(),
                   dealii::ExcMessage(
                     "The hybrid space places its FE band along the essential "
@@ -107,6 +116,44 @@ namespace meshblend
               for (const unsigned int v : cell->vertex_indices())
                 in_band[cell->vertex_index(v)] = true;
         }
+      // A band of fixed physical width: every cell whose centre lies within
+      // fe_band_width of the essential boundary joins the FE zone, so that
+      // the FE share of the domain stays the same under refinement and the
+      // hybrid converges at the rates of its two parts (with a band of a
+      // fixed number of layers the band vanishes like h, and its share of
+      // the error falls faster than either part's).
+      if (settings.fe_band_width > 0)
+        {
+          // The distance to the boundary is taken to the nearest vertex or
+          // face centre of an essential face: exact for the plane faces of
+          // a structured mesh, within h/2 otherwise.
+          std::vector<dealii::Point<dim>> boundary_points;
+          for (const auto &cell : triangulation.active_cell_iterators())
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary() &&
+                  essential_ids.count(cell->face(f)->boundary_id()))
+                {
+                  boundary_points.push_back(cell->face(f)->center());
+                  for (const unsigned int v : cell->face(f)->vertex_indices())
+                    boundary_points.push_back(cell->face(f)->vertex(v));
+                }
+          const auto tree = dealii::pack_rtree(boundary_points);
+          std::vector<dealii::Point<dim>> nearest;
+          for (const auto &cell : triangulation.active_cell_iterators())
+            {
+              const dealii::Point<dim> centre = cell->center();
+              nearest.clear();
+              tree.query(boost::geometry::index::nearest(centre, 1),
+                         std::back_inserter(nearest));
+              if (!nearest.empty() &&
+                  centre.distance(nearest.front()) < settings.fe_band_width)
+                zones[cell->active_cell_index()] = Zone::fe;
+            }
+          for (const auto &cell : triangulation.active_cell_iterators())
+            if (zones[cell->active_cell_index()] == Zone::fe)
+              for (const unsigned int v : cell->vertex_indices())
+                in_band[cell->vertex_index(v)] = true;
+        }
       // Now in_band marks exactly the vertices of FE cells.
       for (const auto &cell : triangulation.active_cell_iterators())
         if (zones[cell->active_cell_index()] != Zone::fe)
@@ -141,8 +188,8 @@ namespace meshblend
       // Particles: every vertex that is not an FE node.
       cloud = vertex_particles(triangulation,
                                settings.dilation,
-                               0,
-                               1,
+                               settings.perturbation,
+                               settings.seed,
                                in_band,
                                settings.shape == Meshfree::SupportShape::box);
       search =

@@ -152,3 +152,31 @@ TEST(HybridSpace, RefusesMissingEssentialBoundary)
   EXPECT_THROW(HybridSpace<2>(tria, {7}, HybridSettings()),
                dealii::ExceptionBase);
 }
+
+// A band of fixed width keeps its area under refinement: on the unit square
+// with every side essential and width 1/4, the FE cells cover 1 - (1/2)^2
+// of the domain on every level (one layer alone covers 1 - (1 - 2h)^2).
+TEST(HybridSpace, FixedWidthBandKeepsItsArea)
+{
+  for (const unsigned int refinements : {3u, 4u, 5u})
+    {
+      dealii::Triangulation<2> tria;
+      dealii::GridGenerator::hyper_cube(tria);
+      tria.refine_global(refinements);
+      HybridSettings settings;
+      settings.fe_band_width = 0.25;
+      const HybridSpace<2> space(tria, {0}, settings);
+      double               fe_area = 0;
+      for (const auto &cell : tria.active_cell_iterators())
+        if (space.zone(cell) == Zone::fe)
+          fe_area += cell->measure();
+      EXPECT_NEAR(fe_area, 0.75, 1e-12) << refinements << " refinements";
+      EXPECT_GT(space.zone_counts()[2], 0u);
+    }
+  dealii::Triangulation<2> tria;
+  dealii::GridGenerator::hyper_cube(tria);
+  tria.refine_global(3);
+  HybridSettings settings;
+  settings.fe_band_width = -1;
+  EXPECT_THROW(HybridSpace<2>(tria, {0}, settings), dealii::ExceptionBase);
+}

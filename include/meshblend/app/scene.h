@@ -102,6 +102,7 @@ namespace meshblend
       std::string               kernel        = "cubic spline";
       std::string               support_shape = "ball";
       unsigned int              fe_layers     = 1;
+      double                    fe_band_width = 0; ///< 0: layers only
       double                    penalty       = 1e4;
       double                    nitsche       = 100;
       bool                      vci           = false;

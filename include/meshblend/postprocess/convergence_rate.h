@@ -16,6 +16,17 @@ namespace meshblend
     fitted_rate(const std::vector<double> &h,
                 const std::vector<double> &error,
                 unsigned int               n_last = 3);
+
+    /**
+     * The mean cell size n_cells^(-1/dim) (up to the fixed factor
+     * |Omega|^(1/dim)), the h that rates are fitted against. Under uniform
+     * refinement it halves exactly, where the largest cell diameter of a
+     * mesh with curved or unstructured cells does not (on the plate with a
+     * hole it shrinks by 1.91, then 1.96), which would inflate every rate by
+     * the same few per cent.
+     */
+    double
+    mean_cell_size(unsigned int n_cells, unsigned int dim);
   } // namespace Postprocess
 } // namespace meshblend
 

@@ -48,6 +48,15 @@ namespace meshblend
       Meshfree::SupportShape shape    = Meshfree::SupportShape::ball;
       /// Layers of FE cells along the essential boundary (at least 1).
       unsigned int n_fe_layers = 1;
+      /// Width of a band of fixed physical size: the cells whose centre is
+      /// closer than this to the essential boundary are FE cells too, on
+      /// every level. 0: the layers alone decide.
+      double fe_band_width = 0;
+      /// Random displacement of the interior particles, as a fraction of
+      /// their spacing (0: at the vertices), and its seed. Off a lattice the
+      /// particle part loses the superconvergence of uniform layouts.
+      double       perturbation = 0;
+      unsigned int seed         = 1;
     };
 
     /**
