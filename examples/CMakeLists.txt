@@ -381,6 +381,18 @@ add_test(NAME bad-input.scene.incompressible_poisson_ratio
       --quiet --output ${_scene_out}/bad_nu)
 set_tests_properties(bad-input.scene.incompressible_poisson_ratio
   PROPERTIES LABELS bad-input TIMEOUT 60)
+# A failure inside the threaded assembly (here a hybrid whose wide FE band
+# leaves one particle in the core of the 4^3 cube) reaches the program's
+# handler: the message with "meshblend: error:", exit 2, and the earlier
+# summary.json kept, not an abort from a worker thread.
+add_test(NAME bad-input.scene.singular_moment_matrix_in_threaded_assembly
+  COMMAND ${_keeps} ${_scene_out}/bad_threaded_assembly
+    "meshblend: error: The meshfree moment matrix cannot be inverted"
+    ${_meshblend} ${_scene_dir}/cube_hybrid.prm --set "Mesh/Initial refinement=1"
+      --set Mesh/Refinements=2 --set Method/Compare=hybrid
+      --quiet --output ${_scene_out}/bad_threaded_assembly)
+set_tests_properties(bad-input.scene.singular_moment_matrix_in_threaded_assembly
+  PROPERTIES LABELS bad-input TIMEOUT 60)
 file(WRITE ${_scene_out}/a_file "not a directory\n")
 add_test(NAME bad-input.scene.unwritable_output
   COMMAND ${_expect_failure}
