@@ -181,7 +181,7 @@ foreach(_case
     "elasticity_patch_fem%%elasticity_patch_fem.prm%%1e-10"
     "elasticity_patch_quadratic_vci%%elasticity_patch_quadratic_vci.prm%%1e-10"
     "kirsch_plate%%kirsch_plate.prm%%1e-10%%--set^^Mesh/Refinements=3^^--set^^Expectations/Min L2 rate=-1^^--set^^Expectations/Min H1 rate=-1^^--set^^Expectations/Max probe stress error=-1^^--set^^Expectations/Min probe stress rate=-1"
-    "timoshenko_beam%%timoshenko_beam.prm%%1e-10%%--set^^Mesh/Refinements=3^^--set^^Expectations/Min L2 rate=-1^^--set^^Expectations/Min H1 rate=-1^^--set^^Expectations/Max probe error=-1"
+    "timoshenko_beam%%timoshenko_beam.prm%%1e-10%%--set^^Mesh/Refinements=3^^--set^^Expectations/Optimal rates=false^^--set^^Expectations/Max probe error=-1"
     "wave_membrane_square%%wave/membrane_square.prm%%1e-8"
     "wave_string_fixed_free%%wave/string_fixed_free.prm%%1e-8")
   string(REPLACE "%%" ";" _parts "${_case}")

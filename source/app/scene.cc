@@ -593,6 +593,13 @@ namespace meshblend
               "Expected fitted L2 rate (finest three levels)." + off);
       declare(prm, "H1 rate", "-1", Double(), "Expected fitted H1 rate." + off);
       declare(prm,
+              "Optimal rates",
+              "false",
+              Bool(),
+              "Every method's fitted L2 and H1 rates within the rate "
+              "tolerance of p + 1 and p, for its degree p (for scenes that "
+              "compare methods of different degrees).");
+      declare(prm,
               "Rate tolerance",
               "0.2",
               Double(0),
@@ -899,6 +906,7 @@ namespace meshblend
       rate_tolerance             = prm.get_double("Rate tolerance");
       min_l2_rate                = prm.get_double("Min L2 rate");
       min_h1_rate                = prm.get_double("Min H1 rate");
+      optimal_rates              = prm.get_bool("Optimal rates");
       max_l2_error               = prm.get_double("Max L2 error");
       max_h1_error               = prm.get_double("Max H1 error");
       max_boundary_error         = prm.get_double("Max boundary error");
@@ -1109,7 +1117,7 @@ namespace meshblend
                     "(Output/Probe points or Probe file)."));
       AssertThrow(refinements >= 2 ||
                     (expected_l2_rate < 0 && expected_h1_rate < 0 &&
-                     min_l2_rate < 0 && min_h1_rate < 0 &&
+                     !optimal_rates && min_l2_rate < 0 && min_h1_rate < 0 &&
                      min_probe_stress_rate < 0),
                   dealii::ExcMessage(
                     "Expectations on rates need Mesh/Refinements >= 2."));

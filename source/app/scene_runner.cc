@@ -702,9 +702,11 @@ namespace meshblend
           s.method = Physics::DirichletMethod::lagrange;
         else
           s.method = Physics::DirichletMethod::constraints;
-        s.penalty                          = scene.penalty;
-        s.nitsche                          = scene.nitsche;
-        s.vci                              = scene.vci;
+        s.penalty = scene.penalty;
+        s.nitsche = scene.nitsche;
+        // FE shape functions are polynomials that the Gauss rule integrates
+        // exactly: VCI would change nothing but the symmetry of the system.
+        s.vci                              = scene.vci && choice.name != "fem";
         s.quadrature_points                = scene.quadrature_points;
         s.solver.type                      = scene.solver;
         s.solver.direct                    = scene.direct_solver;
@@ -1439,6 +1441,20 @@ namespace meshblend
                   record.rate_h1,
                   std::abs(record.rate_h1 - scene.expected_h1_rate) <=
                     scene.rate_tolerance);
+            if (has_rates && scene.optimal_rates)
+              {
+                const double p = record.choice.degree;
+                add(lab,
+                    "L2 rate within " + text(scene.rate_tolerance) +
+                      " of p + 1 = " + text(p + 1),
+                    record.rate_l2,
+                    std::abs(record.rate_l2 - (p + 1)) <= scene.rate_tolerance);
+                add(lab,
+                    "H1 rate within " + text(scene.rate_tolerance) +
+                      " of p = " + text(p),
+                    record.rate_h1,
+                    std::abs(record.rate_h1 - p) <= scene.rate_tolerance);
+              }
             if (has_rates && scene.min_l2_rate >= 0)
               add(lab,
                   "L2 rate >= " + text(scene.min_l2_rate),

@@ -136,6 +136,8 @@ namespace meshblend
       // Expectations (negative: not checked)
       double expected_l2_rate = -1, expected_h1_rate = -1, rate_tolerance = 0.2;
       double min_l2_rate = -1, min_h1_rate = -1;
+      /// Every method's rates within the tolerance of p + 1 (L2) and p (H1).
+      bool   optimal_rates = false;
       double max_l2_error = -1, max_h1_error = -1;
       double max_boundary_error = -1, min_boundary_error = -1;
       double max_overshoot              = -1;
