@@ -149,7 +149,7 @@ namespace meshblend
         MethodChoice             choice;
         std::string              label;
         std::vector<LevelRecord> levels;
-        double                   rate_l2 = 0, rate_h1 = 0;
+        double                   rate_l2 = 0, rate_h1 = 0, rate_energy = 0;
         /// Fitted rate of LevelRecord::probe_stress_error (NaN without it).
         double rate_probe_stress = std::numeric_limits<double>::quiet_NaN();
         /// The Poisson ratio of this run (elasticity).
@@ -1052,16 +1052,18 @@ namespace meshblend
           }
         if (record.levels.size() >= 2 && exact_solution())
           {
-            std::vector<double> hs, l2, h1;
+            std::vector<double> hs, l2, h1, energy;
             for (const auto &lr : record.levels)
               {
                 hs.push_back(
                   Postprocess::mean_cell_size(lr.results.n_cells, dim));
                 l2.push_back(lr.results.l2);
                 h1.push_back(lr.results.h1);
+                energy.push_back(lr.results.energy);
               }
-            record.rate_l2 = Postprocess::fitted_rate(hs, l2);
-            record.rate_h1 = Postprocess::fitted_rate(hs, h1);
+            record.rate_l2     = Postprocess::fitted_rate(hs, l2);
+            record.rate_h1     = Postprocess::fitted_rate(hs, h1);
+            record.rate_energy = Postprocess::fitted_rate(hs, energy);
             if (has_probe_stress())
               {
                 std::vector<double> stress;
@@ -1341,6 +1343,9 @@ namespace meshblend
               << (record.levels.size() > 1 ? errors(record.rate_l2) : "null")
               << ", \"H1\": "
               << (record.levels.size() > 1 ? errors(record.rate_h1) : "null")
+              << ", \"energy\": "
+              << (record.levels.size() > 1 ? errors(record.rate_energy)
+                                           : "null")
               << "},\n     \"levels\": [";
             for (unsigned int l = 0; l < record.levels.size(); ++l)
               {
