@@ -1130,7 +1130,9 @@ namespace meshblend
     {
       return R"(# The default scene (meshblend without arguments): the hybrid against
 # pure FEM and EFG-Nitsche, degree 1, on the gmsh plate with a hole,
-# u = sin(pi x) cos(pi y) + x y, four levels, written to ./output.
+# u = sin(pi x) cos(pi y) + x y, four levels, written to ./output. The
+# hybrid's FE band has the fixed width 0.1, so that it converges at the
+# rates of its parts; every method is asserted at L2 2 and H1 1 +- 0.2.
 subsection Problem
   set Dimension = 2
   set Title     = hybrid vs FEM vs EFG-Nitsche on the plate with a hole
@@ -1147,12 +1149,13 @@ subsection Equation
   set Dirichlet boundary ids = 1, 5
 end
 subsection Method
-  set Compare = fem, efg-nitsche, hybrid
-  set Degree  = 1
+  set Compare       = fem, efg-nitsche, hybrid
+  set Degree        = 1
+  set FE band width = 0.1
 end
 subsection Expectations
-  set Min L2 rate                = 1.8
-  set Min H1 rate                = 0.8
+  set L2 rate                    = 2
+  set H1 rate                    = 1
   set Hybrid boundary equals FEM = true
 end
 )";
