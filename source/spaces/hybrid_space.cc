@@ -93,14 +93,23 @@ namespace meshblend
 
       // Zones. Layer 1: cells with a vertex on an essential boundary face;
       // each further layer adds the cells sharing a vertex with the band.
-      const unsigned int n_vertices = triangulation.n_vertices();
-      std::vector<bool>  in_band(n_vertices, false);
+      // The vertices and face centres of the essential faces also serve as
+      // the boundary points of a band of fixed width (below).
+      const unsigned int              n_vertices = triangulation.n_vertices();
+      std::vector<bool>               in_band(n_vertices, false);
+      std::vector<dealii::Point<dim>> boundary_points;
       for (const auto &cell : triangulation.active_cell_iterators())
         for (const unsigned int f : cell->face_indices())
           if (cell->face(f)->at_boundary() &&
               essential_ids.count(cell->face(f)->boundary_id()))
-            for (const unsigned int v : cell->face(f)->vertex_indices())
-              in_band[cell->face(f)->vertex_index(v)] = true;
+            {
+              boundary_points.push_back(cell->face(f)->center());
+              for (const unsigned int v : cell->face(f)->vertex_indices())
+                {
+                  in_band[cell->face(f)->vertex_index(v)] = true;
+                  boundary_points.push_back(cell->face(f)->vertex(v));
+                }
+            }
       zones.assign(triangulation.n_active_cells(), Zone::meshfree);
       for (unsigned int layer = 0; layer < settings.n_fe_layers; ++layer)
         {
@@ -127,16 +136,6 @@ namespace meshblend
           // The distance to the boundary is taken to the nearest vertex or
           // face centre of an essential face: exact for the plane faces of
           // a structured mesh, within h/2 otherwise.
-          std::vector<dealii::Point<dim>> boundary_points;
-          for (const auto &cell : triangulation.active_cell_iterators())
-            for (const unsigned int f : cell->face_indices())
-              if (cell->face(f)->at_boundary() &&
-                  essential_ids.count(cell->face(f)->boundary_id()))
-                {
-                  boundary_points.push_back(cell->face(f)->center());
-                  for (const unsigned int v : cell->face(f)->vertex_indices())
-                    boundary_points.push_back(cell->face(f)->vertex(v));
-                }
           const auto tree = dealii::pack_rtree(boundary_points);
           std::vector<dealii::Point<dim>> nearest;
           for (const auto &cell : triangulation.active_cell_iterators())
@@ -147,12 +146,12 @@ namespace meshblend
                          std::back_inserter(nearest));
               if (!nearest.empty() &&
                   centre.distance(nearest.front()) < settings.fe_band_width)
-                zones[cell->active_cell_index()] = Zone::fe;
+                {
+                  zones[cell->active_cell_index()] = Zone::fe;
+                  for (const unsigned int v : cell->vertex_indices())
+                    in_band[cell->vertex_index(v)] = true;
+                }
             }
-          for (const auto &cell : triangulation.active_cell_iterators())
-            if (zones[cell->active_cell_index()] == Zone::fe)
-              for (const unsigned int v : cell->vertex_indices())
-                in_band[cell->vertex_index(v)] = true;
         }
       // Now in_band marks exactly the vertices of FE cells.
       for (const auto &cell : triangulation.active_cell_iterators())
