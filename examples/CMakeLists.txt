@@ -24,7 +24,7 @@ add_executable(assembly_benchmark benchmarks/assembly_benchmark.cc)
 target_link_libraries(assembly_benchmark meshblend)
 deal_ii_setup_target(assembly_benchmark)
 add_test(NAME benchmark-smoke.assembly_benchmark
-  COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/harness/expect_outputs.sh
     ${CMAKE_CURRENT_BINARY_DIR}/benchmarks "assembly_benchmark.csv"
     $<TARGET_FILE:assembly_benchmark> --cells 16 --repeats 1
     --csv ${CMAKE_CURRENT_BINARY_DIR}/benchmarks/assembly_benchmark.csv)
@@ -33,7 +33,7 @@ set_tests_properties(benchmark-smoke.assembly_benchmark
 # Instruction counts (callgrind) of the shape-function kernel and of a small
 # hybrid assembly: regressions show without wall-clock noise.
 add_test(NAME benchmark-smoke.instruction_counts
-  COMMAND ${PROJECT_SOURCE_DIR}/tests/instruction_counts.sh
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/harness/instruction_counts.sh
     ${CMAKE_CURRENT_BINARY_DIR}/benchmarks/instruction_counts.csv
     $<TARGET_FILE:shape_function_throughput> $<TARGET_FILE:meshblend_program>
     ${PROJECT_SOURCE_DIR}/tests/data/instruction_count_scene.prm)
@@ -67,7 +67,7 @@ foreach(_entry ${_diffusion_cases})
 endforeach()
 
 # Bad input: a non-zero exit and a message naming the problem.
-set(_expect_failure ${PROJECT_SOURCE_DIR}/tests/expect_failure.sh)
+set(_expect_failure ${PROJECT_SOURCE_DIR}/tests/harness/expect_failure.sh)
 add_test(NAME bad-input.diffusion.missing_mesh
   COMMAND ${_expect_failure} "mesh file '/nonexistent/square.msh' does not exist"
     $<TARGET_FILE:diffusion_convergence> --case square --mesh-dir /nonexistent)
@@ -167,7 +167,7 @@ set_tests_properties(verification.scene.patch_test_quadratic_vci_lshape_q2_nodes
 
 # Probe points from a file: probes.csv is written and u_h matches u there.
 add_test(NAME verification.scene.probe_file
-  COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh ${_scene_out}/probe_file
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/harness/expect_outputs.sh ${_scene_out}/probe_file
     "probes.csv summary.json"
     ${_meshblend} ${_scene_dir}/square_neumann_reaction.prm --quiet
       --set "Method/Compare=hybrid" --set Mesh/Refinements=3
@@ -180,7 +180,7 @@ set_tests_properties(verification.scene.probe_file
 # The quadratic patch test against the Gauss order: with VCI exact at every
 # order, without VCI not at any; the errors go to patch_test_quadrature.csv.
 add_test(NAME verification.scene.patch_test_quadrature
-  COMMAND ${PROJECT_SOURCE_DIR}/tests/patch_test_quadrature.sh ${_meshblend}
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/harness/patch_test_quadrature.sh ${_meshblend}
     ${_scene_dir}/patch_test_quadratic_vci_lshape.prm
     ${_scene_out}/patch_test_quadrature "2 4 8 16")
 set_tests_properties(verification.scene.patch_test_quadrature
@@ -192,7 +192,7 @@ set_tests_properties(verification.scene.patch_test_quadrature
 # their scenes assert rates on, so the rate bounds are off here; waves, whose time
 # step comes from the computed critical step, to 1e-8: the round-off of
 # some hundred steps reaches 6e-9 of the smallest error, 5e-5).
-set(_mpi_compare ${PROJECT_SOURCE_DIR}/tests/mpi_compare.sh ${_meshblend})
+set(_mpi_compare ${PROJECT_SOURCE_DIR}/tests/harness/mpi_compare.sh ${_meshblend})
 foreach(_case
     "hybrid_q1_square%%hybrid_q1_square.prm%%1e-10"
     "efg_nitsche_1_plate%%efg_nitsche_1_plate.prm%%1e-10"
@@ -244,7 +244,7 @@ set_tests_properties(mpi.singular_moment_matrix_stops_all_ranks PROPERTIES
 # Output that runs a program after writing (the gnuplot picture) is done by
 # rank 0 alone: two ranks must finish and leave the picture.
 add_test(NAME mpi.error_vs_runtime_plot
-  COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh ${_scene_out}/mpi_error_vs_runtime
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/harness/expect_outputs.sh ${_scene_out}/mpi_error_vs_runtime
     "summary.json error_vs_runtime.csv error_vs_runtime.png"
     mpirun --allow-run-as-root --oversubscribe -np 2 ${_meshblend}
     ${_scene_dir}/error_vs_runtime.prm --quiet --set Mesh/Refinements=2
@@ -255,7 +255,7 @@ set_tests_properties(mpi.error_vs_runtime_plot PROPERTIES LABELS mpi
 # The DoF distribution: owned DoFs add up, the meshfree ranks hold ghosts,
 # and the meshfree ghost layer is wider than FEM's.
 add_test(NAME mpi.ghost_layer
-  COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi_ghost_layer.sh ${_meshblend}
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/harness/mpi_ghost_layer.sh ${_meshblend}
     ${_scene_dir}/hybrid_q1_square.prm ${_scene_out}/mpi_ghost_layer 2)
 set_tests_properties(mpi.ghost_layer PROPERTIES LABELS mpi TIMEOUT 120
   PROCESSORS 2)
@@ -269,7 +269,7 @@ foreach(_level 0 1)
 endforeach()
 string(REPLACE ";" " " _pieces "${_pieces}")
 add_test(NAME mpi.parallel_vtu_pieces
-  COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh ${_scene_out}/mpi_pvtu
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/harness/expect_outputs.sh ${_scene_out}/mpi_pvtu
     "summary.json hybrid-q1-mls-1.pvd ${_pieces}"
     mpirun --allow-run-as-root --oversubscribe -np 2 ${_meshblend}
     ${_scene_dir}/hybrid_q1_square.prm --quiet --set Mesh/Refinements=2
@@ -279,7 +279,7 @@ set_tests_properties(mpi.parallel_vtu_pieces PROPERTIES LABELS mpi
   TIMEOUT 120 PROCESSORS 2)
 # The strong-scaling benchmark, small: two levels on one and two ranks.
 add_test(NAME benchmark-smoke.strong_scaling
-  COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/harness/expect_outputs.sh
     ${CMAKE_CURRENT_BINARY_DIR}/benchmarks "strong_scaling.csv"
     ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/strong_scaling.sh ${_meshblend}
     ${_scene_dir}/benchmarks/strong_scaling.prm
@@ -289,7 +289,7 @@ set_tests_properties(benchmark-smoke.strong_scaling PROPERTIES
   LABELS benchmark-smoke TIMEOUT 300 PROCESSORS 2)
 # The solver comparison, small: AMG sweeps 2 and 6, direct MUMPS and KLU.
 add_test(NAME benchmark-smoke.solver_settings
-  COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/harness/expect_outputs.sh
     ${CMAKE_CURRENT_BINARY_DIR}/benchmarks "solver_settings.csv"
     ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/solver_settings.sh ${_meshblend}
     ${_scene_dir}/benchmarks/amg_scaling.prm
@@ -302,7 +302,7 @@ set_tests_properties(benchmark-smoke.solver_settings PROPERTIES
 # The locking study: every method at four Poisson ratios; it must run
 # (no solver failure, no non-finite error) and write locking.csv.
 add_test(NAME verification.scene.locking_square
-  COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh ${_scene_out}/locking_square
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/harness/expect_outputs.sh ${_scene_out}/locking_square
     "locking.csv summary.json"
     ${_meshblend} ${_scene_dir}/locking_square.prm --quiet
       --output ${_scene_out}/locking_square)
@@ -314,7 +314,7 @@ set_tests_properties(verification.scene.locking_square
 set(_default_dir ${_scene_out}/default)
 file(MAKE_DIRECTORY ${_default_dir})
 add_test(NAME verification.scene.default
-  COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh ${_default_dir}/output
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/harness/expect_outputs.sh ${_default_dir}/output
     "summary.json convergence.csv fem-q1.pvd fem-q1_level3.vtu efg-mls-1-nitsche_level3.vtu hybrid-q1-mls-1_level3.vtu hybrid-q1-mls-1_particles.vtu"
     ${_meshblend} --quiet
   WORKING_DIRECTORY ${_default_dir})
@@ -326,7 +326,7 @@ set_tests_properties(verification.scene.default
 file(GLOB _all_scenes ${_scene_dir}/*.prm ${_scene_dir}/wave/*.prm
   ${_scene_dir}/benchmarks/*.prm)
 add_test(NAME verification.scene.print_parameters_round_trip
-  COMMAND ${PROJECT_SOURCE_DIR}/tests/print_parameters_roundtrip.sh
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/harness/print_parameters_roundtrip.sh
     ${_meshblend} ${_scene_out}/round_trip
     ${_scene_dir}/plate_hybrid_fem_efg.prm ${_all_scenes})
 set_tests_properties(verification.scene.print_parameters_round_trip
@@ -334,7 +334,7 @@ set_tests_properties(verification.scene.print_parameters_round_trip
 
 # The error-vs-run-time benchmark, small: two levels, two repeats.
 add_test(NAME benchmark-smoke.error_vs_runtime
-  COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/harness/expect_outputs.sh
     ${_scene_out}/error_vs_runtime
     "error_vs_runtime.csv error_vs_runtime.png summary.json"
     ${_meshblend} ${_scene_dir}/error_vs_runtime.prm --quiet
@@ -346,7 +346,7 @@ set_tests_properties(benchmark-smoke.error_vs_runtime
 # The AMG scaling benchmark, small: its first two levels (1.7e4 and 6.6e4
 # DoFs) must run and write convergence.csv with iterations and memory.
 add_test(NAME benchmark-smoke.amg_scaling
-  COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_outputs.sh
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/harness/expect_outputs.sh
     ${_scene_out}/amg_scaling "convergence.csv summary.json"
     ${_meshblend} ${_scene_dir}/benchmarks/amg_scaling.prm --quiet
       --set Mesh/Refinements=2 --output ${_scene_out}/amg_scaling)
@@ -355,7 +355,7 @@ set_tests_properties(benchmark-smoke.amg_scaling
 
 # Bad scene input: a non-zero exit, a message naming the problem, and the
 # summary.json of an earlier run left untouched.
-set(_keeps ${PROJECT_SOURCE_DIR}/tests/expect_failure_keeps_summary.sh)
+set(_keeps ${PROJECT_SOURCE_DIR}/tests/harness/expect_failure_keeps_summary.sh)
 set(_bad_scenes
   "unknown_entry%%Line <4> of file <.*scene_unknown_entry.prm>: No entry with name <Refinement level>%%${PROJECT_SOURCE_DIR}/tests/data/scene_unknown_entry.prm"
   "out_of_range%%Mesh/Refinements=99.*does not match the given pattern ..Integer range 1...12%%--set^^Mesh/Refinements=99"
@@ -475,7 +475,7 @@ foreach(_case "fem:1|fem-q1" "hybrid:1|hybrid-q1-mls-1"
   list(GET _parts 1 _label)
   string(REPLACE ":" "_" _name "${_method}")
   add_test(NAME verification.wave.unstable_at_1.1_critical_${_name}
-    COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_failure_writes.sh
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/harness/expect_failure_writes.sh
       "The run of ${_label} is unstable: at t = .* the total energy has grown to"
       ${_scene_out}/wave_unstable_${_name}/energy_${_label}.csv
       ${_meshblend} ${_wave_dir}/string_unstable_at_1.1_critical.prm --quiet
