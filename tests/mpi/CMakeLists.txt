@@ -1,0 +1,66 @@
+# MPI: runs on two ranks. Each test holds PROCESSORS 2, so that ctest -j
+# does not oversubscribe the machine.
+set(_scenes ${MESHBLEND_SCENES})
+set(_out ${MESHBLEND_SCENE_OUT})
+set(_mpirun mpirun --allow-run-as-root --oversubscribe -np 2)
+
+# Serial against parallel: the cases of cases.txt.
+meshblend_read_cases(${CMAKE_CURRENT_SOURCE_DIR}/cases.txt _cases)
+foreach(_line ${_cases})
+  meshblend_case_fields("${_line}" 4 _field)
+  meshblend_case_arguments("${_field3}" _arguments ${CMAKE_CURRENT_SOURCE_DIR})
+  meshblend_test(NAME mpi.${_field0} LABEL mpi TIMEOUT 300 PROCESSORS 2
+    COMMAND ${MESHBLEND_HARNESS}/mpi_compare.sh ${MESHBLEND_PROGRAM}
+      ${_scenes}/${_field1} ${_out}/mpi_${_field0} 2 ${_field2} ${_arguments})
+endforeach()
+
+# What is not distributed yet says so and stops, on every rank.
+meshblend_test(NAME mpi.wave_smoothing_is_refused LABEL mpi TIMEOUT 120
+  PROCESSORS 2
+  COMMAND ${MESHBLEND_HARNESS}/expect_failure.sh
+    "Conservative smoothing runs on one process"
+    ${_mpirun} ${MESHBLEND_PROGRAM} ${_scenes}/wave/string_fixed_free.prm --quiet
+    --set "Method/Compare=hybrid-smoothed:1"
+    --output ${_out}/mpi_wave_smoothing_is_refused)
+
+# A failure that one rank finds in its own cells stops every rank, with the
+# message, instead of leaving the others waiting.
+meshblend_test(NAME mpi.singular_moment_matrix_stops_all_ranks LABEL mpi
+  TIMEOUT 120 PROCESSORS 2
+  COMMAND ${MESHBLEND_HARNESS}/expect_failure.sh "moment matrix cannot be inverted"
+    ${_mpirun} ${MESHBLEND_PROGRAM} ${_scenes}/stability/irregular_particles.prm
+    --quiet --set Method/Dilation=1.2 --set Method/Degree=2
+    --output ${_out}/mpi_singular_moment_matrix)
+
+# Output that runs a program after writing (the gnuplot picture) is done by
+# rank 0 alone: two ranks must finish and leave the picture.
+meshblend_test(NAME mpi.error_vs_runtime_plot LABEL mpi TIMEOUT 120 PROCESSORS 2
+  COMMAND ${MESHBLEND_HARNESS}/expect_outputs.sh ${_out}/mpi_error_vs_runtime
+    "summary.json error_vs_runtime.csv error_vs_runtime.png"
+    ${_mpirun} ${MESHBLEND_PROGRAM}
+    ${_scenes}/error_vs_runtime.prm --quiet --set Mesh/Refinements=2
+    --set "Output/Timing repeats=1" --set "Method/Compare=fem, hybrid"
+    --output ${_out}/mpi_error_vs_runtime)
+
+# The DoF distribution: owned DoFs add up, the meshfree ranks hold ghosts,
+# and the meshfree ghost layer is wider than FEM's.
+meshblend_test(NAME mpi.ghost_layer LABEL mpi TIMEOUT 120 PROCESSORS 2
+  COMMAND ${MESHBLEND_HARNESS}/mpi_ghost_layer.sh ${MESHBLEND_PROGRAM}
+    ${_scenes}/hybrid_q1_square.prm ${_out}/mpi_ghost_layer 2)
+
+# Parallel VTU: every rank writes the cells it owns, rank 0 the PVTU record
+# that lists the pieces, and the PVD names the records.
+set(_pieces)
+foreach(_level 0 1)
+  list(APPEND _pieces hybrid-q1-mls-1_level${_level}.pvtu
+    hybrid-q1-mls-1_level${_level}.0000.vtu
+    hybrid-q1-mls-1_level${_level}.0001.vtu)
+endforeach()
+string(REPLACE ";" " " _pieces "${_pieces}")
+meshblend_test(NAME mpi.parallel_vtu_pieces LABEL mpi TIMEOUT 120 PROCESSORS 2
+  COMMAND ${MESHBLEND_HARNESS}/expect_outputs.sh ${_out}/mpi_pvtu
+    "summary.json hybrid-q1-mls-1.pvd ${_pieces}"
+    ${_mpirun} ${MESHBLEND_PROGRAM}
+    ${_scenes}/hybrid_q1_square.prm --quiet --set Mesh/Refinements=2
+    --set "Method/Compare=hybrid:1" --set "Expectations/L2 rate=-1"
+    --set "Expectations/H1 rate=-1" --output ${_out}/mpi_pvtu)
