@@ -8,11 +8,6 @@ add_executable(collocation_1d collocation_1d/collocation_1d.cc)
 target_link_libraries(collocation_1d meshblend)
 deal_ii_setup_target(collocation_1d)
 
-add_executable(diffusion_convergence diffusion_convergence/diffusion_convergence.cc)
-target_link_libraries(diffusion_convergence meshblend)
-deal_ii_setup_target(diffusion_convergence)
-add_dependencies(diffusion_convergence meshes)
-
 # Benchmarks: their own programs, writing CSV.
 add_executable(shape_function_throughput benchmarks/shape_function_throughput.cc)
 target_link_libraries(shape_function_throughput meshblend)

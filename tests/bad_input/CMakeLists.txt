@@ -7,16 +7,18 @@ set(_keeps ${MESHBLEND_HARNESS}/expect_failure_keeps_summary.sh)
 set(_expect_failure ${MESHBLEND_HARNESS}/expect_failure.sh)
 
 # The cases of cases.txt; the timeout by group (the first part of the
-# name).
+# name): the diffusion cases keep the 120 s they had as
+# diffusion_convergence runs.
 set(_timeout_scene 60)
 set(_timeout_wave 60)
+set(_timeout_diffusion 120)
 meshblend_read_cases(${CMAKE_CURRENT_SOURCE_DIR}/cases.txt _cases)
 foreach(_line ${_cases})
   meshblend_case_fields("${_line}" 3 _field)
   string(REGEX MATCH "^[^.]+" _group "${_field0}")
   if(NOT DEFINED _timeout_${_group})
     message(FATAL_ERROR "bad_input/cases.txt: '${_field0}' is in no group "
-      "(scene, wave)")
+      "(scene, wave, diffusion)")
   endif()
   string(REPLACE "." "_" _directory "bad_${_field0}")
   meshblend_case_arguments("${_field2}" _arguments ${CMAKE_CURRENT_SOURCE_DIR})
@@ -53,39 +55,9 @@ meshblend_test(NAME bad-input.scene.unwritable_output LABEL bad-input TIMEOUT 60
   COMMAND ${_expect_failure}
     "Cannot create the output directory '.*a_file/output': Not a directory"
     ${MESHBLEND_PROGRAM} --quiet --output ${_out}/a_file/output)
-
-# The diffusion_convergence example program.
-set(_diffusion $<TARGET_FILE:diffusion_convergence>)
-set(_meshes_arg --mesh-dir ${MESHBLEND_MESH_DIR})
-function(diffusion_bad_input _name _regex)
-  meshblend_test(NAME bad-input.diffusion.${_name} LABEL bad-input TIMEOUT 120
-    COMMAND ${_expect_failure} "${_regex}" ${_diffusion} ${ARGN})
-endfunction()
-diffusion_bad_input(missing_mesh "mesh file '/nonexistent/square.msh' does not exist"
-  --case square --mesh-dir /nonexistent)
-diffusion_bad_input(unknown_method "Unknown --method spectral"
-  --case square --method spectral ${_meshes_arg})
-diffusion_bad_input(dilation_too_small "moment matrix cannot be inverted"
-  --case square --method efg-nitsche --degree 2 --dilation 1.2 --levels 1
-  ${_meshes_arg})
-diffusion_bad_input(truncated_mesh "is not a readable 2D gmsh"
-  --case square --mesh-file ${MESHBLEND_TEST_DATA}/truncated.msh)
-diffusion_bad_input(unknown_boundary_id "Dirichlet boundary id 4 does not exist"
-  --case square --mesh-file ${MESHBLEND_MESH_DIR}/two_materials.msh)
-diffusion_bad_input(particle_outside_domain
-  "outside_particles.txt:3: the particle lies outside"
-  --case square --method efg-nitsche --levels 1
-  --particle-file ${MESHBLEND_TEST_DATA}/outside_particles.txt ${_meshes_arg})
-diffusion_bad_input(solver_does_not_converge
-  "cg-amg solver did not converge: after 2 iterations"
-  --case square --method efg-nitsche --levels 5 --solver cg-amg
-  --max-iterations 2 ${_meshes_arg})
-diffusion_bad_input(unwritable_output
-  "Cannot create the output directory '/proc/meshblend'"
-  --case square --levels 1 --output /proc/meshblend ${_meshes_arg})
-diffusion_bad_input(hybrid_dilation_too_small "cannot be inverted .* transition zone"
-  --case square --method hybrid --dilation 1.8 --initial-refinement 1
-  --levels 1 ${_meshes_arg})
-diffusion_bad_input(vci_with_multipliers
-  "VCI is implemented with Dirichlet data imposed as constraints, by penalty or by Nitsche, not with Lagrange multipliers"
-  --case square --method efg-lagrange --vci on --levels 1 ${_meshes_arg})
+meshblend_test(NAME bad-input.diffusion.unwritable_output
+  LABEL bad-input TIMEOUT 120
+  COMMAND ${_expect_failure}
+    "Cannot create the output directory '/proc/meshblend'"
+    ${MESHBLEND_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/diffusion_square.prm
+      --quiet --output /proc/meshblend)

@@ -13,17 +13,6 @@ endforeach()
 meshblend_test(NAME verification.collocation_1d LABEL verification TIMEOUT 300
   COMMAND collocation_1d --verify --output ${MESHBLEND_TEST_DIR}/collocation_1d_output)
 
-# The diffusion baselines by the diffusion_convergence example program;
-# rates are fitted on the finest three levels (+-0.2).
-meshblend_test(NAME verification.diffusion.fem_q1_square
-  LABEL verification TIMEOUT 300
-  COMMAND diffusion_convergence --case square --method fem --degree 1
-    --levels 4 --expect-l2 2 --expect-h1 1 --mesh-dir ${MESHBLEND_MESH_DIR})
-meshblend_test(NAME verification.diffusion.hybrid_compare_seed_1d
-  LABEL verification TIMEOUT 300
-  COMMAND diffusion_convergence --case seed-1d --compare efg-nitsche,hybrid
-    --degree 1 --levels 4 --min-l2-rate 1.8 --mesh-dir ${MESHBLEND_MESH_DIR})
-
 # Every shipped scene (examples/scenes/*.prm, wave/*.prm) is a test of its
 # own: verification.scene.<name> or verification.wave.<name>, decided by
 # its Expectations section. Not these, which have tests of their own below
