@@ -39,20 +39,22 @@ namespace
 
   /// Max errors of u_h and u_h' over 1001 points, for one case and level.
   Level
-  solve_case(const char case_name, const unsigned int degree, const unsigned int n)
+  solve_case(const char         case_name,
+             const unsigned int degree,
+             const unsigned int n)
   {
-    const double length = case_name == 'A' ? 1.0 : M_PI;
+    const double length   = case_name == 'A' ? 1.0 : M_PI;
     const double dilation = degree == 1 ? 2.5 : 3.5;
-    const auto   cloud = Meshfree::ParticleCloud<1>::lattice(
+    const auto   cloud    = Meshfree::ParticleCloud<1>::lattice(
       dealii::Point<1>(0), dealii::Point<1>(length), {{n}}, dilation);
     const Meshfree::Kernel<1> kernel(Meshfree::KernelType::cubic_spline,
                                      Meshfree::SupportShape::ball);
-    Physics::Collocation1D collocation(cloud, kernel, degree);
+    Physics::Collocation1D    collocation(cloud, kernel, degree);
     Physics::Collocation1D::Coefficients k;
     Physics::EndCondition                left, right;
     left.type = Physics::EndCondition::dirichlet;
     // u'' = -x and u' = x as a u'' + b u' = f.
-    const double                                    sign = case_name == 'A' ? -1 : 1;
+    const double sign = case_name == 'A' ? -1 : 1;
     const dealii::ScalarFunctionFromFunctionObject<1> x_to_the_1(
       [sign](const dealii::Point<1> &p) { return sign * p[0]; });
     if (case_name == 'A')
@@ -66,12 +68,14 @@ namespace
     Level level{length / n, 0, 0};
     for (unsigned int s = 0; s <= 1000; ++s)
       {
-        const double x = length * s / 1000;
-        const double u = case_name == 'A' ? x / 2 - x * x * x / 6 : x * x / 2;
+        const double x  = length * s / 1000;
+        const double u  = case_name == 'A' ? x / 2 - x * x * x / 6 : x * x / 2;
         const double du = case_name == 'A' ? 0.5 - x * x / 2 : x;
-        level.max_error = std::max(level.max_error, std::abs(collocation.value(x) - u));
+        level.max_error =
+          std::max(level.max_error, std::abs(collocation.value(x) - u));
         level.max_derivative_error =
-          std::max(level.max_derivative_error, std::abs(collocation.derivative(x) - du));
+          std::max(level.max_derivative_error,
+                   std::abs(collocation.derivative(x) - du));
       }
     return level;
   }
@@ -83,8 +87,8 @@ main(int argc, char **argv)
   try
     {
       dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-      bool        verify = false;
-      std::string output = "output/collocation_1d";
+      bool                                     verify = false;
+      std::string                              output = "output/collocation_1d";
       for (int i = 1; i < argc; ++i)
         {
           const std::string arg = argv[i];
@@ -127,12 +131,14 @@ main(int argc, char **argv)
             if (case_name == 'B' && degree == 2)
               {
                 expect(e.back() < 1e-10,
-                       label + ": quadratic exact solution reproduced to 1e-10");
+                       label +
+                         ": quadratic exact solution reproduced to 1e-10");
                 continue;
               }
             const double rate = Postprocess::fitted_rate(h, e);
             std::cout << std::fixed << std::setprecision(2)
-                      << "  fitted rate (finest three levels): " << rate << '\n';
+                      << "  fitted rate (finest three levels): " << rate
+                      << '\n';
             if (case_name == 'A' && degree == 1)
               continue; // a linear basis is not consistent for u''
             expect(rate >= degree - 0.2,
