@@ -12,6 +12,7 @@ packages=(
   gnuplot-nox             # PNG plots written by the examples
   openmpi-bin             # mpirun for the mpi tests
   valgrind                # callgrind instruction counts (benchmark-smoke)
+  clang-format-14         # the unit.format test and scripts/indent.sh
 )
 
 missing=()

@@ -104,6 +104,11 @@ function(meshblend_case_arguments _text _variable _directory)
   set(${_variable} "${_result}" PARENT_SCOPE)
 endfunction()
 
+# Checks of the source tree itself.
+meshblend_test(NAME unit.format LABEL unit TIMEOUT 300
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  COMMAND ${MESHBLEND_HARNESS}/check_format.sh ${PROJECT_SOURCE_DIR})
+
 add_subdirectory(verification)
 add_subdirectory(bad_input)
 add_subdirectory(mpi)
