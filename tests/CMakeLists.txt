@@ -108,6 +108,12 @@ endfunction()
 meshblend_test(NAME unit.format LABEL unit TIMEOUT 300
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   COMMAND ${MESHBLEND_HARNESS}/check_format.sh ${PROJECT_SOURCE_DIR})
+# The include layering of include/meshblend/ and source/: the table at the
+# top of check_layering.sh. It fails until parallel/ is split into base/
+# and linear_algebra/ and nothing below io/ includes io/.
+meshblend_test(NAME unit.layering LABEL unit TIMEOUT 60
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  COMMAND ${MESHBLEND_HARNESS}/check_layering.sh ${PROJECT_SOURCE_DIR})
 
 add_subdirectory(verification)
 add_subdirectory(bad_input)
