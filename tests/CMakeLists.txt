@@ -104,6 +104,17 @@ function(meshblend_case_arguments _text _variable _directory)
   set(${_variable} "${_result}" PARENT_SCOPE)
 endfunction()
 
+# meshblend_case_scene(<text> <variable> <directory>): the scene field of a
+# case line: relative to examples/scenes, or a path with @here@ (a test-only
+# scene next to the cases file) and the other replacements above.
+function(meshblend_case_scene _text _variable _directory)
+  meshblend_case_arguments("${_text}" _scene ${_directory})
+  if(NOT IS_ABSOLUTE "${_scene}")
+    set(_scene ${MESHBLEND_SCENES}/${_scene})
+  endif()
+  set(${_variable} "${_scene}" PARENT_SCOPE)
+endfunction()
+
 # Checks of the source tree itself.
 meshblend_test(NAME unit.format LABEL unit TIMEOUT 300
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}

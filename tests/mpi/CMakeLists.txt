@@ -8,10 +8,11 @@ set(_mpirun mpirun --allow-run-as-root --oversubscribe -np 2)
 meshblend_read_cases(${CMAKE_CURRENT_SOURCE_DIR}/cases.txt _cases)
 foreach(_line ${_cases})
   meshblend_case_fields("${_line}" 4 _field)
+  meshblend_case_scene("${_field1}" _scene ${CMAKE_CURRENT_SOURCE_DIR})
   meshblend_case_arguments("${_field3}" _arguments ${CMAKE_CURRENT_SOURCE_DIR})
   meshblend_test(NAME mpi.${_field0} LABEL mpi TIMEOUT 300 PROCESSORS 2
     COMMAND ${MESHBLEND_HARNESS}/mpi_compare.sh ${MESHBLEND_PROGRAM}
-      ${_scenes}/${_field1} ${_out}/mpi_${_field0} 2 ${_field2} ${_arguments})
+      ${_scene} ${_out}/mpi_${_field0} 2 ${_field2} ${_arguments})
 endforeach()
 
 # What is not distributed yet says so and stops, on every rank.

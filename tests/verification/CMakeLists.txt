@@ -41,13 +41,14 @@ foreach(_scene ${_plain})
       --output ${_out}/${_scene})
 endforeach()
 
-# The variants of cases.txt: a shipped scene with --set overrides.
+# The variants of cases.txt: a scene with --set overrides.
 meshblend_read_cases(${CMAKE_CURRENT_SOURCE_DIR}/cases.txt _cases)
 foreach(_line ${_cases})
   meshblend_case_fields("${_line}" 4 _field)
+  meshblend_case_scene("${_field1}" _scene ${CMAKE_CURRENT_SOURCE_DIR})
   meshblend_case_arguments("${_field3}" _arguments ${CMAKE_CURRENT_SOURCE_DIR})
   meshblend_test(NAME verification.${_field0} LABEL verification TIMEOUT 300
-    COMMAND meshblend_program ${_scenes}/${_field1} --quiet ${_arguments}
+    COMMAND meshblend_program ${_scene} --quiet ${_arguments}
       --output ${_out}/${_field2})
 endforeach()
 
