@@ -24,17 +24,30 @@ find_program(GMSH_EXECUTABLE gmsh REQUIRED)
 find_program(GNUPLOT_EXECUTABLE gnuplot)
 
 set(MESHBLEND_SOURCES
+  source/app/expectation_parameters.cc
+  source/app/method_parameters.cc
+  source/app/methods.cc
+  source/app/output_parameters.cc
   source/app/scene.cc
   source/app/scene_runner.cc
+  source/app/steady_expectations.cc
+  source/app/steady_output.cc
+  source/app/wave_output.cc
   source/app/wave_runner.cc
+  source/boundary/dirichlet_method.cc
+  source/boundary/weak_dirichlet_settings.cc
   source/io/atomic_file.cc
   source/io/error_message.cc
   source/io/gnuplot.cc
   source/io/json.cc
   source/io/memory.cc
+  source/io/mesh_parameters.cc
   source/io/mesh_reader.cc
+  source/io/parameters.cc
   source/io/progress.cc
+  source/linear_algebra/dof_distribution.cc
   source/linear_algebra/linear_solver.cc
+  source/linear_algebra/partition_by_cost.cc
   source/meshfree/exceptions.cc
   source/meshfree/kernel.cc
   source/meshfree/neighbour_search.cc
@@ -42,15 +55,16 @@ set(MESHBLEND_SOURCES
   source/meshfree/polynomial_basis.cc
   source/meshfree/shape_function_evaluator.cc
   source/meshfree/sph_estimate.cc
-  source/parallel/dof_distribution.cc
-  source/parallel/partition_by_cost.cc
   source/physics/collocation_1d.cc
+  source/physics/collocation_wave_1d.cc
+  source/physics/diffusion_parameters.cc
   source/physics/diffusion_problem.cc
+  source/physics/elasticity_parameters.cc
   source/physics/elasticity_problem.cc
   source/physics/solve_results.cc
   source/physics/variationally_consistent_integration.cc
+  source/physics/wave_parameters.cc
   source/physics/wave_problem.cc
-  source/physics/collocation_wave_1d.cc
   source/postprocess/convergence_rate.cc
   source/postprocess/particle_output.cc
   source/postprocess/solution_output.cc
@@ -58,6 +72,7 @@ set(MESHBLEND_SOURCES
   source/spaces/efg_space.cc
   source/spaces/fe_space.cc
   source/spaces/hybrid_space.cc
+  source/spaces/particle_layout.cc
   source/spaces/vertex_particles.cc
   source/time/critical_time_step.cc
   source/time/leap_frog.cc
@@ -71,7 +86,7 @@ deal_ii_setup_target(meshblend)
 # Where scenes find the gmsh meshes generated from meshes/*.geo, and the
 # gnuplot that draws error_vs_runtime.png.
 set(MESHBLEND_MESH_DIR ${CMAKE_BINARY_DIR}/meshes)
-set_source_files_properties(source/app/scene_runner.cc source/app/wave_runner.cc PROPERTIES
+set_source_files_properties(source/app/scene_runner.cc source/app/steady_output.cc source/app/wave_output.cc source/app/wave_runner.cc PROPERTIES
   COMPILE_DEFINITIONS
   "MESHBLEND_DEFAULT_MESH_DIR=\"${MESHBLEND_MESH_DIR}\";MESHBLEND_GNUPLOT=\"${GNUPLOT_EXECUTABLE}\"")
 

@@ -12,6 +12,7 @@ packages=(
   gnuplot-nox             # PNG plots written by the examples
   openmpi-bin             # mpirun for the mpi tests
   valgrind                # callgrind instruction counts (benchmark-smoke)
+  python3                 # the reference-output comparison (tests/reference)
 )
 
 missing=()

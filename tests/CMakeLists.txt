@@ -18,3 +18,4 @@ deal_ii_setup_target(meshblend_unit_tests)
 gtest_discover_tests(meshblend_unit_tests
   PROPERTIES LABELS unit TIMEOUT 300
   DISCOVERY_TIMEOUT 60)
+add_subdirectory(reference)

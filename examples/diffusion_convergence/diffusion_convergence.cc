@@ -207,9 +207,9 @@ namespace
     settings.solver.max_iterations = o.max_iterations;
     settings.vci                   = o.vci;
     if (o.nitsche > 0)
-      settings.nitsche = o.nitsche;
+      settings.weak_dirichlet.nitsche = o.nitsche;
     if (o.penalty > 0)
-      settings.penalty = o.penalty;
+      settings.weak_dirichlet.penalty = o.penalty;
     settings.quadrature_points = o.quadrature;
     std::unique_ptr<Spaces::ApproximationSpace<dim>> space;
     if (o.method == "fem")

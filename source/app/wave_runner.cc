@@ -2,14 +2,16 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/quadrature_lib.h>
 
+#include <meshblend/app/methods.h>
+#include <meshblend/app/wave_results.h>
 #include <meshblend/app/wave_runner.h>
 #include <meshblend/io/atomic_file.h>
 #include <meshblend/io/gnuplot.h>
 #include <meshblend/io/json.h>
 #include <meshblend/io/progress.h>
+#include <meshblend/linear_algebra/partition_by_cost.h>
 #include <meshblend/meshfree/kernel.h>
 #include <meshblend/meshfree/particle_cloud.h>
-#include <meshblend/parallel/partition_by_cost.h>
 #include <meshblend/physics/collocation_wave_1d.h>
 #include <meshblend/physics/wave_problem.h>
 #include <meshblend/postprocess/convergence_rate.h>
@@ -50,40 +52,6 @@ namespace meshblend
       using IO::json_number;
       using IO::json_string;
 
-      /// One method on one level.
-      struct WaveRecord
-      {
-        unsigned int  level = 0;
-        unsigned long dofs  = 0;
-        double        h = 0, dt_critical = 0, dt = 0;
-        /// The level's own step (before halvings in the temporal study).
-        double       base_dt          = 0;
-        unsigned int power_iterations = 0, steps = 0;
-        double       l2 = nan, drift = 0;
-        double setup_seconds = 0, critical_seconds = 0, stepping_seconds = 0;
-      };
-
-      /// A sampled string at one time (1D).
-      struct Profile
-      {
-        double              time = 0;
-        std::vector<double> values;
-        double              high_frequency = nan, total_variation = nan;
-      };
-
-      struct MethodRuns
-      {
-        MethodChoice            choice;
-        std::string             label;
-        bool                    smoothed = false;
-        std::vector<WaveRecord> levels;
-        double                  rate_l2 = nan;
-        /// Temporal convergence on the finest level: dt and |u_dt - u_dt/2|.
-        std::vector<double>  time_steps, time_differences;
-        double               time_rate = nan;
-        std::vector<Profile> profiles;
-      };
-
       /**
        * The fraction of the energy of the sine series of the interior
        * samples (u_0 = u_N = 0) in its upper third: zero for a smooth string,
@@ -122,7 +90,7 @@ namespace meshblend
         /// Serial, or parallel::shared on several ranks (the Galerkin
         /// matrices are then distributed; collocation runs on every rank).
         std::unique_ptr<dealii::Triangulation<dim>> mesh =
-          Parallel::make_triangulation<dim>();
+          LinearAlgebra::make_triangulation<dim>();
         dealii::Triangulation<dim>                      &tria = *mesh;
         std::unique_ptr<Spaces::ApproximationSpace<dim>> space;
         std::unique_ptr<Physics::WaveProblem<dim>>       galerkin;
@@ -191,20 +159,9 @@ namespace meshblend
         double
         end_time(const WaveRecord &record) const
         {
-          return scene.n_steps > 0 ? scene.n_steps * record.base_dt
-                                   : scene.end_time;
+          return scene.wave.n_steps > 0 ? scene.wave.n_steps * record.base_dt
+                                        : scene.wave.end_time;
         }
-        void
-        print_tables() const;
-        void
-        write_tables() const;
-        void
-        write_profile_plot() const;
-        std::vector<std::pair<std::string, bool>>
-        check_expectations() const;
-        std::string
-        summary_json(
-          const std::vector<std::pair<std::string, bool>> &checks) const;
 
         const WaveSceneContext<dim>                 &context;
         const Scene                                 &scene;
@@ -226,8 +183,7 @@ namespace meshblend
                              Discretization<dim> &d) const
       {
         context.refine(level, d.tria);
-        const std::string name = runs.choice.name;
-        if (name.rfind("collocation", 0) == 0)
+        if (find_method(runs.choice.name).space == SpaceKind::collocation)
           {
             if constexpr (dim == 1)
               {
@@ -237,7 +193,7 @@ namespace meshblend
                 std::sort(x.begin(), x.end());
                 const unsigned int n = x.size();
                 const double       dilation =
-                  scene.dilation > 0 ? scene.dilation : 3.5;
+                  scene.method.dilation > 0 ? scene.method.dilation : 3.5;
                 for (unsigned int i = 0; i < n; ++i)
                   {
                     const double left  = i > 0 ? x[i] - x[i - 1] : 0;
@@ -247,35 +203,33 @@ namespace meshblend
                                 0.5 * (left + right));
                   }
                 d.kernel = std::make_unique<Meshfree::Kernel<1>>(
-                  Meshfree::kernel_type_from_string(scene.kernel),
-                  Meshfree::support_shape_from_string(scene.support_shape));
+                  Meshfree::kernel_type_from_string(scene.method.kernel),
+                  Meshfree::support_shape_from_string(
+                    scene.method.support_shape));
                 // Boundary id 0 is the left end, 1 the right (deal.II's
                 // colorized interval and the gmsh interval alike).
                 d.collocation = std::make_unique<Physics::CollocationWave1D>(
                   d.cloud,
                   *d.kernel,
                   runs.choice.degree,
-                  scene.wave_speed,
-                  scene.dirichlet_ids.count(0) > 0,
-                  scene.dirichlet_ids.count(1) > 0);
+                  scene.wave.wave_speed,
+                  scene.diffusion.dirichlet_ids.count(0) > 0,
+                  scene.diffusion.dirichlet_ids.count(1) > 0);
                 d.vertex_space =
                   std::make_unique<Spaces::FESpace<dim>>(d.tria, 1);
               }
             return;
           }
-        MethodChoice choice = runs.choice;
-        if (runs.smoothed)
-          choice.name = choice.name.substr(0, choice.name.size() - 9);
-        d.space = context.make_space(choice, d.tria);
-        Parallel::partition_by_cost(d.tria, *d.space);
+        d.space = context.make_space(runs.choice, d.tria);
+        LinearAlgebra::partition_by_cost(d.tria, *d.space);
         Physics::WaveData<dim>                   data;
-        dealii::Functions::ConstantFunction<dim> speed(scene.wave_speed);
+        dealii::Functions::ConstantFunction<dim> speed(scene.wave.wave_speed);
         data.speed = &speed;
-        data.fixed_ids.insert(scene.dirichlet_ids.begin(),
-                              scene.dirichlet_ids.end());
+        data.fixed_ids.insert(scene.diffusion.dirichlet_ids.begin(),
+                              scene.diffusion.dirichlet_ids.end());
         Physics::WaveSettings settings;
-        settings.mass = Physics::mass_matrix_from_string(scene.mass);
-        settings.quadrature_points = scene.quadrature_points;
+        settings.mass = Physics::mass_matrix_from_string(scene.wave.mass);
+        settings.quadrature_points = scene.method.quadrature_points;
         d.galerkin = std::make_unique<Physics::WaveProblem<dim>>(d.tria,
                                                                  *d.space,
                                                                  data,
@@ -376,8 +330,12 @@ namespace meshblend
           exact->set_time(time);
         if (d.galerkin)
           {
-            Postprocess::write_vtu(
-              d.tria, *d.space, u, exact.get(), filename, scene.subdivisions);
+            Postprocess::write_vtu(d.tria,
+                                   *d.space,
+                                   u,
+                                   exact.get(),
+                                   filename,
+                                   scene.output.subdivisions);
             return;
           }
         if constexpr (dim == 1)
@@ -410,8 +368,8 @@ namespace meshblend
         Time::LeapFrogSettings settings;
         settings.time_step           = record.dt;
         settings.end_time            = end_time(record);
-        settings.smoothing           = runs.smoothed ? scene.smoothing : 0;
-        settings.energy_growth_bound = scene.energy_growth_bound;
+        settings.smoothing           = runs.smoothed ? scene.wave.smoothing : 0;
+        settings.energy_growth_bound = scene.wave.energy_growth_bound;
         Time::LeapFrog leap_frog(system, settings);
         record.steps = leap_frog.n_steps();
         record.dt    = leap_frog.time_step();
@@ -446,7 +404,7 @@ namespace meshblend
 
         std::vector<double> profile_times;
         if (finest && dim == 1)
-          profile_times = scene.profile_times;
+          profile_times = scene.wave.profile_times;
         std::sort(profile_times.begin(), profile_times.end());
         unsigned int next_profile = 0;
         if (finest)
@@ -473,13 +431,14 @@ namespace meshblend
               record.drift =
                 std::max(record.drift, std::abs(e / reference - 1));
             const bool last = r.step == record.steps;
-            if (finest && (r.step % scene.energy_every == 0 || last))
+            if (finest && (r.step % scene.wave.energy_every == 0 || last))
               energy << r.step << ',' << r.time << ',' << r.kinetic << ','
                      << r.strain << ',' << r.total() << ',' << r.invariant
                      << '\n';
-            if (finest && scene.vtu &&
+            if (finest && scene.output.vtu &&
                 (r.step == 0 || last ||
-                 (scene.output_every > 0 && r.step % scene.output_every == 0)))
+                 (scene.wave.output_every > 0 &&
+                  r.step % scene.wave.output_every == 0)))
               write_frame(r.step, r.time, state);
             while (next_profile < profile_times.size() &&
                    r.time >= profile_times[next_profile] - 0.5 * record.dt)
@@ -505,12 +464,12 @@ namespace meshblend
       WaveRunner<dim>::run()
       {
         u0 = context.time_expression("Wave/Initial displacement",
-                                     scene.initial_displacement);
+                                     scene.wave.initial_displacement);
         v0 = context.time_expression("Wave/Initial velocity",
-                                     scene.initial_velocity);
-        if (!scene.wave_exact.empty())
-          exact =
-            context.time_expression("Wave/Exact solution", scene.wave_exact);
+                                     scene.wave.initial_velocity);
+        if (!scene.wave.wave_exact.empty())
+          exact = context.time_expression("Wave/Exact solution",
+                                          scene.wave.wave_exact);
         if constexpr (dim == 1)
           {
             x_left  = context.coarse.get_vertices()[0][0];
@@ -521,32 +480,28 @@ namespace meshblend
                 x_right = std::max(x_right, v[0]);
               }
           }
-        out << "wave u_tt = c^2 lap u, c = " << scene.wave_speed << ", ";
-        if (scene.n_steps > 0)
-          out << scene.n_steps << " steps";
+        out << "wave u_tt = c^2 lap u, c = " << scene.wave.wave_speed << ", ";
+        if (scene.wave.n_steps > 0)
+          out << scene.wave.n_steps << " steps";
         else
-          out << "end time " << scene.end_time;
-        if (scene.time_step > 0)
-          out << ", time step " << scene.time_step;
+          out << "end time " << scene.wave.end_time;
+        if (scene.wave.time_step > 0)
+          out << ", time step " << scene.wave.time_step;
         else
-          out << ", CFL " << scene.cfl << " of the critical step";
-        out << ", " << scene.mass << " mass\n";
+          out << ", CFL " << scene.wave.cfl << " of the critical step";
+        out << ", " << scene.wave.mass << " mass\n";
 
-        for (const auto &choice : scene.methods)
+        for (const auto &choice : scene.method.methods)
           {
             MethodRuns runs;
-            runs.choice              = choice;
-            const std::string suffix = "-smoothed";
-            runs.smoothed =
-              choice.name.size() > suffix.size() &&
-              choice.name.compare(choice.name.size() - suffix.size(),
-                                  suffix.size(),
-                                  suffix) == 0;
+            runs.choice   = choice;
+            runs.smoothed = find_method(choice.name).smoothed;
             dealii::Vector<double> finest_state;
             Discretization<dim>    finest;
-            for (unsigned int level = 0; level < scene.refinements; ++level)
+            for (unsigned int level = 0; level < scene.mesh.refinements;
+                 ++level)
               {
-                const bool is_finest = level + 1 == scene.refinements;
+                const bool is_finest = level + 1 == scene.mesh.refinements;
                 IO::Progress::message(choice.name + ", level " +
                                       std::to_string(level));
                 auto       d = std::make_unique<Discretization<dim>>();
@@ -555,7 +510,8 @@ namespace meshblend
                 const auto start = Clock::now();
                 build(runs, level, *d);
                 const auto &system = d->system();
-                runs.label = system.name() + (runs.smoothed ? "-smoothed" : "");
+                runs.label =
+                  system.name() + find_method(choice.name).label_suffix;
                 record.setup_seconds = seconds_since(start);
                 record.dofs          = system.size();
                 for (const auto &cell : d->tria.active_cell_iterators())
@@ -565,29 +521,31 @@ namespace meshblend
                 const auto critical =
                   Time::critical_time_step(system,
                                            1e-6,
-                                           scene.power_iterations);
+                                           scene.wave.power_iterations);
                 record.critical_seconds = seconds_since(critical_start);
                 record.dt_critical      = critical.dt;
                 record.power_iterations = critical.iterations;
-                record.dt               = scene.time_step > 0 ? scene.time_step
-                                                              : scene.cfl * critical.dt;
+                record.dt               = scene.wave.time_step > 0
+                                            ? scene.wave.time_step
+                                            : scene.wave.cfl * critical.dt;
                 record.base_dt          = record.dt;
                 std::ostringstream step;
                 step << std::setprecision(4) << "the time step " << record.dt
-                     << (scene.time_step > 0 ? " (Wave/Time step)"
-                                             : " (Wave/CFL times critical)")
+                     << (scene.wave.time_step > 0
+                           ? " (Wave/Time step)"
+                           : " (Wave/CFL times critical)")
                      << " of " << runs.label << " on level " << level
                      << " is above its critical step " << critical.dt
                      << " (2/sqrt(lambda_max), lambda_max = "
                      << critical.lambda_max << " after " << critical.iterations
                      << " power iterations)";
-                AssertThrow(record.dt <= critical.dt || scene.allow_unstable,
-                            dealii::ExcMessage(
-                              "Unstable time step: " + step.str() +
-                              ". Use Wave/Time step <= " +
-                              std::to_string(critical.dt) +
-                              " or Wave/CFL < 1; to watch the instability "
-                              "grow, set Wave/Allow unstable = true."));
+                AssertThrow(
+                  record.dt <= critical.dt || scene.wave.allow_unstable,
+                  dealii::ExcMessage(
+                    "Unstable time step: " + step.str() +
+                    ". Use Wave/Time step <= " + std::to_string(critical.dt) +
+                    " or Wave/CFL < 1; to watch the instability "
+                    "grow, set Wave/Allow unstable = true."));
                 if (record.dt > critical.dt)
                   out << "warning: " << step.str()
                       << "; running anyway (Wave/Allow unstable)\n";
@@ -606,7 +564,7 @@ namespace meshblend
                     finest_levels.push_back(std::move(d));
                   }
               }
-            if (scene.refinements >= 2 && exact)
+            if (scene.mesh.refinements >= 2 && exact)
               {
                 std::vector<double> h, e;
                 for (const auto &r : runs.levels)
@@ -619,14 +577,14 @@ namespace meshblend
 
             // Temporal convergence on the finest level: the same space with
             // the step halved, |u_dt - u_dt/2| in the energy's mass norm.
-            if (scene.time_refinements > 0)
+            if (scene.wave.time_refinements > 0)
               {
                 const auto            &d        = *finest_levels.back();
                 const auto            &system   = d.system();
                 WaveRecord             record   = runs.levels.back();
                 dealii::Vector<double> previous = finest_state;
                 runs.time_steps.push_back(record.dt);
-                for (unsigned int k = 1; k <= scene.time_refinements; ++k)
+                for (unsigned int k = 1; k <= scene.wave.time_refinements; ++k)
                   {
                     record.dt *= 0.5;
                     const auto next = simulate(d, runs, record, false);
@@ -646,13 +604,15 @@ namespace meshblend
             methods.push_back(std::move(runs));
           }
 
-        print_tables();
-        const auto checks = check_expectations();
-        write_tables();
-        if (dim == 1 && !scene.profile_times.empty())
-          write_profile_plot();
+        const WaveStudyResults study{
+          scene, dim, directory, methods, x_left, x_right};
+        print_wave_tables(study, out);
+        const auto checks = check_wave_expectations(study);
+        write_wave_tables(study);
+        if (dim == 1 && !scene.wave.profile_times.empty())
+          write_profile_plot(study, out);
         IO::write_file_atomically(directory + "/summary.json",
-                                  summary_json(checks));
+                                  wave_summary_json(study, checks));
         if (context.report)
           {
             context.report->checks = checks;
@@ -676,324 +636,16 @@ namespace meshblend
           }
         out << "\nwrote " << directory
             << "/summary.json, convergence.csv, energy_<method>.csv"
-            << (scene.time_refinements > 0 ? ", time_convergence.csv" : "")
-            << (scene.profile_times.empty() || dim != 1
+            << (scene.wave.time_refinements > 0 ? ", time_convergence.csv" : "")
+            << (scene.wave.profile_times.empty() || dim != 1
                   ? ""
                   : ", profiles.csv, oscillation.csv, profiles.png")
-            << (scene.vtu ? ", VTU/PVD per method" : "") << '\n';
+            << (scene.output.vtu ? ", VTU/PVD per method" : "") << '\n';
         return passed ? 0 : 1;
       }
 
 
 
-      template <int dim>
-      void
-      WaveRunner<dim>::print_tables() const
-      {
-        out << '\n'
-            << std::left << std::setw(28) << "method" << std::right
-            << std::setw(6) << "level" << std::setw(9) << "DoFs"
-            << std::setw(12) << "dt_crit" << std::setw(12) << "dt"
-            << std::setw(8) << "steps" << std::setw(12) << "L2 error"
-            << std::setw(7) << "rate" << std::setw(12) << "drift"
-            << std::setw(10) << "time [s]" << '\n';
-        for (const auto &m : methods)
-          for (unsigned int l = 0; l < m.levels.size(); ++l)
-            {
-              const auto &r = m.levels[l];
-              out << std::left << std::setw(28) << m.label << std::right
-                  << std::setw(6) << r.level << std::setw(9) << r.dofs
-                  << std::setprecision(3) << std::scientific << std::setw(12)
-                  << r.dt_critical << std::setw(12) << r.dt << std::setw(8)
-                  << r.steps << std::setw(12) << r.l2 << std::fixed
-                  << std::setprecision(2) << std::setw(7)
-                  << (l > 0 && std::isfinite(r.l2)
-                        ? std::log(m.levels[l - 1].l2 / r.l2) /
-                            std::log(m.levels[l - 1].h / r.h)
-                        : nan)
-                  << std::scientific << std::setprecision(2) << std::setw(12)
-                  << r.drift << std::fixed << std::setw(10)
-                  << r.setup_seconds + r.critical_seconds + r.stepping_seconds
-                  << std::defaultfloat << '\n';
-            }
-        for (const auto &m : methods)
-          if (std::isfinite(m.rate_l2))
-            out << m.label << ": fitted L2 rate (finest three levels) "
-                << std::setprecision(3) << m.rate_l2 << '\n';
-        for (const auto &m : methods)
-          if (!m.time_differences.empty())
-            {
-              out << m.label << ": |u_dt - u_dt/2| on the finest level:";
-              for (const double e : m.time_differences)
-                out << ' ' << std::setprecision(3) << e;
-              out << ", fitted temporal rate " << m.time_rate << '\n';
-            }
-        bool header = false;
-        for (const auto &m : methods)
-          for (const auto &p : m.profiles)
-            {
-              if (!header)
-                out << "\nnode-to-node oscillation (finest level)\n"
-                    << std::left << std::setw(28) << "method" << std::right
-                    << std::setw(12) << "time" << std::setw(16)
-                    << "upper-third E" << std::setw(14) << "total var.\n";
-              header = true;
-              out << std::left << std::setw(28) << m.label << std::right
-                  << std::setprecision(4) << std::setw(12) << p.time
-                  << std::setw(16) << p.high_frequency << std::setw(14)
-                  << p.total_variation << '\n';
-            }
-      }
-
-
-
-      template <int dim>
-      void
-      WaveRunner<dim>::write_tables() const
-      {
-        std::ostringstream csv;
-        csv << "method,level,dofs,h,dt_critical,power_iterations,dt,steps,"
-               "l2,energy_drift,setup_seconds,critical_seconds,"
-               "stepping_seconds\n"
-            << std::setprecision(10);
-        for (const auto &m : methods)
-          for (const auto &r : m.levels)
-            csv << m.label << ',' << r.level << ',' << r.dofs << ',' << r.h
-                << ',' << r.dt_critical << ',' << r.power_iterations << ','
-                << r.dt << ',' << r.steps << ',' << r.l2 << ',' << r.drift
-                << ',' << r.setup_seconds << ',' << r.critical_seconds << ','
-                << r.stepping_seconds << '\n';
-        IO::write_file_atomically(directory + "/convergence.csv", csv.str());
-
-        if (scene.time_refinements > 0)
-          {
-            std::ostringstream t;
-            t << "method,dt,difference_to_half_step\n" << std::setprecision(10);
-            for (const auto &m : methods)
-              for (unsigned int k = 0; k < m.time_differences.size(); ++k)
-                t << m.label << ',' << m.time_steps[k] << ','
-                  << m.time_differences[k] << '\n';
-            IO::write_file_atomically(directory + "/time_convergence.csv",
-                                      t.str());
-          }
-        if (dim == 1 && !scene.profile_times.empty())
-          {
-            std::ostringstream o;
-            o << "method,time,upper_third_energy_fraction,total_variation\n"
-              << std::setprecision(8);
-            for (const auto &m : methods)
-              for (const auto &p : m.profiles)
-                o << m.label << ',' << p.time << ',' << p.high_frequency << ','
-                  << p.total_variation << '\n';
-            IO::write_file_atomically(directory + "/oscillation.csv", o.str());
-
-            // One column per method and time, one row per sample point; the
-            // finest levels may differ in N between methods.
-            std::ostringstream p;
-            p << "# method time: x u_h (blocks of gnuplot's index)\n"
-              << std::setprecision(10);
-            for (const auto &m : methods)
-              for (const auto &profile : m.profiles)
-                {
-                  p << "# " << m.label << " t=" << profile.time << '\n';
-                  const unsigned int N = profile.values.size() - 1;
-                  for (unsigned int k = 0; k <= N; ++k)
-                    p << x_left + (x_right - x_left) * k / N << ' '
-                      << profile.values[k] << '\n';
-                  p << "\n\n";
-                }
-            IO::write_file_atomically(directory + "/profiles.dat", p.str());
-            std::ostringstream c;
-            c << "method,time,x,u\n" << std::setprecision(10);
-            for (const auto &m : methods)
-              for (const auto &profile : m.profiles)
-                {
-                  const unsigned int N = profile.values.size() - 1;
-                  for (unsigned int k = 0; k <= N; ++k)
-                    c << m.label << ',' << profile.time << ','
-                      << x_left + (x_right - x_left) * k / N << ','
-                      << profile.values[k] << '\n';
-                }
-            IO::write_file_atomically(directory + "/profiles.csv", c.str());
-          }
-      }
-
-
-
-      template <int dim>
-      void
-      WaveRunner<dim>::write_profile_plot() const
-      {
-        const std::string gnuplot = MESHBLEND_GNUPLOT;
-        if (gnuplot.empty())
-          {
-            out << "(gnuplot not found at configure time: profiles.png not "
-                   "drawn; profiles.dat has the data)\n";
-            return;
-          }
-        const unsigned int n_times = scene.profile_times.size();
-        std::ostringstream script;
-        script << "set terminal png size " << 450 * n_times << ",420\n"
-               << "set output 'profiles.png.tmp'\n"
-               << "set multiplot layout 1," << n_times << " title '"
-               << scene.title << "'\n"
-               << "set grid\nset key bottom left font ',8'\nset xlabel 'x'\n"
-               << "set ylabel 'u'\n";
-        for (unsigned int t = 0; t < n_times; ++t)
-          {
-            script << "set title 't = " << scene.profile_times[t] << "'\nplot ";
-            unsigned int block = 0;
-            bool         first = true;
-            for (const auto &m : methods)
-              for (unsigned int k = 0; k < m.profiles.size(); ++k, ++block)
-                if (k == t)
-                  {
-                    script << (first ? "" : ", ") << "'profiles.dat' index "
-                           << block << " using 1:2 with lines lw 2 title '"
-                           << m.label << "'";
-                    first = false;
-                  }
-            script << (first ? "0 notitle" : "") << '\n';
-          }
-        script << "unset multiplot\n";
-        IO::run_gnuplot(gnuplot, directory, "profiles", script.str());
-      }
-
-
-
-      template <int dim>
-      std::vector<std::pair<std::string, bool>>
-      WaveRunner<dim>::check_expectations() const
-      {
-        std::vector<std::pair<std::string, bool>> checks;
-        const auto                                number = [](const double x) {
-          std::ostringstream s;
-          s << std::setprecision(4) << x;
-          return s.str();
-        };
-        for (const auto &m : methods)
-          {
-            const auto &finest = m.levels.back();
-            if (scene.min_l2_rate >= 0)
-              checks.emplace_back(m.label + ": fitted L2 rate " +
-                                    number(m.rate_l2) +
-                                    " >= " + number(scene.min_l2_rate),
-                                  m.rate_l2 >= scene.min_l2_rate);
-            if (scene.expected_l2_rate >= 0)
-              checks.emplace_back(m.label + ": fitted L2 rate " +
-                                    number(m.rate_l2) + " = " +
-                                    number(scene.expected_l2_rate) + " +- " +
-                                    number(scene.rate_tolerance),
-                                  std::abs(m.rate_l2 -
-                                           scene.expected_l2_rate) <=
-                                    scene.rate_tolerance);
-            if (scene.max_l2_error >= 0)
-              checks.emplace_back(m.label + ": L2 error at the end time " +
-                                    number(finest.l2) +
-                                    " <= " + number(scene.max_l2_error),
-                                  finest.l2 <= scene.max_l2_error);
-            if (scene.expected_time_rate >= 0)
-              checks.emplace_back(m.label + ": fitted temporal rate " +
-                                    number(m.time_rate) + " = " +
-                                    number(scene.expected_time_rate) + " +- " +
-                                    number(scene.rate_tolerance),
-                                  std::abs(m.time_rate -
-                                           scene.expected_time_rate) <=
-                                    scene.rate_tolerance);
-            if (scene.min_time_rate >= 0)
-              checks.emplace_back(m.label + ": fitted temporal rate " +
-                                    number(m.time_rate) +
-                                    " >= " + number(scene.min_time_rate),
-                                  m.time_rate >= scene.min_time_rate);
-            if (scene.max_energy_drift >= 0)
-              {
-                double drift = 0;
-                for (const auto &r : m.levels)
-                  drift = std::max(drift, r.drift);
-                checks.emplace_back(m.label + ": energy drift " +
-                                      number(drift) +
-                                      " <= " + number(scene.max_energy_drift),
-                                    drift <= scene.max_energy_drift);
-              }
-          }
-        if (scene.smoothing_reduces_oscillation)
-          for (const auto &m : methods)
-            if (m.smoothed)
-              for (const auto &twin : methods)
-                if (!twin.smoothed &&
-                    twin.choice.name + "-smoothed" == m.choice.name &&
-                    twin.choice.degree == m.choice.degree &&
-                    !m.profiles.empty() && !twin.profiles.empty())
-                  {
-                    const double a = m.profiles.back().high_frequency,
-                                 b = twin.profiles.back().high_frequency;
-                    checks.emplace_back(m.label +
-                                          ": upper-third energy fraction " +
-                                          number(a) + " < " + number(b) +
-                                          " of " + twin.label,
-                                        a < b);
-                  }
-        return checks;
-      }
-
-
-
-      template <int dim>
-      std::string
-      WaveRunner<dim>::summary_json(
-        const std::vector<std::pair<std::string, bool>> &checks) const
-      {
-        std::ostringstream j;
-        j << "{\n  \"title\": " << json_string(scene.title) << ",\n"
-          << "  \"equation\": \"wave\",\n  \"dimension\": " << dim << ",\n"
-          << "  \"wave_speed\": " << json_number(scene.wave_speed) << ",\n"
-          << "  \"end_time\": " << json_number(scene.end_time) << ",\n"
-          << "  \"mass\": " << json_string(scene.mass)
-          << ",\n  \"methods\": [\n";
-        for (unsigned int i = 0; i < methods.size(); ++i)
-          {
-            const auto &m = methods[i];
-            j << "    {\"method\": " << json_string(m.label)
-              << ", \"smoothing\": "
-              << json_number(m.smoothed ? scene.smoothing : 0)
-              << ", \"rate_l2\": " << json_number(m.rate_l2)
-              << ", \"time_rate\": " << json_number(m.time_rate)
-              << ",\n     \"levels\": [\n";
-            for (unsigned int l = 0; l < m.levels.size(); ++l)
-              {
-                const auto &r = m.levels[l];
-                j << "       {\"level\": " << r.level
-                  << ", \"dofs\": " << r.dofs << ", \"h\": " << json_number(r.h)
-                  << ", \"dt_critical\": " << json_number(r.dt_critical)
-                  << ", \"power_iterations\": " << r.power_iterations
-                  << ", \"dt\": " << json_number(r.dt)
-                  << ", \"steps\": " << r.steps
-                  << ", \"l2\": " << json_number(r.l2)
-                  << ", \"energy_drift\": " << json_number(r.drift)
-                  << ", \"seconds\": {\"setup\": "
-                  << json_number(r.setup_seconds)
-                  << ", \"critical step\": " << json_number(r.critical_seconds)
-                  << ", \"stepping\": " << json_number(r.stepping_seconds)
-                  << "}}" << (l + 1 < m.levels.size() ? "," : "") << '\n';
-              }
-            j << "     ],\n     \"oscillation\": [";
-            for (unsigned int k = 0; k < m.profiles.size(); ++k)
-              j << (k ? ", " : "")
-                << "{\"time\": " << json_number(m.profiles[k].time)
-                << ", \"upper_third_energy\": "
-                << json_number(m.profiles[k].high_frequency)
-                << ", \"total_variation\": "
-                << json_number(m.profiles[k].total_variation) << "}";
-            j << "]}" << (i + 1 < methods.size() ? "," : "") << '\n';
-          }
-        j << "  ],\n  \"expectations\": [\n";
-        for (unsigned int i = 0; i < checks.size(); ++i)
-          j << "    {\"check\": " << json_string(checks[i].first)
-            << ", \"passed\": " << (checks[i].second ? "true" : "false") << "}"
-            << (i + 1 < checks.size() ? "," : "") << '\n';
-        j << "  ]\n}\n";
-        return j.str();
-      }
     } // namespace
 
 

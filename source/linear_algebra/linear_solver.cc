@@ -6,6 +6,7 @@
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_solver.h>
 
+#include <meshblend/io/parameters.h>
 #include <meshblend/linear_algebra/linear_solver.h>
 
 #include <algorithm>
@@ -17,6 +18,74 @@ namespace meshblend
 {
   namespace LinearAlgebra
   {
+    void
+    SolverSettings::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii::Patterns;
+      using IO::declare;
+      const SolverSettings defaults;
+      prm.enter_subsection("Solver");
+      declare(prm,
+              "Type",
+              defaults.type,
+              Selection("auto|direct|cg-amg|gmres-amg"),
+              "auto: the direct solver up to " +
+                std::to_string(defaults.max_direct_size) +
+                " DoFs, else CG + ML AMG (GMRES for non-symmetric systems).");
+      declare(prm,
+              "Direct solver",
+              defaults.direct,
+              Selection("mumps|klu"),
+              "The Amesos direct solver: MUMPS (multifrontal; faster than KLU "
+              "on meshfree matrices) or KLU.");
+      declare(prm,
+              "AMG smoother sweeps",
+              std::to_string(defaults.amg_sweeps),
+              Integer(1, 20),
+              "Chebyshev smoother degree of the ML AMG. More sweeps cut the "
+              "iterations on meshfree matrices, not the run time.");
+      declare(prm,
+              "AMG aggregation threshold",
+              IO::parameter_text(defaults.amg_aggregation_threshold),
+              Double(0, 1),
+              "Strength-of-connection threshold of the ML AMG aggregation.");
+      declare(prm,
+              "AMG details",
+              defaults.amg_details ? "true" : "false",
+              Bool(),
+              "Let ML print its hierarchy (levels, aggregates, smoother) to "
+              "stdout.");
+      declare(prm,
+              "Tolerance",
+              IO::parameter_text(defaults.tolerance),
+              Double(1e-16, 1e-2),
+              "Relative residual of the iterative solvers.");
+      declare(prm,
+              "Max iterations",
+              std::to_string(defaults.max_iterations),
+              Integer(1),
+              "Iteration limit; exceeding it is an error.");
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    SolverSettings::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Solver");
+      type                      = prm.get("Type");
+      direct                    = prm.get("Direct solver");
+      amg_sweeps                = prm.get_integer("AMG smoother sweeps");
+      amg_aggregation_threshold = prm.get_double("AMG aggregation threshold");
+      amg_details               = prm.get_bool("AMG details");
+      tolerance                 = prm.get_double("Tolerance");
+      max_iterations            = prm.get_integer("Max iterations");
+      prm.leave_subsection();
+    }
+
+
+
     namespace
     {
       double

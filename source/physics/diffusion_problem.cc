@@ -5,9 +5,9 @@
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
 
+#include <meshblend/base/cell_loop.h>
 #include <meshblend/io/progress.h>
-#include <meshblend/parallel/cell_loop.h>
-#include <meshblend/parallel/dof_distribution.h>
+#include <meshblend/linear_algebra/dof_distribution.h>
 #include <meshblend/physics/diffusion_problem.h>
 
 #include <algorithm>
@@ -19,45 +19,6 @@ namespace meshblend
 {
   namespace Physics
   {
-    DirichletMethod
-    dirichlet_method_from_string(const std::string &name)
-    {
-      if (name == "constraints")
-        return DirichletMethod::constraints;
-      if (name == "penalty")
-        return DirichletMethod::penalty;
-      if (name == "nitsche")
-        return DirichletMethod::nitsche;
-      if (name == "lagrange")
-        return DirichletMethod::lagrange;
-      AssertThrow(false,
-                  dealii::ExcMessage(
-                    "Unknown Dirichlet method '" + name +
-                    "'; use constraints, penalty, nitsche or lagrange."));
-      return DirichletMethod::constraints;
-    }
-
-
-
-    std::string
-    to_string(const DirichletMethod m)
-    {
-      switch (m)
-        {
-          case DirichletMethod::constraints:
-            return "constraints";
-          case DirichletMethod::penalty:
-            return "penalty";
-          case DirichletMethod::nitsche:
-            return "nitsche";
-          case DirichletMethod::lagrange:
-            return "lagrange";
-        }
-      return "";
-    }
-
-
-
     template <int dim>
     DiffusionProblem<dim>::DiffusionProblem(
       const dealii::Triangulation<dim>      &triangulation,
@@ -220,7 +181,7 @@ namespace meshblend
               multiplier_home.push_back(cell->active_cell_index());
 
       // On several ranks: rows by the rank of each DoF's cell, sparsity
-      // from this rank's cells (Parallel::DofDistribution).
+      // from this rank's cells (LinearAlgebra::DofDistribution).
       dof_distribution.reinit(
         triangulation, space, partition, 1, multiplier_home);
       owned_dofs = dof_distribution.owned();
@@ -401,8 +362,8 @@ namespace meshblend
                 }
               const double k    = kappa(x, cell->material_id());
               const double beta = (settings.method == DirichletMethod::penalty
-                                     ? settings.penalty
-                                     : settings.nitsche) *
+                                     ? settings.weak_dirichlet.penalty
+                                     : settings.weak_dirichlet.nitsche) *
                                   k / h;
               for (unsigned int i = 0; i < m; ++i)
                 {
@@ -450,12 +411,12 @@ namespace meshblend
         if (partition.is_mine(cell->active_cell_index()))
           assemble_cell(cell, scratch, copy);
       };
-      Parallel::run_cell_loop(triangulation,
-                              settings.threads,
-                              worker,
-                              copier,
-                              AssemblyScratch<dim>(),
-                              AssemblyCopy());
+      Base::run_cell_loop(triangulation,
+                          settings.threads,
+                          worker,
+                          copier,
+                          AssemblyScratch<dim>(),
+                          AssemblyCopy());
       system_matrix.compress(dealii::VectorOperation::add);
       system_rhs.compress(dealii::VectorOperation::add);
       record_space_quality(space.max_condition_number(),
@@ -585,12 +546,12 @@ namespace meshblend
         total.uh_min   = std::min(total.uh_min, share.uh_min);
         total.uh_max   = std::max(total.uh_max, share.uh_max);
       };
-      Parallel::run_cell_loop(triangulation,
-                              settings.threads,
-                              worker,
-                              copier,
-                              Spaces::CellShapeData<dim>(),
-                              Share());
+      Base::run_cell_loop(triangulation,
+                          settings.threads,
+                          worker,
+                          copier,
+                          Spaces::CellShapeData<dim>(),
+                          Share());
       double l2 = total.l2, h1 = total.h1, energy = total.energy;
       double boundary = total.boundary, u_min = total.u_min,
              u_max = total.u_max, uh_min = total.uh_min, uh_max = total.uh_max;

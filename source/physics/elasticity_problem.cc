@@ -3,8 +3,8 @@
 
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 
+#include <meshblend/base/cell_loop.h>
 #include <meshblend/io/progress.h>
-#include <meshblend/parallel/cell_loop.h>
 #include <meshblend/physics/elasticity_problem.h>
 
 #include <algorithm>
@@ -362,11 +362,11 @@ namespace meshblend
             const unsigned int m = fd.n_dofs();
             A.reinit(dim * m, dim * m);
             b.reinit(dim * m);
-            const double h = cell->diameter() / std::sqrt(double(dim));
-            const double beta =
-              (settings.method == DirichletMethod::penalty ? settings.penalty
-                                                           : settings.nitsche) *
-              (lambda + 2 * mu) / h;
+            const double h    = cell->diameter() / std::sqrt(double(dim));
+            const double beta = (settings.method == DirichletMethod::penalty
+                                   ? settings.weak_dirichlet.penalty
+                                   : settings.weak_dirichlet.nitsche) *
+                                (lambda + 2 * mu) / h;
             for (unsigned int q = 0; q < fd.n_points(); ++q)
               {
                 const auto  &x   = fd.points[q];
@@ -443,7 +443,7 @@ namespace meshblend
             copy.A[p], copy.b[p], copy.dofs[p], system_matrix, system_rhs);
         progress.update(++done);
       };
-      Parallel::run_cell_loop(
+      Base::run_cell_loop(
         triangulation, settings.threads, worker, copier, Scratch(), Copy());
       system_matrix.compress(dealii::VectorOperation::add);
       system_rhs.compress(dealii::VectorOperation::add);
@@ -573,7 +573,7 @@ namespace meshblend
         l2_by_zone[share.zone] += share.l2;
         h1_by_zone[share.zone] += share.h1;
       };
-      Parallel::run_cell_loop(
+      Base::run_cell_loop(
         triangulation, settings.threads, worker, copier, Scratch(), Share());
       double l2 = total.l2, h1 = total.h1, energy = total.energy,
              boundary = total.boundary;

@@ -45,7 +45,7 @@ namespace meshblend
       const Spaces::ApproximationSpace<dim> &space,
       const unsigned int                     n_points,
       const unsigned int                     exactness,
-      const Parallel::CellPartition         *partition)
+      const LinearAlgebra::CellPartition    *partition)
     {
       AssertThrow(exactness == 1 || exactness == 2,
                   dealii::ExcMessage(

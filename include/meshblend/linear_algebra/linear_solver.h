@@ -3,6 +3,8 @@
 
 #include <deal.II/base/config.h>
 
+#include <deal.II/base/parameter_handler.h>
+
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
@@ -19,15 +21,15 @@ namespace meshblend
       /// "cg-amg" (CG + ML AMG, SPD systems) or "gmres-amg".
       std::string type = "auto";
       /// The Amesos direct solver: "mumps" (multifrontal, the default: the
-      /// meshfree matrices, with their wide stencils, factorise 2.6 to 3.5
-      /// times faster than with KLU) or "klu".
+      /// meshfree matrices, with their wide stencils, factorise faster than
+      /// with KLU, examples/results/direct_solvers_kirsch.csv) or "klu".
       std::string  direct          = "mumps";
       double       tolerance       = 1e-12; ///< relative to |b|
       unsigned int max_iterations  = 5000;
       unsigned int max_direct_size = 40000;
 
       /// ML AMG smoother sweeps (the Chebyshev degree). More sweeps cut the
-      /// hybrid's CG iterations (375 to 150 at 6) but not its run time
+      /// hybrid's CG iterations but not its run time
       /// (examples/results/amg_smoother_sweeps_hybrid1.csv), so 2 it is.
       unsigned int amg_sweeps = 2;
       /// ML AMG aggregation threshold (drop tolerance of the strength of
@@ -40,6 +42,14 @@ namespace meshblend
       /// Let ML print its hierarchy (levels, aggregates, smoother, set-up
       /// times) to stdout, to see what the AMG made of a matrix.
       bool amg_details = false;
+
+      /// Declares Solver/* (but Assembly threads, which the assembly
+      /// declares) with these members' initialisers as defaults.
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      /// Reads Solver/* of @p prm into this struct.
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
     };
 
     /// What a solve did, for tables and summary files.

@@ -13,9 +13,11 @@
 
 #include <deal.II/grid/tria.h>
 
+#include <meshblend/boundary/dirichlet_method.h>
+#include <meshblend/boundary/weak_dirichlet_settings.h>
+#include <meshblend/linear_algebra/cell_partition.h>
+#include <meshblend/linear_algebra/dof_distribution.h>
 #include <meshblend/linear_algebra/linear_solver.h>
-#include <meshblend/parallel/cell_partition.h>
-#include <meshblend/parallel/dof_distribution.h>
 #include <meshblend/physics/solve_results.h>
 #include <meshblend/physics/variationally_consistent_integration.h>
 #include <meshblend/spaces/approximation_space.h>
@@ -51,36 +53,15 @@ namespace meshblend
       std::map<dealii::types::material_id, double> reaction_per_material;
     };
 
-    /// How u = g is imposed.
-    enum class DirichletMethod
-    {
-      /// Exactly, on boundary DoFs through AffineConstraints (FE, hybrid).
-      constraints,
-      /// beta kappa / h integral of (u - g) v on Gamma_D.
-      penalty,
-      /// Symmetric Nitsche with penalty beta kappa / h.
-      nitsche,
-      /// Lagrange multipliers, one constant per Dirichlet boundary face
-      /// (the face mean of u - g vanishes); a symmetric indefinite system,
-      /// solved directly.
-      lagrange
-    };
-
-    DirichletMethod
-    dirichlet_method_from_string(const std::string &name);
-    std::string
-    to_string(DirichletMethod m);
+    /// Kept here for the equations' settings (defined in boundary/).
+    using Boundary::dirichlet_method_from_string;
+    using Boundary::DirichletMethod;
 
     struct DiffusionSettings
     {
       DirichletMethod method = DirichletMethod::constraints;
-      /// beta for the penalty method (large: the consistency error is
-      /// O(h / beta)).
-      double penalty = 1e4;
-      /// beta for Nitsche; must exceed the inverse-estimate constant of the
-      /// space, which for meshfree supports several cells wide is larger
-      /// than for FE. 100 is safe for dilations up to 3.5.
-      double nitsche = 100;
+      /// beta of the penalty and Nitsche terms.
+      Boundary::WeakDirichletSettings weak_dirichlet;
       /**
        * Variationally consistent integration (Chen, Hillman & Ruter 2013) to
        * the degree of the space (linear for degree 1, quadratic for degree 2
@@ -101,10 +82,10 @@ namespace meshblend
       /**
        * The ranks that share the work. Every rank holds the whole mesh and
        * particle cloud; each assembles and integrates the errors on its
-       * cells (Parallel::CellPartition: the subdomain ids of a
+       * cells (LinearAlgebra::CellPartition: the subdomain ids of a
        * parallel::shared triangulation), owns the matrix rows of the DoFs
        * that sit in them, holds the rows of its ghost layer
-       * (Parallel::DofDistribution), and gets the whole solution back.
+       * (LinearAlgebra::DofDistribution), and gets the whole solution back.
        */
       MPI_Comm                      mpi_communicator = MPI_COMM_WORLD;
       LinearAlgebra::SolverSettings solver;
@@ -196,10 +177,10 @@ namespace meshblend
       /// The first multiplier index of every cell's Dirichlet faces.
       std::vector<dealii::types::global_dof_index> first_multiplier;
       /// This rank's cells, and the matrix rows it owns.
-      Parallel::CellPartition   partition;
-      Parallel::DofDistribution dof_distribution;
-      dealii::IndexSet          owned_dofs;
-      DiffusionResults          results;
+      LinearAlgebra::CellPartition   partition;
+      LinearAlgebra::DofDistribution dof_distribution;
+      dealii::IndexSet               owned_dofs;
+      DiffusionResults               results;
     };
   } // namespace Physics
 } // namespace meshblend

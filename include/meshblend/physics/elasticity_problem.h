@@ -13,9 +13,9 @@
 
 #include <deal.II/grid/tria.h>
 
+#include <meshblend/linear_algebra/cell_partition.h>
+#include <meshblend/linear_algebra/dof_distribution.h>
 #include <meshblend/linear_algebra/linear_solver.h>
-#include <meshblend/parallel/cell_partition.h>
-#include <meshblend/parallel/dof_distribution.h>
 #include <meshblend/physics/diffusion_problem.h>
 #include <meshblend/physics/solve_results.h>
 #include <meshblend/physics/variationally_consistent_integration.h>
@@ -68,9 +68,9 @@ namespace meshblend
     {
       /// constraints (FE, hybrid), penalty or nitsche (EFG); multipliers
       /// are not implemented for elasticity.
-      DirichletMethod method  = DirichletMethod::constraints;
-      double          penalty = 1e4; ///< beta of beta E / h
-      double          nitsche = 100; ///< beta of the symmetric Nitsche term
+      DirichletMethod method = DirichletMethod::constraints;
+      /// beta of the penalty term beta E / h and of symmetric Nitsche.
+      Boundary::WeakDirichletSettings weak_dirichlet;
       /// Variationally consistent integration to the space's degree for
       /// the test gradients (see DiffusionSettings::vci); the integration
       /// constraint is the same per gradient component, so the scalar
@@ -143,8 +143,8 @@ namespace meshblend
       dealii::TrilinosWrappers::MPI::Vector   system_rhs;
       dealii::Vector<double>                  solution_vector;
       VariationallyConsistentIntegration<dim> vci;
-      Parallel::CellPartition                 partition;
-      Parallel::DofDistribution               dof_distribution;
+      LinearAlgebra::CellPartition            partition;
+      LinearAlgebra::DofDistribution          dof_distribution;
       dealii::IndexSet                        owned_dofs;
       SolveResults                            results;
     };

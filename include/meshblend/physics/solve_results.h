@@ -45,7 +45,7 @@ namespace meshblend
       /// Wall time per phase and "total".
       std::map<std::string, double> seconds;
       /// On several ranks: the DoFs each rank owns and the ghost DoFs it
-      /// holds besides (Parallel::DofDistribution); empty on one.
+      /// holds besides (LinearAlgebra::DofDistribution); empty on one.
       std::vector<dealii::types::global_dof_index> owned_dofs_per_rank,
         ghost_dofs_per_rank;
       /// Problem-specific outputs (e.g. a tip deflection), by name.

@@ -8,7 +8,7 @@
 
 #include <deal.II/grid/tria.h>
 
-#include <meshblend/parallel/cell_partition.h>
+#include <meshblend/linear_algebra/cell_partition.h>
 #include <meshblend/spaces/approximation_space.h>
 #include <meshblend/spaces/cell_shape_data.h>
 
@@ -67,7 +67,7 @@ namespace meshblend
                  const Spaces::ApproximationSpace<dim> &space,
                  unsigned int                           n_points,
                  unsigned int                           order,
-                 const Parallel::CellPartition         *partition = nullptr);
+                 const LinearAlgebra::CellPartition    *partition = nullptr);
 
       /// Whether initialize() was called.
       bool

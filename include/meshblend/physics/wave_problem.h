@@ -13,8 +13,8 @@
 
 #include <deal.II/grid/tria.h>
 
-#include <meshblend/parallel/cell_partition.h>
-#include <meshblend/parallel/dof_distribution.h>
+#include <meshblend/linear_algebra/cell_partition.h>
+#include <meshblend/linear_algebra/dof_distribution.h>
 #include <meshblend/spaces/approximation_space.h>
 #include <meshblend/time/semi_discrete_wave.h>
 
@@ -64,10 +64,10 @@ namespace meshblend
      * scaling for the lumped mass).
      *
      * On a parallel triangulation shared by several ranks the matrices
-     * are distributed like the steady problems' (Parallel::DofDistribution):
-     * each rank assembles its own cells, and every product runs on the
-     * distributed matrices. The state vectors stay whole on every rank, so
-     * the time loop runs unchanged on all of them.
+     * are distributed like the steady problems'
+     * (LinearAlgebra::DofDistribution): each rank assembles its own cells, and
+     * every product runs on the distributed matrices. The state vectors stay
+     * whole on every rank, so the time loop runs unchanged on all of them.
      */
     template <int dim>
     class WaveProblem : public Time::SemiDiscreteWave
@@ -141,8 +141,8 @@ namespace meshblend
       std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> mass_solver;
       mutable dealii::TrilinosWrappers::MPI::Vector           rhs, result;
       mutable std::unique_ptr<Neighbours>                     graph;
-      Parallel::CellPartition                                 partition;
-      Parallel::DofDistribution                               dof_distribution;
+      LinearAlgebra::CellPartition                            partition;
+      LinearAlgebra::DofDistribution                          dof_distribution;
       mutable dealii::TrilinosWrappers::MPI::Vector           x_owned, y_owned;
     };
   } // namespace Physics

@@ -13,6 +13,7 @@
 
 #include <deal.II/fe/mapping.h>
 
+#include <meshblend/meshfree/particle_cloud.h>
 #include <meshblend/spaces/cell_shape_data.h>
 
 #include <map>
@@ -100,10 +101,23 @@ namespace meshblend
       /**
        * Where each DoF sits, by global index: an FE node's support point or
        * a particle's position. On several ranks a DoF belongs to the rank
-       * of the cell it sits in (Parallel::DofDistribution).
+       * of the cell it sits in (LinearAlgebra::DofDistribution).
        */
       virtual std::vector<dealii::Point<dim>>
       dof_positions() const = 0;
+
+      /// How many DoFs are FE DoFs; they are numbered first, the particles'
+      /// DoFs follow (n_dofs() for FE, 0 for a pure meshfree space).
+      virtual dealii::types::global_dof_index
+      n_fe_dofs() const = 0;
+
+      /// The particles whose functions the space holds, in DoF order after
+      /// the FE DoFs; null for a space without particles.
+      virtual const Meshfree::ParticleCloud<dim> *
+      particle_cloud() const
+      {
+        return nullptr;
+      }
 
       /// Wall time of the space's own phases so far (for meshfree spaces:
       /// "search" and "shape functions"); empty for FE.

@@ -128,6 +128,16 @@ namespace meshblend
       {
         return cloud;
       }
+      dealii::types::global_dof_index
+      n_fe_dofs() const override
+      {
+        return 0;
+      }
+      const Meshfree::ParticleCloud<dim> *
+      particle_cloud() const override
+      {
+        return &cloud;
+      }
 
       /// The dilation used when the settings leave it at 0.
       static double
@@ -154,7 +164,7 @@ namespace meshblend
       std::unique_ptr<Meshfree::NeighbourSearch<dim>> search;
       /// Copied into every thread's scratch.
       std::unique_ptr<Meshfree::ShapeFunctionEvaluator<dim>> evaluator;
-      Parallel::PerThread<MeshfreeScratch<dim>>              scratch;
+      Base::PerThread<MeshfreeScratch<dim>>                  scratch;
     };
   } // namespace Spaces
 } // namespace meshblend

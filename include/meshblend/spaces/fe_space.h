@@ -9,7 +9,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q.h>
 
-#include <meshblend/parallel/per_thread.h>
+#include <meshblend/base/per_thread.h>
 #include <meshblend/spaces/approximation_space.h>
 #include <meshblend/spaces/cached_fe_values.h>
 
@@ -80,6 +80,11 @@ namespace meshblend
       {
         return Zone::fe;
       }
+      dealii::types::global_dof_index
+      n_fe_dofs() const override
+      {
+        return this->n_dofs();
+      }
       void
       make_dirichlet_constraints(
         const std::set<dealii::types::boundary_id> &ids,
@@ -101,7 +106,7 @@ namespace meshblend
       dealii::MappingQ<dim>   mapping_q;
       dealii::DoFHandler<dim> dof_handler;
       /// One FEValues per thread: reinit() may run in WorkStream workers.
-      Parallel::PerThread<CachedFEValues<dim>> fe_values;
+      Base::PerThread<CachedFEValues<dim>> fe_values;
       /// Copies the shape values and gradients from @p values into @p data.
       void
       copy_shape_functions(const dealii::FEValuesBase<dim> &values,

@@ -139,9 +139,14 @@ namespace meshblend
       std::array<unsigned int, 3>
       zone_counts() const;
       dealii::types::global_dof_index
-      n_fe_dofs() const
+      n_fe_dofs() const override
       {
         return n_fe_nodes;
+      }
+      const Meshfree::ParticleCloud<dim> *
+      particle_cloud() const override
+      {
+        return &cloud;
       }
       const Meshfree::ParticleCloud<dim> &
       particles() const
@@ -195,7 +200,7 @@ namespace meshblend
       std::unique_ptr<Meshfree::NeighbourSearch<dim>> search;
       /// Copied into every thread's scratch.
       std::unique_ptr<Meshfree::ShapeFunctionEvaluator<dim>> evaluator;
-      Parallel::PerThread<MeshfreeScratch<dim>>              scratch;
+      Base::PerThread<MeshfreeScratch<dim>>                  scratch;
     };
   } // namespace Spaces
 } // namespace meshblend

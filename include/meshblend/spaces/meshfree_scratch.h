@@ -6,8 +6,8 @@
 #include <deal.II/fe/fe.h>
 #include <deal.II/fe/mapping.h>
 
+#include <meshblend/base/per_thread.h>
 #include <meshblend/meshfree/shape_function_evaluator.h>
-#include <meshblend/parallel/per_thread.h>
 #include <meshblend/spaces/cached_fe_values.h>
 
 #include <algorithm>
@@ -23,7 +23,7 @@ namespace meshblend
      * What a meshfree space changes while it evaluates one cell: its
      * FEValues, a shape-function evaluator (a copy of the space's
      * prototype) and the seconds spent in search and shape functions. The
-     * spaces keep one per thread (Parallel::PerThread), so reinit() may be
+     * spaces keep one per thread (Base::PerThread), so reinit() may be
      * called from several WorkStream workers at once.
      */
     template <int dim>
@@ -46,8 +46,7 @@ namespace meshblend
     /// The worst moment-matrix condition number over all threads.
     template <int dim>
     double
-    max_condition_number(
-      const Parallel::PerThread<MeshfreeScratch<dim>> &scratch)
+    max_condition_number(const Base::PerThread<MeshfreeScratch<dim>> &scratch)
     {
       double worst = 0;
       scratch.for_each([&worst](const MeshfreeScratch<dim> &s) {
@@ -60,8 +59,7 @@ namespace meshblend
     /// evaluated).
     template <int dim>
     unsigned int
-    min_covering_particles(
-      const Parallel::PerThread<MeshfreeScratch<dim>> &scratch)
+    min_covering_particles(const Base::PerThread<MeshfreeScratch<dim>> &scratch)
     {
       unsigned int fewest = std::numeric_limits<unsigned int>::max();
       scratch.for_each([&fewest](const MeshfreeScratch<dim> &s) {
@@ -74,7 +72,7 @@ namespace meshblend
     /// time: with several workers it can exceed the wall time).
     template <int dim>
     std::map<std::string, double>
-    phase_seconds(const Parallel::PerThread<MeshfreeScratch<dim>> &scratch)
+    phase_seconds(const Base::PerThread<MeshfreeScratch<dim>> &scratch)
     {
       double search = 0, shape = 0;
       scratch.for_each([&](const MeshfreeScratch<dim> &s) {

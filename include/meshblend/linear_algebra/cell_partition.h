@@ -1,5 +1,5 @@
-#ifndef meshblend_parallel_cell_partition_h
-#define meshblend_parallel_cell_partition_h
+#ifndef meshblend_linear_algebra_cell_partition_h
+#define meshblend_linear_algebra_cell_partition_h
 
 #include <deal.II/base/config.h>
 
@@ -15,15 +15,15 @@
 
 namespace meshblend
 {
-  namespace Parallel
+  namespace LinearAlgebra
   {
     /**
      * Which MPI rank assembles which background cell.
      *
      * On a parallel deal.II triangulation (the program's
      * parallel::shared::Triangulation, partitioned by METIS with the cells'
-     * costs, see Parallel::partition_by_cost) a cell belongs to the rank of
-     * its subdomain id. On a serial triangulation shared by several ranks
+     * costs, see LinearAlgebra::partition_by_cost) a cell belongs to the rank
+     * of its subdomain id. On a serial triangulation shared by several ranks
      * each rank owns a contiguous block of the active cells in their
      * active_cell_index order, which for globally refined meshes are
      * compact patches like deal.II's z-order partition.
@@ -105,7 +105,7 @@ namespace meshblend
       /// The subdomain id of every active cell of a parallel triangulation.
       std::vector<unsigned int> owners;
     };
-  } // namespace Parallel
+  } // namespace LinearAlgebra
 } // namespace meshblend
 
 #endif

@@ -1,5 +1,5 @@
-#ifndef meshblend_parallel_dof_distribution_h
-#define meshblend_parallel_dof_distribution_h
+#ifndef meshblend_linear_algebra_dof_distribution_h
+#define meshblend_linear_algebra_dof_distribution_h
 
 #include <deal.II/base/config.h>
 
@@ -14,14 +14,14 @@
 
 #include <deal.II/grid/tria.h>
 
-#include <meshblend/parallel/cell_partition.h>
+#include <meshblend/linear_algebra/cell_partition.h>
 #include <meshblend/spaces/approximation_space.h>
 
 #include <vector>
 
 namespace meshblend
 {
-  namespace Parallel
+  namespace LinearAlgebra
   {
     /**
      * The rows of a global [FE | particle] system over the ranks of a
@@ -140,7 +140,7 @@ namespace meshblend
                                                          relevant_dofs);
       matrix.reinit(owned_dofs, owned_dofs, dsp, communicator);
     }
-  } // namespace Parallel
+  } // namespace LinearAlgebra
 } // namespace meshblend
 
 #endif

@@ -1,5 +1,5 @@
-#ifndef meshblend_parallel_cell_loop_h
-#define meshblend_parallel_cell_loop_h
+#ifndef meshblend_base_cell_loop_h
+#define meshblend_base_cell_loop_h
 
 #include <deal.II/base/config.h>
 
@@ -13,7 +13,7 @@
 
 namespace meshblend
 {
-  namespace Parallel
+  namespace Base
   {
     /**
      * The assembly loop over the active cells of @p triangulation:
@@ -85,7 +85,7 @@ namespace meshblend
             std::rethrow_exception(first_failure);
         }
     }
-  } // namespace Parallel
+  } // namespace Base
 } // namespace meshblend
 
 #endif

@@ -1,12 +1,12 @@
 #include <deal.II/grid/grid_tools.h>
 
-#include <meshblend/parallel/partition_by_cost.h>
+#include <meshblend/linear_algebra/partition_by_cost.h>
 
 #include <algorithm>
 
 namespace meshblend
 {
-  namespace Parallel
+  namespace LinearAlgebra
   {
     template <int dim>
     void
@@ -74,5 +74,5 @@ namespace meshblend
                       const Spaces::ApproximationSpace<3> &);
     template std::unique_ptr<dealii::Triangulation<3>>
       make_triangulation(MPI_Comm);
-  } // namespace Parallel
+  } // namespace LinearAlgebra
 } // namespace meshblend

@@ -1,5 +1,5 @@
-#ifndef meshblend_parallel_partition_by_cost_h
-#define meshblend_parallel_partition_by_cost_h
+#ifndef meshblend_linear_algebra_partition_by_cost_h
+#define meshblend_linear_algebra_partition_by_cost_h
 
 #include <deal.II/base/config.h>
 
@@ -11,7 +11,7 @@
 
 namespace meshblend
 {
-  namespace Parallel
+  namespace LinearAlgebra
   {
     /**
      * Partitions @p triangulation among its ranks with METIS
@@ -41,7 +41,7 @@ namespace meshblend
     template <int dim>
     std::unique_ptr<dealii::Triangulation<dim>>
     make_triangulation(MPI_Comm communicator = MPI_COMM_WORLD);
-  } // namespace Parallel
+  } // namespace LinearAlgebra
 } // namespace meshblend
 
 #endif

@@ -1,5 +1,5 @@
-#ifndef meshblend_parallel_per_thread_h
-#define meshblend_parallel_per_thread_h
+#ifndef meshblend_base_per_thread_h
+#define meshblend_base_per_thread_h
 
 #include <functional>
 #include <map>
@@ -9,7 +9,7 @@
 
 namespace meshblend
 {
-  namespace Parallel
+  namespace Base
   {
     /**
      * One object of type T per thread, made on a thread's first get() by a
@@ -58,7 +58,7 @@ namespace meshblend
       mutable std::mutex                                    mutex;
       mutable std::map<std::thread::id, std::unique_ptr<T>> items;
     };
-  } // namespace Parallel
+  } // namespace Base
 } // namespace meshblend
 
 #endif

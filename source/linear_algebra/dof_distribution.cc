@@ -3,14 +3,14 @@
 
 #include <deal.II/fe/mapping.h>
 
-#include <meshblend/parallel/dof_distribution.h>
+#include <meshblend/linear_algebra/dof_distribution.h>
 
 #include <algorithm>
 #include <limits>
 
 namespace meshblend
 {
-  namespace Parallel
+  namespace LinearAlgebra
   {
     template <int dim>
     void
@@ -145,5 +145,5 @@ namespace meshblend
                             const CellPartition &,
                             unsigned int,
                             const std::vector<unsigned int> &);
-  } // namespace Parallel
+  } // namespace LinearAlgebra
 } // namespace meshblend

@@ -1,0 +1,98 @@
+#ifndef meshblend_app_methods_h
+#define meshblend_app_methods_h
+
+#include <meshblend/boundary/dirichlet_method.h>
+#include <meshblend/meshfree/shape_function_evaluator.h>
+
+#include <string>
+#include <vector>
+
+namespace meshblend
+{
+  namespace App
+  {
+    /// Which approximation space a method builds.
+    enum class SpaceKind
+    {
+      /// FE_Q(p) on every cell (Spaces::FESpace).
+      fe,
+      /// Particles everywhere (Spaces::EFGSpace).
+      efg,
+      /// An FE band at the essential boundary, particles inside
+      /// (Spaces::HybridSpace); the pure meshfree space without one.
+      hybrid,
+      /// The 1D strong-form string (Physics::CollocationWave1D), no space.
+      collocation
+    };
+
+    /**
+     * One row of the method table: everything that a name in
+     * Method/Compare means. The table (methods.cc) is the only place that
+     * interprets method names; adding a variant of an existing space is
+     * adding a row.
+     */
+    struct MethodDescription
+    {
+      /// The name a scene writes in Method/Compare.
+      std::string name;
+      SpaceKind   space;
+      /// The particles' correction (meshfree spaces only).
+      Meshfree::Correction correction;
+      /// How the essential boundary is imposed.
+      Boundary::DirichletMethod dirichlet;
+      /// Conservative smoothing of the wave equation's states.
+      bool smoothed;
+      /// The method without smoothing (for the smoothing expectations);
+      /// empty for unsmoothed methods.
+      std::string twin;
+      /// The Problem/Equation values that accept the method.
+      std::vector<std::string> equations;
+      /// The degrees it runs with.
+      unsigned int min_degree, max_degree;
+      /// Appended to the space's name in tables and file names.
+      std::string label_suffix;
+      /// One sentence for the Method/Compare documentation.
+      std::string description;
+
+      /// Whether Problem/Equation = @p equation accepts the method.
+      bool
+      accepts(const std::string &equation) const;
+      /// Whether the method builds particles.
+      bool
+      is_meshfree() const
+      {
+        return space == SpaceKind::efg || space == SpaceKind::hybrid ||
+               space == SpaceKind::collocation;
+      }
+    };
+
+    /// Every method, in the order the documentation lists them.
+    const std::vector<MethodDescription> &
+    method_table();
+
+    /// The row named @p name; throws naming the known methods otherwise.
+    const MethodDescription &
+    find_method(const std::string &name);
+
+    /// The names accepted in Method/Compare, each with its degrees
+    /// ("fem|fem:1|...|hybrid:2"), for the entry's pattern.
+    std::string
+    method_names();
+
+    /// The documentation of Method/Compare, a sentence per method.
+    std::string
+    methods_documentation();
+
+    /// Throws, naming the entry and what to change, unless every method of
+    /// @p names (with its degree) runs for @p equation in @p dimension with
+    /// VCI as given.
+    void
+    check_methods(
+      const std::vector<std::pair<std::string, unsigned int>> &names,
+      const std::string                                       &equation,
+      const unsigned int                                       dimension,
+      const bool                                               vci);
+  } // namespace App
+} // namespace meshblend
+
+#endif

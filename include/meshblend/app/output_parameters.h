@@ -1,0 +1,39 @@
+#ifndef meshblend_app_output_parameters_h
+#define meshblend_app_output_parameters_h
+
+#include <deal.II/base/config.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace meshblend
+{
+  namespace App
+  {
+    /// Output/*: where results go and which files are written.
+    struct OutputParameters
+    {
+      std::string                      output_directory = "output";
+      bool                             vtu              = true;
+      unsigned int                     subdivisions     = 2;
+      std::vector<std::vector<double>> probe_points;
+      std::string                      probe_file;
+      unsigned int                     timing_repeats   = 1;
+      bool                             error_vs_runtime = false;
+
+      /// Declares the entries of this struct (with defaults, patterns and
+      /// documentation) in their subsections of @p prm.
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      /// Reads the entries of @p prm (declared and parsed) into this struct.
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+  } // namespace App
+} // namespace meshblend
+
+#endif

@@ -1,0 +1,46 @@
+#ifndef meshblend_io_mesh_parameters_h
+#define meshblend_io_mesh_parameters_h
+
+#include <deal.II/base/config.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace meshblend
+{
+  namespace IO
+  {
+    /// Mesh/*: the coarse mesh (a gmsh file or a deal.II generator) and its
+    /// levels.
+    struct MeshParameters
+    {
+      /// A gmsh .msh file, or empty for the deal.II generator below.
+      std::string  mesh_file;
+      std::string  generator              = "hyper_cube";
+      unsigned int generator_subdivisions = 4;
+      double       generator_left = 0, generator_right = 1;
+      /// hyper_rectangle: corners and cells per direction.
+      std::vector<double>       lower_corner, upper_corner;
+      std::vector<unsigned int> rectangle_subdivisions;
+      unsigned int              initial_refinement = 0;
+      double                    grading            = 0;
+      unsigned int              refinements        = 1; ///< number of levels
+      std::set<unsigned int>    spherical_boundary_ids;
+      std::vector<double>       spherical_center;
+
+      /// Declares the entries of this struct (with defaults, patterns and
+      /// documentation) in their subsections of @p prm.
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      /// Reads the entries of @p prm (declared and parsed) into this struct.
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+  } // namespace IO
+} // namespace meshblend
+
+#endif

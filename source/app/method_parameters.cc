@@ -1,0 +1,118 @@
+#include <deal.II/base/patterns.h>
+#include <deal.II/base/utilities.h>
+
+#include <meshblend/app/method_parameters.h>
+#include <meshblend/app/methods.h>
+#include <meshblend/io/parameters.h>
+#include <meshblend/meshfree/kernel.h>
+
+#include <climits>
+
+namespace meshblend
+{
+  namespace App
+  {
+    void
+    MethodParameters::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii::Patterns;
+      using IO::declare;
+      prm.enter_subsection("Method");
+      declare(prm,
+              "Compare",
+              "hybrid",
+              List(Selection(method_names()), 1),
+              methods_documentation());
+      declare(prm,
+              "Degree",
+              "1",
+              Integer(1, 3),
+              "FE_Q degree and degree of the particle basis (3: FEM only).");
+      declare(prm,
+              "Dilation",
+              "0",
+              Double(0),
+              "Support radius over local particle spacing. 0: the default "
+              "(2.5 for degree 1, 3.5 for degree 2).");
+      declare(prm,
+              "Kernel",
+              "cubic spline",
+              Selection(Meshfree::kernel_type_names()),
+              "Weight function of the particles.");
+      declare(prm,
+              "Support shape",
+              "ball",
+              Selection("ball|box"),
+              "Shape of the particle supports.");
+      declare(prm,
+              "FE layers",
+              "1",
+              Integer(1, 20),
+              "Layers of FE cells along the Dirichlet boundary (hybrid).");
+      declare(prm,
+              "FE band width",
+              "0",
+              Double(0),
+              "Hybrid: the cells whose centre is closer than this to the "
+              "Dirichlet boundary are FE cells too, on every level, so that "
+              "the FE band keeps its size under refinement and the hybrid "
+              "converges at the rates of its parts. 0: only the FE layers "
+              "(a band that narrows with h).");
+      declare(prm,
+              "VCI",
+              "false",
+              Bool(),
+              "Variationally consistent integration to the degree of the "
+              "method (linear or quadratic patch test exact on any cells; "
+              "fem, hybrid, hybrid-rkpm, efg-nitsche, efg-penalty).");
+      declare(prm,
+              "Quadrature points",
+              "0",
+              Integer(0, 20),
+              "Gauss points per direction on the cells; 0: the space's "
+              "default.");
+      prm.leave_subsection();
+      prm.enter_subsection("Solver");
+      declare(prm,
+              "Assembly threads",
+              "0",
+              Integer(0, 1),
+              "0: assemble cell by cell through WorkStream on deal.II's "
+              "thread pool (every core, or DEAL_II_NUM_THREADS); 1: "
+              "assemble serially. The matrix is the same either way.");
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    MethodParameters::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      using IO::id_map;
+      using IO::id_set;
+      prm.enter_subsection("Method");
+      const unsigned int degree = prm.get_integer("Degree");
+      methods.clear();
+      for (const auto &item :
+           dealii::Utilities::split_string_list(prm.get("Compare")))
+        {
+          const auto   colon = item.find(':');
+          MethodChoice m{item.substr(0, colon), degree};
+          if (colon != std::string::npos)
+            m.degree = dealii::Utilities::string_to_int(item.substr(colon + 1));
+          methods.push_back(m);
+        }
+      dilation          = prm.get_double("Dilation");
+      kernel            = prm.get("Kernel");
+      support_shape     = prm.get("Support shape");
+      fe_layers         = prm.get_integer("FE layers");
+      fe_band_width     = prm.get_double("FE band width");
+      vci               = prm.get_bool("VCI");
+      quadrature_points = prm.get_integer("Quadrature points");
+      prm.leave_subsection();
+      prm.enter_subsection("Solver");
+      assembly_threads = prm.get_integer("Assembly threads");
+      prm.leave_subsection();
+    }
+  } // namespace App
+} // namespace meshblend

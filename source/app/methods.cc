@@ -1,0 +1,286 @@
+#include <deal.II/base/exceptions.h>
+
+#include <meshblend/app/methods.h>
+
+#include <algorithm>
+
+namespace meshblend
+{
+  namespace App
+  {
+    namespace
+    {
+      using Boundary::DirichletMethod;
+      using Meshfree::Correction;
+
+      const std::vector<std::string> steady{"diffusion", "elasticity"};
+      const std::vector<std::string> all{"diffusion", "elasticity", "wave"};
+      const std::vector<std::string> wave{"wave"};
+
+      std::vector<MethodDescription>
+      make_table()
+      {
+        // name, space, correction, Dirichlet, smoothed, twin, equations,
+        // degrees, label suffix, description
+        return {{"fem",
+                 SpaceKind::fe,
+                 Correction::mls,
+                 DirichletMethod::constraints,
+                 false,
+                 "",
+                 all,
+                 1,
+                 3,
+                 "",
+                 "fem: FE_Q(p) with Dirichlet data as constraints."},
+                {"efg-nitsche",
+                 SpaceKind::efg,
+                 Correction::mls,
+                 DirichletMethod::nitsche,
+                 false,
+                 "",
+                 steady,
+                 1,
+                 2,
+                 "-nitsche",
+                 "efg-nitsche, efg-penalty, efg-lagrange: pure element-free "
+                 "Galerkin (MLS) with Dirichlet data by Nitsche, penalty or "
+                 "Lagrange multipliers (diffusion only);"},
+                {"efg-penalty",
+                 SpaceKind::efg,
+                 Correction::mls,
+                 DirichletMethod::penalty,
+                 false,
+                 "",
+                 steady,
+                 1,
+                 2,
+                 "-penalty",
+                 ""},
+                {"efg-lagrange",
+                 SpaceKind::efg,
+                 Correction::mls,
+                 DirichletMethod::lagrange,
+                 false,
+                 "",
+                 {"diffusion"},
+                 1,
+                 2,
+                 "-lagrange",
+                 ""},
+                {"efg-rkpm-nitsche",
+                 SpaceKind::efg,
+                 Correction::rkpm,
+                 DirichletMethod::nitsche,
+                 false,
+                 "",
+                 steady,
+                 1,
+                 2,
+                 "-nitsche",
+                 "efg-rkpm-nitsche: the same with RKPM particles and Nitsche;"},
+                {"hybrid",
+                 SpaceKind::hybrid,
+                 Correction::mls,
+                 DirichletMethod::constraints,
+                 false,
+                 "",
+                 all,
+                 1,
+                 2,
+                 "",
+                 "hybrid: FE band at the Dirichlet boundary and MLS particles "
+                 "inside;"},
+                {"hybrid-rkpm",
+                 SpaceKind::hybrid,
+                 Correction::rkpm,
+                 DirichletMethod::constraints,
+                 false,
+                 "",
+                 all,
+                 1,
+                 2,
+                 "",
+                 "hybrid-rkpm: the same with RKPM."},
+                {"hybrid-smoothed",
+                 SpaceKind::hybrid,
+                 Correction::mls,
+                 DirichletMethod::constraints,
+                 true,
+                 "hybrid",
+                 wave,
+                 1,
+                 2,
+                 "-smoothed",
+                 "For waves also collocation (1D strong form, degree 2) and "
+                 "collocation-smoothed / hybrid-smoothed (with conservative "
+                 "smoothing)."},
+                {"collocation",
+                 SpaceKind::collocation,
+                 Correction::mls,
+                 DirichletMethod::constraints,
+                 false,
+                 "",
+                 wave,
+                 2,
+                 2,
+                 "",
+                 ""},
+                {"collocation-smoothed",
+                 SpaceKind::collocation,
+                 Correction::mls,
+                 DirichletMethod::constraints,
+                 true,
+                 "collocation",
+                 wave,
+                 2,
+                 2,
+                 "-smoothed",
+                 ""}};
+      }
+
+      /// The names of the methods that Problem/Equation = @p equation
+      /// accepts, as "a, b and c".
+      std::string
+      names_for(const std::string &equation)
+      {
+        std::vector<std::string> names;
+        for (const auto &m : method_table())
+          if (m.accepts(equation))
+            names.push_back(m.name);
+        std::string text;
+        for (unsigned int i = 0; i < names.size(); ++i)
+          text += (i == 0                  ? ""
+                   : i + 1 == names.size() ? " and "
+                                           : ", ") +
+                  names[i];
+        return text;
+      }
+    } // namespace
+
+
+
+    bool
+    MethodDescription::accepts(const std::string &equation) const
+    {
+      return std::find(equations.begin(), equations.end(), equation) !=
+             equations.end();
+    }
+
+
+
+    const std::vector<MethodDescription> &
+    method_table()
+    {
+      static const std::vector<MethodDescription> table = make_table();
+      return table;
+    }
+
+
+
+    const MethodDescription &
+    find_method(const std::string &name)
+    {
+      for (const auto &m : method_table())
+        if (m.name == name)
+          return m;
+      std::string known;
+      for (const auto &m : method_table())
+        known += (known.empty() ? "" : ", ") + m.name;
+      AssertThrow(false,
+                  dealii::ExcMessage("Unknown method '" + name +
+                                     "'; Method/Compare knows " + known + "."));
+      return method_table().front();
+    }
+
+
+
+    std::string
+    method_names()
+    {
+      // Degrees 1 and 2 pass the pattern for every method, so that a
+      // method's own degree range is refused by check_methods() with a
+      // message that says what the method runs with.
+      std::string names;
+      for (const auto &m : method_table())
+        {
+          names += (names.empty() ? "" : "|") + m.name;
+          for (unsigned int p = 1; p <= std::max(2u, m.max_degree); ++p)
+            names += "|" + m.name + ":" + std::to_string(p);
+        }
+      return names;
+    }
+
+
+
+    std::string
+    methods_documentation()
+    {
+      std::string text =
+        "Methods to run on the same mesh, each optionally with ':degree' "
+        "(else Degree below).";
+      for (const auto &m : method_table())
+        if (!m.description.empty())
+          text += " " + m.description;
+      return text;
+    }
+
+
+
+    void
+    check_methods(
+      const std::vector<std::pair<std::string, unsigned int>> &names,
+      const std::string                                       &equation,
+      const unsigned int                                       dimension,
+      const bool                                               vci)
+    {
+      for (const auto &[name, degree] : names)
+        {
+          const MethodDescription &m     = find_method(name);
+          const std::string        entry = "Method/Compare: '" + name + "'";
+          if (!m.accepts(equation))
+            {
+              AssertThrow(!(m.equations == wave),
+                          dealii::ExcMessage(
+                            entry + " is a method for Problem/Equation = "
+                                    "wave."));
+              AssertThrow(equation != "wave",
+                          dealii::ExcMessage(
+                            entry +
+                            " cannot hold a fixed boundary exactly; waves run "
+                            "with " +
+                            names_for("wave") + "."));
+              AssertThrow(m.dirichlet != DirichletMethod::lagrange,
+                          dealii::ExcMessage(
+                            "Elasticity is implemented with constraints (fem, "
+                            "hybrid), nitsche and penalty, not with Lagrange "
+                            "multipliers."));
+              AssertThrow(false,
+                          dealii::ExcMessage(entry +
+                                             " does not run for "
+                                             "Problem/Equation = " +
+                                             equation + "; use " +
+                                             names_for(equation) + "."));
+            }
+          AssertThrow(m.space != SpaceKind::collocation ||
+                        (dimension == 1 && degree == 2),
+                      dealii::ExcMessage(
+                        "Method/Compare: collocation is the 1D string with "
+                        "MLS of degree 2 (Problem/Dimension = 1, "
+                        "collocation:2)."));
+          AssertThrow(degree >= m.min_degree && degree <= m.max_degree,
+                      dealii::ExcMessage(
+                        entry + " with degree " + std::to_string(degree) +
+                        ": particle bases go up to degree 2; use degree 1 or "
+                        "2 (degree 3 is available for fem only)."));
+          AssertThrow(!vci || m.dirichlet != DirichletMethod::lagrange,
+                      dealii::ExcMessage(
+                        "Method/VCI = true works with Dirichlet data as "
+                        "constraints, penalty or Nitsche, not with '" +
+                        name +
+                        "'; remove it from Method/Compare or set VCI "
+                        "to false."));
+        }
+    }
+  } // namespace App
+} // namespace meshblend

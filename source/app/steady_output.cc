@@ -1,0 +1,368 @@
+#include <deal.II/base/convergence_table.h>
+
+#include <meshblend/app/steady_output.h>
+#include <meshblend/io/atomic_file.h>
+#include <meshblend/io/gnuplot.h>
+#include <meshblend/io/json.h>
+
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
+
+#ifndef MESHBLEND_GNUPLOT
+#  define MESHBLEND_GNUPLOT ""
+#endif
+
+namespace meshblend
+{
+  namespace App
+  {
+    namespace
+    {
+      using IO::json_number;
+      using IO::json_string;
+
+      /// A number as a short label ("0.4999", "1e+04").
+      std::string
+      short_number(const double x)
+      {
+        std::ostringstream s;
+        s << x;
+        return s.str();
+      }
+
+      std::string
+      ranks_json(const Physics::SolveResults &r)
+      {
+        if (r.owned_dofs_per_rank.empty())
+          return "null";
+        std::ostringstream j;
+        const auto         list = [&j](const auto &values) {
+          j << '[';
+          for (unsigned int k = 0; k < values.size(); ++k)
+            j << (k ? ", " : "") << values[k];
+          j << ']';
+        };
+        j << "{\"owned_dofs\": ";
+        list(r.owned_dofs_per_rank);
+        j << ", \"ghost_dofs\": ";
+        list(r.ghost_dofs_per_rank);
+        j << '}';
+        return j.str();
+      }
+    } // namespace
+
+
+
+    void
+    print_convergence_tables(const StudyResults &study, std::ostream &out)
+    {
+      for (const auto &record : study.records)
+        {
+          dealii::ConvergenceTable table;
+          for (const auto &lr : record.levels)
+            {
+              const auto &r = lr.results;
+              table.add_value("cells", r.n_cells);
+              table.add_value("dofs", r.n_dofs);
+              table.add_value("h", r.h);
+              if (study.has_exact)
+                {
+                  table.add_value("L2", r.l2);
+                  table.add_value("H1", r.h1);
+                }
+              if (study.has_essential)
+                table.add_value("boundary max", r.boundary_max);
+              if (study.has_probe_stress)
+                table.add_value("probe stress", lr.probe_stress_error);
+              table.add_value("iterations", r.solver.iterations);
+              table.add_value("seconds", lr.seconds.at("total"));
+            }
+          table.set_scientific("h", true);
+          table.set_precision("h", 3);
+          table.set_precision("seconds", 3);
+          for (const char *column : {"L2", "H1", "boundary max"})
+            if ((study.has_exact || std::string(column) == "boundary max") &&
+                !(std::string(column) == "boundary max" &&
+                  !study.has_essential))
+              {
+                table.set_scientific(column, true);
+                table.set_precision(column, 3);
+              }
+          if (study.has_probe_stress)
+            {
+              table.set_scientific("probe stress", true);
+              table.set_precision("probe stress", 3);
+            }
+          if (study.has_exact && record.levels.size() > 1)
+            for (const char *column : {"L2", "H1"})
+              table.evaluate_convergence_rates(
+                column,
+                "cells",
+                dealii::ConvergenceTable::reduction_rate_log2,
+                study.dim);
+          out << "\n" << record.label << ", " << study.dim << "D\n";
+          table.write_text(out, dealii::TableHandler::org_mode_table);
+        }
+      out << "\nside by side, finest level\n"
+          << "| method | DoFs | L2 | H1 | boundary max | L2 rate | H1 rate "
+             "| assembly s | solve s | total s |\n"
+          << "|---|---|---|---|---|---|---|---|---|---|\n";
+      for (const auto &record : study.records)
+        {
+          const auto &lr = record.levels.back();
+          const auto  at = [&lr](const std::string &phase) {
+            const auto it = lr.seconds.find(phase);
+            return it == lr.seconds.end() ? 0.0 : it->second;
+          };
+          out << std::scientific << std::setprecision(3) << "| " << record.label
+              << " | " << lr.results.n_dofs << " | " << lr.results.l2 << " | "
+              << lr.results.h1 << " | " << lr.results.boundary_max << " | "
+              << std::fixed << std::setprecision(2) << record.rate_l2 << " | "
+              << record.rate_h1 << " | " << std::setprecision(3)
+              << at("assembly") << " | " << at("solve") << " | " << at("total")
+              << " |\n";
+        }
+      out << std::defaultfloat;
+    }
+
+
+
+    std::string
+    convergence_csv(const StudyResults &study)
+    {
+      std::ostringstream csv;
+      csv << "method,base,degree,level,cells,dofs,fe_dofs,particles,h,l2,h1,"
+             "energy,boundary_max,solver,iterations,residual,peak_memory_mb,"
+             "bytes_per_dof,probe_stress_error";
+      for (const auto &phase : phase_columns)
+        {
+          std::string name = phase;
+          std::replace(name.begin(), name.end(), ' ', '_');
+          csv << ",seconds_" << name;
+        }
+      csv << '\n' << std::setprecision(8);
+      for (const auto &record : study.records)
+        for (const auto &lr : record.levels)
+          {
+            const auto &r = lr.results;
+            csv << record.label << ',' << record.choice.name << ','
+                << record.choice.degree << ',' << lr.level << ',' << r.n_cells
+                << ',' << r.n_dofs << ',' << lr.fe_dofs << ','
+                << lr.particle_dofs << ',' << r.h << ',' << r.l2 << ',' << r.h1
+                << ',' << r.energy << ',' << r.boundary_max << ','
+                << r.solver.solver << ',' << r.solver.iterations << ','
+                << r.solver.residual << ',' << lr.peak_memory_mb << ','
+                << lr.peak_memory_mb * 1048576. / std::max<double>(1, r.n_dofs)
+                << ',' << lr.probe_stress_error;
+            for (const auto &phase : phase_columns)
+              {
+                const auto it = lr.seconds.find(phase);
+                csv << ',' << (it == lr.seconds.end() ? 0. : it->second);
+              }
+            csv << '\n';
+          }
+      return csv.str();
+    }
+
+
+
+    std::string
+    summary_json(const StudyResults                              &study,
+                 const std::vector<std::pair<std::string, bool>> &checks)
+    {
+      const auto errors = [&study](const double x) {
+        return study.has_exact ? json_number(x) : std::string("null");
+      };
+      // Where the error lives: the L2 and H1 errors over the cells of
+      // each zone (their squares add up to the totals).
+      const auto zone_errors_json = [&](const Physics::SolveResults &r) {
+        if (!study.has_exact)
+          return std::string("null");
+        std::ostringstream z;
+        const char        *names[3] = {"fe", "transition", "meshfree"};
+        z << '{';
+        for (unsigned int k = 0; k < 3; ++k)
+          z << (k ? ", " : "") << json_string(names[k])
+            << ": {\"L2\": " << json_number(r.l2_by_zone[k])
+            << ", \"H1\": " << json_number(r.h1_by_zone[k]) << '}';
+        z << '}';
+        return z.str();
+      };
+      std::ostringstream j;
+      j << "{\n  \"scene\": {\"title\": " << json_string(study.scene.title)
+        << ", \"dimension\": " << study.dim << ", \"mesh\": "
+        << json_string(study.mesh_path.empty() ? study.scene.mesh.generator
+                                               : study.mesh_path)
+        << ", \"levels\": " << study.scene.mesh.refinements
+        << ", \"timing_repeats\": " << study.scene.output.timing_repeats
+        << "},\n"
+        << "  \"methods\": [";
+      for (unsigned int m = 0; m < study.records.size(); ++m)
+        {
+          const auto &record = study.records[m];
+          j << (m ? "," : "")
+            << "\n    {\"method\": " << json_string(record.label)
+            << ", \"base\": " << json_string(record.choice.name)
+            << ", \"degree\": " << record.choice.degree
+            << ", \"dim\": " << study.dim << ",\n     \"rates\": {\"L2\": "
+            << (record.levels.size() > 1 ? errors(record.rate_l2) : "null")
+            << ", \"H1\": "
+            << (record.levels.size() > 1 ? errors(record.rate_h1) : "null")
+            << ", \"energy\": "
+            << (record.levels.size() > 1 ? errors(record.rate_energy) : "null")
+            << "},\n     \"levels\": [";
+          for (unsigned int l = 0; l < record.levels.size(); ++l)
+            {
+              const auto &lr = record.levels[l];
+              const auto &r  = lr.results;
+              j << (l ? "," : "") << "\n      {\"level\": " << lr.level
+                << ", \"cells\": " << r.n_cells
+                << ", \"h\": " << json_number(r.h)
+                << ",\n       \"dofs\": {\"fe\": " << lr.fe_dofs
+                << ", \"particles\": " << lr.particle_dofs
+                << ", \"multipliers\": " << r.n_multipliers
+                << ", \"total\": " << r.n_dofs << "},\n       \"zones\": "
+                << "{\"fe\": " << lr.zones[0]
+                << ", \"transition\": " << lr.zones[1]
+                << ", \"meshfree\": " << lr.zones[2]
+                << "},\n       \"errors\": {\"L2\": " << errors(r.l2)
+                << ", \"H1\": " << errors(r.h1)
+                << ", \"energy\": " << errors(r.energy)
+                << ", \"dirichlet_boundary_max\": "
+                << (!study.has_essential ? std::string("null")
+                                         : json_number(r.boundary_max))
+                << ", \"overshoot\": " << errors(r.overshoot)
+                << "},\n       \"errors_by_zone\": " << zone_errors_json(r)
+                << ",\n       \"solver\": {\"name\": "
+                << json_string(r.solver.solver)
+                << ", \"iterations\": " << r.solver.iterations
+                << ", \"residual\": " << json_number(r.solver.residual)
+                << "},\n       \"max_condition_number\": "
+                << json_number(r.max_condition_number)
+                << ",\n       \"min_covering_particles\": " << r.min_covering
+                << ",\n       \"ranks\": " << ranks_json(r)
+                << ",\n       \"peak_memory_mb\": "
+                << json_number(lr.peak_memory_mb)
+                << ",\n       \"probe_stress_error\": "
+                << json_number(lr.probe_stress_error)
+                << ",\n       \"seconds\": {";
+              bool first = true;
+              for (const auto &[phase, seconds] : lr.seconds)
+                {
+                  j << (first ? "" : ", ") << json_string(phase) << ": "
+                    << json_number(seconds);
+                  first = false;
+                }
+              j << "}}";
+            }
+          j << "]}";
+        }
+      j << "\n  ],\n  \"expectations\": [";
+      bool passed = true;
+      for (unsigned int c = 0; c < checks.size(); ++c)
+        {
+          j << (c ? "," : "")
+            << "\n    {\"check\": " << json_string(checks[c].first)
+            << ", \"passed\": " << (checks[c].second ? "true" : "false") << "}";
+          passed = passed && checks[c].second;
+        }
+      j << "\n  ],\n  \"passed\": " << (passed ? "true" : "false") << "\n}\n";
+      return j.str();
+    }
+
+
+
+    void
+    write_locking_table(const StudyResults &study, std::ostream &out)
+    {
+      // Per method (in Compare order), the finest-level errors at each nu,
+      // and their growth over the first nu of the sweep.
+      std::ostringstream csv;
+      csv << "method,nu,dofs,l2,h1,energy,l2_growth,h1_growth,"
+             "max_condition_number,solver,iterations,residual\n"
+          << std::setprecision(8);
+      out << "\nlocking: finest-level errors against nu (growth over nu = "
+          << study.scene.elasticity.poisson_sweep.front() << ")\n"
+          << "| method | nu | L2 | H1 | L2 growth | H1 growth | residual |\n"
+          << "|---|---|---|---|---|---|---|\n";
+      const unsigned int n_methods = study.scene.method.methods.size();
+      for (unsigned int m = 0; m < n_methods; ++m)
+        for (unsigned int k = m; k < study.records.size(); k += n_methods)
+          {
+            const auto  &first = study.records[m].levels.back().results;
+            const auto  &r     = study.records[k].levels.back().results;
+            const double g2 = r.l2 / first.l2, g1 = r.h1 / first.h1;
+            csv << study.records[m].label.substr(
+                     0, study.records[m].label.rfind("-nu"))
+                << ',' << study.records[k].nu << ',' << r.n_dofs << ',' << r.l2
+                << ',' << r.h1 << ',' << r.energy << ',' << g2 << ',' << g1
+                << ',' << r.max_condition_number << ',' << r.solver.solver
+                << ',' << r.solver.iterations << ',' << r.solver.residual
+                << '\n';
+            std::string base = study.records[m].label;
+            base             = base.substr(0, base.rfind("-nu"));
+            out << "| " << base << " | " << short_number(study.records[k].nu)
+                << " | " << std::setprecision(3) << std::scientific << r.l2
+                << " | " << r.h1 << " | " << std::fixed << std::setprecision(2)
+                << g2 << " | " << g1 << " | " << std::scientific
+                << std::setprecision(1) << r.solver.residual << " |\n"
+                << std::defaultfloat;
+          }
+      IO::write_file_atomically(study.output_directory + "/locking.csv",
+                                csv.str());
+    }
+
+
+
+    void
+    write_error_vs_runtime_plot(const StudyResults &study, std::ostream &out)
+    {
+      IO::write_file_atomically(study.output_directory +
+                                  "/error_vs_runtime.csv",
+                                convergence_csv(study));
+      const std::string gnuplot = MESHBLEND_GNUPLOT;
+      if (gnuplot.empty() || !study.has_exact)
+        {
+          out << "note: no error_vs_runtime.png (gnuplot not found at "
+                 "configure time or no exact solution).\n";
+          return;
+        }
+      // One data block per method, for gnuplot's 'index'.
+      std::ostringstream blocks;
+      for (const auto &record : study.records)
+        {
+          blocks << "# " << record.label << '\n';
+          for (const auto &lr : record.levels)
+            blocks << lr.seconds.at("total") << ' ' << lr.results.l2 << ' '
+                   << lr.results.h1 << ' ' << lr.results.n_dofs << '\n';
+          blocks << "\n\n";
+        }
+      IO::write_file_atomically(study.output_directory +
+                                  "/error_vs_runtime.dat",
+                                blocks.str());
+      std::ostringstream script;
+      script << "set terminal png size 1200,500\n"
+             << "set output 'error_vs_runtime.png.tmp'\n"
+             << "set multiplot layout 1,2 title '" << study.scene.title << "'\n"
+             << "set logscale xy\nset grid\nset key top right\n"
+             << "set xlabel 'total wall time [s]'\n"
+             << "set format y '%.0e'\n";
+      for (const char *norm : {"L2", "H1"})
+        {
+          script << "set ylabel '" << norm << " error'\nplot ";
+          for (unsigned int m = 0; m < study.records.size(); ++m)
+            script << (m ? ", " : "") << "'error_vs_runtime.dat' index " << m
+                   << " using 1:" << (norm[0] == 'L' ? 2 : 3)
+                   << " with linespoints lw 2 title '" << study.records[m].label
+                   << "'";
+          script << '\n';
+        }
+      script << "unset multiplot\n";
+      IO::run_gnuplot(gnuplot,
+                      study.output_directory,
+                      "error_vs_runtime",
+                      script.str());
+    }
+  } // namespace App
+} // namespace meshblend

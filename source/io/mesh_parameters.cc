@@ -1,0 +1,127 @@
+#include <deal.II/base/patterns.h>
+#include <deal.II/base/utilities.h>
+
+#include <meshblend/io/mesh_parameters.h>
+#include <meshblend/io/parameters.h>
+
+#include <climits>
+
+namespace meshblend
+{
+  namespace IO
+  {
+    void
+    MeshParameters::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii::Patterns;
+      using IO::declare;
+      prm.enter_subsection("Mesh");
+      declare(prm,
+              "Mesh file",
+              "",
+              Anything(),
+              "A gmsh .msh file (physical tags become boundary and material "
+              "ids). A relative name is looked up next to the scene, in the "
+              "current directory and in the build's generated meshes "
+              "(meshes/*.geo). Empty: the deal.II generator below.");
+      declare(prm,
+              "Generator",
+              "hyper_cube",
+              Selection("hyper_cube|hyper_rectangle"),
+              "deal.II GridGenerator shape when no mesh file is given. "
+              "hyper_cube: [left, right]^dim; hyper_rectangle: the box "
+              "between the corners. Boundary ids 0..2dim-1 (0: x minimal, "
+              "1: x maximal, 2: y minimal, ...).");
+      declare(prm,
+              "Generator subdivisions",
+              "4",
+              Integer(1, 1000),
+              "Cells per direction of the hyper_cube.");
+      declare(prm, "Generator left", "0", Double(), "hyper_cube: lower end.");
+      declare(prm, "Generator right", "1", Double(), "hyper_cube: upper end.");
+      declare(prm,
+              "Lower corner",
+              "0, 0, 0",
+              List(Double(), 1, 3),
+              "hyper_rectangle: lower corner (the first dim numbers).");
+      declare(prm,
+              "Upper corner",
+              "1, 1, 1",
+              List(Double(), 1, 3),
+              "hyper_rectangle: upper corner.");
+      declare(prm,
+              "Rectangle subdivisions",
+              "4, 4, 4",
+              List(Integer(1, 1000), 1, 3),
+              "hyper_rectangle: cells per direction.");
+      declare(prm,
+              "Initial refinement",
+              "0",
+              Integer(0, 12),
+              "Global refinements before the first level.");
+      declare(prm,
+              "Refinements",
+              "1",
+              Integer(1, 12),
+              "Number of levels, each refined once more; with more than one, "
+              "a convergence table with rates is printed and written.");
+      declare(prm,
+              "Spherical boundary ids",
+              "",
+              List(Integer(0, 255)),
+              "Boundary ids of circular (spherical) boundary parts, which get "
+              "a SphericalManifold so that refinement follows the curve.");
+      declare(prm,
+              "Spherical boundary center",
+              "0, 0, 0",
+              List(Double(), 1, 3),
+              "Centre of those circles (the first dim numbers are used).");
+      declare(prm,
+              "Grading",
+              "0",
+              Double(0, 4),
+              "Grades a box domain's mesh (on every level, after refining) "
+              "towards its lower corner: each box coordinate t goes to "
+              "t^(1 + grading), so that cells and vertex particles cluster "
+              "there (the far cells grow to 1 + grading times the uniform "
+              "size). 0: off.");
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    MeshParameters::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      using IO::id_map;
+      using IO::id_set;
+      prm.enter_subsection("Mesh");
+      mesh_file              = prm.get("Mesh file");
+      generator              = prm.get("Generator");
+      generator_subdivisions = prm.get_integer("Generator subdivisions");
+      generator_left         = prm.get_double("Generator left");
+      generator_right        = prm.get_double("Generator right");
+      lower_corner.clear();
+      upper_corner.clear();
+      rectangle_subdivisions.clear();
+      for (const auto &v :
+           dealii::Utilities::split_string_list(prm.get("Lower corner")))
+        lower_corner.push_back(dealii::Utilities::string_to_double(v));
+      for (const auto &v :
+           dealii::Utilities::split_string_list(prm.get("Upper corner")))
+        upper_corner.push_back(dealii::Utilities::string_to_double(v));
+      for (const auto &v : dealii::Utilities::split_string_list(
+             prm.get("Rectangle subdivisions")))
+        rectangle_subdivisions.push_back(dealii::Utilities::string_to_int(v));
+      initial_refinement     = prm.get_integer("Initial refinement");
+      refinements            = prm.get_integer("Refinements");
+      spherical_boundary_ids = id_set(prm.get("Spherical boundary ids"));
+      spherical_center.clear();
+      for (const auto &c : dealii::Utilities::split_string_list(
+             prm.get("Spherical boundary center")))
+        spherical_center.push_back(dealii::Utilities::string_to_double(c));
+      grading = prm.get_double("Grading");
+      prm.leave_subsection();
+    }
+  } // namespace IO
+} // namespace meshblend

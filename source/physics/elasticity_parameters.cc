@@ -1,0 +1,164 @@
+#include <deal.II/base/patterns.h>
+#include <deal.II/base/utilities.h>
+
+#include <meshblend/io/parameters.h>
+#include <meshblend/physics/elasticity_parameters.h>
+
+#include <climits>
+
+namespace meshblend
+{
+  namespace Physics
+  {
+    void
+    ElasticityParameters::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii::Patterns;
+      using IO::declare;
+      prm.enter_subsection("Elasticity");
+      declare(prm,
+              "Young's modulus",
+              "1",
+              Double(),
+              "E of the material (all cells without a Per material entry).");
+      declare(prm,
+              "Poisson ratio",
+              "0.3",
+              Double(),
+              "nu, below 0.5 (0.5 is incompressible).");
+      declare(prm,
+              "Poisson ratio sweep",
+              "",
+              List(Double()),
+              "Runs every method once per value of nu (the locking study) "
+              "and writes locking.csv. Empty: only Poisson ratio.");
+      declare(prm,
+              "Model",
+              "plane strain",
+              Selection("plane strain|plane stress"),
+              "The 2D model.");
+      declare(prm,
+              "Per material",
+              "",
+              Anything(),
+              "E and nu per material id (gmsh physical region), e.g. "
+              "'1: 3e7, 0.3; 2: 1e5, 0.49'.");
+      declare(prm,
+              "Exact displacement",
+              "",
+              Anything(),
+              "u as dim expressions separated by ';' (errors are computed "
+              "against it). Empty: none.");
+      declare(prm,
+              "Body force",
+              "",
+              Anything(),
+              "b as dim expressions separated by ';'. Empty: zero.");
+      declare(prm,
+              "Displacement data",
+              "",
+              Anything(),
+              "g on the displacement parts, dim expressions. Empty: the exact "
+              "displacement.");
+      declare(prm,
+              "Traction data",
+              "",
+              Anything(),
+              "t on the traction parts, dim expressions. Empty: zero (or the "
+              "exact traction, see below).");
+      declare(prm,
+              "Traction from exact",
+              "false",
+              Bool(),
+              "Use sigma(u_exact) n as the traction on the traction parts.");
+      declare(prm,
+              "Displacement boundary ids",
+              "",
+              Anything(),
+              "Boundary ids with prescribed displacement, each optionally "
+              "with the fixed components, e.g. '1, 2:x, 3:y' (1 clamped, 2 "
+              "fixes u_x, 3 fixes u_y: symmetry lines).");
+      declare(prm,
+              "Traction boundary ids",
+              "",
+              List(Integer(0, 255)),
+              "Boundary ids with sigma n = t (others: traction free).");
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    ElasticityParameters::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      using IO::id_map;
+      using IO::id_set;
+      prm.enter_subsection("Elasticity");
+      youngs_modulus = prm.get_double("Young's modulus");
+      poisson_ratio  = prm.get_double("Poisson ratio");
+      poisson_sweep.clear();
+      for (const auto &v :
+           dealii::Utilities::split_string_list(prm.get("Poisson ratio sweep")))
+        poisson_sweep.push_back(dealii::Utilities::string_to_double(v));
+      plane_stress = prm.get("Model") == "plane stress";
+      elastic_per_material.clear();
+      for (const auto &item :
+           dealii::Utilities::split_string_list(prm.get("Per material"), ';'))
+        {
+          const auto               colon = item.find(':');
+          std::vector<std::string> values;
+          if (colon != std::string::npos)
+            values =
+              dealii::Utilities::split_string_list(item.substr(colon + 1));
+          AssertThrow(colon != std::string::npos && values.size() == 2,
+                      dealii::ExcMessage(
+                        "Elasticity/Per material: '" + item +
+                        "' should read 'id: E, nu' (entries separated by "
+                        "';')."));
+          try
+            {
+              elastic_per_material[dealii::Utilities::string_to_int(item.substr(
+                0, colon))] = {dealii::Utilities::string_to_double(values[0]),
+                               dealii::Utilities::string_to_double(values[1])};
+            }
+          catch (...)
+            {
+              AssertThrow(false,
+                          dealii::ExcMessage("Elasticity/Per material: '" +
+                                             item + "' is not 'id: E, nu'."));
+            }
+        }
+      exact_displacement  = prm.get("Exact displacement");
+      body_force          = prm.get("Body force");
+      displacement_data   = prm.get("Displacement data");
+      traction_data       = prm.get("Traction data");
+      traction_from_exact = prm.get_bool("Traction from exact");
+      displacement_parts.clear();
+      for (const auto &item : dealii::Utilities::split_string_list(
+             prm.get("Displacement boundary ids")))
+        {
+          const auto        colon = item.find(':');
+          const std::string id    = item.substr(0, colon);
+          std::vector<bool> mask(3, colon == std::string::npos);
+          if (colon != std::string::npos)
+            for (const char c : dealii::Utilities::trim(item.substr(colon + 1)))
+              {
+                AssertThrow(c == 'x' || c == 'y' || c == 'z',
+                            dealii::ExcMessage(
+                              "Elasticity/Displacement boundary ids: '" + item +
+                              "': components are x, y, z (e.g. '2:x')."));
+                mask[c - 'x'] = true;
+              }
+          AssertThrow(!id.empty() &&
+                        id.find_first_not_of("0123456789") == std::string::npos,
+                      dealii::ExcMessage(
+                        "Elasticity/Displacement boundary ids: '" + item +
+                        "' is not a boundary id (0..255) with optional "
+                        "components."));
+          displacement_parts[dealii::Utilities::string_to_int(id)] = mask;
+        }
+      traction_ids = id_set(prm.get("Traction boundary ids"));
+      prm.leave_subsection();
+    }
+  } // namespace Physics
+} // namespace meshblend

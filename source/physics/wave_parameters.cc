@@ -1,0 +1,139 @@
+#include <deal.II/base/patterns.h>
+#include <deal.II/base/utilities.h>
+
+#include <meshblend/io/parameters.h>
+#include <meshblend/physics/wave_parameters.h>
+
+#include <climits>
+
+namespace meshblend
+{
+  namespace Physics
+  {
+    void
+    WaveParameters::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii::Patterns;
+      using IO::declare;
+      prm.enter_subsection("Wave");
+      declare(prm, "Wave speed", "1", Double(0), "c in u_tt = c^2 lap u.");
+      declare(prm,
+              "Initial displacement",
+              "0",
+              Anything(),
+              "u(x, 0), an expression in x (y, z) and the constants.");
+      declare(prm, "Initial velocity", "0", Anything(), "u_t(x, 0).");
+      declare(prm,
+              "Exact solution",
+              "",
+              Anything(),
+              "u(x, t), in x (y, z) and t: L2 errors at the end time. Empty: "
+              "none.");
+      declare(prm, "End time", "1", Double(0), "The run ends here.");
+      declare(prm,
+              "Number of steps",
+              "0",
+              Integer(0),
+              "Run this many steps of each method's own step instead (the end "
+              "time is then steps times dt). 0: use End time.");
+      declare(prm,
+              "Time step",
+              "0",
+              Double(0),
+              "The leap-frog step (shortened to end on the end time); it "
+              "must lie below the computed critical step. 0: CFL times the "
+              "critical step of each method and level.");
+      declare(prm,
+              "CFL",
+              "0.5",
+              Double(0),
+              "The step as a fraction of the critical one (when Time step "
+              "= 0); above 1 is unstable.");
+      declare(prm,
+              "Time refinements",
+              "0",
+              Integer(0, 8),
+              "Halve the step this many times on the finest level and fit "
+              "the rate of |u_dt - u_dt/2| (temporal convergence).");
+      declare(prm,
+              "Mass",
+              "consistent",
+              Selection("consistent|lumped"),
+              "Galerkin mass matrix; lumped is row-sum lumping (refused "
+              "where a row sum is not positive).");
+      declare(prm,
+              "Allow unstable",
+              "false",
+              Bool(),
+              "Run a step above the critical one anyway; the run then stops "
+              "with a message when the energy grows beyond the bound.");
+      declare(prm,
+              "Energy growth bound",
+              "10",
+              Double(1),
+              "Total energy over its initial value at which a run is called "
+              "unstable and stopped.");
+      declare(prm,
+              "Output every",
+              "0",
+              Integer(0),
+              "VTU of the finest level every N steps (and the first and "
+              "last). 0: first and last only.");
+      declare(prm,
+              "Energy every",
+              "1",
+              Integer(1),
+              "Rows of energy_<method>.csv: every N steps.");
+      declare(prm,
+              "Smoothing parameter",
+              "0.1",
+              Double(0, 0.5),
+              "alpha of conservative smoothing (Wen, Hicks & Swegle): "
+              "v_i += alpha sum_j w_ij (v_j - v_i) / sum_j w_ij after every "
+              "step, for the *-smoothed methods.");
+      declare(prm,
+              "Profile times",
+              "",
+              List(Double(0)),
+              "Times at which the finest level's u_h is sampled for "
+              "profiles.csv, the plot and the oscillation table (1D).");
+      declare(prm,
+              "Critical step iterations",
+              "20000",
+              Integer(10),
+              "Most power iterations for the critical step.");
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    WaveParameters::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      using IO::id_map;
+      using IO::id_set;
+      prm.enter_subsection("Wave");
+      wave_speed           = prm.get_double("Wave speed");
+      initial_displacement = prm.get("Initial displacement");
+      initial_velocity     = prm.get("Initial velocity");
+      wave_exact           = prm.get("Exact solution");
+      end_time             = prm.get_double("End time");
+      time_step            = prm.get_double("Time step");
+      cfl                  = prm.get_double("CFL");
+      time_refinements     = prm.get_integer("Time refinements");
+      n_steps              = prm.get_integer("Number of steps");
+      mass                 = prm.get("Mass");
+      allow_unstable       = prm.get_bool("Allow unstable");
+      energy_growth_bound  = prm.get_double("Energy growth bound");
+      output_every         = prm.get_integer("Output every");
+      energy_every         = prm.get_integer("Energy every");
+      smoothing            = prm.get_double("Smoothing parameter");
+      profile_times.clear();
+      for (const auto &v :
+           dealii::Utilities::split_string_list(prm.get("Profile times")))
+        profile_times.push_back(dealii::Utilities::string_to_double(v));
+      power_iterations = prm.get_integer("Critical step iterations");
+      prm.leave_subsection();
+    }
+  } // namespace Physics
+} // namespace meshblend

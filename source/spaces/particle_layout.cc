@@ -1,0 +1,58 @@
+#include <deal.II/base/patterns.h>
+#include <deal.II/base/utilities.h>
+
+#include <meshblend/io/parameters.h>
+#include <meshblend/spaces/particle_layout.h>
+
+#include <climits>
+
+namespace meshblend
+{
+  namespace Spaces
+  {
+    void
+    ParticleLayout::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii::Patterns;
+      using IO::declare;
+      prm.enter_subsection("Particles");
+      declare(prm,
+              "Refinement",
+              "0",
+              Integer(0, 4),
+              "Particles at the vertices of the mesh refined this many "
+              "more times (EFG: all of them; the hybrid: those that are not "
+              "FE nodes, e.g. 1 puts a degree-2 hybrid's particles at the Q2 "
+              "nodes outside the band).");
+      declare(prm,
+              "Perturbation",
+              "0",
+              Double(0, 0.49),
+              "Random interior particle displacement, as a fraction of the "
+              "spacing (EFG and the hybrid's particles).");
+      declare(prm, "Seed", "1", Integer(0), "Seed of that perturbation.");
+      declare(prm,
+              "File",
+              "",
+              Anything(),
+              "A text file of particle positions (dim numbers a line) used "
+              "instead of the mesh vertices (EFG).");
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    ParticleLayout::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      using IO::id_map;
+      using IO::id_set;
+      prm.enter_subsection("Particles");
+      particle_refinement = prm.get_integer("Refinement");
+      perturbation        = prm.get_double("Perturbation");
+      seed                = prm.get_integer("Seed");
+      particle_file       = prm.get("File");
+      prm.leave_subsection();
+    }
+  } // namespace Spaces
+} // namespace meshblend
