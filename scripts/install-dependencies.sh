@@ -13,6 +13,7 @@ packages=(
   openmpi-bin             # mpirun for the mpi tests
   valgrind                # callgrind instruction counts (benchmark-smoke)
   clang-format-14         # the unit.format test and scripts/indent.sh
+  python3                 # the reference-output comparison (tests/reference)
 )
 
 missing=()

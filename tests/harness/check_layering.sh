@@ -8,8 +8,8 @@
 # ---- The rules: edit here. ----------------------------------------------
 # The layers, lowest first: a folder may include its own folder and the
 # folders listed before it. So nothing below app/ includes app/.
-layers=(base meshfree spaces time linear_algebra boundary physics
-        postprocess io app)
+layers=(base io meshfree spaces time boundary linear_algebra physics
+        postprocess app)
 # Folders outside the order and what they may include ('*': anything).
 declare -A others=(
   [programs]='*'   # source/programs: the mains
