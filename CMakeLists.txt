@@ -25,11 +25,15 @@ find_program(GNUPLOT_EXECUTABLE gnuplot)
 
 set(MESHBLEND_SOURCES
   source/app/expectation_parameters.cc
+  source/app/expressions.cc
   source/app/method_parameters.cc
   source/app/methods.cc
   source/app/output_parameters.cc
   source/app/scene.cc
+  source/app/scene_level_output.cc
+  source/app/scene_mesh.cc
   source/app/scene_runner.cc
+  source/app/space_factory.cc
   source/app/steady_expectations.cc
   source/app/steady_output.cc
   source/app/wave_output.cc
@@ -62,6 +66,8 @@ set(MESHBLEND_SOURCES
   source/physics/elasticity_parameters.cc
   source/physics/elasticity_problem.cc
   source/physics/solve_results.cc
+  source/physics/steady_problem.cc
+  source/physics/steady_settings.cc
   source/physics/variationally_consistent_integration.cc
   source/physics/wave_parameters.cc
   source/physics/wave_problem.cc
@@ -86,7 +92,7 @@ deal_ii_setup_target(meshblend)
 # Where scenes find the gmsh meshes generated from meshes/*.geo, and the
 # gnuplot that draws error_vs_runtime.png.
 set(MESHBLEND_MESH_DIR ${CMAKE_BINARY_DIR}/meshes)
-set_source_files_properties(source/app/scene_runner.cc source/app/steady_output.cc source/app/wave_output.cc source/app/wave_runner.cc PROPERTIES
+set_source_files_properties(source/app/scene_mesh.cc source/app/scene_runner.cc source/app/steady_output.cc source/app/wave_output.cc source/app/wave_runner.cc PROPERTIES
   COMPILE_DEFINITIONS
   "MESHBLEND_DEFAULT_MESH_DIR=\"${MESHBLEND_MESH_DIR}\";MESHBLEND_GNUPLOT=\"${GNUPLOT_EXECUTABLE}\"")
 

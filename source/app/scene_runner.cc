@@ -7,8 +7,11 @@
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria.h>
 
+#include <meshblend/app/expressions.h>
 #include <meshblend/app/methods.h>
+#include <meshblend/app/scene_mesh.h>
 #include <meshblend/app/scene_runner.h>
+#include <meshblend/app/space_factory.h>
 #include <meshblend/app/steady_expectations.h>
 #include <meshblend/app/steady_output.h>
 #include <meshblend/app/study_results.h>
@@ -42,6 +45,8 @@
 #include <memory>
 #include <sstream>
 
+#include "steady_driver.h"
+
 #ifndef MESHBLEND_DEFAULT_MESH_DIR
 #  define MESHBLEND_DEFAULT_MESH_DIR "build/meshes"
 #endif
@@ -53,17 +58,7 @@ namespace meshblend
 {
   namespace App
   {
-    std::vector<std::string>
-    search_directories(const Scene &scene)
-    {
-      std::vector<std::string> directories{scene.scene_directory, "."};
-      if (const char *env = std::getenv("MESHBLEND_MESH_DIR"))
-        directories.push_back(env);
-      directories.push_back(MESHBLEND_DEFAULT_MESH_DIR);
-      return directories;
-    }
-
-    namespace
+    namespace internal
     {
       using Clock = std::chrono::steady_clock;
 
@@ -73,30 +68,6 @@ namespace meshblend
         return std::chrono::duration<double>(Clock::now() - start).count();
       }
 
-      /// A file named by a scene: absolute, or found in the search path.
-      std::string
-      resolve(const Scene       &scene,
-              const std::string &name,
-              const std::string &what)
-      {
-        if (name.empty() || name[0] == '/')
-          return name;
-        std::string looked;
-        for (const auto &directory : search_directories(scene))
-          {
-            const std::string candidate = directory + "/" + name;
-            if (std::filesystem::exists(candidate))
-              return candidate;
-            looked += "\n  " + candidate;
-          }
-        AssertThrow(false,
-                    dealii::ExcMessage(
-                      "The " + what + " '" + name +
-                      "' was not found; looked for:" + looked +
-                      "\nGive an absolute path, or build the gmsh meshes "
-                      "(scripts/build.sh writes them to build/meshes)."));
-        return name;
-      }
 
       using IO::json_number;
       using IO::json_string;
@@ -120,105 +91,6 @@ namespace meshblend
       }
 
       template <int dim>
-      class SceneRunner
-      {
-      public:
-        SceneRunner(const Scene       &scene,
-                    const std::string &output_directory,
-                    std::ostream      &out,
-                    SceneReport       *report);
-
-        int
-        run();
-
-      private:
-        void
-        check_inputs();
-        void
-        make_coarse_mesh();
-        std::unique_ptr<dealii::FunctionParser<dim>>
-        expression(const std::string &entry,
-                   const std::string &text,
-                   unsigned int       n_components   = 1,
-                   bool               time_dependent = false) const;
-        /// Parses the elasticity expressions for the current Poisson ratio
-        /// (they may use the constants E, nu, lambda and mu).
-        void
-        setup_elasticity_data();
-        void
-        setup_diffusion_data();
-        /// The exact solution of the equation, or null.
-        const dealii::Function<dim> *
-        exact_solution() const
-        {
-          return elasticity ? exact_u.get() : exact.get();
-        }
-        Physics::ElasticitySettings
-        elasticity_settings_for(const MethodChoice &choice) const;
-        void
-        refine(unsigned int level, dealii::Triangulation<dim> &tria) const;
-        std::unique_ptr<Spaces::ApproximationSpace<dim>>
-        make_space(const MethodChoice               &choice,
-                   const dealii::Triangulation<dim> &tria) const;
-        Physics::DiffusionSettings
-        settings_for(const MethodChoice &choice) const;
-        /// The boundary ids where the equation's essential data live.
-        std::set<dealii::types::boundary_id>
-        essential_ids() const;
-        void
-        run_method(MethodRecord &record);
-        /// probes.csv rows and errors of this level (they replace those of
-        /// the coarser one); returns the largest stress error at the probes
-        /// (elasticity with an exact solution, NaN otherwise).
-        double
-        evaluate_probes(MethodRecord                          &record,
-                        const dealii::Triangulation<dim>      &tria,
-                        const Spaces::ApproximationSpace<dim> &space,
-                        const Physics::DiffusionProblem<dim>  *diffusion,
-                        const Physics::ElasticityProblem<dim> *elastic) const;
-        /// Whether probe stresses are compared with an exact solution.
-        bool
-        has_probe_stress() const
-        {
-          return elasticity && exact_u && !probe_points.empty();
-        }
-        /// The header of probes.csv.
-        std::string
-        probe_header() const;
-        /// The von Mises stress of sigma (with sigma_zz of plane strain).
-        double
-        von_mises(const dealii::SymmetricTensor<2, dim> &sigma,
-                  dealii::types::material_id             m) const;
-        void
-        write_level_output(const MethodRecord                    &record,
-                           unsigned int                           level,
-                           const dealii::Triangulation<dim>      &tria,
-                           const Spaces::ApproximationSpace<dim> &space,
-                           const dealii::Vector<double>          &solution,
-                           const Physics::ElasticityProblem<dim> *elastic);
-
-        const Scene                                 &scene;
-        const std::string                            output_directory;
-        std::ostream                                &out;
-        dealii::Triangulation<dim>                   coarse;
-        std::string                                  mesh_path;
-        std::vector<dealii::Point<dim>>              probe_points;
-        std::unique_ptr<dealii::FunctionParser<dim>> exact, source, kappa,
-          reaction, dirichlet, neumann;
-        Physics::DiffusionData<dim>                  data;
-        const bool                                   elasticity;
-        double                                       current_nu;
-        std::unique_ptr<dealii::FunctionParser<dim>> exact_u, body_force,
-          displacement, traction;
-        Physics::ElasticityData<dim>                edata;
-        SceneReport                                *report;
-        std::vector<MethodRecord>                   records;
-        std::vector<std::pair<double, std::string>> pvd_records;
-      };
-
-
-
-      template <int dim>
       SceneRunner<dim>::SceneRunner(const Scene       &scene,
                                     const std::string &output_directory,
                                     std::ostream      &out,
@@ -240,66 +112,14 @@ namespace meshblend
                                    const unsigned int n_components,
                                    const bool         time_dependent) const
       {
-        // Fourth-order differences for gradients of the exact solution;
-        // the step is relative to the mesh size so that scaled domains work.
-        double extent = 1;
-        if (coarse.n_active_cells() > 0)
-          {
-            const auto box = dealii::GridTools::compute_bounding_box(coarse);
-            extent         = box.side_length(0);
-            for (unsigned int d = 1; d < dim; ++d)
-              extent = std::max(extent, box.side_length(d));
-          }
-        auto f = std::make_unique<dealii::FunctionParser<dim>>(n_components,
-                                                               0.0,
-                                                               1e-4 * extent);
-        std::map<std::string, double> constants = scene.diffusion.constants;
-        constants["pi"]                         = M_PI;
-        if (elasticity)
-          {
-            // The elastic constants of the run, so that exact solutions
-            // and loads follow a Poisson-ratio sweep.
-            const double E = scene.elasticity.youngs_modulus, nu = current_nu;
-            const double mu     = E / (2 * (1 + nu));
-            double       lambda = E * nu / ((1 + nu) * (1 - 2 * nu));
-            if (scene.elasticity.plane_stress)
-              lambda = 2 * lambda * mu / (lambda + 2 * mu);
-            constants["E"]      = E;
-            constants["nu"]     = nu;
-            constants["mu"]     = mu;
-            constants["lambda"] = lambda;
-          }
-        std::vector<std::string> parts{text};
-        if (n_components > 1)
-          parts = dealii::Utilities::split_string_list(text, ';');
-        AssertThrow(parts.size() == n_components,
-                    dealii::ExcMessage(
-                      entry + " = '" + text + "' needs " +
-                      std::to_string(n_components) +
-                      " expressions separated by ';' (one per component)."));
-        const std::string variables =
-          dim == 1 ? "x" : (dim == 2 ? "x,y" : "x,y,z");
-        try
-          {
-            // A time-dependent parser takes t as its last variable.
-            f->initialize(time_dependent ? variables + ",t" : variables,
-                          parts,
-                          constants,
-                          time_dependent);
-            f->value(dealii::Point<dim>()); // muparser parses lazily
-          }
-        catch (const std::exception &e)
-          {
-            AssertThrow(false,
-                        dealii::ExcMessage(entry + " = '" + text +
-                                           "' is not a valid expression in " +
-                                           variables +
-                                           (time_dependent ? ",t" : "") +
-                                           " and the scene's constants:\n" +
-                                           IO::error_message(e)));
-          }
-        f->set_formula(dealii::AutoDerivativeFunction<dim>::FourthOrder);
-        return f;
+        return parse_expression<dim>(scene,
+                                     mesh.coarse(),
+                                     elasticity,
+                                     current_nu,
+                                     entry,
+                                     text,
+                                     n_components,
+                                     time_dependent);
       }
 
 
@@ -308,31 +128,7 @@ namespace meshblend
       void
       SceneRunner<dim>::make_coarse_mesh()
       {
-        if (!scene.mesh.mesh_file.empty())
-          {
-            mesh_path = resolve(scene, scene.mesh.mesh_file, "mesh file");
-            IO::read_gmsh(mesh_path, coarse);
-          }
-        else if (scene.mesh.generator == "hyper_rectangle")
-          {
-            dealii::Point<dim>        lower, upper;
-            std::vector<unsigned int> cells(dim);
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                lower[d] = scene.mesh.lower_corner[d];
-                upper[d] = scene.mesh.upper_corner[d];
-                cells[d] = scene.mesh.rectangle_subdivisions[d];
-              }
-            dealii::GridGenerator::subdivided_hyper_rectangle(
-              coarse, cells, lower, upper, true);
-          }
-        else
-          dealii::GridGenerator::subdivided_hyper_cube(
-            coarse,
-            scene.mesh.generator_subdivisions,
-            scene.mesh.generator_left,
-            scene.mesh.generator_right,
-            true);
+        mesh.read(scene);
       }
 
 
@@ -359,7 +155,7 @@ namespace meshblend
           expression("Equation/Neumann data", scene.diffusion.neumann_data);
         // Coefficients at the coarse vertices: a negative or NaN kappa or c
         // is a scene error, not a solver failure later.
-        for (const auto &v : coarse.get_vertices())
+        for (const auto &v : mesh.coarse().get_vertices())
           {
             const double       k = kappa->value(v), c = reaction->value(v);
             std::ostringstream where;
@@ -433,39 +229,10 @@ namespace meshblend
       SceneRunner<dim>::check_inputs()
       {
         make_coarse_mesh();
-        const auto ids       = coarse.get_boundary_ids();
-        const auto check_ids = [&ids](const std::set<unsigned int> &wanted,
+        const auto check_ids = [this](const std::set<unsigned int> &ids,
                                       const std::string            &entry) {
-          for (const auto id : wanted)
-            if (std::find(ids.begin(), ids.end(), id) == ids.end())
-              {
-                std::string available;
-                for (const auto i : ids)
-                  available += " " + std::to_string(i);
-                AssertThrow(false,
-                            dealii::ExcMessage(
-                              entry + ": boundary id " + std::to_string(id) +
-                              " is not in the mesh, whose boundary ids "
-                              "are:" +
-                              available + "."));
-              }
+          mesh.check_boundary_ids(ids, entry);
         };
-        check_ids(scene.mesh.spherical_boundary_ids,
-                  "Mesh/Spherical boundary ids");
-        if (scene.mesh.grading > 0)
-          {
-            const auto box = dealii::GridTools::compute_bounding_box(coarse);
-            double     measure = 0;
-            for (const auto &cell : coarse.active_cell_iterators())
-              measure += cell->measure();
-            AssertThrow(std::abs(measure / box.volume() - 1) < 1e-10 &&
-                          scene.mesh.spherical_boundary_ids.empty(),
-                        dealii::ExcMessage(
-                          "Mesh/Grading maps the mesh's bounding box onto "
-                          "itself, so it needs a box domain without curved "
-                          "boundaries; this mesh fills only part of its "
-                          "bounding box."));
-          }
         if (elasticity)
           {
             std::set<unsigned int> ids;
@@ -491,7 +258,7 @@ namespace meshblend
         if (!scene.output.probe_file.empty())
           {
             const std::string path =
-              resolve(scene, scene.output.probe_file, "probe file");
+              resolve_file(scene, scene.output.probe_file, "probe file");
             std::ifstream in(path);
             AssertThrow(in,
                         dealii::ExcMessage("Cannot read the probe file '" +
@@ -527,8 +294,8 @@ namespace meshblend
         // the solves.
         if (!probe_points.empty())
           {
-            const Spaces::FESpace<dim> fe(coarse, 1);
-            Postprocess::evaluate_at_points(coarse,
+            const Spaces::FESpace<dim> fe(mesh.coarse(), 1);
+            Postprocess::evaluate_at_points(mesh.coarse(),
                                             fe,
                                             dealii::Vector<double>(fe.n_dofs()),
                                             probe_points);
@@ -548,36 +315,7 @@ namespace meshblend
       SceneRunner<dim>::refine(const unsigned int          level,
                                dealii::Triangulation<dim> &tria) const
       {
-        tria.clear();
-        tria.copy_triangulation(coarse);
-        if constexpr (dim > 1)
-          {
-            dealii::Point<dim> centre;
-            for (unsigned int d = 0; d < dim; ++d)
-              centre[d] = scene.mesh.spherical_center[d];
-            for (const auto id : scene.mesh.spherical_boundary_ids)
-              IO::attach_spherical_boundary(tria, id, centre);
-          }
-        tria.refine_global(level + scene.mesh.initial_refinement);
-        if (scene.mesh.grading > 0)
-          {
-            // The check in check_inputs() made sure the mesh fills its box.
-            const auto   box = dealii::GridTools::compute_bounding_box(coarse);
-            const double p   = 1 + scene.mesh.grading;
-            dealii::GridTools::transform(
-              [&box, p](const dealii::Point<dim> &x) {
-                dealii::Point<dim> y;
-                for (unsigned int d = 0; d < dim; ++d)
-                  {
-                    const double t =
-                      (x[d] - box.lower_bound(d)) / box.side_length(d);
-                    y[d] = box.lower_bound(d) +
-                           box.side_length(d) * std::pow(std::max(t, 0.), p);
-                  }
-                return y;
-              },
-              tria);
-          }
+        mesh.refine(level, tria);
       }
 
 
@@ -587,42 +325,7 @@ namespace meshblend
       SceneRunner<dim>::make_space(const MethodChoice               &choice,
                                    const dealii::Triangulation<dim> &tria) const
       {
-        const MethodDescription &method = find_method(choice.name);
-        Assert(method.space != SpaceKind::collocation,
-               dealii::ExcMessage("Collocation builds no space."));
-        if (method.space == SpaceKind::fe)
-          return std::make_unique<Spaces::FESpace<dim>>(tria, choice.degree);
-        Spaces::ParticleSettings particles;
-        particles.degree     = choice.degree;
-        particles.correction = method.correction;
-        particles.dilation   = scene.method.dilation;
-        particles.kernel =
-          Meshfree::kernel_type_from_string(scene.method.kernel);
-        particles.shape =
-          Meshfree::support_shape_from_string(scene.method.support_shape);
-        particles.perturbation        = scene.particles.perturbation;
-        particles.seed                = scene.particles.seed;
-        particles.particle_refinement = scene.particles.particle_refinement;
-        if (method.space == SpaceKind::hybrid && !essential_ids().empty())
-          {
-            Spaces::HybridSettings s;
-            static_cast<Spaces::ParticleSettings &>(s) = particles;
-            s.n_fe_layers                              = scene.method.fe_layers;
-            s.fe_band_width = scene.method.fe_band_width;
-            return std::make_unique<Spaces::HybridSpace<dim>>(tria,
-                                                              essential_ids(),
-                                                              s);
-          }
-        // Without an essential boundary the hybrid has no FE band: it is
-        // the pure meshfree space (of its correction).
-        Spaces::EFGSettings s;
-        static_cast<Spaces::ParticleSettings &>(s) = particles;
-        s.mapping_degree                           = choice.degree;
-        s.particle_file =
-          scene.particles.particle_file.empty()
-            ? ""
-            : resolve(scene, scene.particles.particle_file, "particle file");
-        return std::make_unique<Spaces::EFGSpace<dim>>(tria, s);
+        return App::make_space(scene, choice, tria, essential_ids());
       }
 
 
@@ -631,14 +334,7 @@ namespace meshblend
       std::set<dealii::types::boundary_id>
       SceneRunner<dim>::essential_ids() const
       {
-        std::set<dealii::types::boundary_id> ids;
-        if (scene.equation == "elasticity")
-          for (const auto &part : scene.elasticity.displacement_parts)
-            ids.insert(part.first);
-        else
-          ids.insert(scene.diffusion.dirichlet_ids.begin(),
-                     scene.diffusion.dirichlet_ids.end());
-        return ids;
+        return App::essential_ids(scene);
       }
 
 
@@ -663,171 +359,14 @@ namespace meshblend
 
 
       template <int dim>
-      double
-      SceneRunner<dim>::evaluate_probes(
-        MethodRecord                          &record,
-        const dealii::Triangulation<dim>      &tria,
-        const Spaces::ApproximationSpace<dim> &space,
-        const Physics::DiffusionProblem<dim>  *diffusion,
-        const Physics::ElasticityProblem<dim> *elastic) const
-      {
-        const double nan = std::numeric_limits<double>::quiet_NaN();
-        record.probes.clear();
-        record.probe_errors.clear();
-        if (!elastic)
-          {
-            for (const auto &p : Postprocess::evaluate_at_points(
-                   tria, space, diffusion->solution(), probe_points))
-              {
-                std::vector<double> row;
-                for (unsigned int d = 0; d < dim; ++d)
-                  row.push_back(p.point[d]);
-                row.push_back(p.value);
-                for (unsigned int d = 0; d < dim; ++d)
-                  row.push_back(p.gradient[d]);
-                const double u = exact ? exact->value(p.point) : nan;
-                row.push_back(u);
-                record.probes.push_back(row);
-                record.probe_errors.push_back(std::abs(p.value - u));
-              }
-            return nan;
-          }
-        // One scalar evaluation per component of the interleaved solution.
-        double                 worst_stress = 0;
-        const auto            &solution     = elastic->solution();
-        dealii::Vector<double> component(space.n_dofs());
-        std::vector<std::vector<Postprocess::PointValue<dim>>> values;
-        for (unsigned int c = 0; c < dim; ++c)
-          {
-            for (unsigned int i = 0; i < space.n_dofs(); ++i)
-              component[i] = solution[dim * i + c];
-            values.push_back(Postprocess::evaluate_at_points(
-              tria, space, component, probe_points));
-          }
-        for (unsigned int k = 0; k < probe_points.size(); ++k)
-          {
-            const auto            &x = probe_points[k];
-            std::vector<double>    row(x.begin_raw(), x.end_raw());
-            dealii::Tensor<2, dim> grad;
-            for (unsigned int c = 0; c < dim; ++c)
-              {
-                row.push_back(values[c][k].value);
-                grad[c] = values[c][k].gradient;
-              }
-            const auto cell =
-              dealii::GridTools::find_active_cell_around_point(space.mapping(),
-                                                               tria,
-                                                               x);
-            const auto material = cell.first->material_id();
-            const auto sigma    = elastic->stress(grad, material);
-            for (unsigned int a = 0; a < dim; ++a)
-              for (unsigned int b = a; b < dim; ++b)
-                row.push_back(sigma[a][b]);
-            row.push_back(von_mises(sigma, material));
-            double error = 0;
-            for (unsigned int c = 0; c < dim; ++c)
-              {
-                const double u = exact_u ? exact_u->value(x, c) : nan;
-                row.push_back(u);
-                error = std::max(error, std::abs(values[c][k].value - u));
-              }
-            if (exact_u)
-              {
-                // sigma of the exact displacement (its gradient by the
-                // parser's finite differences, accurate to about 1e-8).
-                dealii::Tensor<2, dim> exact_grad;
-                for (unsigned int c = 0; c < dim; ++c)
-                  exact_grad[c] = exact_u->gradient(x, c);
-                const auto exact_sigma = elastic->stress(exact_grad, material);
-                for (unsigned int a = 0; a < dim; ++a)
-                  for (unsigned int b = a; b < dim; ++b)
-                    {
-                      row.push_back(exact_sigma[a][b]);
-                      worst_stress =
-                        std::max(worst_stress,
-                                 std::abs(sigma[a][b] - exact_sigma[a][b]));
-                    }
-              }
-            record.probes.push_back(row);
-            record.probe_errors.push_back(exact_u ? error : nan);
-          }
-        return exact_u ? worst_stress : nan;
-      }
-
-
-
-      template <int dim>
-      double
-      SceneRunner<dim>::von_mises(const dealii::SymmetricTensor<2, dim> &sigma,
-                                  const dealii::types::material_id m) const
-      {
-        dealii::SymmetricTensor<2, 3> s;
-        for (unsigned int a = 0; a < dim; ++a)
-          for (unsigned int b = a; b < dim; ++b)
-            s[a][b] = sigma[a][b];
-        if (dim == 2 && !scene.elasticity.plane_stress)
-          {
-            const auto   it = edata.per_material.find(m);
-            const double nu = it == edata.per_material.end()
-                                ? edata.material.poisson_ratio
-                                : it->second.poisson_ratio;
-            s[2][2]         = nu * (s[0][0] + s[1][1]);
-          }
-        const auto d = dealii::deviator(s);
-        return std::sqrt(1.5 * (d * d));
-      }
-
-
-
-      template <int dim>
       Physics::ElasticitySettings
       SceneRunner<dim>::elasticity_settings_for(
         const MethodChoice &choice) const
       {
-        const auto                  diffusion = settings_for(choice);
+        // Both equations take the same steady settings.
         Physics::ElasticitySettings s;
-        s.method            = diffusion.method;
-        s.weak_dirichlet    = diffusion.weak_dirichlet;
-        s.vci               = diffusion.vci;
-        s.threads           = diffusion.threads;
-        s.quadrature_points = diffusion.quadrature_points;
-        s.solver            = diffusion.solver;
+        static_cast<Physics::SteadySettings &>(s) = settings_for(choice);
         return s;
-      }
-
-
-
-      template <int dim>
-      std::string
-      SceneRunner<dim>::probe_header() const
-      {
-        const char        *names[] = {"x", "y", "z"};
-        std::ostringstream h;
-        h << "method";
-        for (unsigned int d = 0; d < dim; ++d)
-          h << ',' << names[d];
-        if (!elasticity)
-          {
-            h << ",u_h";
-            for (unsigned int d = 0; d < dim; ++d)
-              h << ",du_h/d" << names[d];
-            h << ",u_exact\n";
-            return h.str();
-          }
-        for (unsigned int d = 0; d < dim; ++d)
-          h << ",u" << names[d] << "_h";
-        for (unsigned int a = 0; a < dim; ++a)
-          for (unsigned int b = a; b < dim; ++b)
-            h << ",sigma_" << names[a] << names[b];
-        h << ",von_mises";
-        for (unsigned int d = 0; d < dim; ++d)
-          h << ",u" << names[d] << "_exact";
-        if (exact_u)
-          for (unsigned int a = 0; a < dim; ++a)
-            for (unsigned int b = a; b < dim; ++b)
-              h << ",sigma_" << names[a] << names[b] << "_exact";
-        h << '\n';
-        return h.str();
       }
 
 
@@ -975,90 +514,6 @@ namespace meshblend
 
       /// The DoFs each rank owned and held as ghosts ("null" on one rank).
       template <int dim>
-      void
-      SceneRunner<dim>::write_level_output(
-        const MethodRecord                    &record,
-        const unsigned int                     level,
-        const dealii::Triangulation<dim>      &tria,
-        const Spaces::ApproximationSpace<dim> &space,
-        const dealii::Vector<double>          &solution,
-        const Physics::ElasticityProblem<dim> *elastic)
-      {
-        // The zone of every cell: 0 FE, 1 transition, 2 meshfree.
-        dealii::Vector<float> zone(tria.n_active_cells());
-        for (const auto &cell : tria.active_cell_iterators())
-          zone[cell->active_cell_index()] =
-            static_cast<float>(space.zone(cell));
-        const std::string filename = output_directory + "/" + record.label +
-                                     "_level" + std::to_string(level) + ".vtu";
-        if (elastic)
-          {
-            // Displacement, its error, the stresses and von Mises.
-            const char              *axes[] = {"x", "y", "z"};
-            std::vector<std::string> names(dim, "displacement");
-            if (exact_u)
-              for (unsigned int d = 0; d < dim; ++d)
-                names.push_back("error");
-            for (unsigned int a = 0; a < dim; ++a)
-              for (unsigned int b = a; b < dim; ++b)
-                names.push_back(std::string("sigma_") + axes[a] + axes[b]);
-            names.push_back("von_mises");
-            const auto evaluate =
-              [this, elastic](const dealii::Point<dim>                  &x,
-                              const dealii::types::material_id           m,
-                              const std::vector<double>                 &u,
-                              const std::vector<dealii::Tensor<1, dim>> &g,
-                              std::vector<double> &fields) {
-                unsigned int k = 0;
-                for (unsigned int d = 0; d < dim; ++d)
-                  fields[k++] = u[d];
-                if (exact_u)
-                  for (unsigned int d = 0; d < dim; ++d)
-                    fields[k++] = u[d] - exact_u->value(x, d);
-                dealii::Tensor<2, dim> grad;
-                for (unsigned int d = 0; d < dim; ++d)
-                  grad[d] = g[d];
-                const auto sigma = elastic->stress(grad, m);
-                for (unsigned int a = 0; a < dim; ++a)
-                  for (unsigned int b = a; b < dim; ++b)
-                    fields[k++] = sigma[a][b];
-                fields[k] = von_mises(sigma, m);
-              };
-            Postprocess::write_fields_vtu<dim>(tria,
-                                               space,
-                                               solution,
-                                               dim,
-                                               names,
-                                               evaluate,
-                                               filename,
-                                               scene.output.subdivisions,
-                                               {{"zone", zone}});
-          }
-        else
-          Postprocess::write_vtu(tria,
-                                 space,
-                                 solution,
-                                 exact.get(),
-                                 filename,
-                                 scene.output.subdivisions,
-                                 {{"zone", zone}});
-        const Meshfree::ParticleCloud<dim> *particles = space.particle_cloud();
-        if (level + 1 != scene.mesh.refinements || particles == nullptr)
-          return;
-        const auto            &cloud = *particles;
-        const unsigned int     first = space.n_fe_dofs();
-        dealii::Vector<double> parameters(cloud.size());
-        for (unsigned int j = 0; j < cloud.size(); ++j)
-          parameters[j] = elastic ? 0. : solution[first + j];
-        Postprocess::write_particles_vtu(cloud,
-                                         output_directory + "/" + record.label +
-                                           "_particles.vtu",
-                                         elastic ? nullptr : &parameters);
-      }
-
-
-
-      template <int dim>
       int
       SceneRunner<dim>::run()
       {
@@ -1066,28 +521,14 @@ namespace meshblend
         if (!scene.title.empty())
           out << scene.title << "\n";
         out << "mesh: "
-            << (mesh_path.empty() ? "deal.II " + scene.mesh.generator
-                                  : mesh_path)
-            << ", " << coarse.n_active_cells() << " coarse cells, "
+            << (mesh.path().empty() ? "deal.II " + scene.mesh.generator
+                                    : mesh.path())
+            << ", " << mesh.coarse().n_active_cells() << " coarse cells, "
             << scene.mesh.refinements << " level(s)\n";
         if (scene.equation == "wave")
           {
             WaveSceneContext<dim> context{
-              scene,
-              output_directory,
-              out,
-              coarse,
-              [this](const unsigned int level, dealii::Triangulation<dim> &t) {
-                refine(level, t);
-              },
-              [this](const MethodChoice               &c,
-                     const dealii::Triangulation<dim> &t) {
-                return make_space(c, t);
-              },
-              [this](const std::string &entry, const std::string &text) {
-                return expression(entry, text, 1, true);
-              },
-              report};
+              scene, output_directory, out, mesh, report};
             return run_wave_scene(context);
           }
         // One pass over the methods per Poisson ratio of a sweep (elasticity);
@@ -1113,7 +554,7 @@ namespace meshblend
           }
         const StudyResults study{scene,
                                  dim,
-                                 mesh_path,
+                                 mesh.path(),
                                  output_directory,
                                  exact_solution() != nullptr,
                                  !essential_ids().empty(),
@@ -1186,7 +627,9 @@ namespace meshblend
             << (scene.output.vtu ? ", VTU/PVD per method" : "") << '\n';
         return passed ? 0 : 1;
       }
-    } // namespace
+      // Instantiated by run_scene() below; scene_level_output.cc
+      // instantiates the members it defines.
+    } // namespace internal
 
 
 
@@ -1202,11 +645,14 @@ namespace meshblend
       switch (scene.dimension)
         {
           case 1:
-            return SceneRunner<1>(scene, directory, out, report).run();
+            return internal::SceneRunner<1>(scene, directory, out, report)
+              .run();
           case 2:
-            return SceneRunner<2>(scene, directory, out, report).run();
+            return internal::SceneRunner<2>(scene, directory, out, report)
+              .run();
           default:
-            return SceneRunner<3>(scene, directory, out, report).run();
+            return internal::SceneRunner<3>(scene, directory, out, report)
+              .run();
         }
     }
   } // namespace App

@@ -2,7 +2,9 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/quadrature_lib.h>
 
+#include <meshblend/app/expressions.h>
 #include <meshblend/app/methods.h>
+#include <meshblend/app/space_factory.h>
 #include <meshblend/app/wave_results.h>
 #include <meshblend/app/wave_runner.h>
 #include <meshblend/io/atomic_file.h>
@@ -168,7 +170,14 @@ namespace meshblend
         std::ostream                                &out;
         const std::string                            directory;
         std::unique_ptr<dealii::FunctionParser<dim>> u0, v0, exact;
-        std::vector<MethodRuns>                      methods;
+        /// Wave/* entry @p entry = @p text, an expression in x (y, z), t.
+        std::unique_ptr<dealii::FunctionParser<dim>>
+        time_expression(const std::string &entry, const std::string &text) const
+        {
+          return parse_expression<dim>(
+            scene, context.mesh.coarse(), false, 0, entry, text, 1, true);
+        }
+        std::vector<MethodRuns> methods;
         /// The finest level of each method (kept for the temporal study).
         std::vector<std::unique_ptr<Discretization<dim>>> finest_levels;
         double x_left = 0, x_right = 1;
@@ -182,7 +191,7 @@ namespace meshblend
                              const unsigned int   level,
                              Discretization<dim> &d) const
       {
-        context.refine(level, d.tria);
+        context.mesh.refine(level, d.tria);
         if (find_method(runs.choice.name).space == SpaceKind::collocation)
           {
             if constexpr (dim == 1)
@@ -220,7 +229,7 @@ namespace meshblend
               }
             return;
           }
-        d.space = context.make_space(runs.choice, d.tria);
+        d.space = make_space(scene, runs.choice, d.tria, essential_ids(scene));
         LinearAlgebra::partition_by_cost(d.tria, *d.space);
         Physics::WaveData<dim>                   data;
         dealii::Functions::ConstantFunction<dim> speed(scene.wave.wave_speed);
@@ -463,18 +472,17 @@ namespace meshblend
       int
       WaveRunner<dim>::run()
       {
-        u0 = context.time_expression("Wave/Initial displacement",
-                                     scene.wave.initial_displacement);
-        v0 = context.time_expression("Wave/Initial velocity",
-                                     scene.wave.initial_velocity);
+        u0 = time_expression("Wave/Initial displacement",
+                             scene.wave.initial_displacement);
+        v0 =
+          time_expression("Wave/Initial velocity", scene.wave.initial_velocity);
         if (!scene.wave.wave_exact.empty())
-          exact = context.time_expression("Wave/Exact solution",
-                                          scene.wave.wave_exact);
+          exact = time_expression("Wave/Exact solution", scene.wave.wave_exact);
         if constexpr (dim == 1)
           {
-            x_left  = context.coarse.get_vertices()[0][0];
+            x_left  = context.mesh.coarse().get_vertices()[0][0];
             x_right = x_left;
-            for (const auto &v : context.coarse.get_vertices())
+            for (const auto &v : context.mesh.coarse().get_vertices())
               {
                 x_left  = std::min(x_left, v[0]);
                 x_right = std::max(x_right, v[0]);

@@ -5,6 +5,8 @@
 
 #include <meshblend/io/mesh_reader.h>
 
+#include <cstdlib>
+
 #include <filesystem>
 #include <fstream>
 
@@ -12,6 +14,24 @@ namespace meshblend
 {
   namespace IO
   {
+    void
+    boundary_id_not_in_mesh(const unsigned int               id,
+                            const std::vector<unsigned int> &mesh_ids,
+                            const std::string               &entry)
+    {
+      std::string available;
+      for (const auto i : mesh_ids)
+        available += " " + std::to_string(i);
+      AssertThrow(false,
+                  dealii::ExcMessage(
+                    entry + ": boundary id " + std::to_string(id) +
+                    " is not in the mesh, whose boundary ids are:" +
+                    available + "."));
+      std::abort(); // AssertThrow(false) has thrown
+    }
+
+
+
     template <int dim>
     void
     read_gmsh(const std::string          &path,

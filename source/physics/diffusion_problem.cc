@@ -6,6 +6,7 @@
 #include <deal.II/lac/full_matrix.h>
 
 #include <meshblend/base/cell_loop.h>
+#include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/linear_algebra/dof_distribution.h>
 #include <meshblend/physics/diffusion_problem.h>
@@ -25,40 +26,15 @@ namespace meshblend
       const Spaces::ApproximationSpace<dim> &space,
       const DiffusionData<dim>              &data,
       const DiffusionSettings               &settings)
-        : triangulation(triangulation)
-        , space(space)
+        : SteadyProblem<dim>(triangulation, space, settings, 1)
         , data(data)
-        , settings(settings)
-        , partition(triangulation, settings.mpi_communicator)
     {
-      n_q_cell =
-        settings.quadrature_points > 0 ? settings.quadrature_points
-        : settings.vci
-          ? quadrature_points_with_vci(space.default_quadrature_points(),
-                                       space.degree())
-          : space.default_quadrature_points();
-
-      const auto ids = triangulation.get_boundary_ids();
-      const auto check =
-        [&ids](const std::set<dealii::types::boundary_id> &wanted,
-               const std::string                          &what) {
-          for (const auto id : wanted)
-            if (std::find(ids.begin(), ids.end(), id) == ids.end())
-              {
-                std::ostringstream available;
-                for (const auto i : ids)
-                  available << ' ' << static_cast<unsigned int>(i);
-                AssertThrow(false,
-                            dealii::ExcMessage(
-                              what + " boundary id " +
-                              std::to_string(static_cast<unsigned int>(id)) +
-                              " does not exist in the mesh; its boundary ids "
-                              "are:" +
-                              available.str()));
-              }
-        };
-      check(data.dirichlet_ids, "The Dirichlet");
-      check(data.neumann_ids, "The Neumann");
+      IO::check_boundary_ids(triangulation,
+                             data.dirichlet_ids,
+                             "The Dirichlet boundary ids");
+      IO::check_boundary_ids(triangulation,
+                             data.neumann_ids,
+                             "The Neumann boundary ids");
       AssertThrow(data.dirichlet_ids.empty() || data.dirichlet,
                   dealii::ExcMessage("Dirichlet boundary ids are given but "
                                      "no Dirichlet data."));
@@ -180,29 +156,11 @@ namespace meshblend
                 is_dirichlet(cell->face(f)->boundary_id()))
               multiplier_home.push_back(cell->active_cell_index());
 
-      // On several ranks: rows by the rank of each DoF's cell, sparsity
-      // from this rank's cells (LinearAlgebra::DofDistribution).
-      dof_distribution.reinit(
-        triangulation, space, partition, 1, multiplier_home);
-      owned_dofs = dof_distribution.owned();
-      if (partition.size() > 1)
-        dof_distribution.counts_per_rank(results.owned_dofs_per_rank,
-                                         results.ghost_dofs_per_rank);
-      dof_distribution.make_matrix(triangulation,
-                                   constraints,
-                                   cell_systems,
-                                   system_matrix);
-      system_rhs.reinit(owned_dofs, partition.comm());
-      solution_vector.reinit(n);
-      results.n_dofs        = n;
+      this->distribute_dofs(n, multiplier_home, cell_systems);
       results.n_multipliers = n_multipliers;
-      results.n_cells       = triangulation.n_active_cells();
       results.method =
         space.name() +
         (data.dirichlet_ids.empty() ? "" : "-" + to_string(settings.method));
-      results.h = 0;
-      for (const auto &cell : triangulation.active_cell_iterators())
-        results.h = std::max(results.h, cell->diameter());
     }
 
 
@@ -429,36 +387,6 @@ namespace meshblend
 
     template <int dim>
     void
-    DiffusionProblem<dim>::solve()
-    {
-      dealii::TrilinosWrappers::MPI::Vector x(system_rhs);
-      x = 0;
-      // Multipliers make the system indefinite: CG and AMG do not apply.
-      auto solver = settings.solver;
-      if (settings.method == DirichletMethod::lagrange && solver.type == "auto")
-        solver.type = "direct";
-      // VCI makes the system non-symmetric: GMRES where CG would be chosen.
-      if (settings.vci && (solver.type == "cg-amg" ||
-                           (solver.type == "auto" &&
-                            system_matrix.m() > solver.max_direct_size)))
-        solver.type = "gmres-amg";
-      results.solver =
-        LinearAlgebra::solve(system_matrix, x, system_rhs, solver);
-      if (partition.size() == 1)
-        for (dealii::types::global_dof_index i = 0; i < solution_vector.size();
-             ++i)
-          solution_vector[i] = x[i];
-      else
-        // Every rank gets the whole coefficient vector, for rank 0's
-        // output of all particles and probes anywhere.
-        dof_distribution.gather(x, solution_vector);
-      constraints.distribute(solution_vector);
-    }
-
-
-
-    template <int dim>
-    void
     DiffusionProblem<dim>::compute_errors()
     {
       const dealii::QGauss<dim> quadrature(n_q_cell + 2);
@@ -588,29 +516,6 @@ namespace meshblend
 
 
     template <int dim>
-    void
-    DiffusionProblem<dim>::set_up_and_assemble(dealii::TimerOutput &timer)
-    {
-      {
-        dealii::TimerOutput::Scope t(timer, "setup");
-        setup_system();
-      }
-      if (settings.vci)
-        {
-          dealii::TimerOutput::Scope t(timer, "vci");
-          vci.initialize(triangulation,
-                         space,
-                         n_q_cell,
-                         std::clamp(space.degree(), 1u, 2u),
-                         &partition);
-        }
-      dealii::TimerOutput::Scope t(timer, "assembly");
-      assemble_system();
-    }
-
-
-
-    template <int dim>
     DiffusionResults
     DiffusionProblem<dim>::assemble_only()
     {
@@ -618,30 +523,7 @@ namespace meshblend
                                 std::cout,
                                 dealii::TimerOutput::never,
                                 dealii::TimerOutput::wall_times);
-      set_up_and_assemble(timer);
-      record_seconds(timer, space.phase_seconds(), results);
-      return results;
-    }
-
-
-
-    template <int dim>
-    DiffusionResults
-    DiffusionProblem<dim>::run()
-    {
-      dealii::TimerOutput timer(MPI_COMM_WORLD,
-                                std::cout,
-                                dealii::TimerOutput::never,
-                                dealii::TimerOutput::wall_times);
-      set_up_and_assemble(timer);
-      {
-        dealii::TimerOutput::Scope t(timer, "solve");
-        solve();
-      }
-      {
-        dealii::TimerOutput::Scope t(timer, "errors");
-        compute_errors();
-      }
+      this->set_up_and_assemble(timer);
       record_seconds(timer, space.phase_seconds(), results);
       return results;
     }

@@ -4,6 +4,7 @@
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 
 #include <meshblend/base/cell_loop.h>
+#include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/physics/elasticity_problem.h>
 
@@ -64,18 +65,9 @@ namespace meshblend
       const Spaces::ApproximationSpace<dim> &space,
       const ElasticityData<dim>             &data,
       const ElasticitySettings              &settings)
-        : triangulation(triangulation)
-        , space(space)
+        : SteadyProblem<dim>(triangulation, space, settings, dim)
         , data(data)
-        , settings(settings)
-        , partition(triangulation, settings.mpi_communicator)
     {
-      n_q_cell =
-        settings.quadrature_points > 0 ? settings.quadrature_points
-        : settings.vci
-          ? quadrature_points_with_vci(space.default_quadrature_points(),
-                                       space.degree())
-          : space.default_quadrature_points();
       const auto check_material = [](const ElasticMaterial &m,
                                      const std::string     &where) {
         std::ostringstream s;
@@ -108,30 +100,20 @@ namespace meshblend
                     "The space '" + space.name() +
                     "' has no boundary DoFs: impose displacements by penalty "
                     "or nitsche."));
-      const auto ids = triangulation.get_boundary_ids();
-      const auto has = [&ids](const dealii::types::boundary_id id) {
-        return std::find(ids.begin(), ids.end(), id) != ids.end();
-      };
-      std::string available;
-      for (const auto i : ids)
-        available += " " + std::to_string(i);
+      std::set<dealii::types::boundary_id> displacement_ids;
       for (const auto &[id, mask] : data.dirichlet_parts)
         {
-          AssertThrow(has(id),
-                      dealii::ExcMessage(
-                        "The displacement boundary id " + std::to_string(id) +
-                        " is not in the mesh, whose boundary ids are:" +
-                        available + "."));
+          displacement_ids.insert(id);
           AssertThrow(mask.size() == dim,
                       dealii::ExcMessage("A component mask needs " +
                                          std::to_string(dim) + " entries."));
         }
-      for (const auto id : data.traction_ids)
-        AssertThrow(has(id),
-                    dealii::ExcMessage(
-                      "The traction boundary id " + std::to_string(id) +
-                      " is not in the mesh, whose boundary ids are:" +
-                      available + "."));
+      IO::check_boundary_ids(triangulation,
+                             displacement_ids,
+                             "The displacement boundary ids");
+      IO::check_boundary_ids(triangulation,
+                             data.traction_ids,
+                             "The traction boundary ids");
       for (const auto *f :
            {data.body_force, data.dirichlet, data.traction, data.exact})
         AssertThrow(!f || f->n_components == dim,
@@ -222,24 +204,8 @@ namespace meshblend
               vector_dofs[dim * i + c] = dim * scalar_dofs[i] + c;
           add(vector_dofs);
         };
-      // As for diffusion, with dim rows per node.
-      dof_distribution.reinit(triangulation, space, partition, dim);
-      owned_dofs = dof_distribution.owned();
-      if (partition.size() > 1)
-        dof_distribution.counts_per_rank(results.owned_dofs_per_rank,
-                                         results.ghost_dofs_per_rank);
-      dof_distribution.make_matrix(triangulation,
-                                   constraints,
-                                   cell_system,
-                                   system_matrix);
-      system_rhs.reinit(owned_dofs, partition.comm());
-      solution_vector.reinit(n);
-      results.n_dofs  = n;
-      results.n_cells = triangulation.n_active_cells();
-      results.method  = space.name();
-      results.h       = 0;
-      for (const auto &cell : triangulation.active_cell_iterators())
-        results.h = std::max(results.h, cell->diameter());
+      this->distribute_dofs(n, {}, cell_system);
+      results.method = space.name();
     }
 
 
@@ -457,32 +423,6 @@ namespace meshblend
 
     template <int dim>
     void
-    ElasticityProblem<dim>::solve()
-    {
-      dealii::TrilinosWrappers::MPI::Vector x(system_rhs);
-      x = 0;
-      // VCI makes the system non-symmetric: GMRES where CG would be chosen.
-      auto solver = settings.solver;
-      if (settings.vci && (solver.type == "cg-amg" ||
-                           (solver.type == "auto" &&
-                            system_matrix.m() > solver.max_direct_size)))
-        solver.type = "gmres-amg";
-      solver.components = dim;
-      results.solver =
-        LinearAlgebra::solve(system_matrix, x, system_rhs, solver);
-      if (partition.size() == 1)
-        for (dealii::types::global_dof_index i = 0; i < solution_vector.size();
-             ++i)
-          solution_vector[i] = x[i];
-      else
-        dof_distribution.gather(x, solution_vector);
-      constraints.distribute(solution_vector);
-    }
-
-
-
-    template <int dim>
-    void
     ElasticityProblem<dim>::compute_errors()
     {
       const dealii::QGauss<dim>     quadrature(n_q_cell + 2);
@@ -600,42 +540,6 @@ namespace meshblend
           results.l2_by_zone[z] = std::sqrt(l2_by_zone[z]);
           results.h1_by_zone[z] = std::sqrt(h1_by_zone[z]);
         }
-    }
-
-
-
-    template <int dim>
-    SolveResults
-    ElasticityProblem<dim>::run()
-    {
-      dealii::TimerOutput timer(MPI_COMM_WORLD,
-                                std::cout,
-                                dealii::TimerOutput::never,
-                                dealii::TimerOutput::wall_times);
-      {
-        dealii::TimerOutput::Scope t(timer, "setup");
-        setup_system();
-      }
-      {
-        dealii::TimerOutput::Scope t(timer, "assembly");
-        if (settings.vci)
-          vci.initialize(triangulation,
-                         space,
-                         n_q_cell,
-                         std::clamp(space.degree(), 1u, 2u),
-                         &partition);
-        assemble_system();
-      }
-      {
-        dealii::TimerOutput::Scope t(timer, "solve");
-        solve();
-      }
-      {
-        dealii::TimerOutput::Scope t(timer, "errors");
-        compute_errors();
-      }
-      record_seconds(timer, space.phase_seconds(), results);
-      return results;
     }
 
 

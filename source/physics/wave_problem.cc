@@ -4,6 +4,7 @@
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
 
+#include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/physics/wave_problem.h>
 
@@ -43,13 +44,9 @@ namespace meshblend
                 : space.default_quadrature_points())
         , partition(triangulation, MPI_COMM_WORLD)
     {
-      const auto ids = triangulation.get_boundary_ids();
-      for (const auto id : data.fixed_ids)
-        AssertThrow(std::find(ids.begin(), ids.end(), id) != ids.end(),
-                    dealii::ExcMessage(
-                      "The fixed boundary id " +
-                      std::to_string(static_cast<unsigned int>(id)) +
-                      " does not exist in the mesh."));
+      IO::check_boundary_ids(triangulation,
+                             data.fixed_ids,
+                             "The fixed boundary ids");
       AssertThrow(data.fixed_ids.empty() || space.has_boundary_dofs(),
                   dealii::ExcMessage(
                     "The space '" + space.name() +

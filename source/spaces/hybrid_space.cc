@@ -5,6 +5,7 @@
 #include <deal.II/numerics/rtree.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <meshblend/io/mesh_reader.h>
 #include <meshblend/spaces/efg_space.h>
 #include <meshblend/spaces/hybrid_space.h>
 #include <meshblend/spaces/vertex_particles.h>
@@ -81,13 +82,9 @@ namespace meshblend
                     "The hybrid space places its FE band along the essential "
                     "(Dirichlet) boundary, but none is given; without one, "
                     "use the pure EFG space."));
-      const auto mesh_ids = triangulation.get_boundary_ids();
-      for (const auto id : essential_ids)
-        AssertThrow(
-          std::find(mesh_ids.begin(), mesh_ids.end(), id) != mesh_ids.end(),
-          dealii::ExcMessage("The essential boundary id " +
-                             std::to_string(static_cast<unsigned int>(id)) +
-                             " does not exist in the mesh."));
+      IO::check_boundary_ids(triangulation,
+                             essential_ids,
+                             "The hybrid's essential boundary ids");
       if (settings.dilation <= 0)
         settings.dilation = EFGSpace<dim>::default_dilation(settings.degree);
 

@@ -14,7 +14,8 @@ np=$4
 rm -rf "$directory"
 if ! mpirun --allow-run-as-root --oversubscribe -np "$np" "$meshblend" \
      "$scene" --quiet --output "$directory" \
-     --set "Method/Compare=fem:1, efg-nitsche:1" --set Output/VTU=false \
+     --set "Method/Compare=fem:1, efg-nitsche:1" --set "Method/FE band width=0" \
+     --set Output/VTU=false \
      --set "Expectations/L2 rate=-1" --set "Expectations/H1 rate=-1" \
      > "$directory.log" 2>&1; then
   echo "mpi_ghost_layer: the run on $np ranks failed:" >&2

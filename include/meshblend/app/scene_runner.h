@@ -54,10 +54,6 @@ namespace meshblend
               const RunOptions &options,
               std::ostream     &out,
               SceneReport      *report = nullptr);
-
-    /// Where a relative mesh or data file of a scene is looked up, in order.
-    std::vector<std::string>
-    search_directories(const Scene &scene);
   } // namespace App
 } // namespace meshblend
 

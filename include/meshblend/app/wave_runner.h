@@ -1,15 +1,13 @@
 #ifndef meshblend_app_wave_runner_h
 #define meshblend_app_wave_runner_h
 
-#include <deal.II/base/function_parser.h>
-
 #include <deal.II/grid/tria.h>
 
 #include <meshblend/app/scene.h>
+#include <meshblend/app/scene_mesh.h>
 #include <meshblend/app/scene_runner.h>
 #include <meshblend/spaces/approximation_space.h>
 
-#include <functional>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -18,27 +16,17 @@ namespace meshblend
 {
   namespace App
   {
-    /**
-     * What the scene runner has prepared for a wave scene: the checked
-     * coarse mesh and the ways of refining it, of building a space and of
-     * parsing an expression (with t as a variable), so that wave scenes
-     * name meshes, spaces and data exactly as the steady ones do.
-     */
+    /// What the scene runner has prepared for a wave scene: the scene and
+    /// its checked mesh, so that wave scenes name meshes, spaces and data
+    /// exactly as the steady ones do.
     template <int dim>
     struct WaveSceneContext
     {
-      const Scene                      &scene;
-      std::string                       output_directory;
-      std::ostream                     &out;
-      const dealii::Triangulation<dim> &coarse;
-      std::function<void(unsigned int, dealii::Triangulation<dim> &)> refine;
-      std::function<std::unique_ptr<Spaces::ApproximationSpace<dim>>(
-        const MethodChoice &, const dealii::Triangulation<dim> &)>
-        make_space;
-      std::function<std::unique_ptr<dealii::FunctionParser<dim>>(
-        const std::string &entry, const std::string &text)>
-                   time_expression;
-      SceneReport *report = nullptr;
+      const Scene          &scene;
+      std::string           output_directory;
+      std::ostream         &out;
+      const SceneMesh<dim> &mesh;
+      SceneReport          *report = nullptr;
     };
 
     /**

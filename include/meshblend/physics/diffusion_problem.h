@@ -19,6 +19,8 @@
 #include <meshblend/linear_algebra/dof_distribution.h>
 #include <meshblend/linear_algebra/linear_solver.h>
 #include <meshblend/physics/solve_results.h>
+#include <meshblend/physics/steady_problem.h>
+#include <meshblend/physics/steady_settings.h>
 #include <meshblend/physics/variationally_consistent_integration.h>
 #include <meshblend/spaces/approximation_space.h>
 
@@ -57,39 +59,9 @@ namespace meshblend
     using Boundary::dirichlet_method_from_string;
     using Boundary::DirichletMethod;
 
-    struct DiffusionSettings
-    {
-      DirichletMethod method = DirichletMethod::constraints;
-      /// beta of the penalty and Nitsche terms.
-      Boundary::WeakDirichletSettings weak_dirichlet;
-      /**
-       * Variationally consistent integration (Chen, Hillman & Ruter 2013) to
-       * the degree of the space (linear for degree 1, quadratic for degree 2
-       * and above): corrected test gradients that make the patch test of
-       * that degree exact on any background cells and keep the optimal rate
-       * on fine levels (see VariationallyConsistentIntegration).
-       * Petrov-Galerkin (the matrix is not symmetric): solved directly or
-       * with GMRES. With constraints, penalty or Nitsche; not with
-       * multipliers.
-       */
-      bool vci = false;
-      /// Gauss points per direction on cells; 0: the space's default.
-      unsigned int quadrature_points = 0;
-      /// Assembly threads: 1 runs the cell loop serially; any other value
-      /// runs it through WorkStream on deal.II's thread pool (all cores,
-      /// or DEAL_II_NUM_THREADS).
-      unsigned int threads = 0;
-      /**
-       * The ranks that share the work. Every rank holds the whole mesh and
-       * particle cloud; each assembles and integrates the errors on its
-       * cells (LinearAlgebra::CellPartition: the subdomain ids of a
-       * parallel::shared triangulation), owns the matrix rows of the DoFs
-       * that sit in them, holds the rows of its ghost layer
-       * (LinearAlgebra::DofDistribution), and gets the whole solution back.
-       */
-      MPI_Comm                      mpi_communicator = MPI_COMM_WORLD;
-      LinearAlgebra::SolverSettings solver;
-    };
+    /// The settings of a diffusion problem: those of every steady problem.
+    struct DiffusionSettings : SteadySettings
+    {};
 
     /// Errors, sizes and costs of one diffusion solve.
     using DiffusionResults = SolveResults;
@@ -106,20 +78,15 @@ namespace meshblend
     } // namespace internal
 
     template <int dim>
-    class DiffusionProblem
+    class DiffusionProblem : public SteadyProblem<dim>
     {
     public:
-      using cell_iterator =
-        typename dealii::Triangulation<dim>::active_cell_iterator;
+      using cell_iterator = typename SteadyProblem<dim>::cell_iterator;
 
       DiffusionProblem(const dealii::Triangulation<dim>      &triangulation,
                        const Spaces::ApproximationSpace<dim> &space,
                        const DiffusionData<dim>              &data,
                        const DiffusionSettings               &settings);
-
-      /// Sets up, assembles, solves and (with an exact solution) measures.
-      DiffusionResults
-      run();
 
       /**
        * Sets up and assembles (with VCI where asked) but does not solve:
@@ -129,22 +96,12 @@ namespace meshblend
       DiffusionResults
       assemble_only();
 
-      /// The coefficient vector (FE DoF values or particle parameters).
-      const dealii::Vector<double> &
-      solution() const
-      {
-        return solution_vector;
-      }
-
     private:
-      /// setup_system(), the VCI corrections if asked, assemble_system(),
-      /// each timed in @p timer.
+      /// Constraints, multipliers (one per Dirichlet face) and the matrix.
       void
-      set_up_and_assemble(dealii::TimerOutput &timer);
+      setup_system() override;
       void
-      setup_system();
-      void
-      assemble_system();
+      assemble_system() override;
       /// The local systems of @p cell and its boundary faces (one
       /// WorkStream worker call).
       void
@@ -152,9 +109,7 @@ namespace meshblend
                     internal::AssemblyScratch<dim> &scratch,
                     internal::AssemblyCopy         &copy) const;
       void
-      solve();
-      void
-      compute_errors();
+      compute_errors() override;
 
       double
       kappa(const dealii::Point<dim> &x, dealii::types::material_id m) const;
@@ -163,24 +118,23 @@ namespace meshblend
       bool
       is_dirichlet(dealii::types::boundary_id id) const;
 
-      const dealii::Triangulation<dim>      &triangulation;
-      const Spaces::ApproximationSpace<dim> &space;
-      DiffusionData<dim>                     data;
-      DiffusionSettings                      settings;
-      unsigned int                           n_q_cell;
+      using SteadyProblem<dim>::triangulation;
+      using SteadyProblem<dim>::space;
+      using SteadyProblem<dim>::settings;
+      using SteadyProblem<dim>::n_q_cell;
+      using SteadyProblem<dim>::constraints;
+      using SteadyProblem<dim>::system_matrix;
+      using SteadyProblem<dim>::system_rhs;
+      using SteadyProblem<dim>::solution_vector;
+      using SteadyProblem<dim>::vci;
+      using SteadyProblem<dim>::partition;
+      using SteadyProblem<dim>::dof_distribution;
+      using SteadyProblem<dim>::owned_dofs;
+      using SteadyProblem<dim>::results;
 
-      dealii::AffineConstraints<double>       constraints;
-      dealii::TrilinosWrappers::SparseMatrix  system_matrix;
-      dealii::TrilinosWrappers::MPI::Vector   system_rhs;
-      dealii::Vector<double>                  solution_vector;
-      VariationallyConsistentIntegration<dim> vci;
+      DiffusionData<dim> data;
       /// The first multiplier index of every cell's Dirichlet faces.
       std::vector<dealii::types::global_dof_index> first_multiplier;
-      /// This rank's cells, and the matrix rows it owns.
-      LinearAlgebra::CellPartition   partition;
-      LinearAlgebra::DofDistribution dof_distribution;
-      dealii::IndexSet               owned_dofs;
-      DiffusionResults               results;
     };
   } // namespace Physics
 } // namespace meshblend

@@ -18,6 +18,7 @@
 #include <meshblend/linear_algebra/linear_solver.h>
 #include <meshblend/physics/diffusion_problem.h>
 #include <meshblend/physics/solve_results.h>
+#include <meshblend/physics/steady_problem.h>
 #include <meshblend/physics/variationally_consistent_integration.h>
 #include <meshblend/spaces/approximation_space.h>
 
@@ -64,26 +65,12 @@ namespace meshblend
       std::set<dealii::types::boundary_id>                    traction_ids;
     };
 
-    struct ElasticitySettings
-    {
-      /// constraints (FE, hybrid), penalty or nitsche (EFG); multipliers
-      /// are not implemented for elasticity.
-      DirichletMethod method = DirichletMethod::constraints;
-      /// beta of the penalty term beta E / h and of symmetric Nitsche.
-      Boundary::WeakDirichletSettings weak_dirichlet;
-      /// Variationally consistent integration to the space's degree for
-      /// the test gradients (see DiffusionSettings::vci); the integration
-      /// constraint is the same per gradient component, so the scalar
-      /// corrections serve every displacement component.
-      bool         vci               = false;
-      unsigned int quadrature_points = 0;
-      /// Assembly threads (see DiffusionSettings::threads).
-      unsigned int threads = 0;
-      /// The ranks that share the work (see
-      /// DiffusionSettings::mpi_communicator).
-      MPI_Comm                      mpi_communicator = MPI_COMM_WORLD;
-      LinearAlgebra::SolverSettings solver;
-    };
+    /// The settings of an elasticity problem: those of every steady problem
+    /// (Lagrange multipliers are not implemented for elasticity; VCI
+    /// corrects the test gradients per component with the scalar
+    /// corrections, since the integration constraint is the same for each).
+    struct ElasticitySettings : SteadySettings
+    {};
 
     /**
      * Linear elasticity on any scalar approximation space, with dim DoFs per
@@ -92,26 +79,15 @@ namespace meshblend
      * FEM and the hybrid) or by penalty or symmetric Nitsche terms.
      */
     template <int dim>
-    class ElasticityProblem
+    class ElasticityProblem : public SteadyProblem<dim>
     {
     public:
-      using cell_iterator =
-        typename dealii::Triangulation<dim>::active_cell_iterator;
+      using cell_iterator = typename SteadyProblem<dim>::cell_iterator;
 
       ElasticityProblem(const dealii::Triangulation<dim>      &triangulation,
                         const Spaces::ApproximationSpace<dim> &space,
                         const ElasticityData<dim>             &data,
                         const ElasticitySettings              &settings);
-
-      SolveResults
-      run();
-
-      /// Interleaved coefficients [dim * i + c].
-      const dealii::Vector<double> &
-      solution() const
-      {
-        return solution_vector;
-      }
 
       /// Lame's lambda (plane-stress corrected) and mu of a material.
       std::pair<double, double>
@@ -123,30 +99,30 @@ namespace meshblend
              dealii::types::material_id    m) const;
 
     private:
+      /// The scalar space's constraints lifted to the components, and the
+      /// matrix with dim rows per node.
       void
-      setup_system();
+      setup_system() override;
       void
-      assemble_system();
+      assemble_system() override;
       void
-      solve();
-      void
-      compute_errors();
+      compute_errors() override;
 
-      const dealii::Triangulation<dim>      &triangulation;
-      const Spaces::ApproximationSpace<dim> &space;
-      ElasticityData<dim>                    data;
-      ElasticitySettings                     settings;
-      unsigned int                           n_q_cell;
+      using SteadyProblem<dim>::triangulation;
+      using SteadyProblem<dim>::space;
+      using SteadyProblem<dim>::settings;
+      using SteadyProblem<dim>::n_q_cell;
+      using SteadyProblem<dim>::constraints;
+      using SteadyProblem<dim>::system_matrix;
+      using SteadyProblem<dim>::system_rhs;
+      using SteadyProblem<dim>::solution_vector;
+      using SteadyProblem<dim>::vci;
+      using SteadyProblem<dim>::partition;
+      using SteadyProblem<dim>::dof_distribution;
+      using SteadyProblem<dim>::owned_dofs;
+      using SteadyProblem<dim>::results;
 
-      dealii::AffineConstraints<double>       constraints;
-      dealii::TrilinosWrappers::SparseMatrix  system_matrix;
-      dealii::TrilinosWrappers::MPI::Vector   system_rhs;
-      dealii::Vector<double>                  solution_vector;
-      VariationallyConsistentIntegration<dim> vci;
-      LinearAlgebra::CellPartition            partition;
-      LinearAlgebra::DofDistribution          dof_distribution;
-      dealii::IndexSet                        owned_dofs;
-      SolveResults                            results;
+      ElasticityData<dim> data;
     };
   } // namespace Physics
 } // namespace meshblend

@@ -77,10 +77,9 @@ namespace meshblend
       /**
        * Per particle spacing (times 2^particle_refinement per cell): 4 for
        * degree 1, 12 for degree 2. The shape functions are rational and
-       * their supports cut the cells (Dolbow & Belytschko 1999); measured
-       * with examples/diffusion_convergence, degree 2 with 8 points loses
-       * its rates on the plate with a hole (finest-step H1 0.8) and in the
-       * hybrid (1.9), with 12 it keeps them (1.8, 2.4).
+       * their supports cut the cells (Dolbow & Belytschko 1999), and
+       * degree 2 with fewer points loses its rates on the plate with a hole
+       * (the scenes efg_nitsche_2_plate and plate_hybrid_q2_band pin them).
        */
       unsigned int
       default_quadrature_points() const override

@@ -1,0 +1,149 @@
+#ifndef meshblend_physics_steady_problem_h
+#define meshblend_physics_steady_problem_h
+
+#include <deal.II/base/config.h>
+
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/timer.h>
+
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
+
+#include <deal.II/grid/tria.h>
+
+#include <meshblend/linear_algebra/cell_partition.h>
+#include <meshblend/linear_algebra/dof_distribution.h>
+#include <meshblend/physics/solve_results.h>
+#include <meshblend/physics/steady_settings.h>
+#include <meshblend/physics/variationally_consistent_integration.h>
+#include <meshblend/spaces/approximation_space.h>
+
+#include <algorithm>
+#include <vector>
+
+namespace meshblend
+{
+  namespace Physics
+  {
+    /**
+     * What every steady problem on an approximation space shares, in the
+     * order of deal.II's step-6: the quadrature choice, the constraints, the
+     * DoF distribution and the matrix, the VCI corrections, the solve (with
+     * the solver the settings choose), and run(), which times the phases
+     * setup, vci, assembly, solve and errors in the same way for every
+     * equation. An equation derives from it and supplies setup_system()
+     * (its constraints and cell systems, then distribute_dofs()),
+     * assemble_system() and compute_errors().
+     */
+    template <int dim>
+    class SteadyProblem
+    {
+    public:
+      using cell_iterator =
+        typename dealii::Triangulation<dim>::active_cell_iterator;
+
+      virtual ~SteadyProblem() = default;
+
+      /// Sets up, assembles, solves and (with an exact solution) measures.
+      SolveResults
+      run();
+
+      /// The coefficient vector (FE DoF values or particle parameters;
+      /// vector problems interleave the components, [n_components * i + c]).
+      const dealii::Vector<double> &
+      solution() const
+      {
+        return solution_vector;
+      }
+
+    protected:
+      /// @p n_components unknowns per scalar DoF of @p space.
+      SteadyProblem(const dealii::Triangulation<dim>      &triangulation,
+                    const Spaces::ApproximationSpace<dim> &space,
+                    const SteadySettings                  &settings,
+                    unsigned int                           n_components);
+
+      virtual void
+      setup_system() = 0;
+      virtual void
+      assemble_system() = 0;
+      virtual void
+      compute_errors() = 0;
+
+      /// setup_system(), the VCI corrections if asked, assemble_system(),
+      /// each timed in @p timer.
+      void
+      set_up_and_assemble(dealii::TimerOutput &timer);
+
+      /**
+       * With the constraints made: the rows of each rank (those of the DoFs
+       * in its cells, n_components per scalar DoF, and @p n_rows minus
+       * those after them, homed at the cells @p extra_homes), the sparsity
+       * from @p cell_systems (see LinearAlgebra::DofDistribution), the
+       * matrix, the vectors and the sizes in the results.
+       */
+      template <typename CellSystems>
+      void
+      distribute_dofs(dealii::types::global_dof_index  n_rows,
+                      const std::vector<unsigned int> &extra_homes,
+                      const CellSystems               &cell_systems);
+
+      /// Solves with the solver the settings choose for this matrix, gives
+      /// every rank the whole coefficient vector and distributes the
+      /// constraints.
+      void
+      solve();
+
+      const dealii::Triangulation<dim>       &triangulation;
+      const Spaces::ApproximationSpace<dim>  &space;
+      SteadySettings                          settings;
+      const unsigned int                      n_components;
+      unsigned int                            n_q_cell;
+      dealii::AffineConstraints<double>       constraints;
+      dealii::TrilinosWrappers::SparseMatrix  system_matrix;
+      dealii::TrilinosWrappers::MPI::Vector   system_rhs;
+      dealii::Vector<double>                  solution_vector;
+      VariationallyConsistentIntegration<dim> vci;
+      /// This rank's cells, and the matrix rows it owns.
+      LinearAlgebra::CellPartition   partition;
+      LinearAlgebra::DofDistribution dof_distribution;
+      dealii::IndexSet               owned_dofs;
+      SolveResults                   results;
+    };
+
+
+
+    template <int dim>
+    template <typename CellSystems>
+    void
+    SteadyProblem<dim>::distribute_dofs(
+      const dealii::types::global_dof_index n_rows,
+      const std::vector<unsigned int>      &extra_homes,
+      const CellSystems                    &cell_systems)
+    {
+      // On several ranks: rows by the rank of each DoF's cell, sparsity
+      // from this rank's cells (LinearAlgebra::DofDistribution).
+      dof_distribution.reinit(
+        triangulation, space, partition, n_components, extra_homes);
+      owned_dofs = dof_distribution.owned();
+      if (partition.size() > 1)
+        dof_distribution.counts_per_rank(results.owned_dofs_per_rank,
+                                         results.ghost_dofs_per_rank);
+      dof_distribution.make_matrix(triangulation,
+                                   constraints,
+                                   cell_systems,
+                                   system_matrix);
+      system_rhs.reinit(owned_dofs, partition.comm());
+      solution_vector.reinit(n_rows);
+      results.n_dofs  = n_rows;
+      results.n_cells = triangulation.n_active_cells();
+      results.h       = 0;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        results.h = std::max(results.h, cell->diameter());
+    }
+  } // namespace Physics
+} // namespace meshblend
+
+#endif

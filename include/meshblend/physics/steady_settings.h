@@ -1,0 +1,64 @@
+#ifndef meshblend_physics_steady_settings_h
+#define meshblend_physics_steady_settings_h
+
+#include <deal.II/base/config.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/types.h>
+
+#include <meshblend/boundary/dirichlet_method.h>
+#include <meshblend/boundary/weak_dirichlet_settings.h>
+#include <meshblend/linear_algebra/linear_solver.h>
+
+namespace meshblend
+{
+  namespace Physics
+  {
+    using Boundary::DirichletMethod;
+
+    /// How a steady problem (diffusion, elasticity) is discretised and
+    /// solved, whatever its equation.
+    struct SteadySettings
+    {
+      DirichletMethod method = DirichletMethod::constraints;
+      /// beta of the penalty and Nitsche terms.
+      Boundary::WeakDirichletSettings weak_dirichlet;
+      /**
+       * Variationally consistent integration (Chen, Hillman & Ruter 2013) to
+       * the degree of the space (linear for degree 1, quadratic for degree 2
+       * and above): corrected test gradients that make the patch test of
+       * that degree exact on any background cells and keep the optimal rate
+       * on fine levels (see VariationallyConsistentIntegration).
+       * Petrov-Galerkin (the matrix is not symmetric): solved directly or
+       * with GMRES. With constraints, penalty or Nitsche; not with
+       * multipliers.
+       */
+      bool vci = false;
+      /// Gauss points per direction on cells; 0: the space's default.
+      unsigned int quadrature_points = 0;
+      /// Assembly threads: 1 runs the cell loop serially; any other value
+      /// runs it through WorkStream on deal.II's thread pool (all cores,
+      /// or DEAL_II_NUM_THREADS).
+      unsigned int threads = 0;
+      /**
+       * The ranks that share the work. Every rank holds the whole mesh and
+       * particle cloud; each assembles and integrates the errors on its
+       * cells (LinearAlgebra::CellPartition: the subdomain ids of a
+       * parallel::shared triangulation), owns the matrix rows of the DoFs
+       * that sit in them, holds the rows of its ghost layer
+       * (LinearAlgebra::DofDistribution), and gets the whole solution back.
+       */
+      MPI_Comm                      mpi_communicator = MPI_COMM_WORLD;
+      LinearAlgebra::SolverSettings solver;
+
+      /// The linear solver for a system of @p n_rows rows: Solver/Type,
+      /// but "auto" takes the direct solver for the indefinite system of
+      /// Lagrange multipliers, and GMRES replaces CG where VCI makes the
+      /// matrix non-symmetric.
+      LinearAlgebra::SolverSettings
+      solver_for(dealii::types::global_dof_index n_rows) const;
+    };
+  } // namespace Physics
+} // namespace meshblend
+
+#endif

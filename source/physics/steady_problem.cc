@@ -1,0 +1,103 @@
+#include <meshblend/physics/steady_problem.h>
+
+#include <iostream>
+
+namespace meshblend
+{
+  namespace Physics
+  {
+    template <int dim>
+    SteadyProblem<dim>::SteadyProblem(
+      const dealii::Triangulation<dim>      &triangulation,
+      const Spaces::ApproximationSpace<dim> &space,
+      const SteadySettings                  &settings,
+      const unsigned int                     n_components)
+        : triangulation(triangulation)
+        , space(space)
+        , settings(settings)
+        , n_components(n_components)
+        , n_q_cell(
+            settings.quadrature_points > 0 ? settings.quadrature_points
+            : settings.vci
+              ? quadrature_points_with_vci(space.default_quadrature_points(),
+                                           space.degree())
+              : space.default_quadrature_points())
+        , partition(triangulation, settings.mpi_communicator)
+    {}
+
+
+
+    template <int dim>
+    void
+    SteadyProblem<dim>::set_up_and_assemble(dealii::TimerOutput &timer)
+    {
+      {
+        dealii::TimerOutput::Scope t(timer, "setup");
+        setup_system();
+      }
+      if (settings.vci)
+        {
+          dealii::TimerOutput::Scope t(timer, "vci");
+          vci.initialize(triangulation,
+                         space,
+                         n_q_cell,
+                         std::clamp(space.degree(), 1u, 2u),
+                         &partition);
+        }
+      dealii::TimerOutput::Scope t(timer, "assembly");
+      assemble_system();
+    }
+
+
+
+    template <int dim>
+    void
+    SteadyProblem<dim>::solve()
+    {
+      dealii::TrilinosWrappers::MPI::Vector x(system_rhs);
+      x                 = 0;
+      auto solver       = settings.solver_for(system_matrix.m());
+      solver.components = n_components;
+      results.solver =
+        LinearAlgebra::solve(system_matrix, x, system_rhs, solver);
+      if (partition.size() == 1)
+        for (dealii::types::global_dof_index i = 0; i < solution_vector.size();
+             ++i)
+          solution_vector[i] = x[i];
+      else
+        // Every rank gets the whole coefficient vector, for rank 0's
+        // output of all particles and probes anywhere.
+        dof_distribution.gather(x, solution_vector);
+      constraints.distribute(solution_vector);
+    }
+
+
+
+    template <int dim>
+    SolveResults
+    SteadyProblem<dim>::run()
+    {
+      dealii::TimerOutput timer(MPI_COMM_WORLD,
+                                std::cout,
+                                dealii::TimerOutput::never,
+                                dealii::TimerOutput::wall_times);
+      set_up_and_assemble(timer);
+      {
+        dealii::TimerOutput::Scope t(timer, "solve");
+        solve();
+      }
+      {
+        dealii::TimerOutput::Scope t(timer, "errors");
+        compute_errors();
+      }
+      record_seconds(timer, space.phase_seconds(), results);
+      return results;
+    }
+
+
+
+    template class SteadyProblem<1>;
+    template class SteadyProblem<2>;
+    template class SteadyProblem<3>;
+  } // namespace Physics
+} // namespace meshblend
