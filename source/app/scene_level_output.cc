@@ -1,5 +1,7 @@
 #include <deal.II/base/exceptions.h>
 
+#include <deal.II/grid/grid_tools.h>
+
 #include <meshblend/postprocess/particle_output.h>
 #include <meshblend/postprocess/solution_output.h>
 #include <meshblend/spaces/fe_space.h>

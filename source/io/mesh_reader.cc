@@ -6,7 +6,6 @@
 #include <meshblend/io/mesh_reader.h>
 
 #include <cstdlib>
-
 #include <filesystem>
 #include <fstream>
 
@@ -25,8 +24,8 @@ namespace meshblend
       AssertThrow(false,
                   dealii::ExcMessage(
                     entry + ": boundary id " + std::to_string(id) +
-                    " is not in the mesh, whose boundary ids are:" +
-                    available + "."));
+                    " is not in the mesh, whose boundary ids are:" + available +
+                    "."));
       std::abort(); // AssertThrow(false) has thrown
     }
 
