@@ -266,15 +266,15 @@ namespace meshblend
         return false;
       }
 
-      /// The names of the entries of the top-level subsection @p section.
-      std::vector<std::string>
-      section_entries(const dealii::ParameterHandler &prm,
-                      const std::string              &section)
+      /// The names of the entries of every top-level subsection of @p prm.
+      std::map<std::string, std::vector<std::string>>
+      section_entries(const dealii::ParameterHandler &prm)
       {
         std::ostringstream listing;
         prm.print_parameters(listing, dealii::ParameterHandler::ShortPRM);
-        std::istringstream       in(listing.str());
-        std::vector<std::string> path, names;
+        std::istringstream                              in(listing.str());
+        std::vector<std::string>                        path;
+        std::map<std::string, std::vector<std::string>> names;
         for (std::string line; std::getline(in, line);)
           {
             line = dealii::Utilities::trim(line);
@@ -282,9 +282,8 @@ namespace meshblend
               path.push_back(dealii::Utilities::trim(line.substr(11)));
             else if (line == "end" && !path.empty())
               path.pop_back();
-            else if (line.rfind("set ", 0) == 0 && path.size() == 1 &&
-                     path[0] == section)
-              names.push_back(
+            else if (line.rfind("set ", 0) == 0 && path.size() == 1)
+              names[path[0]].push_back(
                 dealii::Utilities::trim(line.substr(4, line.find(" = ") - 4)));
           }
         return names;
@@ -356,6 +355,7 @@ namespace meshblend
 
       dealii::ParameterHandler defaults;
       declare_parameters(defaults);
+      const auto  all_entries = section_entries(defaults);
       std::string unused;
       for (const auto &rule : rules)
         {
@@ -363,7 +363,7 @@ namespace meshblend
             continue;
           std::vector<std::string> entries = rule.entries;
           if (entries.empty())
-            entries = section_entries(defaults, rule.section);
+            entries = all_entries.at(rule.section);
           prm.enter_subsection(rule.section);
           defaults.enter_subsection(rule.section);
           for (const auto &entry : entries)
