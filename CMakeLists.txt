@@ -92,7 +92,7 @@ deal_ii_setup_target(meshblend)
 # Where scenes find the gmsh meshes generated from meshes/*.geo, and the
 # gnuplot that draws error_vs_runtime.png.
 set(MESHBLEND_MESH_DIR ${CMAKE_BINARY_DIR}/meshes)
-set_source_files_properties(source/app/scene_mesh.cc source/app/scene_runner.cc source/app/steady_output.cc source/app/wave_output.cc source/app/wave_runner.cc PROPERTIES
+set_source_files_properties(source/app/scene_mesh.cc source/app/steady_output.cc source/app/wave_output.cc PROPERTIES
   COMPILE_DEFINITIONS
   "MESHBLEND_DEFAULT_MESH_DIR=\"${MESHBLEND_MESH_DIR}\";MESHBLEND_GNUPLOT=\"${GNUPLOT_EXECUTABLE}\"")
 

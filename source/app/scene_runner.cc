@@ -1,4 +1,3 @@
-#include <deal.II/base/convergence_table.h>
 #include <deal.II/base/data_out_base.h>
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/function_parser.h>
@@ -47,12 +46,6 @@
 
 #include "steady_driver.h"
 
-#ifndef MESHBLEND_DEFAULT_MESH_DIR
-#  define MESHBLEND_DEFAULT_MESH_DIR "build/meshes"
-#endif
-#ifndef MESHBLEND_GNUPLOT
-#  define MESHBLEND_GNUPLOT ""
-#endif
 
 namespace meshblend
 {
@@ -69,8 +62,6 @@ namespace meshblend
       }
 
 
-      using IO::json_number;
-      using IO::json_string;
 
       /// A number as a short label ("0.4999", "1e+04").
       std::string
@@ -120,15 +111,6 @@ namespace meshblend
                                      text,
                                      n_components,
                                      time_dependent);
-      }
-
-
-
-      template <int dim>
-      void
-      SceneRunner<dim>::make_coarse_mesh()
-      {
-        mesh.read(scene);
       }
 
 
@@ -228,7 +210,7 @@ namespace meshblend
       void
       SceneRunner<dim>::check_inputs()
       {
-        make_coarse_mesh();
+        mesh.read(scene);
         const auto check_ids = [this](const std::set<unsigned int> &ids,
                                       const std::string            &entry) {
           mesh.check_boundary_ids(ids, entry);
@@ -311,35 +293,6 @@ namespace meshblend
 
 
       template <int dim>
-      void
-      SceneRunner<dim>::refine(const unsigned int          level,
-                               dealii::Triangulation<dim> &tria) const
-      {
-        mesh.refine(level, tria);
-      }
-
-
-
-      template <int dim>
-      std::unique_ptr<Spaces::ApproximationSpace<dim>>
-      SceneRunner<dim>::make_space(const MethodChoice               &choice,
-                                   const dealii::Triangulation<dim> &tria) const
-      {
-        return App::make_space(scene, choice, tria, essential_ids());
-      }
-
-
-
-      template <int dim>
-      std::set<dealii::types::boundary_id>
-      SceneRunner<dim>::essential_ids() const
-      {
-        return App::essential_ids(scene);
-      }
-
-
-
-      template <int dim>
       Physics::DiffusionSettings
       SceneRunner<dim>::settings_for(const MethodChoice &choice) const
       {
@@ -399,10 +352,13 @@ namespace meshblend
                 elastic.reset();
                 space.reset();
                 auto start = Clock::now();
-                refine(level, tria);
+                this->mesh.refine(level, tria);
                 const double mesh_seconds = seconds_since(start);
                 start                     = Clock::now();
-                space                     = make_space(record.choice, tria);
+                space                     = App::make_space(scene,
+                                        record.choice,
+                                        tria,
+                                        essential_ids(scene));
                 LinearAlgebra::partition_by_cost(tria, *space);
                 const double space_seconds = seconds_since(start);
                 if (elasticity)
@@ -432,7 +388,7 @@ namespace meshblend
             lr.level                        = level;
             const MethodDescription &method = find_method(record.choice.name);
             if (record.label.empty() && method.space == SpaceKind::hybrid &&
-                essential_ids().empty())
+                essential_ids(scene).empty())
               out << "note: " << record.choice.name
                   << " without an essential boundary has no FE band; it runs "
                      "as the pure meshfree space "
@@ -557,7 +513,7 @@ namespace meshblend
                                  mesh.path(),
                                  output_directory,
                                  exact_solution() != nullptr,
-                                 !essential_ids().empty(),
+                                 !essential_ids(scene).empty(),
                                  has_probe_stress(),
                                  records};
         print_convergence_tables(study, out);

@@ -52,8 +52,6 @@ namespace meshblend
       private:
         void
         check_inputs();
-        void
-        make_coarse_mesh();
         std::unique_ptr<dealii::FunctionParser<dim>>
         expression(const std::string &entry,
                    const std::string &text,
@@ -73,16 +71,8 @@ namespace meshblend
         }
         Physics::ElasticitySettings
         elasticity_settings_for(const MethodChoice &choice) const;
-        void
-        refine(unsigned int level, dealii::Triangulation<dim> &tria) const;
-        std::unique_ptr<Spaces::ApproximationSpace<dim>>
-        make_space(const MethodChoice               &choice,
-                   const dealii::Triangulation<dim> &tria) const;
         Physics::DiffusionSettings
         settings_for(const MethodChoice &choice) const;
-        /// The boundary ids where the equation's essential data live.
-        std::set<dealii::types::boundary_id>
-        essential_ids() const;
         void
         run_method(MethodRecord &record);
         /// probes.csv rows and errors of this level (they replace those of

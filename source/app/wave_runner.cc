@@ -32,9 +32,6 @@
 #include <limits>
 #include <sstream>
 
-#ifndef MESHBLEND_GNUPLOT
-#  define MESHBLEND_GNUPLOT ""
-#endif
 
 namespace meshblend
 {
@@ -51,8 +48,6 @@ namespace meshblend
         return std::chrono::duration<double>(Clock::now() - start).count();
       }
 
-      using IO::json_number;
-      using IO::json_string;
 
       /**
        * The fraction of the energy of the sine series of the interior

@@ -26,7 +26,7 @@ namespace meshblend
                  const std::string &what);
 
     /**
-     * The coarse mesh of a scene (Mesh/*: a gmsh file or a deal.II
+     * The coarse mesh of a scene (section Mesh: a gmsh file or a deal.II
      * generator), checked on reading, and its levels: refine() makes level
      * @p level with the spherical manifolds and the grading of the scene.
      */
