@@ -29,16 +29,22 @@ set(MESHBLEND_SOURCES
   source/app/method_parameters.cc
   source/app/methods.cc
   source/app/output_parameters.cc
+  source/app/postprocessors.cc
   source/app/scene.cc
   source/app/scene_level_output.cc
   source/app/scene_mesh.cc
+  source/app/scene_results.cc
   source/app/scene_runner.cc
   source/app/space_factory.cc
   source/app/steady_expectations.cc
   source/app/steady_output.cc
+  source/app/summary_json.cc
+  source/app/wave_discretization.cc
   source/app/wave_output.cc
   source/app/wave_runner.cc
   source/boundary/dirichlet_method.cc
+  source/boundary/face_multipliers.cc
+  source/boundary/face_terms.cc
   source/boundary/weak_dirichlet_settings.cc
   source/io/atomic_file.cc
   source/io/error_message.cc
@@ -65,6 +71,7 @@ set(MESHBLEND_SOURCES
   source/physics/diffusion_problem.cc
   source/physics/elasticity_parameters.cc
   source/physics/elasticity_problem.cc
+  source/physics/error_integrator.cc
   source/physics/solve_results.cc
   source/physics/steady_problem.cc
   source/physics/steady_settings.cc
@@ -72,6 +79,7 @@ set(MESHBLEND_SOURCES
   source/physics/wave_parameters.cc
   source/physics/wave_problem.cc
   source/postprocess/convergence_rate.cc
+  source/postprocess/oscillation.cc
   source/postprocess/particle_output.cc
   source/postprocess/solution_output.cc
   source/spaces/approximation_space.cc

@@ -125,6 +125,11 @@ meshblend_test(NAME unit.format LABEL unit TIMEOUT 300
 meshblend_test(NAME unit.layering LABEL unit TIMEOUT 60
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   COMMAND ${MESHBLEND_HARNESS}/check_layering.sh ${PROJECT_SOURCE_DIR})
+# No library file over 600 lines and no function over 100 (a longer one
+# holds more than one concern).
+meshblend_test(NAME unit.sizes LABEL unit TIMEOUT 60
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  COMMAND python3 ${MESHBLEND_HARNESS}/check_sizes.py ${PROJECT_SOURCE_DIR})
 
 add_subdirectory(verification)
 add_subdirectory(bad_input)

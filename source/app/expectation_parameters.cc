@@ -10,6 +10,55 @@ namespace meshblend
 {
   namespace App
   {
+    namespace
+    {
+      /// The expectations of wave runs and those comparing two methods.
+      void
+      declare_time_and_comparison_entries(dealii::ParameterHandler &prm)
+      {
+        using namespace dealii::Patterns;
+        using IO::declare;
+        const std::string off = " Negative: not checked.";
+        declare(prm,
+                "Time rate",
+                "-1",
+                Double(),
+                "Expected fitted temporal rate (2 for leap-frog), within Rate "
+                "tolerance." +
+                  off);
+        declare(prm,
+                "Min time rate",
+                "-1",
+                Double(),
+                "Lower bound on the fitted temporal rate (Wave/Time "
+                "refinements)." +
+                  off);
+        declare(prm,
+                "Max energy drift",
+                "-1",
+                Double(),
+                "Bound on max_n |E_n / E_0 - 1| (waves; the leap-frog "
+                "invariant for Galerkin methods)." +
+                  off);
+        declare(prm,
+                "Smoothing reduces oscillation",
+                "false",
+                Bool(),
+                "Check that every *-smoothed wave method has less energy in "
+                "the upper third of the spectrum than its unsmoothed twin at "
+                "the last profile time (needs Wave/Profile times).");
+        declare(
+          prm,
+          "Hybrid boundary equals FEM",
+          "false",
+          Bool(),
+          "Check that the hybrid's Dirichlet boundary error equals FEM's "
+          "of the same degree (both are the FE interpolation error of g).");
+      }
+    } // namespace
+
+
+
     void
     ExpectationParameters::declare_parameters(dealii::ParameterHandler &prm)
     {
@@ -86,40 +135,7 @@ namespace meshblend
               "Elasticity: lower bound on the fitted rate (finest three "
               "levels, against h) of that probe stress error." +
                 off);
-      declare(prm,
-              "Time rate",
-              "-1",
-              Double(),
-              "Expected fitted temporal rate (2 for leap-frog), within Rate "
-              "tolerance." +
-                off);
-      declare(prm,
-              "Min time rate",
-              "-1",
-              Double(),
-              "Lower bound on the fitted temporal rate (Wave/Time "
-              "refinements)." +
-                off);
-      declare(prm,
-              "Max energy drift",
-              "-1",
-              Double(),
-              "Bound on max_n |E_n / E_0 - 1| (waves; the leap-frog "
-              "invariant for Galerkin methods)." +
-                off);
-      declare(prm,
-              "Smoothing reduces oscillation",
-              "false",
-              Bool(),
-              "Check that every *-smoothed wave method has less energy in "
-              "the upper third of the spectrum than its unsmoothed twin at "
-              "the last profile time (needs Wave/Profile times).");
-      declare(prm,
-              "Hybrid boundary equals FEM",
-              "false",
-              Bool(),
-              "Check that the hybrid's Dirichlet boundary error equals FEM's "
-              "of the same degree (both are the FE interpolation error of g).");
+      declare_time_and_comparison_entries(prm);
       prm.leave_subsection();
     }
 

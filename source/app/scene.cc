@@ -77,66 +77,52 @@ namespace meshblend
 
 
     void
+    Scene::check_expected_pairs() const
+    {
+      // Before any work: an expectation that compares two methods needs
+      // both in Method/Compare.
+      if (!expectations.hybrid_boundary_equals_fem)
+        return;
+      bool        found = false;
+      std::string compared;
+      for (const auto &fem : method.methods)
+        {
+          compared += (compared.empty() ? "" : ", ") + fem.name + ":" +
+                      std::to_string(fem.degree);
+          for (const auto &hybrid : method.methods)
+            found =
+              found || (find_method(fem.name).space == SpaceKind::fe &&
+                        find_method(hybrid.name).space == SpaceKind::hybrid &&
+                        fem.degree == hybrid.degree);
+        }
+      AssertThrow(found,
+                  dealii::ExcMessage(
+                    "Expectations/Hybrid boundary equals FEM compares the "
+                    "boundary error of fem and a hybrid of the same degree, "
+                    "but Method/Compare (" +
+                    compared +
+                    ") has no such pair: add one (e.g. fem:1, hybrid:1) or "
+                    "set the expectation to false."));
+    }
+
+
+
+    void
     Scene::check() const
     {
       if (equation == "elasticity")
-        {
-          AssertThrow(dimension >= 2,
-                      dealii::ExcMessage(
-                        "Elasticity needs Problem/Dimension = 2 or 3."));
-          const auto check_material =
-            [](const double E, const double nu, const std::string &where) {
-              AssertThrow(E > 0,
-                          dealii::ExcMessage(where + ": Young's modulus " +
-                                             std::to_string(E) +
-                                             " must be positive."));
-              AssertThrow(nu < 0.5 && nu > -1,
-                          dealii::ExcMessage(
-                            where + ": Poisson ratio " + std::to_string(nu) +
-                            " must lie in (-1, 0.5); 0.5 is incompressible (an "
-                            "infinite lambda). Use at most 0.4999."));
-            };
-          check_material(elasticity.youngs_modulus,
-                         elasticity.poisson_ratio,
-                         "Elasticity");
-          for (const double nu : elasticity.poisson_sweep)
-            check_material(elasticity.youngs_modulus,
-                           nu,
-                           "Elasticity/Poisson ratio sweep");
-          for (const auto &[id, m] : elasticity.elastic_per_material)
-            check_material(m.first,
-                           m.second,
-                           "Elasticity/Per material " + std::to_string(id));
-          AssertThrow(!elasticity.plane_stress || dimension == 2,
-                      dealii::ExcMessage("Elasticity/Model = plane stress is "
-                                         "a 2D model."));
-          AssertThrow(elasticity.displacement_parts.empty() ||
-                        !elasticity.exact_displacement.empty() ||
-                        !elasticity.displacement_data.empty(),
-                      dealii::ExcMessage(
-                        "Elasticity/Displacement boundary ids are given but "
-                        "neither Displacement data nor Exact displacement."));
-          AssertThrow(!elasticity.traction_from_exact ||
-                        !elasticity.exact_displacement.empty(),
-                      dealii::ExcMessage("Elasticity/Traction from exact needs "
-                                         "an Exact displacement."));
-        }
+        elasticity.check(dimension);
       {
         std::vector<std::pair<std::string, unsigned int>> names;
         for (const auto &m : method.methods)
           names.emplace_back(m.name, m.degree);
         check_methods(names, equation, dimension, method.vci);
       }
+      check_expected_pairs();
       const bool is_wave = equation == "wave";
       if (is_wave)
         {
-          AssertThrow(wave.wave_speed > 0,
-                      dealii::ExcMessage("Wave/Wave speed must be positive."));
-          AssertThrow(wave.end_time > 0,
-                      dealii::ExcMessage("Wave/End time must be positive."));
-          AssertThrow(wave.time_step > 0 || wave.cfl > 0,
-                      dealii::ExcMessage("Give Wave/Time step or a positive "
-                                         "Wave/CFL."));
+          wave.check();
           AssertThrow(diffusion.dirichlet_data.empty() ||
                         diffusion.dirichlet_data == "0",
                       dealii::ExcMessage(
@@ -187,35 +173,8 @@ namespace meshblend
             "Boundary id " + std::to_string(id) +
             " is both in Equation/Dirichlet boundary ids and in "
             "Equation/Neumann boundary ids; give it to one of them."));
-      for (const auto &[id, factor] : diffusion.diffusion_per_material)
-        AssertThrow(factor > 0,
-                    dealii::ExcMessage(
-                      "Equation/Diffusion per material: material " +
-                      std::to_string(id) +
-                      " has factor 0; diffusion factors must be positive."));
-      if (mesh.generator == "hyper_rectangle" && mesh.mesh_file.empty())
-        {
-          AssertThrow(mesh.lower_corner.size() >= dimension &&
-                        mesh.upper_corner.size() >= dimension &&
-                        mesh.rectangle_subdivisions.size() >= dimension,
-                      dealii::ExcMessage(
-                        "Mesh/Lower corner, Upper corner and Rectangle "
-                        "subdivisions need " +
-                        std::to_string(dimension) + " entries each."));
-          for (unsigned int d = 0; d < dimension; ++d)
-            AssertThrow(mesh.lower_corner[d] < mesh.upper_corner[d],
-                        dealii::ExcMessage("Mesh/Lower corner must be below "
-                                           "Mesh/Upper corner in every "
-                                           "direction."));
-        }
-      AssertThrow(mesh.generator_left < mesh.generator_right,
-                  dealii::ExcMessage(
-                    "Mesh/Generator left must be below Mesh/Generator right."));
-      AssertThrow(mesh.spherical_center.size() >= dimension ||
-                    mesh.spherical_boundary_ids.empty(),
-                  dealii::ExcMessage("Mesh/Spherical boundary center needs " +
-                                     std::to_string(dimension) +
-                                     " coordinates."));
+      diffusion.check();
+      mesh.check(dimension);
       for (const auto &p : output.probe_points)
         AssertThrow(p.size() == dimension,
                     dealii::ExcMessage(

@@ -340,92 +340,125 @@ namespace meshblend
                                   std::to_string(record.choice.degree) +
                                   "), level " + std::to_string(level + 1) +
                                   "/" + std::to_string(scene.mesh.refinements));
-            LevelRecord                                      lr;
-            std::map<std::string, std::vector<double>>       samples;
-            std::unique_ptr<Spaces::ApproximationSpace<dim>> space;
-            std::unique_ptr<Physics::DiffusionProblem<dim>>  problem;
-            std::unique_ptr<Physics::ElasticityProblem<dim>> elastic;
-            for (unsigned int repeat = 0; repeat < scene.output.timing_repeats;
-                 ++repeat)
-              {
-                problem.reset();
-                elastic.reset();
-                space.reset();
-                auto start = Clock::now();
-                this->mesh.refine(level, tria);
-                const double mesh_seconds = seconds_since(start);
-                start                     = Clock::now();
-                space                     = App::make_space(scene,
-                                        record.choice,
-                                        tria,
-                                        essential_ids(scene));
-                LinearAlgebra::partition_by_cost(tria, *space);
-                const double space_seconds = seconds_since(start);
-                if (elasticity)
-                  {
-                    elastic = std::make_unique<Physics::ElasticityProblem<dim>>(
-                      tria,
-                      *space,
-                      edata,
-                      elasticity_settings_for(record.choice));
-                    lr.results = elastic->run();
-                  }
-                else
-                  {
-                    problem = std::make_unique<Physics::DiffusionProblem<dim>>(
-                      tria, *space, data, settings_for(record.choice));
-                    lr.results = problem->run();
-                  }
-                auto &s    = lr.results.seconds;
-                s["mesh"]  = mesh_seconds;
-                s["space"] = space_seconds;
-                s["total"] += mesh_seconds + space_seconds;
-                for (const auto &[phase, seconds] : s)
-                  samples[phase].push_back(seconds);
-              }
-            for (const auto &[phase, values] : samples)
-              lr.seconds[phase] = median(values);
-            lr.level                        = level;
-            const MethodDescription &method = find_method(record.choice.name);
-            if (record.label.empty() && method.space == SpaceKind::hybrid &&
-                essential_ids(scene).empty())
-              out << "note: " << record.choice.name
-                  << " without an essential boundary has no FE band; it runs "
-                     "as the pure meshfree space "
-                  << space->name() << ".\n";
-            if (record.label.empty())
-              record.label = space->name() + method.label_suffix +
-                             (scene.elasticity.poisson_sweep.empty()
-                                ? ""
-                                : "-nu" + short_number(record.nu));
-            lr.fe_dofs = space->n_fe_dofs();
-            if (const auto *cloud = space->particle_cloud())
-              lr.particle_dofs = cloud->size();
-            for (const auto &cell : tria.active_cell_iterators())
-              ++lr.zones[static_cast<unsigned int>(space->zone(cell))];
-            IO::Progress::message("  " + std::to_string(lr.results.n_dofs) +
-                                  " DoFs, " + lr.results.solver.solver + " " +
-                                  std::to_string(lr.results.solver.iterations) +
-                                  " it., " +
-                                  std::to_string(lr.seconds["total"]) + " s");
-            if (scene.output.vtu)
-              {
-                const auto start = Clock::now();
-                write_level_output(record,
-                                   level,
-                                   tria,
-                                   *space,
-                                   elastic ? elastic->solution()
-                                           : problem->solution(),
-                                   elastic.get());
-                lr.seconds["output"] = seconds_since(start);
-              }
-            if (!probe_points.empty())
-              lr.probe_stress_error = evaluate_probes(
-                record, tria, *space, problem.get(), elastic.get());
-            lr.peak_memory_mb = IO::peak_resident_memory_mb();
+            LevelRecord lr;
+            lr.level            = level;
+            const auto solution = solve_level(record, level, tria, lr);
+            record_level(record, tria, solution, lr);
             record.levels.push_back(lr);
           }
+        fit_rates(record);
+        if (scene.output.vtu)
+          write_pvd(record, tria);
+      }
+
+
+
+      template <int dim>
+      LevelSolution<dim>
+      SceneRunner<dim>::solve_level(const MethodRecord         &record,
+                                    const unsigned int          level,
+                                    dealii::Triangulation<dim> &tria,
+                                    LevelRecord                &lr)
+      {
+        // Output/Timing repeats solves from the mesh on; the phase times
+        // are the medians, the last solve is kept.
+        LevelSolution<dim> solution;
+        auto              &space   = solution.space;
+        auto              &problem = solution.diffusion;
+        auto              &elastic = solution.elasticity;
+        std::map<std::string, std::vector<double>> samples;
+        for (unsigned int repeat = 0; repeat < scene.output.timing_repeats;
+             ++repeat)
+          {
+            problem.reset();
+            elastic.reset();
+            space.reset();
+            auto start = Clock::now();
+            this->mesh.refine(level, tria);
+            const double mesh_seconds = seconds_since(start);
+            start                     = Clock::now();
+            space =
+              App::make_space(scene, record.choice, tria, essential_ids(scene));
+            LinearAlgebra::partition_by_cost(tria, *space);
+            const double space_seconds = seconds_since(start);
+            if (elasticity)
+              {
+                elastic = std::make_unique<Physics::ElasticityProblem<dim>>(
+                  tria, *space, edata, elasticity_settings_for(record.choice));
+                lr.results = elastic->run();
+              }
+            else
+              {
+                problem = std::make_unique<Physics::DiffusionProblem<dim>>(
+                  tria, *space, data, settings_for(record.choice));
+                lr.results = problem->run();
+              }
+            auto &s    = lr.results.seconds;
+            s["mesh"]  = mesh_seconds;
+            s["space"] = space_seconds;
+            s["total"] += mesh_seconds + space_seconds;
+            for (const auto &[phase, seconds] : s)
+              samples[phase].push_back(seconds);
+          }
+        for (const auto &[phase, values] : samples)
+          lr.seconds[phase] = median(values);
+        return solution;
+      }
+
+
+
+      template <int dim>
+      void
+      SceneRunner<dim>::record_level(MethodRecord                     &record,
+                                     const dealii::Triangulation<dim> &tria,
+                                     const LevelSolution<dim>         &solution,
+                                     LevelRecord                      &lr)
+      {
+        const auto              &space   = solution.space;
+        const auto              *problem = solution.diffusion.get();
+        const auto              *elastic = solution.elasticity.get();
+        const unsigned int       level   = lr.level;
+        const MethodDescription &method  = find_method(record.choice.name);
+        if (record.label.empty() && method.space == SpaceKind::hybrid &&
+            essential_ids(scene).empty())
+          out << "note: " << record.choice.name
+              << " without an essential boundary has no FE band; it runs "
+                 "as the pure meshfree space "
+              << space->name() << ".\n";
+        if (record.label.empty())
+          record.label = space->name() + method.label_suffix +
+                         (scene.elasticity.poisson_sweep.empty()
+                            ? ""
+                            : "-nu" + short_number(record.nu));
+        lr.fe_dofs = space->n_fe_dofs();
+        if (const auto *cloud = space->particle_cloud())
+          lr.particle_dofs = cloud->size();
+        for (const auto &cell : tria.active_cell_iterators())
+          ++lr.zones[static_cast<unsigned int>(space->zone(cell))];
+        IO::Progress::message("  " + std::to_string(lr.results.n_dofs) +
+                              " DoFs, " + lr.results.solver.solver + " " +
+                              std::to_string(lr.results.solver.iterations) +
+                              " it., " + std::to_string(lr.seconds["total"]) +
+                              " s");
+        if (scene.output.vtu)
+          {
+            const auto start = Clock::now();
+            write_level_output(
+              record, level, tria, *space, solution.solution(), elastic);
+            lr.seconds["output"] = seconds_since(start);
+          }
+        if (!probe_points.empty())
+          lr.probe_stress_error =
+            evaluate_probes(record, tria, *space, problem, elastic);
+        lr.peak_memory_mb = IO::peak_resident_memory_mb();
+      }
+
+
+
+      template <int dim>
+      void
+      SceneRunner<dim>::fit_rates(MethodRecord &record) const
+      {
         if (record.levels.size() >= 2 && exact_solution())
           {
             std::vector<double> hs, l2, h1, energy;
@@ -448,22 +481,27 @@ namespace meshblend
                 record.rate_probe_stress = Postprocess::fitted_rate(hs, stress);
               }
           }
-        if (scene.output.vtu)
-          {
-            std::vector<std::pair<double, std::string>> files;
-            for (unsigned int level = 0; level < scene.mesh.refinements;
-                 ++level)
-              files.emplace_back(
-                level,
-                Postprocess::vtu_file_name(tria,
-                                           record.label + "_level" +
-                                             std::to_string(level)));
-            std::ostringstream pvd;
-            dealii::DataOutBase::write_pvd_record(pvd, files);
-            IO::write_file_atomically(output_directory + "/" + record.label +
-                                        ".pvd",
-                                      pvd.str());
-          }
+      }
+
+
+
+      template <int dim>
+      void
+      SceneRunner<dim>::write_pvd(const MethodRecord               &record,
+                                  const dealii::Triangulation<dim> &tria) const
+      {
+        std::vector<std::pair<double, std::string>> files;
+        for (unsigned int level = 0; level < scene.mesh.refinements; ++level)
+          files.emplace_back(
+            level,
+            Postprocess::vtu_file_name(tria,
+                                       record.label + "_level" +
+                                         std::to_string(level)));
+        std::ostringstream pvd;
+        dealii::DataOutBase::write_pvd_record(pvd, files);
+        IO::write_file_atomically(output_directory + "/" + record.label +
+                                    ".pvd",
+                                  pvd.str());
       }
 
 
@@ -508,80 +546,7 @@ namespace meshblend
                 records.push_back(std::move(record));
               }
           }
-        const StudyResults study{scene,
-                                 dim,
-                                 mesh.path(),
-                                 output_directory,
-                                 exact_solution() != nullptr,
-                                 !essential_ids(scene).empty(),
-                                 has_probe_stress(),
-                                 records};
-        print_convergence_tables(study, out);
-        const auto checks = check_expectations(study);
-        if (elasticity && !scene.elasticity.poisson_sweep.empty())
-          write_locking_table(study, out);
-
-        // Tables after all solves succeeded, summary.json last
-        // (convergence.csv also for one level: it holds the phase times).
-        IO::write_file_atomically(output_directory + "/convergence.csv",
-                                  convergence_csv(study));
-        if (!probe_points.empty())
-          {
-            std::ostringstream csv;
-            csv << probe_header() << std::setprecision(12);
-            for (const auto &record : records)
-              for (const auto &row : record.probes)
-                {
-                  csv << record.label;
-                  for (const double x : row)
-                    csv << ',' << x;
-                  csv << '\n';
-                }
-            IO::write_file_atomically(output_directory + "/probes.csv",
-                                      csv.str());
-          }
-        if (scene.output.error_vs_runtime)
-          write_error_vs_runtime_plot(study, out);
-        IO::write_file_atomically(output_directory + "/summary.json",
-                                  summary_json(study, checks));
-        if (report)
-          {
-            report->checks = checks;
-            for (const auto &record : records)
-              {
-                const auto   &r = record.levels.back().results;
-                MethodOutcome o;
-                o.method               = record.label;
-                o.dofs                 = r.n_dofs;
-                o.l2                   = r.l2;
-                o.h1                   = r.h1;
-                o.rate_l2              = record.rate_l2;
-                o.rate_h1              = record.rate_h1;
-                o.iterations           = r.solver.iterations;
-                o.residual             = r.solver.residual;
-                o.max_condition_number = r.max_condition_number;
-                o.min_covering         = r.min_covering;
-                for (const auto &lr : record.levels)
-                  o.overshoot = std::max(o.overshoot, lr.results.overshoot);
-                report->methods.push_back(o);
-              }
-          }
-
-        bool passed = true;
-        if (!checks.empty())
-          out << "\nexpectations\n";
-        for (const auto &[what, ok] : checks)
-          {
-            out << (ok ? "PASS " : "FAIL ") << what << '\n';
-            passed = passed && ok;
-          }
-        out << "\nwrote " << output_directory << "/summary.json"
-            << ", convergence.csv"
-            << (probe_points.empty() ? "" : ", probes.csv")
-            << (scene.output.error_vs_runtime ? ", error_vs_runtime.{csv,png}"
-                                              : "")
-            << (scene.output.vtu ? ", VTU/PVD per method" : "") << '\n';
-        return passed ? 0 : 1;
+        return finish();
       }
       // Instantiated by run_scene() below; scene_level_output.cc
       // instantiates the members it defines.

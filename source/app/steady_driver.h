@@ -37,6 +37,21 @@ namespace meshblend
        * with probes and VTU per level, and hands the results to the writers
        * and expectations of steady_output.h and steady_expectations.h.
        */
+      /// The space and problem of one level, kept for its outputs.
+      template <int dim>
+      struct LevelSolution
+      {
+        std::unique_ptr<Spaces::ApproximationSpace<dim>> space;
+        std::unique_ptr<Physics::DiffusionProblem<dim>>  diffusion;
+        std::unique_ptr<Physics::ElasticityProblem<dim>> elasticity;
+
+        const dealii::Vector<double> &
+        solution() const
+        {
+          return elasticity ? elasticity->solution() : diffusion->solution();
+        }
+      };
+
       template <int dim>
       class SceneRunner
       {
@@ -73,8 +88,33 @@ namespace meshblend
         elasticity_settings_for(const MethodChoice &choice) const;
         Physics::DiffusionSettings
         settings_for(const MethodChoice &choice) const;
+        /// Every level of @p record's method, its rates and its PVD file.
         void
         run_method(MethodRecord &record);
+        /// Refines @p tria to @p level and solves on it (Output/Timing
+        /// repeats times, the phase times into @p lr).
+        LevelSolution<dim>
+        solve_level(const MethodRecord         &record,
+                    unsigned int                level,
+                    dealii::Triangulation<dim> &tria,
+                    LevelRecord                &lr);
+        /// The label, sizes and zones of a solved level, its VTU and probes.
+        void
+        record_level(MethodRecord                     &record,
+                     const dealii::Triangulation<dim> &tria,
+                     const LevelSolution<dim>         &solution,
+                     LevelRecord                      &lr);
+        /// The rates fitted on the finest three levels.
+        void
+        fit_rates(MethodRecord &record) const;
+        /// The PVD file of @p record's levels.
+        void
+        write_pvd(const MethodRecord               &record,
+                  const dealii::Triangulation<dim> &tria) const;
+        /// Tables, CSV, summary.json and the report after every solve;
+        /// the exit code.
+        int
+        finish();
         /// probes.csv rows and errors of this level (they replace those of
         /// the coarser one); returns the largest stress error at the probes
         /// (elasticity with an exact solution, NaN otherwise).

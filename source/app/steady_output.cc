@@ -1,6 +1,7 @@
 #include <deal.II/base/convergence_table.h>
 
 #include <meshblend/app/steady_output.h>
+#include <meshblend/app/summary_json.h>
 #include <meshblend/io/atomic_file.h>
 #include <meshblend/io/gnuplot.h>
 #include <meshblend/io/json.h>
@@ -189,20 +190,12 @@ namespace meshblend
         z << '}';
         return z.str();
       };
-      std::ostringstream j;
-      j << "{\n  \"scene\": {\"title\": " << json_string(study.scene.title)
-        << ", \"dimension\": " << study.dim << ", \"mesh\": "
-        << json_string(study.mesh_path.empty() ? study.scene.mesh.generator
-                                               : study.mesh_path)
-        << ", \"levels\": " << study.scene.mesh.refinements
-        << ", \"timing_repeats\": " << study.scene.output.timing_repeats
-        << "},\n"
-        << "  \"methods\": [";
+      std::vector<std::string> methods;
       for (unsigned int m = 0; m < study.records.size(); ++m)
         {
-          const auto &record = study.records[m];
-          j << (m ? "," : "")
-            << "\n    {\"method\": " << json_string(record.label)
+          const auto        &record = study.records[m];
+          std::ostringstream j;
+          j << "{\"method\": " << json_string(record.label)
             << ", \"base\": " << json_string(record.choice.name)
             << ", \"degree\": " << record.choice.degree
             << ", \"dim\": " << study.dim << ",\n     \"rates\": {\"L2\": "
@@ -257,18 +250,16 @@ namespace meshblend
               j << "}}";
             }
           j << "]}";
+          methods.push_back(j.str());
         }
-      j << "\n  ],\n  \"expectations\": [";
-      bool passed = true;
-      for (unsigned int c = 0; c < checks.size(); ++c)
-        {
-          j << (c ? "," : "")
-            << "\n    {\"check\": " << json_string(checks[c].first)
-            << ", \"passed\": " << (checks[c].second ? "true" : "false") << "}";
-          passed = passed && checks[c].second;
-        }
-      j << "\n  ],\n  \"passed\": " << (passed ? "true" : "false") << "\n}\n";
-      return j.str();
+      return App::summary_json(study.scene,
+                               study.dim,
+                               study.mesh_path.empty()
+                                 ? study.scene.mesh.generator
+                                 : study.mesh_path,
+                               "",
+                               methods,
+                               checks);
     }
 
 

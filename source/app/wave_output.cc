@@ -1,6 +1,7 @@
 #include <deal.II/base/convergence_table.h>
 
 #include <meshblend/app/methods.h>
+#include <meshblend/app/summary_json.h>
 #include <meshblend/app/wave_results.h>
 #include <meshblend/io/atomic_file.h>
 #include <meshblend/io/gnuplot.h>
@@ -282,40 +283,43 @@ namespace meshblend
     wave_summary_json(const WaveStudyResults                          &study,
                       const std::vector<std::pair<std::string, bool>> &checks)
     {
-      std::ostringstream j;
-      j << "{\n  \"title\": " << json_string(study.scene.title) << ",\n"
-        << "  \"equation\": \"wave\",\n  \"dimension\": " << study.dim << ",\n"
-        << "  \"wave_speed\": " << json_number(study.scene.wave.wave_speed)
-        << ",\n"
-        << "  \"end_time\": " << json_number(study.scene.wave.end_time) << ",\n"
-        << "  \"mass\": " << json_string(study.scene.wave.mass)
-        << ",\n  \"methods\": [\n";
-      for (unsigned int i = 0; i < study.methods.size(); ++i)
+      const auto        &wave = study.scene.wave;
+      std::ostringstream scene_fields;
+      scene_fields << ", \"wave\": {\"speed\": " << json_number(wave.wave_speed)
+                   << ", \"end_time\": " << json_number(wave.end_time)
+                   << ", \"mass\": " << json_string(wave.mass) << "}";
+      std::vector<std::string> methods;
+      for (const auto &m : study.methods)
         {
-          const auto &m = study.methods[i];
-          j << "    {\"method\": " << json_string(m.label)
+          std::ostringstream j;
+          j << "{\"method\": " << json_string(m.label)
+            << ", \"base\": " << json_string(m.choice.name)
+            << ", \"degree\": " << m.choice.degree << ", \"dim\": " << study.dim
             << ", \"smoothing\": "
-            << json_number(m.smoothed ? study.scene.wave.smoothing : 0)
-            << ", \"rate_l2\": " << json_number(m.rate_l2)
-            << ", \"time_rate\": " << json_number(m.time_rate)
-            << ",\n     \"levels\": [\n";
+            << json_number(m.smoothed ? wave.smoothing : 0)
+            << ",\n     \"rates\": {\"L2\": " << json_number(m.rate_l2)
+            << ", \"time\": " << json_number(m.time_rate)
+            << "},\n     \"levels\": [";
           for (unsigned int l = 0; l < m.levels.size(); ++l)
             {
               const auto &r = m.levels[l];
-              j << "       {\"level\": " << r.level << ", \"dofs\": " << r.dofs
+              j << (l ? "," : "") << "\n      {\"level\": " << r.level
                 << ", \"h\": " << json_number(r.h)
-                << ", \"dt_critical\": " << json_number(r.dt_critical)
+                << ", \"dofs\": {\"total\": " << r.dofs << "}"
+                << ",\n       \"errors\": {\"L2\": " << json_number(r.l2)
+                << ", \"energy_drift\": " << json_number(r.drift) << "}"
+                << ",\n       \"time_step\": {\"critical\": "
+                << json_number(r.dt_critical)
                 << ", \"power_iterations\": " << r.power_iterations
-                << ", \"dt\": " << json_number(r.dt)
-                << ", \"steps\": " << r.steps
-                << ", \"l2\": " << json_number(r.l2)
-                << ", \"energy_drift\": " << json_number(r.drift)
-                << ", \"seconds\": {\"setup\": " << json_number(r.setup_seconds)
+                << ", \"used\": " << json_number(r.dt)
+                << ", \"steps\": " << r.steps << "}"
+                << ",\n       \"seconds\": {\"setup\": "
+                << json_number(r.setup_seconds)
                 << ", \"critical step\": " << json_number(r.critical_seconds)
-                << ", \"stepping\": " << json_number(r.stepping_seconds) << "}}"
-                << (l + 1 < m.levels.size() ? "," : "") << '\n';
+                << ", \"stepping\": " << json_number(r.stepping_seconds)
+                << "}}";
             }
-          j << "     ],\n     \"oscillation\": [";
+          j << "],\n     \"oscillation\": [";
           for (unsigned int k = 0; k < m.profiles.size(); ++k)
             j << (k ? ", " : "")
               << "{\"time\": " << json_number(m.profiles[k].time)
@@ -323,15 +327,15 @@ namespace meshblend
               << json_number(m.profiles[k].high_frequency)
               << ", \"total_variation\": "
               << json_number(m.profiles[k].total_variation) << "}";
-          j << "]}" << (i + 1 < study.methods.size() ? "," : "") << '\n';
+          j << "]}";
+          methods.push_back(j.str());
         }
-      j << "  ],\n  \"expectations\": [\n";
-      for (unsigned int i = 0; i < checks.size(); ++i)
-        j << "    {\"check\": " << json_string(checks[i].first)
-          << ", \"passed\": " << (checks[i].second ? "true" : "false") << "}"
-          << (i + 1 < checks.size() ? "," : "") << '\n';
-      j << "  ]\n}\n";
-      return j.str();
+      return summary_json(study.scene,
+                          study.dim,
+                          study.mesh,
+                          scene_fields.str(),
+                          methods,
+                          checks);
     }
   } // namespace App
 } // namespace meshblend

@@ -4,6 +4,7 @@
 
 #include <meshblend/app/expressions.h>
 #include <meshblend/app/methods.h>
+#include <meshblend/app/postprocessors.h>
 #include <meshblend/app/space_factory.h>
 #include <meshblend/app/wave_results.h>
 #include <meshblend/app/wave_runner.h>
@@ -17,6 +18,7 @@
 #include <meshblend/physics/collocation_wave_1d.h>
 #include <meshblend/physics/wave_problem.h>
 #include <meshblend/postprocess/convergence_rate.h>
+#include <meshblend/postprocess/oscillation.h>
 #include <meshblend/postprocess/solution_output.h>
 #include <meshblend/spaces/fe_space.h>
 #include <meshblend/time/critical_time_step.h>
@@ -31,6 +33,8 @@
 #include <iomanip>
 #include <limits>
 #include <sstream>
+
+#include "wave_discretization.h"
 
 
 namespace meshblend
@@ -49,62 +53,8 @@ namespace meshblend
       }
 
 
-      /**
-       * The fraction of the energy of the sine series of the interior
-       * samples (u_0 = u_N = 0) in its upper third: zero for a smooth string,
-       * large when neighbouring nodes oscillate against each other.
-       */
-      double
-      high_frequency_fraction(const std::vector<double> &u)
-      {
-        const unsigned int N   = u.size() - 1;
-        double             all = 0, upper = 0;
-        for (unsigned int m = 1; m < N; ++m)
-          {
-            double c = 0;
-            for (unsigned int k = 1; k < N; ++k)
-              c += u[k] * std::sin(M_PI * m * k / N);
-            all += c * c;
-            if (3 * m > 2 * N)
-              upper += c * c;
-          }
-        return all > 0 ? upper / all : 0;
-      }
-
-      double
-      total_variation(const std::vector<double> &u)
-      {
-        double tv = 0;
-        for (unsigned int k = 1; k < u.size(); ++k)
-          tv += std::abs(u[k] - u[k - 1]);
-        return tv;
-      }
-
-      /// A space and its semi-discrete wave, or the 1D collocation string.
       template <int dim>
-      struct Discretization
-      {
-        /// Serial, or parallel::shared on several ranks (the Galerkin
-        /// matrices are then distributed; collocation runs on every rank).
-        std::unique_ptr<dealii::Triangulation<dim>> mesh =
-          LinearAlgebra::make_triangulation<dim>();
-        dealii::Triangulation<dim>                      &tria = *mesh;
-        std::unique_ptr<Spaces::ApproximationSpace<dim>> space;
-        std::unique_ptr<Physics::WaveProblem<dim>>       galerkin;
-        Meshfree::ParticleCloud<1>                       cloud;
-        std::unique_ptr<Meshfree::Kernel<1>>             kernel;
-        std::unique_ptr<Physics::CollocationWave1D>      collocation;
-        /// Linear elements on the same mesh, to write collocation VTU.
-        std::unique_ptr<Spaces::FESpace<dim>> vertex_space;
-
-        const Time::SemiDiscreteWave &
-        system() const
-        {
-          if (galerkin)
-            return *galerkin;
-          return *collocation;
-        }
-      };
+      using Discretization = internal::WaveDiscretization<dim>;
 
 
 
@@ -123,18 +73,29 @@ namespace meshblend
         run();
 
       private:
+        /// The initial state, the exact solution and (1D) the string's ends.
         void
-        build(const MethodRuns    &runs,
-              unsigned int         level,
-              Discretization<dim> &d) const;
+        read_inputs();
+        /// Every level of @p choice, then its rates and temporal study.
+        MethodRuns
+        run_method(const MethodChoice &choice);
+        /// One level: build, critical step, leap-frog run, L2 error; returns
+        /// the final state (the finest level's discretization is kept).
+        dealii::Vector<double>
+        run_level(MethodRuns &runs, unsigned int level, bool is_finest);
+        /// The step of @p record from the critical one; refuses a step
+        /// above it unless Wave/Allow unstable.
         void
-        initial_state(const Discretization<dim> &d,
-                      dealii::Vector<double>    &u,
-                      dealii::Vector<double>    &v) const;
-        /// u_h at N + 1 equidistant points of the (1D) domain.
-        std::vector<double>
-        sample(const Discretization<dim>    &d,
-               const dealii::Vector<double> &u) const;
+        check_time_step(const MethodRuns             &runs,
+                        const Time::CriticalTimeStep &critical,
+                        WaveRecord                   &record) const;
+        /// The finest level with the step halved Wave/Time refinements times.
+        void
+        temporal_study(MethodRuns                   &runs,
+                       const dealii::Vector<double> &finest_state);
+        /// Tables, expectations, summary.json and the report; the exit code.
+        int
+        finish();
         double
         l2_error(const Discretization<dim>    &d,
                  const dealii::Vector<double> &u,
@@ -181,117 +142,6 @@ namespace meshblend
 
 
       template <int dim>
-      void
-      WaveRunner<dim>::build(const MethodRuns    &runs,
-                             const unsigned int   level,
-                             Discretization<dim> &d) const
-      {
-        context.mesh.refine(level, d.tria);
-        if (find_method(runs.choice.name).space == SpaceKind::collocation)
-          {
-            if constexpr (dim == 1)
-              {
-                std::vector<double> x;
-                for (const auto &v : d.tria.get_vertices())
-                  x.push_back(v[0]);
-                std::sort(x.begin(), x.end());
-                const unsigned int n = x.size();
-                const double       dilation =
-                  scene.method.dilation > 0 ? scene.method.dilation : 3.5;
-                for (unsigned int i = 0; i < n; ++i)
-                  {
-                    const double left  = i > 0 ? x[i] - x[i - 1] : 0;
-                    const double right = i + 1 < n ? x[i + 1] - x[i] : 0;
-                    d.cloud.add(dealii::Point<1>(x[i]),
-                                dilation * std::max(left, right),
-                                0.5 * (left + right));
-                  }
-                d.kernel = std::make_unique<Meshfree::Kernel<1>>(
-                  Meshfree::kernel_type_from_string(scene.method.kernel),
-                  Meshfree::support_shape_from_string(
-                    scene.method.support_shape));
-                // Boundary id 0 is the left end, 1 the right (deal.II's
-                // colorized interval and the gmsh interval alike).
-                d.collocation = std::make_unique<Physics::CollocationWave1D>(
-                  d.cloud,
-                  *d.kernel,
-                  runs.choice.degree,
-                  scene.wave.wave_speed,
-                  scene.diffusion.dirichlet_ids.count(0) > 0,
-                  scene.diffusion.dirichlet_ids.count(1) > 0);
-                d.vertex_space =
-                  std::make_unique<Spaces::FESpace<dim>>(d.tria, 1);
-              }
-            return;
-          }
-        d.space = make_space(scene, runs.choice, d.tria, essential_ids(scene));
-        LinearAlgebra::partition_by_cost(d.tria, *d.space);
-        Physics::WaveData<dim>                   data;
-        dealii::Functions::ConstantFunction<dim> speed(scene.wave.wave_speed);
-        data.speed = &speed;
-        data.fixed_ids.insert(scene.diffusion.dirichlet_ids.begin(),
-                              scene.diffusion.dirichlet_ids.end());
-        Physics::WaveSettings settings;
-        settings.mass = Physics::mass_matrix_from_string(scene.wave.mass);
-        settings.quadrature_points = scene.method.quadrature_points;
-        d.galerkin = std::make_unique<Physics::WaveProblem<dim>>(d.tria,
-                                                                 *d.space,
-                                                                 data,
-                                                                 settings);
-      }
-
-
-
-      template <int dim>
-      void
-      WaveRunner<dim>::initial_state(const Discretization<dim> &d,
-                                     dealii::Vector<double>    &u,
-                                     dealii::Vector<double>    &v) const
-      {
-        if (d.galerkin)
-          {
-            d.galerkin->project(*u0, u);
-            d.galerkin->project(*v0, v);
-            return;
-          }
-        if constexpr (dim == 1)
-          {
-            d.collocation->interpolate(*u0, u);
-            d.collocation->interpolate(*v0, v);
-          }
-      }
-
-
-
-      template <int dim>
-      std::vector<double>
-      WaveRunner<dim>::sample(const Discretization<dim>    &d,
-                              const dealii::Vector<double> &u) const
-      {
-        const unsigned int  N = d.tria.n_active_cells();
-        std::vector<double> values(N + 1);
-        if constexpr (dim == 1)
-          {
-            std::vector<dealii::Point<dim>> points(N + 1);
-            for (unsigned int k = 0; k <= N; ++k)
-              points[k][0] = x_left + (x_right - x_left) * k / N;
-            if (d.collocation)
-              for (unsigned int k = 0; k <= N; ++k)
-                values[k] = d.collocation->value(u, points[k][0]);
-            else
-              {
-                const auto pv =
-                  Postprocess::evaluate_at_points(d.tria, *d.space, u, points);
-                for (unsigned int k = 0; k <= N; ++k)
-                  values[k] = pv[k].value;
-              }
-          }
-        return values;
-      }
-
-
-
-      template <int dim>
       double
       WaveRunner<dim>::l2_error(const Discretization<dim>    &d,
                                 const dealii::Vector<double> &u,
@@ -300,25 +150,7 @@ namespace meshblend
         if (!exact)
           return nan;
         exact->set_time(time);
-        if (d.galerkin)
-          return d.galerkin->l2_error(u, *exact);
-        double sum = 0;
-        if constexpr (dim == 1)
-          {
-            const dealii::QGauss<1> gauss(4);
-            for (const auto &cell : d.tria.active_cell_iterators())
-              {
-                const double a = cell->vertex(0)[0], b = cell->vertex(1)[0];
-                for (unsigned int q = 0; q < gauss.size(); ++q)
-                  {
-                    const double x = a + (b - a) * gauss.point(q)[0];
-                    const double e = d.collocation->value(u, x) -
-                                     exact->value(dealii::Point<dim>(x));
-                    sum += e * e * gauss.weight(q) * (b - a);
-                  }
-              }
-          }
-        return std::sqrt(sum);
+        return d.l2_error(u, *exact);
       }
 
 
@@ -332,28 +164,7 @@ namespace meshblend
       {
         if (exact)
           exact->set_time(time);
-        if (d.galerkin)
-          {
-            Postprocess::write_vtu(d.tria,
-                                   *d.space,
-                                   u,
-                                   exact.get(),
-                                   filename,
-                                   scene.output.subdivisions);
-            return;
-          }
-        if constexpr (dim == 1)
-          {
-            // The collocated u_h at the vertices, drawn by linear elements.
-            dealii::Vector<double> nodal(d.vertex_space->n_dofs());
-            for (const auto &cell :
-                 d.vertex_space->get_dof_handler().active_cell_iterators())
-              for (unsigned int v = 0; v < 2; ++v)
-                nodal[cell->vertex_dof_index(v, 0)] =
-                  d.collocation->value(u, cell->vertex(v)[0]);
-            Postprocess::write_vtu(
-              d.tria, *d.vertex_space, nodal, exact.get(), filename, 1);
-          }
+        d.write_vtu(u, exact.get(), filename, scene.output.subdivisions);
       }
 
 
@@ -367,7 +178,7 @@ namespace meshblend
       {
         const auto            &system = d.system();
         dealii::Vector<double> u(system.size()), v(system.size());
-        initial_state(d, u, v);
+        d.initial_state(*u0, *v0, u, v);
 
         Time::LeapFrogSettings settings;
         settings.time_step           = record.dt;
@@ -448,10 +259,11 @@ namespace meshblend
                    r.time >= profile_times[next_profile] - 0.5 * record.dt)
               {
                 Profile p;
-                p.time            = r.time;
-                p.values          = sample(d, state);
-                p.high_frequency  = high_frequency_fraction(p.values);
-                p.total_variation = total_variation(p.values);
+                p.time   = r.time;
+                p.values = d.sample(x_left, x_right, state);
+                p.high_frequency =
+                  Postprocess::high_frequency_fraction(p.values);
+                p.total_variation = Postprocess::total_variation(p.values);
                 runs.profiles.push_back(p);
                 ++next_profile;
               }
@@ -464,8 +276,8 @@ namespace meshblend
 
 
       template <int dim>
-      int
-      WaveRunner<dim>::run()
+      void
+      WaveRunner<dim>::read_inputs()
       {
         u0 = time_expression("Wave/Initial displacement",
                              scene.wave.initial_displacement);
@@ -483,6 +295,152 @@ namespace meshblend
                 x_right = std::max(x_right, v[0]);
               }
           }
+      }
+
+
+
+      template <int dim>
+      void
+      WaveRunner<dim>::check_time_step(const MethodRuns             &runs,
+                                       const Time::CriticalTimeStep &critical,
+                                       WaveRecord &record) const
+      {
+        record.dt_critical      = critical.dt;
+        record.power_iterations = critical.iterations;
+        record.dt      = scene.wave.time_step > 0 ? scene.wave.time_step
+                                                  : scene.wave.cfl * critical.dt;
+        record.base_dt = record.dt;
+        std::ostringstream step;
+        step << std::setprecision(4) << "the time step " << record.dt
+             << (scene.wave.time_step > 0 ? " (Wave/Time step)"
+                                          : " (Wave/CFL times critical)")
+             << " of " << runs.label << " on level " << record.level
+             << " is above its critical step " << critical.dt
+             << " (2/sqrt(lambda_max), lambda_max = " << critical.lambda_max
+             << " after " << critical.iterations << " power iterations)";
+        AssertThrow(record.dt <= critical.dt || scene.wave.allow_unstable,
+                    dealii::ExcMessage(
+                      "Unstable time step: " + step.str() +
+                      ". Use Wave/Time step <= " + std::to_string(critical.dt) +
+                      " or Wave/CFL < 1; to watch the instability "
+                      "grow, set Wave/Allow unstable = true."));
+        if (record.dt > critical.dt)
+          out << "warning: " << step.str()
+              << "; running anyway (Wave/Allow unstable)\n";
+      }
+
+
+
+      template <int dim>
+      dealii::Vector<double>
+      WaveRunner<dim>::run_level(MethodRuns        &runs,
+                                 const unsigned int level,
+                                 const bool         is_finest)
+      {
+        IO::Progress::message(runs.choice.name + ", level " +
+                              std::to_string(level));
+        auto       d = std::make_unique<Discretization<dim>>();
+        WaveRecord record;
+        record.level     = level;
+        const auto start = Clock::now();
+        d->build(scene, context.mesh, runs.choice, level);
+        const auto &system = d->system();
+        runs.label = system.name() + find_method(runs.choice.name).label_suffix;
+        record.setup_seconds = seconds_since(start);
+        record.dofs          = system.size();
+        for (const auto &cell : d->tria.active_cell_iterators())
+          record.h = std::max(record.h, cell->diameter());
+
+        const auto critical_start = Clock::now();
+        const auto critical =
+          Time::critical_time_step(system, 1e-6, scene.wave.power_iterations);
+        record.critical_seconds = seconds_since(critical_start);
+        check_time_step(runs, critical, record);
+
+        auto state = simulate(*d, runs, record, is_finest);
+        record.l2  = l2_error(*d, state, end_time(record));
+        out << "  " << runs.label << " level " << level << ": " << record.dofs
+            << " DoFs, dt_crit " << std::setprecision(4) << record.dt_critical
+            << ", dt " << record.dt << ", " << record.steps
+            << " steps, L2 error " << record.l2 << ", energy drift "
+            << record.drift << '\n';
+        runs.levels.push_back(record);
+        if (is_finest)
+          finest_levels.push_back(std::move(d));
+        return state;
+      }
+
+
+
+      template <int dim>
+      void
+      WaveRunner<dim>::temporal_study(
+        MethodRuns &runs, const dealii::Vector<double> &finest_state)
+      {
+        // On the finest level: the same space with the step halved,
+        // |u_dt - u_dt/2| in the energy's mass norm.
+        const auto            &d        = *finest_levels.back();
+        const auto            &system   = d.system();
+        WaveRecord             record   = runs.levels.back();
+        dealii::Vector<double> previous = finest_state;
+        runs.time_steps.push_back(record.dt);
+        for (unsigned int k = 1; k <= scene.wave.time_refinements; ++k)
+          {
+            record.dt *= 0.5;
+            const auto             next = simulate(d, runs, record, false);
+            dealii::Vector<double> difference = previous;
+            difference -= next;
+            runs.time_steps.push_back(record.dt);
+            runs.time_differences.push_back(
+              std::sqrt(system.mass_product(difference, difference)));
+            previous = next;
+          }
+        if (runs.time_differences.size() >= 2)
+          runs.time_rate = Postprocess::fitted_rate(
+            std::vector<double>(runs.time_steps.begin(),
+                                runs.time_steps.end() - 1),
+            runs.time_differences);
+      }
+
+
+
+      template <int dim>
+      MethodRuns
+      WaveRunner<dim>::run_method(const MethodChoice &choice)
+      {
+        MethodRuns runs;
+        runs.choice   = choice;
+        runs.smoothed = find_method(choice.name).smoothed;
+        dealii::Vector<double> finest_state;
+        for (unsigned int level = 0; level < scene.mesh.refinements; ++level)
+          {
+            const bool is_finest = level + 1 == scene.mesh.refinements;
+            auto       state     = run_level(runs, level, is_finest);
+            if (is_finest)
+              finest_state = std::move(state);
+          }
+        if (scene.mesh.refinements >= 2 && exact)
+          {
+            std::vector<double> h, e;
+            for (const auto &r : runs.levels)
+              {
+                h.push_back(r.h);
+                e.push_back(r.l2);
+              }
+            runs.rate_l2 = Postprocess::fitted_rate(h, e);
+          }
+        if (scene.wave.time_refinements > 0)
+          temporal_study(runs, finest_state);
+        return runs;
+      }
+
+
+
+      template <int dim>
+      int
+      WaveRunner<dim>::run()
+      {
+        read_inputs();
         out << "wave u_tt = c^2 lap u, c = " << scene.wave.wave_speed << ", ";
         if (scene.wave.n_steps > 0)
           out << scene.wave.n_steps << " steps";
@@ -495,125 +453,31 @@ namespace meshblend
         out << ", " << scene.wave.mass << " mass\n";
 
         for (const auto &choice : scene.method.methods)
-          {
-            MethodRuns runs;
-            runs.choice   = choice;
-            runs.smoothed = find_method(choice.name).smoothed;
-            dealii::Vector<double> finest_state;
-            Discretization<dim>    finest;
-            for (unsigned int level = 0; level < scene.mesh.refinements;
-                 ++level)
-              {
-                const bool is_finest = level + 1 == scene.mesh.refinements;
-                IO::Progress::message(choice.name + ", level " +
-                                      std::to_string(level));
-                auto       d = std::make_unique<Discretization<dim>>();
-                WaveRecord record;
-                record.level     = level;
-                const auto start = Clock::now();
-                build(runs, level, *d);
-                const auto &system = d->system();
-                runs.label =
-                  system.name() + find_method(choice.name).label_suffix;
-                record.setup_seconds = seconds_since(start);
-                record.dofs          = system.size();
-                for (const auto &cell : d->tria.active_cell_iterators())
-                  record.h = std::max(record.h, cell->diameter());
+          methods.push_back(run_method(choice));
+        return finish();
+      }
 
-                const auto critical_start = Clock::now();
-                const auto critical =
-                  Time::critical_time_step(system,
-                                           1e-6,
-                                           scene.wave.power_iterations);
-                record.critical_seconds = seconds_since(critical_start);
-                record.dt_critical      = critical.dt;
-                record.power_iterations = critical.iterations;
-                record.dt               = scene.wave.time_step > 0
-                                            ? scene.wave.time_step
-                                            : scene.wave.cfl * critical.dt;
-                record.base_dt          = record.dt;
-                std::ostringstream step;
-                step << std::setprecision(4) << "the time step " << record.dt
-                     << (scene.wave.time_step > 0
-                           ? " (Wave/Time step)"
-                           : " (Wave/CFL times critical)")
-                     << " of " << runs.label << " on level " << level
-                     << " is above its critical step " << critical.dt
-                     << " (2/sqrt(lambda_max), lambda_max = "
-                     << critical.lambda_max << " after " << critical.iterations
-                     << " power iterations)";
-                AssertThrow(
-                  record.dt <= critical.dt || scene.wave.allow_unstable,
-                  dealii::ExcMessage(
-                    "Unstable time step: " + step.str() +
-                    ". Use Wave/Time step <= " + std::to_string(critical.dt) +
-                    " or Wave/CFL < 1; to watch the instability "
-                    "grow, set Wave/Allow unstable = true."));
-                if (record.dt > critical.dt)
-                  out << "warning: " << step.str()
-                      << "; running anyway (Wave/Allow unstable)\n";
 
-                const auto state = simulate(*d, runs, record, is_finest);
-                record.l2        = l2_error(*d, state, end_time(record));
-                out << "  " << runs.label << " level " << level << ": "
-                    << record.dofs << " DoFs, dt_crit " << std::setprecision(4)
-                    << record.dt_critical << ", dt " << record.dt << ", "
-                    << record.steps << " steps, L2 error " << record.l2
-                    << ", energy drift " << record.drift << '\n';
-                runs.levels.push_back(record);
-                if (is_finest)
-                  {
-                    finest_state = state;
-                    finest_levels.push_back(std::move(d));
-                  }
-              }
-            if (scene.mesh.refinements >= 2 && exact)
-              {
-                std::vector<double> h, e;
-                for (const auto &r : runs.levels)
-                  {
-                    h.push_back(r.h);
-                    e.push_back(r.l2);
-                  }
-                runs.rate_l2 = Postprocess::fitted_rate(h, e);
-              }
 
-            // Temporal convergence on the finest level: the same space with
-            // the step halved, |u_dt - u_dt/2| in the energy's mass norm.
-            if (scene.wave.time_refinements > 0)
-              {
-                const auto            &d        = *finest_levels.back();
-                const auto            &system   = d.system();
-                WaveRecord             record   = runs.levels.back();
-                dealii::Vector<double> previous = finest_state;
-                runs.time_steps.push_back(record.dt);
-                for (unsigned int k = 1; k <= scene.wave.time_refinements; ++k)
-                  {
-                    record.dt *= 0.5;
-                    const auto next = simulate(d, runs, record, false);
-                    dealii::Vector<double> difference = previous;
-                    difference -= next;
-                    runs.time_steps.push_back(record.dt);
-                    runs.time_differences.push_back(
-                      std::sqrt(system.mass_product(difference, difference)));
-                    previous = next;
-                  }
-                if (runs.time_differences.size() >= 2)
-                  runs.time_rate = Postprocess::fitted_rate(
-                    std::vector<double>(runs.time_steps.begin(),
-                                        runs.time_steps.end() - 1),
-                    runs.time_differences);
-              }
-            methods.push_back(std::move(runs));
-          }
-
-        const WaveStudyResults study{
-          scene, dim, directory, methods, x_left, x_right};
-        print_wave_tables(study, out);
-        const auto checks = check_wave_expectations(study);
-        write_wave_tables(study);
-        if (dim == 1 && !scene.wave.profile_times.empty())
-          write_profile_plot(study, out);
+      template <int dim>
+      int
+      WaveRunner<dim>::finish()
+      {
+        const WaveStudyResults study{scene,
+                                     dim,
+                                     context.mesh.path().empty()
+                                       ? scene.mesh.generator
+                                       : context.mesh.path(),
+                                     directory,
+                                     methods,
+                                     x_left,
+                                     x_right};
+        // The checks first (they print nothing), then the outputs the
+        // scene names, summary.json last.
+        const auto checks  = check_wave_expectations(study);
+        const auto outputs = make_wave_postprocessors(study);
+        for (const auto &output : outputs)
+          output.execute(study, out);
         IO::write_file_atomically(directory + "/summary.json",
                                   wave_summary_json(study, checks));
         if (context.report)
@@ -637,12 +501,8 @@ namespace meshblend
             out << (ok ? "PASS " : "FAIL ") << what << '\n';
             passed = passed && ok;
           }
-        out << "\nwrote " << directory
-            << "/summary.json, convergence.csv, energy_<method>.csv"
-            << (scene.wave.time_refinements > 0 ? ", time_convergence.csv" : "")
-            << (scene.wave.profile_times.empty() || dim != 1
-                  ? ""
-                  : ", profiles.csv, oscillation.csv, profiles.png")
+        out << "\nwrote " << directory << "/summary.json"
+            << files_written(outputs) << ", energy_<method>.csv"
             << (scene.output.vtu ? ", VTU/PVD per method" : "") << '\n';
         return passed ? 0 : 1;
       }

@@ -1,3 +1,4 @@
+#include <deal.II/base/exceptions.h>
 #include <deal.II/base/patterns.h>
 #include <deal.II/base/utilities.h>
 
@@ -122,6 +123,34 @@ namespace meshblend
         spherical_center.push_back(dealii::Utilities::string_to_double(c));
       grading = prm.get_double("Grading");
       prm.leave_subsection();
+    }
+
+
+    void
+    MeshParameters::check(const unsigned int dim) const
+    {
+      if (generator == "hyper_rectangle" && mesh_file.empty())
+        {
+          AssertThrow(lower_corner.size() >= dim &&
+                        upper_corner.size() >= dim &&
+                        rectangle_subdivisions.size() >= dim,
+                      dealii::ExcMessage(
+                        "Mesh/Lower corner, Upper corner and Rectangle "
+                        "subdivisions need " +
+                        std::to_string(dim) + " entries each."));
+          for (unsigned int d = 0; d < dim; ++d)
+            AssertThrow(lower_corner[d] < upper_corner[d],
+                        dealii::ExcMessage("Mesh/Lower corner must be below "
+                                           "Mesh/Upper corner in every "
+                                           "direction."));
+        }
+      AssertThrow(generator_left < generator_right,
+                  dealii::ExcMessage(
+                    "Mesh/Generator left must be below Mesh/Generator right."));
+      AssertThrow(spherical_center.size() >= dim ||
+                    spherical_boundary_ids.empty(),
+                  dealii::ExcMessage("Mesh/Spherical boundary center needs " +
+                                     std::to_string(dim) + " coordinates."));
     }
   } // namespace IO
 } // namespace meshblend

@@ -103,6 +103,109 @@ namespace meshblend
 
 
 
+    namespace
+    {
+      using Clock = std::chrono::steady_clock;
+
+      double
+      seconds_since(const Clock::time_point t0)
+      {
+        return std::chrono::duration<double>(Clock::now() - t0).count();
+      }
+
+
+
+      /// Amesos KLU or MUMPS: factor, then solve.
+      void
+      solve_direct(const dealii::TrilinosWrappers::SparseMatrix &A,
+                   dealii::TrilinosWrappers::MPI::Vector        &x,
+                   const dealii::TrilinosWrappers::MPI::Vector  &b,
+                   const SolverSettings                         &settings,
+                   dealii::SolverControl                        &control,
+                   SolverReport                                 &report)
+      {
+        auto                                   t0 = Clock::now();
+        dealii::TrilinosWrappers::SolverDirect direct(
+          control,
+          dealii::TrilinosWrappers::SolverDirect::AdditionalData(
+            false, settings.direct == "klu" ? "Amesos_Klu" : "Amesos_Mumps"));
+        direct.initialize(A);
+        report.setup_seconds = seconds_since(t0);
+        t0                   = Clock::now();
+        direct.solve(x, b);
+        report.solve_seconds = seconds_since(t0);
+        report.iterations    = 1;
+      }
+
+
+
+      /// CG or GMRES preconditioned by ML's AMG (one constant mode per
+      /// component of a vector problem).
+      void
+      solve_iteratively(const std::string                            &type,
+                        const dealii::TrilinosWrappers::SparseMatrix &A,
+                        dealii::TrilinosWrappers::MPI::Vector        &x,
+                        const dealii::TrilinosWrappers::MPI::Vector  &b,
+                        const SolverSettings                         &settings,
+                        const double                                  target,
+                        dealii::SolverControl                        &control,
+                        SolverReport                                 &report)
+      {
+        auto                                      t0 = Clock::now();
+        dealii::TrilinosWrappers::PreconditionAMG amg;
+        dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
+        data.elliptic              = true;
+        data.higher_order_elements = true;
+        data.smoother_sweeps       = settings.amg_sweeps;
+        data.aggregation_threshold = settings.amg_aggregation_threshold;
+        data.output_details        = settings.amg_details;
+        if (settings.components > 1)
+          {
+            // One constant mode per component of the interleaved field.
+            data.constant_modes.assign(settings.components,
+                                       std::vector<bool>(A.m(), false));
+            for (unsigned int i = 0; i < A.m(); ++i)
+              data.constant_modes[i % settings.components][i] = true;
+          }
+        amg.initialize(A, data);
+        report.setup_seconds = seconds_since(t0);
+        t0                   = Clock::now();
+        try
+          {
+            if (type == "cg-amg")
+              {
+                dealii::SolverCG<dealii::TrilinosWrappers::MPI::Vector> cg(
+                  control);
+                cg.solve(A, x, b, amg);
+              }
+            else
+              {
+                dealii::SolverGMRES<dealii::TrilinosWrappers::MPI::Vector>
+                  gmres(
+                    control,
+                    dealii::SolverGMRES<dealii::TrilinosWrappers::MPI::Vector>::
+                      AdditionalData(100));
+                gmres.solve(A, x, b, amg);
+              }
+          }
+        catch (const dealii::SolverControl::NoConvergence &e)
+          {
+            std::ostringstream message;
+            message << "The " << type << " solver did not converge: after "
+                    << e.last_step << " iterations the residual is "
+                    << std::scientific << std::setprecision(3)
+                    << e.last_residual << " (target " << target
+                    << "). Raise the iteration limit, loosen the tolerance, "
+                       "or use the direct solver.";
+            AssertThrow(false, dealii::ExcMessage(message.str()));
+          }
+        report.iterations    = control.last_step();
+        report.solve_seconds = seconds_since(t0);
+      }
+    } // namespace
+
+
+
     SolverReport
     solve(const dealii::TrilinosWrappers::SparseMatrix &A,
           dealii::TrilinosWrappers::MPI::Vector        &x,
@@ -126,75 +229,10 @@ namespace meshblend
                                     std::max(target, 1e-300),
                                     false,
                                     false);
-      using Clock      = std::chrono::steady_clock;
-      const auto since = [](const Clock::time_point t0) {
-        return std::chrono::duration<double>(Clock::now() - t0).count();
-      };
-      auto t0 = Clock::now();
       if (type == "direct")
-        {
-          dealii::TrilinosWrappers::SolverDirect direct(
-            control,
-            dealii::TrilinosWrappers::SolverDirect::AdditionalData(
-              false, settings.direct == "klu" ? "Amesos_Klu" : "Amesos_Mumps"));
-          direct.initialize(A);
-          report.setup_seconds = since(t0);
-          t0                   = Clock::now();
-          direct.solve(x, b);
-          report.solve_seconds = since(t0);
-          report.iterations    = 1;
-        }
+        solve_direct(A, x, b, settings, control, report);
       else
-        {
-          dealii::TrilinosWrappers::PreconditionAMG                 amg;
-          dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
-          data.elliptic              = true;
-          data.higher_order_elements = true;
-          data.smoother_sweeps       = settings.amg_sweeps;
-          data.aggregation_threshold = settings.amg_aggregation_threshold;
-          data.output_details        = settings.amg_details;
-          if (settings.components > 1)
-            {
-              // One constant mode per component of the interleaved field.
-              data.constant_modes.assign(settings.components,
-                                         std::vector<bool>(A.m(), false));
-              for (unsigned int i = 0; i < A.m(); ++i)
-                data.constant_modes[i % settings.components][i] = true;
-            }
-          amg.initialize(A, data);
-          report.setup_seconds = since(t0);
-          t0                   = Clock::now();
-          try
-            {
-              if (type == "cg-amg")
-                {
-                  dealii::SolverCG<dealii::TrilinosWrappers::MPI::Vector> cg(
-                    control);
-                  cg.solve(A, x, b, amg);
-                }
-              else
-                {
-                  dealii::SolverGMRES<dealii::TrilinosWrappers::MPI::Vector>
-                    gmres(control,
-                          dealii::SolverGMRES<dealii::TrilinosWrappers::MPI::
-                                                Vector>::AdditionalData(100));
-                  gmres.solve(A, x, b, amg);
-                }
-            }
-          catch (const dealii::SolverControl::NoConvergence &e)
-            {
-              std::ostringstream message;
-              message << "The " << type << " solver did not converge: after "
-                      << e.last_step << " iterations the residual is "
-                      << std::scientific << std::setprecision(3)
-                      << e.last_residual << " (target " << target
-                      << "). Raise the iteration limit, loosen the tolerance, "
-                         "or use the direct solver.";
-              AssertThrow(false, dealii::ExcMessage(message.str()));
-            }
-          report.iterations    = control.last_step();
-          report.solve_seconds = since(t0);
-        }
+        solve_iteratively(type, A, x, b, settings, target, control, report);
       report.residual = relative_residual(A, x, b);
       AssertThrow(std::isfinite(report.residual),
                   dealii::ExcMessage("The linear solve produced NaN or Inf; "

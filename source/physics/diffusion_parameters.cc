@@ -1,3 +1,4 @@
+#include <deal.II/base/exceptions.h>
 #include <deal.II/base/patterns.h>
 #include <deal.II/base/utilities.h>
 
@@ -101,6 +102,18 @@ namespace meshblend
       diffusion_per_material = id_map(prm.get("Diffusion per material"));
       reaction_per_material  = id_map(prm.get("Reaction per material"));
       prm.leave_subsection();
+    }
+
+
+    void
+    DiffusionParameters::check() const
+    {
+      for (const auto &[id, factor] : diffusion_per_material)
+        AssertThrow(factor > 0,
+                    dealii::ExcMessage(
+                      "Equation/Diffusion per material: material " +
+                      std::to_string(id) +
+                      " has factor 0; diffusion factors must be positive."));
     }
   } // namespace Physics
 } // namespace meshblend

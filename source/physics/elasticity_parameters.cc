@@ -1,3 +1,4 @@
+#include <deal.II/base/exceptions.h>
 #include <deal.II/base/patterns.h>
 #include <deal.II/base/utilities.h>
 
@@ -159,6 +160,45 @@ namespace meshblend
         }
       traction_ids = id_set(prm.get("Traction boundary ids"));
       prm.leave_subsection();
+    }
+
+
+    void
+    ElasticityParameters::check(const unsigned int dim) const
+    {
+      AssertThrow(dim >= 2,
+                  dealii::ExcMessage(
+                    "Elasticity needs Problem/Dimension = 2 or 3."));
+      const auto check_material =
+        [](const double E, const double nu, const std::string &where) {
+          AssertThrow(E > 0,
+                      dealii::ExcMessage(where + ": Young's modulus " +
+                                         std::to_string(E) +
+                                         " must be positive."));
+          AssertThrow(nu < 0.5 && nu > -1,
+                      dealii::ExcMessage(
+                        where + ": Poisson ratio " + std::to_string(nu) +
+                        " must lie in (-1, 0.5); 0.5 is incompressible (an "
+                        "infinite lambda). Use at most 0.4999."));
+        };
+      check_material(youngs_modulus, poisson_ratio, "Elasticity");
+      for (const double nu : poisson_sweep)
+        check_material(youngs_modulus, nu, "Elasticity/Poisson ratio sweep");
+      for (const auto &[id, m] : elastic_per_material)
+        check_material(m.first,
+                       m.second,
+                       "Elasticity/Per material " + std::to_string(id));
+      AssertThrow(!plane_stress || dim == 2,
+                  dealii::ExcMessage("Elasticity/Model = plane stress is "
+                                     "a 2D model."));
+      AssertThrow(displacement_parts.empty() || !exact_displacement.empty() ||
+                    !displacement_data.empty(),
+                  dealii::ExcMessage(
+                    "Elasticity/Displacement boundary ids are given but "
+                    "neither Displacement data nor Exact displacement."));
+      AssertThrow(!traction_from_exact || !exact_displacement.empty(),
+                  dealii::ExcMessage("Elasticity/Traction from exact needs "
+                                     "an Exact displacement."));
     }
   } // namespace Physics
 } // namespace meshblend

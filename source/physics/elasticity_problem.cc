@@ -3,7 +3,7 @@
 
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 
-#include <meshblend/base/cell_loop.h>
+#include <meshblend/boundary/face_terms.h>
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/physics/elasticity_problem.h>
@@ -40,21 +40,6 @@ namespace meshblend
         const dealii::Function<dim> &f;
         const unsigned int           c;
       };
-
-      /// sigma(phi e_d) n, component c, for a scalar shape function with
-      /// gradient @p g (see the Nitsche terms in assemble_system()).
-      template <int dim>
-      double
-      shape_traction(const dealii::Tensor<1, dim> &g,
-                     const dealii::Tensor<1, dim> &n,
-                     const unsigned int            d,
-                     const unsigned int            c,
-                     const double                  lambda,
-                     const double                  mu)
-      {
-        return lambda * g[d] * n[c] +
-               mu * ((c == d ? g * n : 0.) + g[c] * n[d]);
-      }
     } // namespace
 
 
@@ -210,84 +195,55 @@ namespace meshblend
 
 
 
+    namespace
+    {
+      /// What one WorkStream worker reuses from cell to cell.
+      template <int dim>
+      struct ElasticityScratch
+      {
+        Spaces::CellShapeData<dim>          cd, fd;
+        std::vector<dealii::Tensor<1, dim>> test_gradients;
+        dealii::Vector<double>              force{dim};
+      };
+
+      /// The vector DoFs (dim per scalar DoF, interleaved) of @p d.
+      template <int dim>
+      void
+      lift(const Spaces::CellShapeData<dim>             &d,
+           std::vector<dealii::types::global_dof_index> &vector_dofs)
+      {
+        vector_dofs.resize(dim * d.n_dofs());
+        for (unsigned int i = 0; i < d.n_dofs(); ++i)
+          for (unsigned int c = 0; c < dim; ++c)
+            vector_dofs[dim * i + c] = dim * d.dofs[i] + c;
+      }
+    } // namespace
+
+
+
     template <int dim>
     void
     ElasticityProblem<dim>::assemble_system()
     {
-      const dealii::QGauss<dim>     quadrature(n_q_cell);
-      const dealii::QGauss<dim - 1> face_quadrature(n_q_cell);
-      IO::Progress progress("  assembly", triangulation.n_active_cells());
-      const bool   weak = settings.method != DirichletMethod::constraints;
-
-      // What one WorkStream worker reuses from cell to cell.
-      struct Scratch
-      {
-        Spaces::CellShapeData<dim>                   cd, fd;
-        std::vector<dealii::Tensor<1, dim>>          test_gradients;
-        dealii::FullMatrix<double>                   A;
-        dealii::Vector<double>                       b, force, load, g;
-        std::vector<dealii::types::global_dof_index> vector_dofs;
-        Scratch()
-            : force(dim)
-            , load(dim)
-            , g(dim)
-        {}
-      };
-      // The local systems of one cell and its boundary faces; parts are
-      // reused, the first n are valid.
-      struct Copy
-      {
-        std::vector<dealii::FullMatrix<double>>                   A;
-        std::vector<dealii::Vector<double>>                       b;
-        std::vector<std::vector<dealii::types::global_dof_index>> dofs;
-        unsigned int                                              n = 0;
-      };
-
-      const auto worker = [&](const cell_iterator &cell,
-                              Scratch             &scratch,
-                              Copy                &copy) {
-        auto &cd             = scratch.cd;
-        auto &fd             = scratch.fd;
-        auto &test_gradients = scratch.test_gradients;
-        auto &A              = scratch.A;
-        auto &b              = scratch.b;
-        auto &force          = scratch.force;
-        auto &load           = scratch.load;
-        auto &g              = scratch.g;
-        auto &vector_dofs    = scratch.vector_dofs;
-        copy.n               = 0;
-        if (!partition.is_mine(cell->active_cell_index()))
-          return;
-        const auto lift = [&vector_dofs](const Spaces::CellShapeData<dim> &d) {
-          vector_dofs.resize(dim * d.n_dofs());
-          for (unsigned int i = 0; i < d.n_dofs(); ++i)
-            for (unsigned int c = 0; c < dim; ++c)
-              vector_dofs[dim * i + c] = dim * d.dofs[i] + c;
-        };
-        const auto emit = [&]() {
-          if (copy.n == copy.A.size())
-            {
-              copy.A.emplace_back();
-              copy.b.emplace_back();
-              copy.dofs.emplace_back();
-            }
-          copy.A[copy.n]    = A;
-          copy.b[copy.n]    = b;
-          copy.dofs[copy.n] = vector_dofs;
-          ++copy.n;
-        };
+      const dealii::QGauss<dim> quadrature(n_q_cell);
+      const auto                worker = [&](const cell_iterator    &cell,
+                              ElasticityScratch<dim> &scratch,
+                              LocalSystems           &systems) {
+        auto &cd                = scratch.cd;
         const auto [lambda, mu] = lame(cell->material_id());
         space.reinit(cell, quadrature, cd);
-        const unsigned int n = cd.n_dofs();
-        A.reinit(dim * n, dim * n);
-        b.reinit(dim * n);
+        const unsigned int n    = cd.n_dofs();
+        auto              &part = systems.next(dim * n);
+        auto              &A    = part.A;
+        auto              &b    = part.b;
         // The (possibly VCI-corrected) test gradients.
+        auto &test_gradients = scratch.test_gradients;
         vci.corrected_gradients(cd, test_gradients);
         for (unsigned int q = 0; q < cd.n_points(); ++q)
           {
             const double JxW = cd.JxW[q];
             if (data.body_force)
-              data.body_force->vector_value(cd.points[q], force);
+              data.body_force->vector_value(cd.points[q], scratch.force);
             for (unsigned int i = 0; i < n; ++i)
               {
                 const auto &gi = test_gradients[q * n + i];
@@ -304,119 +260,71 @@ namespace meshblend
                   }
                 if (data.body_force)
                   for (unsigned int c = 0; c < dim; ++c)
-                    b(dim * i + c) += force[c] * cd.value(i, q) * JxW;
+                    b(dim * i + c) += scratch.force[c] * cd.value(i, q) * JxW;
               }
           }
-        lift(cd);
-        emit();
+        lift(cd, part.dofs);
+        if (cell->at_boundary())
+          assemble_faces(cell, scratch.fd, systems);
+      };
+      this->assemble_cells(worker, ElasticityScratch<dim>());
+    }
 
-        if (!cell->at_boundary())
-          return;
-        for (const unsigned int f : cell->face_indices())
+
+
+    template <int dim>
+    void
+    ElasticityProblem<dim>::assemble_faces(const cell_iterator        &cell,
+                                           Spaces::CellShapeData<dim> &fd,
+                                           LocalSystems &systems) const
+    {
+      const dealii::QGauss<dim - 1> face_quadrature(n_q_cell);
+      const bool weak         = settings.method != DirichletMethod::constraints;
+      const auto [lambda, mu] = lame(cell->material_id());
+      // sigma(u) n on a traction face: given, or that of the exact solution.
+      const auto load = [&](const dealii::Point<dim>     &x,
+                            const dealii::Tensor<1, dim> &n,
+                            dealii::Vector<double>       &t) {
+        if (!data.traction_from_exact)
           {
-            if (!cell->face(f)->at_boundary())
-              continue;
-            const auto id       = cell->face(f)->boundary_id();
-            const bool traction = data.traction_ids.count(id) > 0 &&
-                                  (data.traction || data.traction_from_exact);
-            const auto dirichlet = data.dirichlet_parts.find(id);
-            const bool weak_bc =
-              weak && dirichlet != data.dirichlet_parts.end();
-            if (!traction && !weak_bc)
-              continue;
-            space.reinit_face(cell, f, face_quadrature, fd);
-            const unsigned int m = fd.n_dofs();
-            A.reinit(dim * m, dim * m);
-            b.reinit(dim * m);
-            const double h    = cell->diameter() / std::sqrt(double(dim));
-            const double beta = (settings.method == DirichletMethod::penalty
-                                   ? settings.weak_dirichlet.penalty
-                                   : settings.weak_dirichlet.nitsche) *
-                                (lambda + 2 * mu) / h;
-            for (unsigned int q = 0; q < fd.n_points(); ++q)
-              {
-                const auto  &x   = fd.points[q];
-                const auto  &nq  = fd.normals[q];
-                const double JxW = fd.JxW[q];
-                if (traction)
-                  {
-                    if (data.traction_from_exact)
-                      {
-                        dealii::Tensor<2, dim> grad;
-                        for (unsigned int c = 0; c < dim; ++c)
-                          grad[c] = data.exact->gradient(x, c);
-                        const auto t = stress(grad, cell->material_id()) * nq;
-                        for (unsigned int c = 0; c < dim; ++c)
-                          load[c] = t[c];
-                      }
-                    else
-                      data.traction->vector_value(x, load);
-                    for (unsigned int i = 0; i < m; ++i)
-                      for (unsigned int c = 0; c < dim; ++c)
-                        b(dim * i + c) += load[c] * fd.value(i, q) * JxW;
-                    continue;
-                  }
-                const auto &mask = dirichlet->second;
-                data.dirichlet->vector_value(x, g);
-                const bool nitsche =
-                  settings.method == DirichletMethod::nitsche;
-                for (unsigned int i = 0; i < m; ++i)
-                  {
-                    const double phi_i = fd.value(i, q);
-                    const auto  &gi    = fd.gradient(i, q);
-                    for (unsigned int a = 0; a < dim; ++a)
-                      {
-                        double r = mask[a] ? beta * g[a] * phi_i : 0.;
-                        if (nitsche)
-                          for (unsigned int c = 0; c < dim; ++c)
-                            if (mask[c])
-                              r -=
-                                g[c] * shape_traction(gi, nq, a, c, lambda, mu);
-                        b(dim * i + a) += r * JxW;
-                        for (unsigned int j = 0; j < m; ++j)
-                          {
-                            const double phi_j = fd.value(j, q);
-                            const auto  &gj    = fd.gradient(j, q);
-                            for (unsigned int bb = 0; bb < dim; ++bb)
-                              {
-                                double v = (a == bb && mask[a])
-                                             ? beta * phi_i * phi_j
-                                             : 0.;
-                                if (nitsche)
-                                  {
-                                    if (mask[a])
-                                      v -= phi_i * shape_traction(
-                                                     gj, nq, bb, a, lambda, mu);
-                                    if (mask[bb])
-                                      v -= phi_j * shape_traction(
-                                                     gi, nq, a, bb, lambda, mu);
-                                  }
-                                A(dim * i + a, dim * j + bb) += v * JxW;
-                              }
-                          }
-                      }
-                  }
-              }
-            lift(fd);
-            emit();
+            data.traction->vector_value(x, t);
+            return;
           }
+        dealii::Tensor<2, dim> grad;
+        for (unsigned int c = 0; c < dim; ++c)
+          grad[c] = data.exact->gradient(x, c);
+        const auto sigma_n = stress(grad, cell->material_id()) * n;
+        for (unsigned int c = 0; c < dim; ++c)
+          t[c] = sigma_n[c];
       };
-
-      unsigned int done   = 0;
-      const auto   copier = [&](const Copy &copy) {
-        for (unsigned int p = 0; p < copy.n; ++p)
-          constraints.distribute_local_to_global(
-            copy.A[p], copy.b[p], copy.dofs[p], system_matrix, system_rhs);
-        progress.update(++done);
-      };
-      Base::run_cell_loop(
-        triangulation, settings.threads, worker, copier, Scratch(), Copy());
-      system_matrix.compress(dealii::VectorOperation::add);
-      system_rhs.compress(dealii::VectorOperation::add);
-      record_space_quality(space.max_condition_number(),
-                           space.min_covering_particles(),
-                           partition.comm(),
-                           results);
+      for (const unsigned int f : cell->face_indices())
+        {
+          if (!cell->face(f)->at_boundary())
+            continue;
+          const auto id       = cell->face(f)->boundary_id();
+          const bool traction = data.traction_ids.count(id) > 0 &&
+                                (data.traction || data.traction_from_exact);
+          const auto dirichlet = data.dirichlet_parts.find(id);
+          const bool weak_bc = weak && dirichlet != data.dirichlet_parts.end();
+          if (!traction && !weak_bc)
+            continue;
+          space.reinit_face(cell, f, face_quadrature, fd);
+          auto &face = systems.next(dim * fd.n_dofs());
+          if (traction)
+            Boundary::add_natural<dim>(fd, load, face.b);
+          else
+            Boundary::add_weak_dirichlet(fd,
+                                         settings.method,
+                                         settings.weak_dirichlet,
+                                         Boundary::penalty_length<dim>(cell),
+                                         Boundary::IsotropicTraction{lambda,
+                                                                     mu},
+                                         dirichlet->second,
+                                         *data.dirichlet,
+                                         face.A,
+                                         face.b);
+          lift(fd, face.dofs);
+        }
     }
 
 
@@ -425,121 +333,22 @@ namespace meshblend
     void
     ElasticityProblem<dim>::compute_errors()
     {
-      const dealii::QGauss<dim>     quadrature(n_q_cell + 2);
-      const dealii::QGauss<dim - 1> face_quadrature(8);
-      struct Scratch
-      {
-        Spaces::CellShapeData<dim> cd;
-        dealii::Vector<double>     exact_value{dim}, g{dim};
-      };
-      // One cell's share; the copier adds the shares in cell order, so the
-      // errors do not depend on the number of threads.
-      struct Share
-      {
-        double       l2 = 0, h1 = 0, energy = 0, boundary = 0;
-        unsigned int zone = 0;
-      };
-      Share                 total;
-      std::array<double, 3> l2_by_zone{{0, 0, 0}}, h1_by_zone{{0, 0, 0}};
-      const auto            worker =
-        [&](const cell_iterator &cell, Scratch &scratch, Share &share) {
-          share    = Share();
-          auto &cd = scratch.cd;
-          if (!partition.is_mine(cell->active_cell_index()))
-            return;
-          share.zone = static_cast<unsigned int>(space.zone(cell));
-          if (data.exact)
-            {
-              space.reinit(cell, quadrature, cd);
-              for (unsigned int q = 0; q < cd.n_points(); ++q)
-                {
-                  dealii::Tensor<1, dim> u;
-                  dealii::Tensor<2, dim> grad;
-                  for (unsigned int i = 0; i < cd.n_dofs(); ++i)
-                    for (unsigned int c = 0; c < dim; ++c)
-                      {
-                        const double coefficient =
-                          solution_vector[dim * cd.dofs[i] + c];
-                        u[c] += coefficient * cd.value(i, q);
-                        grad[c] += coefficient * cd.gradient(i, q);
-                      }
-                  const auto &x = cd.points[q];
-                  data.exact->vector_value(x, scratch.exact_value);
-                  for (unsigned int c = 0; c < dim; ++c)
-                    {
-                      u[c] -= scratch.exact_value[c];
-                      grad[c] -= data.exact->gradient(x, c);
-                    }
-                  share.l2 += u.norm_square() * cd.JxW[q];
-                  share.h1 += grad.norm_square() * cd.JxW[q];
-                  share.energy +=
-                    dealii::scalar_product(stress(grad, cell->material_id()),
-                                           dealii::symmetrize(grad)) *
-                    cd.JxW[q];
-                }
-            }
-          if (!cell->at_boundary())
-            return;
-          for (const unsigned int f : cell->face_indices())
-            {
-              if (!cell->face(f)->at_boundary())
-                continue;
-              const auto part =
-                data.dirichlet_parts.find(cell->face(f)->boundary_id());
-              if (part == data.dirichlet_parts.end())
-                continue;
-              space.reinit_face(cell, f, face_quadrature, cd);
-              for (unsigned int q = 0; q < cd.n_points(); ++q)
-                {
-                  data.dirichlet->vector_value(cd.points[q], scratch.g);
-                  for (unsigned int c = 0; c < dim; ++c)
-                    if (part->second[c])
-                      {
-                        double u = 0;
-                        for (unsigned int i = 0; i < cd.n_dofs(); ++i)
-                          u += solution_vector[dim * cd.dofs[i] + c] *
-                               cd.value(i, q);
-                        share.boundary =
-                          std::max(share.boundary, std::abs(u - scratch.g[c]));
-                      }
-                }
-            }
+      ErrorIntegrand<dim> integrand;
+      integrand.exact = data.exact;
+      integrand.energy_density =
+        [this](const cell_iterator &cell,
+               const dealii::Point<dim> &,
+               dealii::ArrayView<const double>,
+               dealii::ArrayView<const dealii::Tensor<1, dim>> grad_e) {
+          dealii::Tensor<2, dim> grad;
+          for (unsigned int c = 0; c < dim; ++c)
+            grad[c] = grad_e[c];
+          return dealii::scalar_product(stress(grad, cell->material_id()),
+                                        dealii::symmetrize(grad));
         };
-      const auto copier = [&](const Share &share) {
-        total.l2 += share.l2;
-        total.h1 += share.h1;
-        total.energy += share.energy;
-        total.boundary = std::max(total.boundary, share.boundary);
-        l2_by_zone[share.zone] += share.l2;
-        h1_by_zone[share.zone] += share.h1;
-      };
-      Base::run_cell_loop(
-        triangulation, settings.threads, worker, copier, Scratch(), Share());
-      double l2 = total.l2, h1 = total.h1, energy = total.energy,
-             boundary = total.boundary;
-      if (partition.size() > 1)
-        {
-          l2       = dealii::Utilities::MPI::sum(l2, partition.comm());
-          h1       = dealii::Utilities::MPI::sum(h1, partition.comm());
-          energy   = dealii::Utilities::MPI::sum(energy, partition.comm());
-          boundary = dealii::Utilities::MPI::max(boundary, partition.comm());
-          for (unsigned int z = 0; z < 3; ++z)
-            {
-              l2_by_zone[z] =
-                dealii::Utilities::MPI::sum(l2_by_zone[z], partition.comm());
-              h1_by_zone[z] =
-                dealii::Utilities::MPI::sum(h1_by_zone[z], partition.comm());
-            }
-        }
-      results.l2           = std::sqrt(l2);
-      results.h1           = std::sqrt(h1);
-      results.energy       = std::sqrt(energy);
-      results.boundary_max = boundary;
-      for (unsigned int z = 0; z < 3; ++z)
-        {
-          results.l2_by_zone[z] = std::sqrt(l2_by_zone[z]);
-          results.h1_by_zone[z] = std::sqrt(h1_by_zone[z]);
-        }
+      integrand.dirichlet       = data.dirichlet;
+      integrand.dirichlet_parts = data.dirichlet_parts;
+      this->integrate_errors(integrand);
     }
 
 

@@ -1,3 +1,5 @@
+#include <deal.II/base/quadrature_lib.h>
+
 #include <meshblend/physics/steady_problem.h>
 
 #include <iostream>
@@ -69,6 +71,26 @@ namespace meshblend
         // output of all particles and probes anywhere.
         dof_distribution.gather(x, solution_vector);
       constraints.distribute(solution_vector);
+    }
+
+
+
+    template <int dim>
+    ErrorNorms
+    SteadyProblem<dim>::integrate_errors(const ErrorIntegrand<dim> &integrand)
+    {
+      const auto norms =
+        Physics::integrate_errors(triangulation,
+                                  space,
+                                  partition,
+                                  settings.threads,
+                                  n_components,
+                                  solution_vector,
+                                  dealii::QGauss<dim>(n_q_cell + 2),
+                                  dealii::QGauss<dim - 1>(8),
+                                  integrand);
+      norms.store_in(results);
+      return norms;
     }
 
 

@@ -40,6 +40,105 @@ namespace meshblend
 
     template <int dim>
     void
+    VariationallyConsistentIntegration<dim>::touch(
+      const dealii::types::global_dof_index dof, const cell_iterator &cell)
+    {
+      if (scale[dof] == 0.)
+        {
+          centre[dof] = cell->center();
+          scale[dof]  = cell->diameter();
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    VariationallyConsistentIntegration<dim>::add_cell_integrals(
+      const cell_iterator                 &cell,
+      const Spaces::CellShapeData<dim>    &cd,
+      std::vector<double>                 &moments,
+      std::vector<dealii::Tensor<1, dim>> &defect)
+    {
+      const unsigned int n = n_monomials();
+      double             q[dim + 1];
+      for (unsigned int i = 0; i < cd.n_dofs(); ++i)
+        {
+          if (!is_present(cd, i))
+            continue;
+          const auto dof = cd.dofs[i];
+          touch(dof, cell);
+          double                 *m = &moments[dof * n * n];
+          dealii::Tensor<1, dim> *r = &defect[dof * n];
+          for (unsigned int p = 0; p < cd.n_points(); ++p)
+            {
+              monomials(dof, cd.points[p], q);
+              const double w   = cd.JxW[p];
+              const double psi = cd.value(i, p);
+              const auto  &g   = cd.gradient(i, p);
+              for (unsigned int a = 0; a < n; ++a)
+                {
+                  for (unsigned int b = 0; b < n; ++b)
+                    m[a * n + b] += q[a] * q[b] * w;
+                  // - int d_i psi q_a - int psi d_i q_a
+                  r[a] -= g * (q[a] * w);
+                  if (a > 0)
+                    r[a][a - 1] -= psi * w / scale[dof];
+                }
+            }
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    VariationallyConsistentIntegration<dim>::add_face_integrals(
+      const cell_iterator                 &cell,
+      const Spaces::CellShapeData<dim>    &cd,
+      std::vector<dealii::Tensor<1, dim>> &defect)
+    {
+      const unsigned int n = n_monomials();
+      double             q[dim + 1];
+      for (unsigned int i = 0; i < cd.n_dofs(); ++i)
+        {
+          const auto dof = cd.dofs[i];
+          touch(dof, cell);
+          dealii::Tensor<1, dim> *r = &defect[dof * n];
+          for (unsigned int p = 0; p < cd.n_points(); ++p)
+            {
+              monomials(dof, cd.points[p], q);
+              const double psi_w = cd.value(i, p) * cd.JxW[p];
+              for (unsigned int a = 0; a < n; ++a)
+                r[a] += cd.normals[p] * (psi_w * q[a]);
+            }
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    VariationallyConsistentIntegration<dim>::sum_over_ranks(
+      const MPI_Comm                       comm,
+      std::vector<double>                 &moments,
+      std::vector<dealii::Tensor<1, dim>> &defect)
+    {
+      dealii::Utilities::MPI::sum(moments, comm, moments);
+      std::vector<double> flat(defect.size() * dim);
+      for (unsigned int k = 0; k < defect.size(); ++k)
+        for (unsigned int d = 0; d < dim; ++d)
+          flat[k * dim + d] = defect[k][d];
+      dealii::Utilities::MPI::sum(flat, comm, flat);
+      for (unsigned int k = 0; k < defect.size(); ++k)
+        for (unsigned int d = 0; d < dim; ++d)
+          defect[k][d] = flat[k * dim + d];
+    }
+
+
+
+    template <int dim>
+    void
     VariationallyConsistentIntegration<dim>::initialize(
       const dealii::Triangulation<dim>      &triangulation,
       const Spaces::ApproximationSpace<dim> &space,
@@ -65,17 +164,6 @@ namespace meshblend
       std::vector<double>                 moments(n_dofs * n * n, 0.);
       std::vector<dealii::Tensor<1, dim>> defect(n_dofs * n);
 
-      const auto touch =
-        [&](const dealii::types::global_dof_index dof,
-            const typename dealii::Triangulation<dim>::active_cell_iterator
-              &cell) {
-          if (scale[dof] == 0.)
-            {
-              centre[dof] = cell->center();
-              scale[dof]  = cell->diameter();
-            }
-        };
-
       if (partition && partition->size() > 1)
         {
           // The monomials of a DoF must be the same on every rank: centre
@@ -91,7 +179,6 @@ namespace meshblend
         }
 
       Spaces::CellShapeData<dim> cd;
-      double                     q[dim + 1];
       IO::Progress progress("  VCI", triangulation.n_active_cells());
       for (const auto &cell : triangulation.active_cell_iterators())
         {
@@ -99,67 +186,18 @@ namespace meshblend
           if (partition && !partition->is_mine(cell->active_cell_index()))
             continue;
           space.reinit(cell, quadrature, cd);
-          for (unsigned int i = 0; i < cd.n_dofs(); ++i)
-            {
-              if (!is_present(cd, i))
-                continue;
-              const auto dof = cd.dofs[i];
-              touch(dof, cell);
-              double                 *m = &moments[dof * n * n];
-              dealii::Tensor<1, dim> *r = &defect[dof * n];
-              for (unsigned int p = 0; p < cd.n_points(); ++p)
-                {
-                  monomials(dof, cd.points[p], q);
-                  const double w   = cd.JxW[p];
-                  const double psi = cd.value(i, p);
-                  const auto  &g   = cd.gradient(i, p);
-                  for (unsigned int a = 0; a < n; ++a)
-                    {
-                      for (unsigned int b = 0; b < n; ++b)
-                        m[a * n + b] += q[a] * q[b] * w;
-                      // - int d_i psi q_a - int psi d_i q_a
-                      r[a] -= g * (q[a] * w);
-                      if (a > 0)
-                        r[a][a - 1] -= psi * w / scale[dof];
-                    }
-                }
-            }
+          add_cell_integrals(cell, cd, moments, defect);
           if (!cell->at_boundary())
             continue;
           for (const unsigned int f : cell->face_indices())
             if (cell->face(f)->at_boundary())
               {
                 space.reinit_face(cell, f, face_quadrature, cd);
-                for (unsigned int i = 0; i < cd.n_dofs(); ++i)
-                  {
-                    const auto dof = cd.dofs[i];
-                    touch(dof, cell);
-                    dealii::Tensor<1, dim> *r = &defect[dof * n];
-                    for (unsigned int p = 0; p < cd.n_points(); ++p)
-                      {
-                        monomials(dof, cd.points[p], q);
-                        const double psi_w = cd.value(i, p) * cd.JxW[p];
-                        for (unsigned int a = 0; a < n; ++a)
-                          r[a] += cd.normals[p] * (psi_w * q[a]);
-                      }
-                  }
+                add_face_integrals(cell, cd, defect);
               }
         }
-
       if (partition && partition->size() > 1)
-        {
-          // Sum the integrals of all ranks.
-          const MPI_Comm comm = partition->comm();
-          dealii::Utilities::MPI::sum(moments, comm, moments);
-          std::vector<double> flat(defect.size() * dim);
-          for (unsigned int k = 0; k < defect.size(); ++k)
-            for (unsigned int d = 0; d < dim; ++d)
-              flat[k * dim + d] = defect[k][d];
-          dealii::Utilities::MPI::sum(flat, comm, flat);
-          for (unsigned int k = 0; k < defect.size(); ++k)
-            for (unsigned int d = 0; d < dim; ++d)
-              defect[k][d] = flat[k * dim + d];
-        }
+        sum_over_ranks(partition->comm(), moments, defect);
       xi.assign(n_dofs * n, dealii::Tensor<1, dim>());
       dealii::FullMatrix<double> M(n, n);
       for (unsigned int dof = 0; dof < n_dofs; ++dof)

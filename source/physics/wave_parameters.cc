@@ -1,3 +1,4 @@
+#include <deal.II/base/exceptions.h>
 #include <deal.II/base/patterns.h>
 #include <deal.II/base/utilities.h>
 
@@ -134,6 +135,19 @@ namespace meshblend
         profile_times.push_back(dealii::Utilities::string_to_double(v));
       power_iterations = prm.get_integer("Critical step iterations");
       prm.leave_subsection();
+    }
+
+
+    void
+    WaveParameters::check() const
+    {
+      AssertThrow(wave_speed > 0,
+                  dealii::ExcMessage("Wave/Wave speed must be positive."));
+      AssertThrow(end_time > 0,
+                  dealii::ExcMessage("Wave/End time must be positive."));
+      AssertThrow(time_step > 0 || cfl > 0,
+                  dealii::ExcMessage("Give Wave/Time step or a positive "
+                                     "Wave/CFL."));
     }
   } // namespace Physics
 } // namespace meshblend

@@ -4,8 +4,11 @@
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
 
+#include <meshblend/base/cell_loop.h>
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
+#include <meshblend/physics/error_integrator.h>
+#include <meshblend/physics/local_systems.h>
 #include <meshblend/physics/wave_problem.h>
 
 #include <algorithm>
@@ -42,7 +45,7 @@ namespace meshblend
         , n_q(settings.quadrature_points > 0
                 ? settings.quadrature_points
                 : space.default_quadrature_points())
-        , partition(triangulation, MPI_COMM_WORLD)
+        , partition(triangulation, settings.mpi_communicator)
     {
       IO::check_boundary_ids(triangulation,
                              data.fixed_ids,
@@ -103,79 +106,116 @@ namespace meshblend
                                      cell_system,
                                      *matrix);
 
-      const dealii::QGauss<dim>  quadrature(n_q);
-      Spaces::CellShapeData<dim> cd;
-      dealii::FullMatrix<double> Mc, Kc;
-      dealii::Vector<double>     row_sums(n);
-      IO::Progress progress("  assembly", triangulation.n_active_cells());
-      for (const auto &cell : triangulation.active_cell_iterators())
-        {
-          progress.update(cell->active_cell_index() + 1);
-          if (!partition.is_mine(cell->active_cell_index()))
-            continue;
-          space.reinit(cell, quadrature, cd);
-          const unsigned int m = cd.n_dofs();
-          Mc.reinit(m, m);
-          Kc.reinit(m, m);
-          for (unsigned int q = 0; q < cd.n_points(); ++q)
-            {
-              const double c =
-                data.speed ? data.speed->value(cd.points[q]) : 1.0;
-              const double c2 = c * c * cd.JxW[q];
-              for (unsigned int i = 0; i < m; ++i)
-                {
-                  const double phi_i  = cd.value(i, q) * cd.JxW[q];
-                  const auto   grad_i = cd.gradient(i, q) * c2;
-                  for (unsigned int j = 0; j < m; ++j)
-                    {
-                      Mc(i, j) += phi_i * cd.value(j, q);
-                      Kc(i, j) += grad_i * cd.gradient(j, q);
-                    }
-                }
-            }
-          constraints.distribute_local_to_global(Mc, cd.dofs, mass);
-          // Row sums before the fixed DoFs are eliminated: int phi_i.
-          for (unsigned int i = 0; i < m; ++i)
-            for (unsigned int j = 0; j < m; ++j)
-              row_sums[cd.dofs[i]] += Mc(i, j);
-          constraints.distribute_local_to_global(Kc, cd.dofs, stiffness);
-        }
-      mass.compress(dealii::VectorOperation::add);
-      stiffness.compress(dealii::VectorOperation::add);
-
+      dealii::Vector<double> row_sums(n);
+      assemble_matrices(row_sums);
       if (distributed())
         dealii::Utilities::MPI::sum(row_sums, partition.comm(), row_sums);
       rhs.reinit(owned, partition.comm());
       result.reinit(owned, partition.comm());
       x_owned.reinit(owned, partition.comm());
       y_owned.reinit(owned, partition.comm());
-
       if (settings.mass == MassMatrix::lumped)
-        {
-          lumped_inverse.reinit(n);
-          for (unsigned int i = 0; i < n; ++i)
-            {
-              if (fixed_dofs[i])
-                {
-                  lumped_inverse[i] = 0;
-                  continue;
-                }
-              const double       row_sum = row_sums[i];
-              std::ostringstream message;
-              message << "The lumped mass of DoF " << i << " of the space '"
-                      << space.name() << "' is " << row_sum
-                      << ": row-sum lumping needs positive row sums (shape "
-                         "functions with a positive integral). Use Wave/Mass "
-                         "= consistent, or a degree-1 space.";
-              AssertThrow(row_sum > 0 && std::isfinite(row_sum),
-                          dealii::ExcMessage(message.str()));
-              lumped_inverse[i] = 1. / row_sum;
-            }
-        }
-      // The consistent mass is needed for projections in any case.
+        make_lumped_inverse(row_sums);
+      // The consistent mass is needed for projections in any case. It is
+      // factored once (Amesos KLU) and reused in every step, which beats an
+      // iterative solve per step at the sizes a wave scene runs.
       mass_solver = std::make_unique<dealii::TrilinosWrappers::SolverDirect>(
         direct_control);
       mass_solver->initialize(mass);
+    }
+
+
+
+    template <int dim>
+    void
+    WaveProblem<dim>::assemble_matrices(dealii::Vector<double> &row_sums)
+    {
+      const dealii::QGauss<dim> quadrature(n_q);
+      IO::Progress progress("  assembly", triangulation.n_active_cells());
+      // Part 0 of a cell's local systems is its mass matrix, part 1 its
+      // stiffness matrix, on the same DoFs.
+      const auto worker = [&](const auto                 &cell,
+                              Spaces::CellShapeData<dim> &cd,
+                              LocalSystems               &systems) {
+        systems.n_parts = 0;
+        if (!partition.is_mine(cell->active_cell_index()))
+          return;
+        space.reinit(cell, quadrature, cd);
+        const unsigned int m = cd.n_dofs();
+        systems.next(m);
+        systems.next(m); // (may reallocate: take the references after)
+        auto &Mc = systems.parts[0].A;
+        auto &Kc = systems.parts[1].A;
+        for (unsigned int q = 0; q < cd.n_points(); ++q)
+          {
+            const double c = data.speed ? data.speed->value(cd.points[q]) : 1.0;
+            const double c2 = c * c * cd.JxW[q];
+            for (unsigned int i = 0; i < m; ++i)
+              {
+                const double phi_i  = cd.value(i, q) * cd.JxW[q];
+                const auto   grad_i = cd.gradient(i, q) * c2;
+                for (unsigned int j = 0; j < m; ++j)
+                  {
+                    Mc(i, j) += phi_i * cd.value(j, q);
+                    Kc(i, j) += grad_i * cd.gradient(j, q);
+                  }
+              }
+          }
+        systems.parts[0].dofs = cd.dofs;
+      };
+      unsigned int done   = 0;
+      const auto   copier = [&](const LocalSystems &systems) {
+        progress.update(++done);
+        if (systems.n_parts == 0)
+          return;
+        const auto &Mc   = systems.parts[0].A;
+        const auto &Kc   = systems.parts[1].A;
+        const auto &dofs = systems.parts[0].dofs;
+        constraints.distribute_local_to_global(Mc, dofs, mass);
+        // Row sums before the fixed DoFs are eliminated: int phi_i.
+        for (unsigned int i = 0; i < dofs.size(); ++i)
+          for (unsigned int j = 0; j < dofs.size(); ++j)
+            row_sums[dofs[i]] += Mc(i, j);
+        constraints.distribute_local_to_global(Kc, dofs, stiffness);
+      };
+      // One thread: the products of the time loop dominate a wave run.
+      Base::run_cell_loop(triangulation,
+                          1,
+                          worker,
+                          copier,
+                          Spaces::CellShapeData<dim>(),
+                          LocalSystems());
+      mass.compress(dealii::VectorOperation::add);
+      stiffness.compress(dealii::VectorOperation::add);
+    }
+
+
+
+    template <int dim>
+    void
+    WaveProblem<dim>::make_lumped_inverse(
+      const dealii::Vector<double> &row_sums)
+    {
+      const unsigned int n = size();
+      lumped_inverse.reinit(n);
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          if (fixed_dofs[i])
+            {
+              lumped_inverse[i] = 0;
+              continue;
+            }
+          const double       row_sum = row_sums[i];
+          std::ostringstream message;
+          message << "The lumped mass of DoF " << i << " of the space '"
+                  << space.name() << "' is " << row_sum
+                  << ": row-sum lumping needs positive row sums (shape "
+                     "functions with a positive integral). Use Wave/Mass "
+                     "= consistent, or a degree-1 space.";
+          AssertThrow(row_sum > 0 && std::isfinite(row_sum),
+                      dealii::ExcMessage(message.str()));
+          lumped_inverse[i] = 1. / row_sum;
+        }
     }
 
 
@@ -353,26 +393,19 @@ namespace meshblend
     WaveProblem<dim>::l2_error(const dealii::Vector<double> &coefficients,
                                const dealii::Function<dim>  &exact) const
     {
-      const dealii::QGauss<dim>  quadrature(n_q + 1);
-      Spaces::CellShapeData<dim> cd;
-      double                     sum = 0;
-      for (const auto &cell : triangulation.active_cell_iterators())
-        {
-          if (!partition.is_mine(cell->active_cell_index()))
-            continue;
-          space.reinit(cell, quadrature, cd);
-          for (unsigned int q = 0; q < cd.n_points(); ++q)
-            {
-              double uh = 0;
-              for (unsigned int i = 0; i < cd.n_dofs(); ++i)
-                uh += cd.value(i, q) * coefficients[cd.dofs[i]];
-              const double e = uh - exact.value(cd.points[q]);
-              sum += e * e * cd.JxW[q];
-            }
-        }
-      if (distributed())
-        sum = dealii::Utilities::MPI::sum(sum, partition.comm());
-      return std::sqrt(sum);
+      ErrorIntegrand<dim> integrand;
+      integrand.exact          = &exact;
+      integrand.with_gradients = false;
+      return integrate_errors(triangulation,
+                              space,
+                              partition,
+                              1,
+                              1,
+                              coefficients,
+                              dealii::QGauss<dim>(n_q + 1),
+                              dealii::QGauss<dim - 1>(1),
+                              integrand)
+        .l2;
     }
 
 

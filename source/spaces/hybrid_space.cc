@@ -61,6 +61,26 @@ namespace meshblend
             *evaluator);
         })
     {
+      check_settings(triangulation);
+      const auto in_band = mark_zones(triangulation);
+      number_fe_nodes();
+      place_particles(triangulation, in_band);
+      search =
+        std::make_unique<Meshfree::NeighbourSearch<dim>>(cloud, settings.shape);
+      evaluator = std::make_unique<Meshfree::ShapeFunctionEvaluator<dim>>(
+        cloud,
+        kernel,
+        typename Meshfree::ShapeFunctionEvaluator<dim>::AdditionalData(
+          settings.correction, settings.degree));
+    }
+
+
+
+    template <int dim>
+    void
+    HybridSpace<dim>::check_settings(
+      const dealii::Triangulation<dim> &triangulation)
+    {
       AssertThrow(settings.degree == 1 || settings.degree == 2,
                   dealii::ExcMessage("The hybrid space is built for degree 1 "
                                      "(Q1 + linear particles) or 2 (Q2 + "
@@ -87,7 +107,15 @@ namespace meshblend
                              "The hybrid's essential boundary ids");
       if (settings.dilation <= 0)
         settings.dilation = EFGSpace<dim>::default_dilation(settings.degree);
+    }
 
+
+
+    template <int dim>
+    std::vector<bool>
+    HybridSpace<dim>::mark_zones(
+      const dealii::Triangulation<dim> &triangulation)
+    {
       // Zones. Layer 1: cells with a vertex on an essential boundary face;
       // each further layer adds the cells sharing a vertex with the band.
       // The vertices and face centres of the essential faces also serve as
@@ -160,6 +188,15 @@ namespace meshblend
                 break;
               }
 
+      return in_band;
+    }
+
+
+
+    template <int dim>
+    void
+    HybridSpace<dim>::number_fe_nodes()
+    {
       // FE nodes: the DoFs of FE cells, numbered compactly in cell order.
       dof_handler.distribute_dofs(fe);
       compact_index.assign(dof_handler.n_dofs(), invalid);
@@ -180,7 +217,16 @@ namespace meshblend
       for (dealii::types::global_dof_index i = 0; i < compact_index.size(); ++i)
         if (compact_index[i] != invalid)
           fe_node_positions[compact_index[i]] = support_points[i];
+    }
 
+
+
+    template <int dim>
+    void
+    HybridSpace<dim>::place_particles(
+      const dealii::Triangulation<dim> &triangulation,
+      const std::vector<bool>          &in_band)
+    {
       // Particles: every vertex that is not an FE node, of the mesh itself
       // or of a copy refined particle_refinement more times (a refined
       // vertex is an FE node position when it lies on the closure of a cell
@@ -218,13 +264,6 @@ namespace meshblend
                              skip,
                              settings.shape == Meshfree::SupportShape::box);
         }
-      search =
-        std::make_unique<Meshfree::NeighbourSearch<dim>>(cloud, settings.shape);
-      evaluator = std::make_unique<Meshfree::ShapeFunctionEvaluator<dim>>(
-        cloud,
-        kernel,
-        typename Meshfree::ShapeFunctionEvaluator<dim>::AdditionalData(
-          settings.correction, settings.degree));
     }
 
 

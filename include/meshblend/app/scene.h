@@ -68,6 +68,10 @@ namespace meshblend
       /// Checks that relate several entries; throws saying what to change.
       void
       check() const;
+      /// Refuses an expectation comparing two methods that Method/Compare
+      /// does not both hold (before any method runs).
+      void
+      check_expected_pairs() const;
       /// Throws, naming them, when entries of @p prm that this scene's
       /// equation or methods do not use differ from their defaults.
       void

@@ -78,6 +78,8 @@ namespace meshblend
       /// Whether probe stresses are compared with an exact solution.
       bool                             has_probe_stress;
       const std::vector<MethodRecord> &records;
+      /// The header of probes.csv (empty without probe points).
+      std::string probe_header;
     };
   } // namespace App
 } // namespace meshblend

@@ -51,8 +51,10 @@ namespace meshblend
     /// What a wave study produced, for its writers and checks.
     struct WaveStudyResults
     {
-      const Scene                   &scene;
-      unsigned int                   dim;
+      const Scene &scene;
+      unsigned int dim;
+      /// The gmsh file read, or the deal.II generator.
+      std::string                    mesh;
       std::string                    directory;
       const std::vector<MethodRuns> &methods;
       /// The ends of a 1D string (for its profiles).

@@ -39,6 +39,10 @@ namespace meshblend
       /// Reads the entries of @p prm (declared and parsed) into this struct.
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /// Refuses a generated mesh that a problem of dimension @p dim cannot
+      /// have (corners, subdivisions, intervals, centres).
+      void
+      check(unsigned int dim) const;
     };
   } // namespace IO
 } // namespace meshblend

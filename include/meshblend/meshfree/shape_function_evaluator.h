@@ -190,6 +190,44 @@ namespace meshblend
       }
 
     private:
+      /// The dense systems of one point (Eigen types, defined in the source).
+      struct PointSystem;
+
+      /// p((x_j - c) / scale) of every particle into p_particles.
+      void
+      fill_particle_basis(const dealii::Point<dim> &c, double inv_scale);
+      /// b(x) and its derivatives, minus the reproduced FE part; false
+      /// where that leaves nothing (every psi vanishes at the point).
+      bool
+      target_basis(unsigned int               q,
+                   const dealii::Point<dim>  &x,
+                   const dealii::Point<dim>  &c,
+                   double                     scale,
+                   bool                       want_gradients,
+                   bool                       want_hessians,
+                   const ReproducedPart<dim> *reproduced,
+                   PointSystem               &s) const;
+      /// The weights at @p x and the moment matrix with its derivatives;
+      /// returns the number of particles covering @p x.
+      unsigned int
+      moment_matrices(const dealii::Point<dim> &x,
+                      bool                      want_gradients,
+                      bool                      want_hessians,
+                      PointSystem              &s);
+      /// LDLT of M; throws ExcSingularMomentMatrix where M is singular or
+      /// covered by fewer particles than basis terms.
+      void
+      factor_moment_matrix(const dealii::Point<dim> &x,
+                           unsigned int              n_cover,
+                           PointSystem              &s);
+      /// alpha = M^-1 b (and derivatives), then psi_j = w_j p_j . alpha at
+      /// point @p q.
+      void
+      combine(unsigned int q,
+              bool         want_gradients,
+              bool         want_hessians,
+              PointSystem &s);
+
       const ParticleCloud<dim> &cloud;
       const Kernel<dim>        &kernel;
       AdditionalData            data;

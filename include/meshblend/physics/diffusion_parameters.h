@@ -37,6 +37,9 @@ namespace meshblend
       /// Reads the entries of @p prm (declared and parsed) into this struct.
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /// Refuses material factors that are not positive.
+      void
+      check() const;
     };
   } // namespace Physics
 } // namespace meshblend

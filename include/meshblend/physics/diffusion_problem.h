@@ -14,6 +14,7 @@
 #include <deal.II/grid/tria.h>
 
 #include <meshblend/boundary/dirichlet_method.h>
+#include <meshblend/boundary/face_multipliers.h>
 #include <meshblend/boundary/weak_dirichlet_settings.h>
 #include <meshblend/linear_algebra/cell_partition.h>
 #include <meshblend/linear_algebra/dof_distribution.h>
@@ -74,7 +75,6 @@ namespace meshblend
     {
       template <int dim>
       struct AssemblyScratch;
-      struct AssemblyCopy;
     } // namespace internal
 
     template <int dim>
@@ -107,7 +107,13 @@ namespace meshblend
       void
       assemble_cell(const cell_iterator            &cell,
                     internal::AssemblyScratch<dim> &scratch,
-                    internal::AssemblyCopy         &copy) const;
+                    LocalSystems                   &systems) const;
+      /// The penalty, Nitsche, multiplier and Neumann terms of @p cell's
+      /// boundary faces, one local system each (boundary/face_terms.h).
+      void
+      assemble_faces(const cell_iterator        &cell,
+                     Spaces::CellShapeData<dim> &fd,
+                     LocalSystems               &systems) const;
       void
       compute_errors() override;
 
@@ -133,8 +139,8 @@ namespace meshblend
       using SteadyProblem<dim>::results;
 
       DiffusionData<dim> data;
-      /// The first multiplier index of every cell's Dirichlet faces.
-      std::vector<dealii::types::global_dof_index> first_multiplier;
+      /// One multiplier per Dirichlet face (DirichletMethod::lagrange).
+      Boundary::FaceMultipliers<dim> multipliers;
     };
   } // namespace Physics
 } // namespace meshblend

@@ -39,6 +39,10 @@ namespace meshblend
       /// Reads the entries of @p prm (declared and parsed) into this struct.
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /// Refuses values no elastic material or boundary can have, in a
+      /// problem of dimension @p dim.
+      void
+      check(unsigned int dim) const;
     };
   } // namespace Physics
 } // namespace meshblend

@@ -105,6 +105,12 @@ namespace meshblend
       setup_system() override;
       void
       assemble_system() override;
+      /// The penalty, Nitsche and traction terms of @p cell's boundary
+      /// faces, one local system each (boundary/face_terms.h).
+      void
+      assemble_faces(const cell_iterator        &cell,
+                     Spaces::CellShapeData<dim> &fd,
+                     LocalSystems               &systems) const;
       void
       compute_errors() override;
 

@@ -13,8 +13,12 @@
 
 #include <deal.II/grid/tria.h>
 
+#include <meshblend/base/cell_loop.h>
+#include <meshblend/io/progress.h>
 #include <meshblend/linear_algebra/cell_partition.h>
 #include <meshblend/linear_algebra/dof_distribution.h>
+#include <meshblend/physics/error_integrator.h>
+#include <meshblend/physics/local_systems.h>
 #include <meshblend/physics/solve_results.h>
 #include <meshblend/physics/steady_settings.h>
 #include <meshblend/physics/variationally_consistent_integration.h>
@@ -90,6 +94,28 @@ namespace meshblend
                       const std::vector<unsigned int> &extra_homes,
                       const CellSystems               &cell_systems);
 
+      /**
+       * The assembly loop of every steady problem: @p worker(cell, scratch,
+       * systems) fills the local systems of one of this rank's cells; they
+       * are added to the matrix and right side, with the constraints, in
+       * cell order (whatever the number of threads). Then the matrix is
+       * compressed and the space's moment-matrix quality recorded.
+       */
+      template <typename Scratch, typename Worker>
+      void
+      assemble_cells(const Worker &worker, const Scratch &scratch);
+
+      /**
+       * The error integral of @p integrand against the solution, at
+       * n_q_cell + 2 Gauss points per direction in the cells (more than
+       * assembly, so that the error of the quadrature stays below the
+       * error measured) and 8 on the faces (the same points for every
+       * method, so that boundary errors compare point by point); the norms
+       * are stored in the results.
+       */
+      ErrorNorms
+      integrate_errors(const ErrorIntegrand<dim> &integrand);
+
       /// Solves with the solver the settings choose for this matrix, gives
       /// every rank the whole coefficient vector and distributes the
       /// constraints.
@@ -142,6 +168,45 @@ namespace meshblend
       results.h       = 0;
       for (const auto &cell : triangulation.active_cell_iterators())
         results.h = std::max(results.h, cell->diameter());
+    }
+
+
+
+    template <int dim>
+    template <typename Scratch, typename Worker>
+    void
+    SteadyProblem<dim>::assemble_cells(const Worker  &worker,
+                                       const Scratch &scratch)
+    {
+      IO::Progress progress("  assembly", triangulation.n_active_cells());
+      unsigned int done   = 0;
+      const auto   copier = [&](const LocalSystems &systems) {
+        for (unsigned int p = 0; p < systems.n_parts; ++p)
+          constraints.distribute_local_to_global(systems.parts[p].A,
+                                                 systems.parts[p].b,
+                                                 systems.parts[p].dofs,
+                                                 system_matrix,
+                                                 system_rhs);
+        progress.update(++done);
+      };
+      const auto own_cells =
+        [&](const cell_iterator &cell, Scratch &s, LocalSystems &systems) {
+          systems.n_parts = 0;
+          if (partition.is_mine(cell->active_cell_index()))
+            worker(cell, s, systems);
+        };
+      Base::run_cell_loop(triangulation,
+                          settings.threads,
+                          own_cells,
+                          copier,
+                          scratch,
+                          LocalSystems());
+      system_matrix.compress(dealii::VectorOperation::add);
+      system_rhs.compress(dealii::VectorOperation::add);
+      record_space_quality(space.max_condition_number(),
+                           space.min_covering_particles(),
+                           partition.comm(),
+                           results);
     }
   } // namespace Physics
 } // namespace meshblend

@@ -104,6 +104,30 @@ namespace meshblend
       }
 
     private:
+      using cell_iterator =
+        typename dealii::Triangulation<dim>::active_cell_iterator;
+
+      /// Centres and scales the monomials of @p dof at @p cell if it has
+      /// none yet.
+      void
+      touch(dealii::types::global_dof_index dof, const cell_iterator &cell);
+      /// A cell's share of every present DoF's moment matrix and of the
+      /// domain terms of its defect.
+      void
+      add_cell_integrals(const cell_iterator                 &cell,
+                         const Spaces::CellShapeData<dim>    &cd,
+                         std::vector<double>                 &moments,
+                         std::vector<dealii::Tensor<1, dim>> &defect);
+      /// A boundary face's share of the defects (the boundary term).
+      void
+      add_face_integrals(const cell_iterator                 &cell,
+                         const Spaces::CellShapeData<dim>    &cd,
+                         std::vector<dealii::Tensor<1, dim>> &defect);
+      /// The integrals of all ranks, summed.
+      static void
+      sum_over_ranks(MPI_Comm                             comm,
+                     std::vector<double>                 &moments,
+                     std::vector<dealii::Tensor<1, dim>> &defect);
       /// Values of the monomials q_a of DoF @p dof at @p x.
       void
       monomials(unsigned int dof, const dealii::Point<dim> &x, double *q) const;

@@ -40,6 +40,9 @@ namespace meshblend
       /// Reads the entries of @p prm (declared and parsed) into this struct.
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /// Refuses a wave speed, end time or step no run can use.
+      void
+      check() const;
     };
   } // namespace Physics
 } // namespace meshblend

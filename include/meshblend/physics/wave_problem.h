@@ -4,6 +4,7 @@
 #include <deal.II/base/config.h>
 
 #include <deal.II/base/function.h>
+#include <deal.II/base/mpi.h>
 
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_solver.h>
@@ -53,6 +54,8 @@ namespace meshblend
     {
       MassMatrix   mass              = MassMatrix::consistent;
       unsigned int quadrature_points = 0; ///< 0: the space's default
+      /// The ranks that share the matrices (each assembles its own cells).
+      MPI_Comm mpi_communicator = MPI_COMM_WORLD;
     };
 
     /**
@@ -114,8 +117,18 @@ namespace meshblend
                const dealii::Function<dim>  &exact) const;
 
     private:
+      /// Constraints on the fixed parts, the two matrices' sparsity, their
+      /// assembly, the lumped mass and the factored consistent one.
       void
       assemble();
+      /// M and K cell by cell (the shared cell loop, in cell order), and the
+      /// row sums of M before the fixed DoFs are eliminated.
+      void
+      assemble_matrices(dealii::Vector<double> &row_sums);
+      /// The inverse of the row-sum lumped mass; refuses a row sum that is
+      /// not positive.
+      void
+      make_lumped_inverse(const dealii::Vector<double> &row_sums);
       /// Whether the ranks share the matrices.
       bool
       distributed() const

@@ -163,6 +163,23 @@ namespace meshblend
       }
 
     private:
+      /// Refuses settings the hybrid cannot be built with; the default
+      /// dilation of the degree where none is given.
+      void
+      check_settings(const dealii::Triangulation<dim> &triangulation);
+      /// The zone of every cell (FE layers and band, transition, meshfree);
+      /// returns which vertices belong to FE cells.
+      std::vector<bool>
+      mark_zones(const dealii::Triangulation<dim> &triangulation);
+      /// The FE nodes: the DoFs of FE cells, numbered compactly in cell order.
+      void
+      number_fe_nodes();
+      /// Particles at every vertex (of the mesh or of a refined copy) that
+      /// is not an FE node.
+      void
+      place_particles(const dealii::Triangulation<dim> &triangulation,
+                      const std::vector<bool>          &in_band);
+
       /// The DoFHandler's view of a triangulation cell.
       typename dealii::DoFHandler<dim>::active_cell_iterator
       to_dof_cell(const cell_iterator &cell) const;
