@@ -24,6 +24,7 @@
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/tria.h>
 
+#include <meshblend/app/methods.h>
 #include <meshblend/io/atomic_file.h>
 #include <meshblend/physics/diffusion_problem.h>
 #include <meshblend/spaces/efg_space.h>
@@ -46,20 +47,24 @@ namespace
     unsigned int degree;
   };
 
+  /// The space of @p m as the method table describes it.
   std::unique_ptr<Spaces::ApproximationSpace<2>>
   make_space(const Method &m, const dealii::Triangulation<2> &tria)
   {
-    if (m.name == "fem")
+    const auto &row = App::find_method(m.name);
+    if (row.space == App::SpaceKind::fe)
       return std::make_unique<Spaces::FESpace<2>>(tria, m.degree);
-    if (m.name == "hybrid")
+    if (row.space == App::SpaceKind::hybrid)
       {
         Spaces::HybridSettings s;
-        s.degree = m.degree;
+        s.degree     = m.degree;
+        s.correction = row.correction;
         return std::make_unique<Spaces::HybridSpace<2>>(
           tria, std::set<dealii::types::boundary_id>{0}, s);
       }
     Spaces::EFGSettings s;
-    s.degree = m.degree;
+    s.degree     = m.degree;
+    s.correction = row.correction;
     return std::make_unique<Spaces::EFGSpace<2>>(tria, s);
   }
 
@@ -80,8 +85,7 @@ namespace
     data.dirichlet     = &zero;
     data.dirichlet_ids = {0};
     Physics::DiffusionSettings settings;
-    settings.method  = m.name == "efg" ? Physics::DirichletMethod::nitsche
-                                       : Physics::DirichletMethod::constraints;
+    settings.method  = App::find_method(m.name).dirichlet;
     settings.threads = threads;
     double best      = std::numeric_limits<double>::max();
     for (unsigned int r = 0; r < repeats; ++r)
@@ -142,8 +146,8 @@ main(int argc, char **argv)
                                            {"fem", 2},
                                            {"hybrid", 1},
                                            {"hybrid", 2},
-                                           {"efg", 1},
-                                           {"efg", 2}};
+                                           {"efg-nitsche", 1},
+                                           {"efg-nitsche", 2}};
       std::ostringstream        table;
       table << "method,degree,cells,dofs,quadrature_points,serial_seconds,"
                "shape_function_seconds,threaded_seconds,threads,speedup,"

@@ -7,13 +7,62 @@
 #include <meshblend/io/error_message.h>
 
 #include <cmath>
+#include <iostream>
 #include <map>
+#include <sstream>
 #include <vector>
 
 namespace meshblend
 {
   namespace App
   {
+    namespace
+    {
+      /// Sends std::cerr to @p sink while it lives.
+      struct CerrCapture
+      {
+        explicit CerrCapture(std::ostream &sink)
+            : saved(std::cerr.rdbuf(sink.rdbuf()))
+        {}
+        ~CerrCapture()
+        {
+          std::cerr.rdbuf(saved);
+        }
+        std::streambuf *saved;
+      };
+
+      /// The field "Name: <value>" of muparser's report, or "".
+      std::string
+      report_field(const std::string &report, const std::string &name)
+      {
+        const auto start = report.find(name + ":");
+        if (start == std::string::npos)
+          return "";
+        const auto open  = report.find('<', start);
+        const auto close = report.find(">\n", open);
+        if (open == std::string::npos || close == std::string::npos)
+          return "";
+        return report.substr(open + 1, close - open - 1);
+      }
+
+      /// "what at column c:" and the formula with a caret under column c,
+      /// from muparser's @p report; @p e's message without one.
+      std::string
+      syntax_error(const std::string &report, const std::exception &e)
+      {
+        const std::string message  = report_field(report, "Message");
+        const std::string formula  = report_field(report, "Formula");
+        const std::string position = report_field(report, "Position");
+        if (message.empty() || position.empty())
+          return IO::error_message(e);
+        const unsigned int column = std::stoul(position);
+        return message + " at column " + std::to_string(column + 1) + ":\n  " +
+               formula + "\n  " + std::string(column, ' ') + "^";
+      }
+    } // namespace
+
+
+
     template <int dim>
     std::unique_ptr<dealii::FunctionParser<dim>>
     parse_expression(const Scene                      &scene,
@@ -64,8 +113,14 @@ namespace meshblend
                     " expressions separated by ';' (one per component)."));
       const std::string variables =
         dim == 1 ? "x" : (dim == 2 ? "x,y" : "x,y,z");
+      // deal.II prints muparser's report of a syntax error to std::cerr and
+      // then throws with a message whose "column" is muparser's error code:
+      // capture the report and give one message, with the entry and a
+      // caret under the column muparser names.
+      std::ostringstream report;
       try
         {
+          const CerrCapture capture(report);
           // A time-dependent parser takes t as its last variable.
           f->initialize(time_dependent ? variables + ",t" : variables,
                         parts,
@@ -75,13 +130,12 @@ namespace meshblend
         }
       catch (const std::exception &e)
         {
-          AssertThrow(false,
-                      dealii::ExcMessage(entry + " = '" + text +
-                                         "' is not a valid expression in " +
-                                         variables +
-                                         (time_dependent ? ",t" : "") +
-                                         " and the scene's constants:\n" +
-                                         IO::error_message(e)));
+          AssertThrow(
+            false,
+            dealii::ExcMessage(
+              entry + " = '" + text + "' is not a valid expression in " +
+              variables + (time_dependent ? ",t" : "") +
+              " and the scene's constants: " + syntax_error(report.str(), e)));
         }
       f->set_formula(dealii::AutoDerivativeFunction<dim>::FourthOrder);
       return f;

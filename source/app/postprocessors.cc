@@ -32,6 +32,23 @@ namespace meshblend
 
 
 
+    bool
+    print_expectations(const std::vector<std::pair<std::string, bool>> &checks,
+                       std::ostream                                    &out)
+    {
+      bool passed = true;
+      if (!checks.empty())
+        out << "\nexpectations\n";
+      for (const auto &[what, ok] : checks)
+        {
+          out << (ok ? "PASS " : "FAIL ") << what << '\n';
+          passed = passed && ok;
+        }
+      return passed;
+    }
+
+
+
     SteadyPostprocessors
     make_steady_postprocessors(const StudyResults &study)
     {

@@ -8,8 +8,11 @@
 #include <meshblend/io/parameters.h>
 #include <meshblend/meshfree/kernel.h>
 
+#include <algorithm>
 #include <climits>
 #include <fstream>
+#include <iomanip>
+#include <iterator>
 #include <sstream>
 
 namespace meshblend
@@ -381,6 +384,99 @@ end
 
     namespace
     {
+      /// @p text with every byte outside printable ASCII as \xNN.
+      std::string
+      escaped(const std::string &text)
+      {
+        std::ostringstream out;
+        for (const unsigned char c : text)
+          if (c >= 0x20 && c < 0x7f)
+            out << c;
+          else
+            out << "\\x" << std::hex << std::setw(2) << std::setfill('0')
+                << static_cast<unsigned int>(c) << std::dec;
+        return out.str();
+      }
+
+
+
+      /// Up to 40 bytes of the line that starts at @p line_start, around
+      /// position @p i.
+      std::string
+      excerpt(const std::string &content,
+              const std::size_t  line_start,
+              const std::size_t  i)
+      {
+        const std::size_t start = std::max(line_start, i >= 20 ? i - 20 : 0);
+        const std::size_t end   = std::min(content.find('\n', i), start + 40);
+        return content.substr(start, end - start);
+      }
+
+
+
+      /**
+       * Refuses a scene file that is not text (a binary or a wrong file):
+       * deal.II's parser would echo its bytes, escape sequences included,
+       * to the terminal. Control characters other than tab and carriage
+       * return, and bytes that are not UTF-8, are refused with the line,
+       * the column and a short escaped excerpt.
+       */
+      void
+      check_is_text(std::istream &in, const std::string &filename)
+      {
+        const std::string content((std::istreambuf_iterator<char>(in)),
+                                  std::istreambuf_iterator<char>());
+        unsigned int      line = 1, column = 0;
+        std::size_t       line_start = 0;
+        for (std::size_t i = 0; i < content.size(); ++i)
+          {
+            const unsigned char c = content[i];
+            if (c == '\n')
+              {
+                ++line;
+                column     = 0;
+                line_start = i + 1;
+                continue;
+              }
+            ++column;
+            bool bad = (c < 0x20 && c != '\t' && c != '\r') || c == 0x7f;
+            if (c >= 0x80)
+              {
+                // The continuation bytes of a UTF-8 sequence.
+                const unsigned int n = (c & 0xe0) == 0xc0   ? 1
+                                       : (c & 0xf0) == 0xe0 ? 2
+                                       : (c & 0xf8) == 0xf0 ? 3
+                                                            : 0;
+                bad                  = n == 0 || i + n >= content.size();
+                for (unsigned int k = 1; !bad && k <= n; ++k)
+                  bad =
+                    (static_cast<unsigned char>(content[i + k]) & 0xc0) != 0x80;
+                if (!bad)
+                  i += n;
+              }
+            if (!bad)
+              continue;
+            std::ostringstream byte;
+            byte << "0x" << std::hex << std::setw(2) << std::setfill('0')
+                 << static_cast<unsigned int>(c);
+            AssertThrow(false,
+                        dealii::ExcMessage(
+                          "The scene file '" + filename +
+                          "' is not a text file: line " + std::to_string(line) +
+                          ", column " + std::to_string(column) +
+                          " holds the byte " + byte.str() + " ('" +
+                          escaped(excerpt(content, line_start, i)) +
+                          "'). A scene is a deal.II parameter file of text "
+                          "lines; meshblend --print-parameters writes a "
+                          "complete one."));
+          }
+      }
+    } // namespace
+
+
+
+    namespace
+    {
       /// Declares, parses the scene file (or the default scene) and applies
       /// the overrides; returns the directory of the scene file.
       std::string
@@ -400,6 +496,7 @@ end
                                            filename +
                                            "': check the path (meshblend "
                                            "--help shows the usage)."));
+            check_is_text(in, filename);
             prm.parse_input(filename, "", false, false);
             const auto slash = filename.rfind('/');
             directory =

@@ -60,14 +60,7 @@ namespace meshblend
               }
           }
 
-        bool passed = true;
-        if (!checks.empty())
-          out << "\nexpectations\n";
-        for (const auto &[what, ok] : checks)
-          {
-            out << (ok ? "PASS " : "FAIL ") << what << '\n';
-            passed = passed && ok;
-          }
+        const bool passed = print_expectations(checks, out);
         out << "\nwrote " << output_directory << "/summary.json"
             << files_written(outputs)
             << (scene.output.vtu ? ", VTU/PVD per method" : "") << '\n';

@@ -5,6 +5,7 @@
 #include <meshblend/io/atomic_file.h>
 #include <meshblend/io/gnuplot.h>
 #include <meshblend/io/json.h>
+#include <meshblend/postprocess/convergence_rate.h>
 
 #include <algorithm>
 #include <iomanip>
@@ -211,7 +212,10 @@ namespace meshblend
               const auto &r  = lr.results;
               j << (l ? "," : "") << "\n      {\"level\": " << lr.level
                 << ", \"cells\": " << r.n_cells
-                << ", \"h\": " << json_number(r.h)
+                << ", \"max_cell_diameter\": " << json_number(r.h)
+                << ", \"mean_cell_size\": "
+                << json_number(
+                     Postprocess::mean_cell_size(r.n_cells, study.dim))
                 << ",\n       \"dofs\": {\"fe\": " << lr.fe_dofs
                 << ", \"particles\": " << lr.particle_dofs
                 << ", \"multipliers\": " << r.n_multipliers

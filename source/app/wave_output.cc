@@ -304,7 +304,7 @@ namespace meshblend
             {
               const auto &r = m.levels[l];
               j << (l ? "," : "") << "\n      {\"level\": " << r.level
-                << ", \"h\": " << json_number(r.h)
+                << ", \"max_cell_diameter\": " << json_number(r.h)
                 << ", \"dofs\": {\"total\": " << r.dofs << "}"
                 << ",\n       \"errors\": {\"L2\": " << json_number(r.l2)
                 << ", \"energy_drift\": " << json_number(r.drift) << "}"

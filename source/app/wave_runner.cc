@@ -493,14 +493,7 @@ namespace meshblend
                 context.report->methods.push_back(o);
               }
           }
-        bool passed = true;
-        if (!checks.empty())
-          out << "\nexpectations\n";
-        for (const auto &[what, ok] : checks)
-          {
-            out << (ok ? "PASS " : "FAIL ") << what << '\n';
-            passed = passed && ok;
-          }
+        const bool passed = print_expectations(checks, out);
         out << "\nwrote " << directory << "/summary.json"
             << files_written(outputs) << ", energy_<method>.csv"
             << (scene.output.vtu ? ", VTU/PVD per method" : "") << '\n';

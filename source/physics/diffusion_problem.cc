@@ -312,12 +312,9 @@ namespace meshblend
     DiffusionResults
     DiffusionProblem<dim>::assemble_only()
     {
-      dealii::TimerOutput timer(MPI_COMM_WORLD,
-                                std::cout,
-                                dealii::TimerOutput::never,
-                                dealii::TimerOutput::wall_times);
-      this->set_up_and_assemble(timer);
-      record_seconds(timer, space.phase_seconds(), results);
+      this->timed([this](dealii::TimerOutput &timer) {
+        this->set_up_and_assemble(timer);
+      });
       return results;
     }
 

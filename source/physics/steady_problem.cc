@@ -2,6 +2,7 @@
 
 #include <meshblend/physics/steady_problem.h>
 
+#include <exception>
 #include <iostream>
 
 namespace meshblend
@@ -96,23 +97,49 @@ namespace meshblend
 
 
     template <int dim>
+    void
+    SteadyProblem<dim>::timed(
+      const std::function<void(dealii::TimerOutput &)> &phases)
+    {
+      // An exception must not leave through the timer: deal.II's
+      // TimerOutput then prints a banner about skipped MPI synchronisation
+      // before the program's own message. Keep it, let the timer go, and
+      // rethrow.
+      std::exception_ptr failure;
+      {
+        dealii::TimerOutput timer(MPI_COMM_WORLD,
+                                  std::cout,
+                                  dealii::TimerOutput::never,
+                                  dealii::TimerOutput::wall_times);
+        try
+          {
+            phases(timer);
+            record_seconds(timer, space.phase_seconds(), results);
+          }
+        catch (...)
+          {
+            failure = std::current_exception();
+          }
+      }
+      if (failure)
+        std::rethrow_exception(failure);
+    }
+
+
+
+    template <int dim>
     SolveResults
     SteadyProblem<dim>::run()
     {
-      dealii::TimerOutput timer(MPI_COMM_WORLD,
-                                std::cout,
-                                dealii::TimerOutput::never,
-                                dealii::TimerOutput::wall_times);
-      set_up_and_assemble(timer);
-      {
-        dealii::TimerOutput::Scope t(timer, "solve");
-        solve();
-      }
-      {
+      timed([this](dealii::TimerOutput &timer) {
+        set_up_and_assemble(timer);
+        {
+          dealii::TimerOutput::Scope t(timer, "solve");
+          solve();
+        }
         dealii::TimerOutput::Scope t(timer, "errors");
         compute_errors();
-      }
-      record_seconds(timer, space.phase_seconds(), results);
+      });
       return results;
     }
 

@@ -6,9 +6,13 @@
 #include <meshblend/spaces/efg_space.h>
 #include <meshblend/spaces/vertex_particles.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -16,6 +20,51 @@ namespace meshblend
 {
   namespace Spaces
   {
+    namespace
+    {
+      /**
+       * The dim coordinates of one line of a particle file (comments
+       * already removed), or nothing for a blank line. Refuses, naming the
+       * line (@p where) and the word, a line with too few or too many
+       * numbers, a word that is not a number as a whole, and a coordinate
+       * that is not finite.
+       */
+      template <int dim>
+      std::optional<dealii::Point<dim>>
+      parse_particle_line(const std::string &line, const std::string &where)
+      {
+        std::istringstream       stream(line);
+        std::vector<std::string> words;
+        for (std::string w; stream >> w;)
+          words.push_back(w);
+        if (words.empty())
+          return std::nullopt;
+        AssertThrow(words.size() == dim,
+                    dealii::ExcMessage(
+                      where + ": expected " + std::to_string(dim) +
+                      " coordinates per line, found " +
+                      std::to_string(words.size()) + " ('" + line + "')."));
+        dealii::Point<dim> x;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            const char *begin = words[d].c_str();
+            char       *end   = nullptr;
+            x[d]              = std::strtod(begin, &end);
+            AssertThrow(end != begin && *end == '\0',
+                        dealii::ExcMessage(where + ": '" + words[d] +
+                                           "' is not a number."));
+            AssertThrow(std::isfinite(x[d]),
+                        dealii::ExcMessage(
+                          where + ": coordinate " + std::to_string(d + 1) +
+                          " is '" + words[d] +
+                          "'; every coordinate must be a finite number."));
+          }
+        return x;
+      }
+    } // namespace
+
+
+
     template <int dim>
     double
     EFGSpace<dim>::default_dilation(const unsigned int degree)
@@ -96,34 +145,39 @@ namespace meshblend
       const dealii::GridTools::Cache<dim> cache(mesh, mapping_q);
       std::string                         line;
       unsigned int                        line_number = 0;
+      // Where each position was read, to refuse a particle given twice
+      // (its moment matrix rows would repeat: a singular system).
+      std::map<std::array<double, dim>, unsigned int> seen;
       while (std::getline(in, line))
         {
           ++line_number;
           const auto hash = line.find('#');
           if (hash != std::string::npos)
             line.erase(hash);
-          std::istringstream words(line);
-          dealii::Point<dim> x;
-          unsigned int       k = 0;
-          for (; k < dim && (words >> x[k]); ++k)
-            ;
-          if (k == 0 && words.eof())
-            continue; // blank or comment line
           const std::string where =
             settings.particle_file + ":" + std::to_string(line_number);
-          AssertThrow(k == dim,
-                      dealii::ExcMessage(where + ": expected " +
-                                         std::to_string(dim) +
-                                         " coordinates per line."));
+          const auto x = parse_particle_line<dim>(line, where);
+          if (!x)
+            continue; // blank or comment line
+          std::array<double, dim> key;
+          for (unsigned int d = 0; d < dim; ++d)
+            key[d] = (*x)[d];
+          const auto [it, fresh] = seen.emplace(key, line_number);
+          AssertThrow(fresh,
+                      dealii::ExcMessage(
+                        where + ": the particle repeats the one of line " +
+                        std::to_string(it->second) +
+                        " (same position); two particles at one place make "
+                        "the system singular. Remove one of them."));
           const auto found =
-            dealii::GridTools::find_active_cell_around_point(cache, x);
+            dealii::GridTools::find_active_cell_around_point(cache, *x);
           AssertThrow(found.first.state() == dealii::IteratorState::valid,
                       dealii::ExcMessage(where +
                                          ": the particle lies outside the "
                                          "domain; every particle must be "
                                          "inside the mesh."));
           const double h = found.first->diameter() / std::sqrt(double(dim));
-          cloud.add(x, settings.dilation * h, std::pow(h, dim));
+          cloud.add(*x, settings.dilation * h, std::pow(h, dim));
         }
       AssertThrow(cloud.size() > 0,
                   dealii::ExcMessage("The particle file '" +

@@ -107,6 +107,17 @@ namespace meshblend
                              "The hybrid's essential boundary ids");
       if (settings.dilation <= 0)
         settings.dilation = EFGSpace<dim>::default_dilation(settings.degree);
+      AssertThrow(settings.dilation >= 1.0,
+                  dealii::ExcMessage(
+                    "The hybrid's support dilation must be at least 1 (got " +
+                    std::to_string(settings.dilation) +
+                    "): a smaller support does not reach the neighbouring "
+                    "particles, and the moment matrices are singular. Use "
+                    "Method/Dilation >= 1, or 0 for the default of the "
+                    "degree (" +
+                    std::to_string(
+                      EFGSpace<dim>::default_dilation(settings.degree)) +
+                    ")."));
     }
 
 

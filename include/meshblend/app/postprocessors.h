@@ -8,6 +8,7 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace meshblend
@@ -71,6 +72,11 @@ namespace meshblend
     /// profile plot for a 1D string with Wave/Profile times.
     WavePostprocessors
     make_wave_postprocessors(const WaveStudyResults &study);
+
+    /// Prints every expectation as PASS or FAIL; whether all passed.
+    bool
+    print_expectations(const std::vector<std::pair<std::string, bool>> &checks,
+                       std::ostream                                    &out);
 
     /// ", a, b" for the closing "wrote ..." line: the files of @p list.
     template <typename Results>

@@ -25,6 +25,7 @@
 #include <meshblend/spaces/approximation_space.h>
 
 #include <algorithm>
+#include <functional>
 #include <vector>
 
 namespace meshblend
@@ -75,6 +76,11 @@ namespace meshblend
       assemble_system() = 0;
       virtual void
       compute_errors() = 0;
+
+      /// Runs @p phases with a phase timer, then records the seconds of
+      /// each in the results; an exception reaches the caller cleanly.
+      void
+      timed(const std::function<void(dealii::TimerOutput &)> &phases);
 
       /// setup_system(), the VCI corrections if asked, assemble_system(),
       /// each timed in @p timer.
