@@ -24,6 +24,9 @@ find_program(GMSH_EXECUTABLE gmsh REQUIRED)
 find_program(GNUPLOT_EXECUTABLE gnuplot)
 
 set(MESHBLEND_SOURCES
+  source/app/diffusion_equation.cc
+  source/app/elasticity_equation.cc
+  source/app/equations.cc
   source/app/expectation_parameters.cc
   source/app/expressions.cc
   source/app/method_parameters.cc

@@ -1,5 +1,6 @@
 #include <deal.II/base/exceptions.h>
 
+#include <meshblend/app/equations.h>
 #include <meshblend/app/methods.h>
 
 #include <algorithm>
@@ -13,8 +14,9 @@ namespace meshblend
       using Boundary::DirichletMethod;
       using Meshfree::Correction;
 
-      const std::vector<std::string> steady{"diffusion", "elasticity"};
-      const std::vector<std::string> all{"diffusion", "elasticity", "wave"};
+      // "steady": every steady equation of the equation table.
+      const std::vector<std::string> steady{"steady"};
+      const std::vector<std::string> all{"steady", "wave"};
       const std::vector<std::string> wave{"wave"};
 
       std::vector<MethodDescription>
@@ -77,8 +79,12 @@ namespace meshblend
     bool
     MethodDescription::accepts(const std::string &equation) const
     {
-      return std::find(equations.begin(), equations.end(), equation) !=
-             equations.end();
+      const auto listed = [this](const std::string &name) {
+        return std::find(equations.begin(), equations.end(), name) !=
+               equations.end();
+      };
+      return listed(equation) ||
+             (listed("steady") && find_equation(equation).is_steady());
     }
 
 

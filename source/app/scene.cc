@@ -2,6 +2,7 @@
 #include <deal.II/base/patterns.h>
 #include <deal.II/base/utilities.h>
 
+#include <meshblend/app/equations.h>
 #include <meshblend/app/methods.h>
 #include <meshblend/app/scene.h>
 #include <meshblend/io/error_message.h>
@@ -38,10 +39,8 @@ namespace meshblend
       declare(prm,
               "Equation",
               "diffusion",
-              Selection("diffusion|elasticity|wave"),
-              "diffusion: the entries of section Equation; elasticity: those "
-              "of section Elasticity; wave: those of section Wave (fixed "
-              "parts are Equation/Dirichlet boundary ids).");
+              Selection(equation_names()),
+              equations_documentation());
       prm.leave_subsection();
       IO::MeshParameters::declare_parameters(prm);
       Physics::DiffusionParameters::declare_parameters(prm);

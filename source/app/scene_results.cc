@@ -25,7 +25,7 @@ namespace meshblend
                                  mesh.path(),
                                  output_directory,
                                  exact_solution() != nullptr,
-                                 !essential_ids(scene).empty(),
+                                 !equation->essential_ids().empty(),
                                  has_probe_stress(),
                                  records,
                                  probe_points.empty() ? "" : probe_header()};

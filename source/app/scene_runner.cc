@@ -6,7 +6,7 @@
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria.h>
 
-#include <meshblend/app/expressions.h>
+#include <meshblend/app/equations.h>
 #include <meshblend/app/methods.h>
 #include <meshblend/app/scene_mesh.h>
 #include <meshblend/app/scene_runner.h>
@@ -23,8 +23,6 @@
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/linear_algebra/partition_by_cost.h>
-#include <meshblend/physics/diffusion_problem.h>
-#include <meshblend/physics/elasticity_problem.h>
 #include <meshblend/postprocess/convergence_rate.h>
 #include <meshblend/postprocess/particle_output.h>
 #include <meshblend/postprocess/solution_output.h>
@@ -63,15 +61,6 @@ namespace meshblend
 
 
 
-      /// A number as a short label ("0.4999", "1e+04").
-      std::string
-      short_number(const double x)
-      {
-        std::ostringstream s;
-        s << x;
-        return s.str();
-      }
-
       double
       median(std::vector<double> values)
       {
@@ -89,120 +78,11 @@ namespace meshblend
           : scene(scene)
           , output_directory(output_directory)
           , out(out)
-          , elasticity(scene.equation == "elasticity")
-          , current_nu(scene.elasticity.poisson_ratio)
+          , equation(find_equation(scene.equation).is_steady()
+                       ? make_steady_equation<dim>(scene)
+                       : nullptr)
           , report(report)
       {}
-
-
-
-      template <int dim>
-      std::unique_ptr<dealii::FunctionParser<dim>>
-      SceneRunner<dim>::expression(const std::string &entry,
-                                   const std::string &text,
-                                   const unsigned int n_components,
-                                   const bool         time_dependent) const
-      {
-        return parse_expression<dim>(scene,
-                                     mesh.coarse(),
-                                     elasticity,
-                                     current_nu,
-                                     entry,
-                                     text,
-                                     n_components,
-                                     time_dependent);
-      }
-
-
-
-      template <int dim>
-      void
-      SceneRunner<dim>::setup_diffusion_data()
-      {
-        const auto optional = [this](const std::string &entry,
-                                     const std::string &text) {
-          return text.empty() ? nullptr : expression(entry, text);
-        };
-        exact =
-          optional("Equation/Exact solution", scene.diffusion.exact_solution);
-        source = expression("Equation/Right-hand side",
-                            scene.diffusion.right_hand_side);
-        kappa  = expression("Equation/Diffusion coefficient",
-                           scene.diffusion.coefficient);
-        reaction =
-          expression("Equation/Reaction coefficient", scene.diffusion.reaction);
-        dirichlet =
-          optional("Equation/Dirichlet data", scene.diffusion.dirichlet_data);
-        neumann =
-          expression("Equation/Neumann data", scene.diffusion.neumann_data);
-        // Coefficients at the coarse vertices: a negative or NaN kappa or c
-        // is a scene error, not a solver failure later.
-        for (const auto &v : mesh.coarse().get_vertices())
-          {
-            const double       k = kappa->value(v), c = reaction->value(v);
-            std::ostringstream where;
-            where << v;
-            AssertThrow(std::isfinite(k) && k > 0,
-                        dealii::ExcMessage(
-                          "Equation/Diffusion coefficient is " +
-                          std::to_string(k) + " at (" + where.str() +
-                          "); it must be positive and finite."));
-            AssertThrow(std::isfinite(c) && c >= 0,
-                        dealii::ExcMessage(
-                          "Equation/Reaction coefficient is " +
-                          std::to_string(c) + " at (" + where.str() +
-                          "); it must be non-negative and finite."));
-          }
-
-        data.kappa     = kappa.get();
-        data.reaction  = reaction.get();
-        data.source    = source.get();
-        data.exact     = exact.get();
-        data.dirichlet = dirichlet ? dirichlet.get() : exact.get();
-        data.neumann   = neumann.get();
-        data.dirichlet_ids.insert(scene.diffusion.dirichlet_ids.begin(),
-                                  scene.diffusion.dirichlet_ids.end());
-        data.neumann_ids.insert(scene.diffusion.neumann_ids.begin(),
-                                scene.diffusion.neumann_ids.end());
-        for (const auto &[m, factor] : scene.diffusion.diffusion_per_material)
-          data.kappa_per_material[m] = factor;
-        for (const auto &[m, factor] : scene.diffusion.reaction_per_material)
-          data.reaction_per_material[m] = factor;
-      }
-
-
-
-      template <int dim>
-      void
-      SceneRunner<dim>::setup_elasticity_data()
-      {
-        const auto optional = [this](const std::string &entry,
-                                     const std::string &text) {
-          return text.empty() ? nullptr
-                              : expression("Elasticity/" + entry, text, dim);
-        };
-        exact_u =
-          optional("Exact displacement", scene.elasticity.exact_displacement);
-        body_force = optional("Body force", scene.elasticity.body_force);
-        displacement =
-          optional("Displacement data", scene.elasticity.displacement_data);
-        traction = optional("Traction data", scene.elasticity.traction_data);
-        edata    = Physics::ElasticityData<dim>();
-        edata.material     = {scene.elasticity.youngs_modulus, current_nu};
-        edata.plane_stress = scene.elasticity.plane_stress;
-        for (const auto &[m, values] : scene.elasticity.elastic_per_material)
-          edata.per_material[m] = {values.first, values.second};
-        edata.body_force = body_force.get();
-        edata.dirichlet  = displacement ? displacement.get() : exact_u.get();
-        edata.traction   = traction.get();
-        edata.exact      = exact_u.get();
-        edata.traction_from_exact = scene.elasticity.traction_from_exact;
-        for (const auto &[id, mask] : scene.elasticity.displacement_parts)
-          edata.dirichlet_parts[id] =
-            std::vector<bool>(mask.begin(), mask.begin() + dim);
-        edata.traction_ids.insert(scene.elasticity.traction_ids.begin(),
-                                  scene.elasticity.traction_ids.end());
-      }
 
 
 
@@ -211,28 +91,15 @@ namespace meshblend
       SceneRunner<dim>::check_inputs()
       {
         mesh.read(scene);
-        const auto check_ids = [this](const std::set<unsigned int> &ids,
-                                      const std::string            &entry) {
-          mesh.check_boundary_ids(ids, entry);
-        };
-        if (elasticity)
-          {
-            std::set<unsigned int> ids;
-            for (const auto &part : scene.elasticity.displacement_parts)
-              ids.insert(part.first);
-            check_ids(ids, "Elasticity/Displacement boundary ids");
-            check_ids(scene.elasticity.traction_ids,
-                      "Elasticity/Traction boundary ids");
-            setup_elasticity_data();
-          }
+        if (equation)
+          equation->setup(mesh, equation->sweep().front());
         else
           {
-            check_ids(scene.diffusion.dirichlet_ids,
-                      "Equation/Dirichlet boundary ids");
-            check_ids(scene.diffusion.neumann_ids,
-                      "Equation/Neumann boundary ids");
-            if (scene.equation == "diffusion")
-              setup_diffusion_data();
+            // The wave equation's fixed and free parts.
+            mesh.check_boundary_ids(scene.diffusion.dirichlet_ids,
+                                    "Equation/Dirichlet boundary ids");
+            mesh.check_boundary_ids(scene.diffusion.neumann_ids,
+                                    "Equation/Neumann boundary ids");
           }
 
         // Probe points from the scene and from a file.
@@ -293,11 +160,11 @@ namespace meshblend
 
 
       template <int dim>
-      Physics::DiffusionSettings
+      Physics::SteadySettings
       SceneRunner<dim>::settings_for(const MethodChoice &choice) const
       {
-        const MethodDescription   &method = find_method(choice.name);
-        Physics::DiffusionSettings s;
+        const MethodDescription &method = find_method(choice.name);
+        Physics::SteadySettings  s;
         s.method         = method.dirichlet;
         s.weak_dirichlet = scene.weak_dirichlet;
         // FE shape functions are polynomials that the Gauss rule integrates
@@ -306,19 +173,6 @@ namespace meshblend
         s.quadrature_points = scene.method.quadrature_points;
         s.solver            = scene.solver;
         s.threads           = scene.method.assembly_threads;
-        return s;
-      }
-
-
-
-      template <int dim>
-      Physics::ElasticitySettings
-      SceneRunner<dim>::elasticity_settings_for(
-        const MethodChoice &choice) const
-      {
-        // Both equations take the same steady settings.
-        Physics::ElasticitySettings s;
-        static_cast<Physics::SteadySettings &>(s) = settings_for(choice);
         return s;
       }
 
@@ -362,37 +216,28 @@ namespace meshblend
       {
         // Output/Timing repeats solves from the mesh on; the phase times
         // are the medians, the last solve is kept.
-        LevelSolution<dim> solution;
-        auto              &space   = solution.space;
-        auto              &problem = solution.diffusion;
-        auto              &elastic = solution.elasticity;
+        LevelSolution<dim>                         solution;
+        auto                                      &space   = solution.space;
+        auto                                      &problem = solution.problem;
         std::map<std::string, std::vector<double>> samples;
         for (unsigned int repeat = 0; repeat < scene.output.timing_repeats;
              ++repeat)
           {
             problem.reset();
-            elastic.reset();
             space.reset();
             auto start = Clock::now();
             this->mesh.refine(level, tria);
             const double mesh_seconds = seconds_since(start);
             start                     = Clock::now();
-            space =
-              App::make_space(scene, record.choice, tria, essential_ids(scene));
+            space                     = App::make_space(scene,
+                                    record.choice,
+                                    tria,
+                                    equation->essential_ids());
             LinearAlgebra::partition_by_cost(tria, *space);
             const double space_seconds = seconds_since(start);
-            if (elasticity)
-              {
-                elastic = std::make_unique<Physics::ElasticityProblem<dim>>(
-                  tria, *space, edata, elasticity_settings_for(record.choice));
-                lr.results = elastic->run();
-              }
-            else
-              {
-                problem = std::make_unique<Physics::DiffusionProblem<dim>>(
-                  tria, *space, data, settings_for(record.choice));
-                lr.results = problem->run();
-              }
+            problem =
+              equation->make_problem(tria, *space, settings_for(record.choice));
+            lr.results = problem->run();
             auto &s    = lr.results.seconds;
             s["mesh"]  = mesh_seconds;
             s["space"] = space_seconds;
@@ -414,22 +259,18 @@ namespace meshblend
                                      const LevelSolution<dim>         &solution,
                                      LevelRecord                      &lr)
       {
-        const auto              &space   = solution.space;
-        const auto              *problem = solution.diffusion.get();
-        const auto              *elastic = solution.elasticity.get();
-        const unsigned int       level   = lr.level;
-        const MethodDescription &method  = find_method(record.choice.name);
+        const auto              &space  = solution.space;
+        const unsigned int       level  = lr.level;
+        const MethodDescription &method = find_method(record.choice.name);
         if (record.label.empty() && method.space == SpaceKind::hybrid &&
-            essential_ids(scene).empty())
+            equation->essential_ids().empty())
           out << "note: " << record.choice.name
               << " without an essential boundary has no FE band; it runs "
                  "as the pure meshfree space "
               << space->name() << ".\n";
         if (record.label.empty())
           record.label = space->name() + method.label_suffix +
-                         (scene.elasticity.poisson_sweep.empty()
-                            ? ""
-                            : "-nu" + short_number(record.nu));
+                         equation->sweep_label(record.nu);
         lr.fe_dofs = space->n_fe_dofs();
         if (const auto *cloud = space->particle_cloud())
           lr.particle_dofs = cloud->size();
@@ -444,12 +285,12 @@ namespace meshblend
           {
             const auto start = Clock::now();
             write_level_output(
-              record, level, tria, *space, solution.solution(), elastic);
+              record, level, tria, *space, solution.solution());
             lr.seconds["output"] = seconds_since(start);
           }
         if (!probe_points.empty())
           lr.probe_stress_error =
-            evaluate_probes(record, tria, *space, problem, elastic);
+            evaluate_probes(record, tria, *space, solution.solution());
         lr.peak_memory_mb = IO::peak_resident_memory_mb();
       }
 
@@ -525,23 +366,23 @@ namespace meshblend
               scene, output_directory, out, mesh, report};
             return run_wave_scene(context);
           }
-        // One pass over the methods per Poisson ratio of a sweep (elasticity);
-        // the expressions are parsed again for each, as they may use nu.
-        std::vector<double> ratios{current_nu};
-        if (elasticity && !scene.elasticity.poisson_sweep.empty())
-          ratios = scene.elasticity.poisson_sweep;
-        for (const double nu : ratios)
+        // One pass over the methods per value of the equation's sweep (the
+        // Poisson ratios of elasticity); the expressions are parsed again
+        // for each, as they may use it.
+        const std::vector<double> sweep   = equation->sweep();
+        double                    current = sweep.front();
+        for (const double value : sweep)
           {
-            if (elasticity && nu != current_nu)
+            if (value != current)
               {
-                current_nu = nu;
-                setup_elasticity_data();
+                current = value;
+                equation->setup(mesh, value);
               }
             for (const auto &choice : scene.method.methods)
               {
                 MethodRecord record;
                 record.choice = choice;
-                record.nu     = nu;
+                record.nu     = value;
                 run_method(record);
                 records.push_back(std::move(record));
               }

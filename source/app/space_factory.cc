@@ -12,21 +12,6 @@ namespace meshblend
 {
   namespace App
   {
-    std::set<dealii::types::boundary_id>
-    essential_ids(const Scene &scene)
-    {
-      std::set<dealii::types::boundary_id> ids;
-      if (scene.equation == "elasticity")
-        for (const auto &part : scene.elasticity.displacement_parts)
-          ids.insert(part.first);
-      else
-        ids.insert(scene.diffusion.dirichlet_ids.begin(),
-                   scene.diffusion.dirichlet_ids.end());
-      return ids;
-    }
-
-
-
     template <int dim>
     std::unique_ptr<Spaces::ApproximationSpace<dim>>
     make_space(const Scene                                &scene,

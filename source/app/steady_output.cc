@@ -235,6 +235,8 @@ namespace meshblend
                 << json_string(r.solver.solver)
                 << ", \"iterations\": " << r.solver.iterations
                 << ", \"residual\": " << json_number(r.solver.residual)
+                << ", \"condition_estimate\": "
+                << json_number(r.solver.condition_estimate)
                 << "},\n       \"max_condition_number\": "
                 << json_number(r.max_condition_number)
                 << ",\n       \"min_covering_particles\": " << r.min_covering

@@ -28,7 +28,11 @@ namespace meshblend
             build_collocation(scene, choice);
             return;
           }
-        space = make_space(scene, choice, tria, essential_ids(scene));
+        // The wave equation's fixed parts carry the FE band.
+        const std::set<dealii::types::boundary_id> fixed(
+          scene.diffusion.dirichlet_ids.begin(),
+          scene.diffusion.dirichlet_ids.end());
+        space = make_space(scene, choice, tria, fixed);
         LinearAlgebra::partition_by_cost(tria, *space);
         Physics::WaveData<dim>                   data;
         dealii::Functions::ConstantFunction<dim> speed(scene.wave.wave_speed);

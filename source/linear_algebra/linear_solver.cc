@@ -176,6 +176,8 @@ namespace meshblend
               {
                 dealii::SolverCG<dealii::TrilinosWrappers::MPI::Vector> cg(
                   control);
+                cg.connect_condition_number_slot(
+                  [&report](const double c) { report.condition_estimate = c; });
                 cg.solve(A, x, b, amg);
               }
             else
@@ -185,6 +187,8 @@ namespace meshblend
                     control,
                     dealii::SolverGMRES<dealii::TrilinosWrappers::MPI::Vector>::
                       AdditionalData(100));
+                gmres.connect_condition_number_slot(
+                  [&report](const double c) { report.condition_estimate = c; });
                 gmres.solve(A, x, b, amg);
               }
           }

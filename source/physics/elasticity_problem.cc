@@ -120,15 +120,14 @@ namespace meshblend
 
     template <int dim>
     std::pair<double, double>
-    ElasticityProblem<dim>::lame(const dealii::types::material_id m) const
+    ElasticityData<dim>::lame(const dealii::types::material_id m) const
     {
-      const auto  it = data.per_material.find(m);
-      const auto &mat =
-        it == data.per_material.end() ? data.material : it->second;
+      const auto   it  = per_material.find(m);
+      const auto  &mat = it == per_material.end() ? material : it->second;
       const double E = mat.youngs_modulus, nu = mat.poisson_ratio;
       const double mu     = E / (2 * (1 + nu));
       double       lambda = E * nu / ((1 + nu) * (1 - 2 * nu));
-      if (data.plane_stress)
+      if (plane_stress)
         lambda = 2 * lambda * mu / (lambda + 2 * mu);
       return {lambda, mu};
     }
@@ -137,8 +136,8 @@ namespace meshblend
 
     template <int dim>
     dealii::SymmetricTensor<2, dim>
-    ElasticityProblem<dim>::stress(const dealii::Tensor<2, dim>    &grad_u,
-                                   const dealii::types::material_id m) const
+    ElasticityData<dim>::stress(const dealii::Tensor<2, dim>    &grad_u,
+                                const dealii::types::material_id m) const
     {
       const auto [lambda, mu] = lame(m);
       const auto eps          = dealii::symmetrize(grad_u);
@@ -353,6 +352,9 @@ namespace meshblend
 
 
 
+    template struct ElasticityData<1>;
+    template struct ElasticityData<2>;
+    template struct ElasticityData<3>;
     template class ElasticityProblem<1>;
     template class ElasticityProblem<2>;
     template class ElasticityProblem<3>;

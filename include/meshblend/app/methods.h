@@ -45,7 +45,8 @@ namespace meshblend
       /// The method without smoothing (for the smoothing expectations);
       /// empty for unsmoothed methods.
       std::string twin;
-      /// The Problem/Equation values that accept the method.
+      /// The Problem/Equation values that accept the method ("steady":
+      /// every steady equation of the equation table, equations.h).
       std::vector<std::string> equations;
       /// The degrees it runs with.
       unsigned int min_degree, max_degree;

@@ -13,11 +13,6 @@ namespace meshblend
 {
   namespace App
   {
-    /// The boundary ids where the scene's essential data live (Equation/
-    /// Dirichlet boundary ids, or Elasticity/Displacement boundary ids).
-    std::set<dealii::types::boundary_id>
-    essential_ids(const Scene &scene);
-
     /**
      * The space of the method @p choice on @p tria, as its row of the
      * method table says, with the scene's particle, band and kernel

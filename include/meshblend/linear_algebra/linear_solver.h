@@ -8,6 +8,7 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <limits>
 #include <string>
 
 namespace meshblend
@@ -58,6 +59,15 @@ namespace meshblend
       std::string  solver;
       unsigned int iterations = 0;
       double       residual   = 0; ///< final |b - A x| / |b|
+      /**
+       * The condition number of the preconditioned matrix as the Krylov
+       * solver estimates it when it stops (CG: the extreme eigenvalues of
+       * its Lanczos matrix; GMRES: the singular values of the Hessenberg
+       * matrix of its last restart cycle); NaN for a direct solve. A kernel
+       * or particle layout whose modes escape the AMG smoother shows here
+       * long before the iteration limit.
+       */
+      double condition_estimate = std::numeric_limits<double>::quiet_NaN();
       /// Wall time to set up the preconditioner (AMG) or factorise (MUMPS or
       /// KLU), and of the iterations or the triangular solves.
       double setup_seconds = 0, solve_seconds = 0;

@@ -24,6 +24,7 @@
 
 #include <map>
 #include <set>
+#include <utility>
 #include <vector>
 
 namespace meshblend
@@ -63,6 +64,15 @@ namespace meshblend
       /// a symmetry or roller condition).
       std::map<dealii::types::boundary_id, std::vector<bool>> dirichlet_parts;
       std::set<dealii::types::boundary_id>                    traction_ids;
+
+      /// Lame's lambda (plane-stress corrected) and mu of material @p m.
+      std::pair<double, double>
+      lame(dealii::types::material_id m) const;
+
+      /// sigma of a displacement gradient in material @p m.
+      dealii::SymmetricTensor<2, dim>
+      stress(const dealii::Tensor<2, dim> &grad_u,
+             dealii::types::material_id    m) const;
     };
 
     /// The settings of an elasticity problem: those of every steady problem
@@ -91,12 +101,18 @@ namespace meshblend
 
       /// Lame's lambda (plane-stress corrected) and mu of a material.
       std::pair<double, double>
-      lame(dealii::types::material_id m) const;
+      lame(dealii::types::material_id m) const
+      {
+        return data.lame(m);
+      }
 
       /// sigma of a displacement gradient in material @p m.
       dealii::SymmetricTensor<2, dim>
       stress(const dealii::Tensor<2, dim> &grad_u,
-             dealii::types::material_id    m) const;
+             dealii::types::material_id    m) const
+      {
+        return data.stress(grad_u, m);
+      }
 
     private:
       /// The scalar space's constraints lifted to the components, and the
