@@ -40,7 +40,9 @@ namespace meshblend
           {"efg-penalty", S::efg, C::mls, D::penalty, false, "", steady, 1, 2, "-penalty", ""},
           {"efg-lagrange", S::efg, C::mls, D::lagrange, false, "", {"diffusion"}, 1, 2, "-lagrange", ""},
           {"efg-rkpm-nitsche", S::efg, C::rkpm, D::nitsche, false, "", steady, 1, 2, "-nitsche",
-           "efg-rkpm-nitsche: the same with RKPM particles and Nitsche;"},
+           "efg-rkpm-nitsche, efg-rkpm-penalty: the same with RKPM particles "
+           "and Nitsche or penalty;"},
+          {"efg-rkpm-penalty", S::efg, C::rkpm, D::penalty, false, "", steady, 1, 2, "-penalty", ""},
           {"hybrid", S::hybrid, C::mls, D::constraints, false, "", all, 1, 2, "",
            "hybrid: FE band at the Dirichlet boundary and MLS particles "
            "inside;"},

@@ -55,7 +55,15 @@ namespace meshblend
               "false",
               Bool(),
               "Write error_vs_runtime.csv and error_vs_runtime.png (L2 and H1 "
-              "error against total wall time, gnuplot).");
+              "error against the wall time to the solution, gnuplot), and "
+              "time_to_accuracy.csv.");
+      declare(prm,
+              "Accuracy target",
+              "1e-6",
+              Double(1e-300),
+              "The L2 error of time_to_accuracy.csv: per method, the first "
+              "level at or below it and its seconds to the solution (with "
+              "Error vs runtime plot).");
       prm.leave_subsection();
     }
 
@@ -82,6 +90,7 @@ namespace meshblend
       probe_file       = prm.get("Probe file");
       timing_repeats   = prm.get_integer("Timing repeats");
       error_vs_runtime = prm.get_bool("Error vs runtime plot");
+      accuracy_target  = prm.get_double("Accuracy target");
       prm.leave_subsection();
     }
   } // namespace App

@@ -80,6 +80,10 @@ namespace meshblend
         list.emplace_back("error against run time",
                           "error_vs_runtime.{csv,png}",
                           write_error_vs_runtime_plot);
+      if (scene.output.error_vs_runtime)
+        list.emplace_back("time to accuracy",
+                          "time_to_accuracy.csv",
+                          write_time_to_accuracy);
       return list;
     }
 

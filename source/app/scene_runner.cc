@@ -242,6 +242,10 @@ namespace meshblend
             s["mesh"]  = mesh_seconds;
             s["space"] = space_seconds;
             s["total"] += mesh_seconds + space_seconds;
+            // The time to the solution: all but the error integral.
+            const auto errors = s.find("errors");
+            s["to solution"] =
+              s["total"] - (errors == s.end() ? 0. : errors->second);
             for (const auto &[phase, seconds] : s)
               samples[phase].push_back(seconds);
           }

@@ -8,7 +8,10 @@
 #include <meshblend/postprocess/convergence_rate.h>
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #ifndef MESHBLEND_GNUPLOT
@@ -31,6 +34,14 @@ namespace meshblend
         std::ostringstream s;
         s << x;
         return s.str();
+      }
+
+      /// The seconds of @p phase on a level, 0 where it did not run.
+      double
+      phase_seconds(const LevelRecord &lr, const std::string &phase)
+      {
+        const auto it = lr.seconds.find(phase);
+        return it == lr.seconds.end() ? 0. : it->second;
       }
 
       std::string
@@ -78,11 +89,13 @@ namespace meshblend
               if (study.has_probe_stress)
                 table.add_value("probe stress", lr.probe_stress_error);
               table.add_value("iterations", r.solver.iterations);
-              table.add_value("seconds", lr.seconds.at("total"));
+              table.add_value("solution s", lr.seconds.at("to solution"));
+              table.add_value("errors s", phase_seconds(lr, "errors"));
             }
           table.set_scientific("h", true);
           table.set_precision("h", 3);
-          table.set_precision("seconds", 3);
+          table.set_precision("solution s", 3);
+          table.set_precision("errors s", 3);
           for (const char *column : {"L2", "H1", "boundary max"})
             if ((study.has_exact || std::string(column) == "boundary max") &&
                 !(std::string(column) == "boundary max" &&
@@ -106,26 +119,60 @@ namespace meshblend
           out << "\n" << record.label << ", " << study.dim << "D\n";
           table.write_text(out, dealii::TableHandler::org_mode_table);
         }
-      out << "\nside by side, finest level\n"
+      print_side_by_side(study, out);
+    }
+
+
+
+    void
+    print_side_by_side(const StudyResults &study, std::ostream &out)
+    {
+      // The best value of each compared column in bold (with two methods or
+      // more): the lowest errors and the shortest time to the solution.
+      const auto &records = study.records;
+      const auto  finest  = [&records](const unsigned int m) -> const auto &
+      {
+        return records[m].levels.back();
+      };
+      using Column = std::function<double(const LevelRecord &)>;
+      const std::vector<Column> columns{
+        [](const LevelRecord &lr) { return lr.results.l2; },
+        [](const LevelRecord &lr) { return lr.results.h1; },
+        [](const LevelRecord &lr) { return lr.results.boundary_max; },
+        [](const LevelRecord &lr) { return phase_seconds(lr, "to solution"); }};
+      std::vector<double> best(columns.size(),
+                               std::numeric_limits<double>::infinity());
+      for (unsigned int m = 0; m < records.size(); ++m)
+        for (unsigned int c = 0; c < columns.size(); ++c)
+          if (std::isfinite(columns[c](finest(m))))
+            best[c] = std::min(best[c], columns[c](finest(m)));
+      const auto cell = [&](const unsigned int m, const unsigned int c) {
+        const double       x = columns[c](finest(m));
+        std::ostringstream text;
+        text << std::scientific << std::setprecision(3);
+        if (c == 3)
+          text << std::fixed;
+        text << x;
+        return records.size() > 1 && x == best[c] ? "**" + text.str() + "**"
+                                                  : text.str();
+      };
+      out << "\nside by side, finest level (best of each compared column in "
+             "bold)\n"
           << "| method | DoFs | L2 | H1 | boundary max | L2 rate | H1 rate "
-             "| assembly s | solve s | total s |\n"
-          << "|---|---|---|---|---|---|---|---|---|---|\n";
-      for (const auto &record : study.records)
+             "| assembly s | solve s | to solution s | errors s |\n"
+          << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+      for (unsigned int m = 0; m < records.size(); ++m)
         {
-          const auto &lr = record.levels.back();
-          const auto  at = [&lr](const std::string &phase) {
-            const auto it = lr.seconds.find(phase);
-            return it == lr.seconds.end() ? 0.0 : it->second;
-          };
-          out << std::scientific << std::setprecision(3) << "| " << record.label
-              << " | " << lr.results.n_dofs << " | " << lr.results.l2 << " | "
-              << lr.results.h1 << " | " << lr.results.boundary_max << " | "
-              << std::fixed << std::setprecision(2) << record.rate_l2 << " | "
-              << record.rate_h1 << " | " << std::setprecision(3)
-              << at("assembly") << " | " << at("solve") << " | " << at("total")
-              << " |\n";
+          const auto &lr = finest(m);
+          out << "| " << records[m].label << " | " << lr.results.n_dofs << " | "
+              << cell(m, 0) << " | " << cell(m, 1) << " | " << cell(m, 2)
+              << " | " << std::fixed << std::setprecision(2)
+              << records[m].rate_l2 << " | " << records[m].rate_h1 << " | "
+              << std::setprecision(3) << phase_seconds(lr, "assembly") << " | "
+              << phase_seconds(lr, "solve") << " | " << cell(m, 3) << " | "
+              << phase_seconds(lr, "errors") << " |\n"
+              << std::defaultfloat;
         }
-      out << std::defaultfloat;
     }
 
 
@@ -158,10 +205,7 @@ namespace meshblend
                 << lr.peak_memory_mb * 1048576. / std::max<double>(1, r.n_dofs)
                 << ',' << lr.probe_stress_error;
             for (const auto &phase : phase_columns)
-              {
-                const auto it = lr.seconds.find(phase);
-                csv << ',' << (it == lr.seconds.end() ? 0. : it->second);
-              }
+              csv << ',' << phase_seconds(lr, phase);
             csv << '\n';
           }
       return csv.str();
@@ -331,8 +375,8 @@ namespace meshblend
         {
           blocks << "# " << record.label << '\n';
           for (const auto &lr : record.levels)
-            blocks << lr.seconds.at("total") << ' ' << lr.results.l2 << ' '
-                   << lr.results.h1 << ' ' << lr.results.n_dofs << '\n';
+            blocks << lr.seconds.at("to solution") << ' ' << lr.results.l2
+                   << ' ' << lr.results.h1 << ' ' << lr.results.n_dofs << '\n';
           blocks << "\n\n";
         }
       IO::write_file_atomically(study.output_directory +
@@ -343,7 +387,7 @@ namespace meshblend
              << "set output 'error_vs_runtime.png.tmp'\n"
              << "set multiplot layout 1,2 title '" << study.scene.title << "'\n"
              << "set logscale xy\nset grid\nset key top right\n"
-             << "set xlabel 'total wall time [s]'\n"
+             << "set xlabel 'wall time to the solution [s]'\n"
              << "set format y '%.0e'\n";
       for (const char *norm : {"L2", "H1"})
         {
@@ -360,6 +404,96 @@ namespace meshblend
                       study.output_directory,
                       "error_vs_runtime",
                       script.str());
+    }
+
+
+
+    void
+    write_time_to_accuracy(const StudyResults &study, std::ostream &out)
+    {
+      if (!study.has_exact)
+        return;
+      const double target = study.scene.output.accuracy_target;
+      // Per method: the first level at or below the target, its seconds to
+      // the solution and, with a level before it, the time at which the
+      // log-log line through both reaches the target.
+      struct Reached
+      {
+        const LevelRecord *level   = nullptr;
+        double             seconds = 0, interpolated = 0;
+      };
+      std::vector<Reached> reached(study.records.size());
+      int                  fastest = -1;
+      for (unsigned int m = 0; m < study.records.size(); ++m)
+        {
+          const auto &levels = study.records[m].levels;
+          for (unsigned int l = 0; l < levels.size(); ++l)
+            if (levels[l].results.l2 <= target)
+              {
+                auto &r        = reached[m];
+                r.level        = &levels[l];
+                r.seconds      = phase_seconds(levels[l], "to solution");
+                r.interpolated = r.seconds;
+                if (l > 0 && levels[l - 1].results.l2 > target)
+                  {
+                    const double t0 =
+                      phase_seconds(levels[l - 1], "to solution");
+                    const double e0 = levels[l - 1].results.l2;
+                    const double e1 = levels[l].results.l2;
+                    if (t0 > 0 && r.seconds > 0)
+                      r.interpolated =
+                        std::exp(std::log(t0) + std::log(target / e0) /
+                                                  std::log(e1 / e0) *
+                                                  std::log(r.seconds / t0));
+                  }
+                if (fastest < 0 ||
+                    r.interpolated < reached[fastest].interpolated)
+                  fastest = m;
+                break;
+              }
+        }
+      std::ostringstream csv;
+      csv << "method,base,degree,target,level,dofs,l2,seconds_to_solution,"
+             "seconds_interpolated,fastest\n"
+          << std::setprecision(8);
+      out << "\ntime to L2 <= " << target
+          << " (seconds to the solution, without error evaluation and "
+             "output)\n"
+          << "| method | level | DoFs | L2 | to solution s | interpolated s "
+             "|\n|---|---|---|---|---|---|\n";
+      for (unsigned int m = 0; m < study.records.size(); ++m)
+        {
+          const auto &record = study.records[m];
+          const auto &r      = reached[m];
+          const bool  best   = static_cast<int>(m) == fastest;
+          if (!r.level)
+            {
+              out << "| " << record.label << " | not reached (finest L2 "
+                  << std::scientific << std::setprecision(3)
+                  << record.levels.back().results.l2 << ") | | | | |\n"
+                  << std::defaultfloat;
+              csv << record.label << ',' << record.choice.name << ','
+                  << record.choice.degree << ',' << target << ",,,,,,0\n";
+              continue;
+            }
+          out << "| " << (best ? "**" + record.label + "**" : record.label)
+              << " | " << r.level->level << " | " << r.level->results.n_dofs
+              << " | " << std::scientific << std::setprecision(3)
+              << r.level->results.l2 << " | " << std::fixed
+              << std::setprecision(3) << r.seconds << " | " << r.interpolated
+              << " |\n"
+              << std::defaultfloat;
+          csv << record.label << ',' << record.choice.name << ','
+              << record.choice.degree << ',' << target << ',' << r.level->level
+              << ',' << r.level->results.n_dofs << ',' << r.level->results.l2
+              << ',' << r.seconds << ',' << r.interpolated << ','
+              << (best ? 1 : 0) << '\n';
+        }
+      if (fastest >= 0)
+        out << "(fastest in bold)\n";
+      IO::write_file_atomically(study.output_directory +
+                                  "/time_to_accuracy.csv",
+                                csv.str());
     }
   } // namespace App
 } // namespace meshblend

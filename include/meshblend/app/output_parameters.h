@@ -24,6 +24,8 @@ namespace meshblend
       std::string                      probe_file;
       unsigned int                     timing_repeats   = 1;
       bool                             error_vs_runtime = false;
+      /// The L2 error at which the time-to-accuracy table compares methods.
+      double accuracy_target = 1e-6;
 
       /// Declares the entries of this struct (with defaults, patterns and
       /// documentation) in their subsections of @p prm.

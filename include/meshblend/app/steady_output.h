@@ -17,6 +17,11 @@ namespace meshblend
     void
     print_convergence_tables(const StudyResults &study, std::ostream &out);
 
+    /// The finest level of every method side by side (errors, rates, phase
+    /// times), the best of each compared column in bold.
+    void
+    print_side_by_side(const StudyResults &study, std::ostream &out);
+
     /// convergence.csv: a row per method and level, errors, sizes and the
     /// seconds of every phase.
     std::string
@@ -37,6 +42,14 @@ namespace meshblend
     /// configure time and the equation has an exact solution).
     void
     write_error_vs_runtime_plot(const StudyResults &study, std::ostream &out);
+
+    /// time_to_accuracy.csv and its table: per method, the first level
+    /// whose L2 error is at most Output/Accuracy target, its seconds to the
+    /// solution (error evaluation and output not counted) and the time
+    /// interpolated log-log between it and the level before; the fastest
+    /// method is marked.
+    void
+    write_time_to_accuracy(const StudyResults &study, std::ostream &out);
   } // namespace App
 } // namespace meshblend
 

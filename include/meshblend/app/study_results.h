@@ -26,7 +26,9 @@ namespace meshblend
                                                         "preconditioner",
                                                         "solver iterations",
                                                         "solve",
+                                                        "to solution",
                                                         "errors",
+                                                        "output",
                                                         "total"};
 
     /// One method on one level.
