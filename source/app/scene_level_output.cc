@@ -1,4 +1,8 @@
+#include <deal.II/base/data_out_base.h>
+
+#include <meshblend/io/atomic_file.h>
 #include <meshblend/postprocess/particle_output.h>
+#include <meshblend/postprocess/solution_output.h>
 
 #include "steady_driver.h"
 
@@ -8,6 +12,42 @@ namespace meshblend
   {
     namespace internal
     {
+      template <int dim>
+      std::vector<LevelOutput<dim>>
+      SceneRunner<dim>::make_level_outputs()
+      {
+        std::vector<LevelOutput<dim>> outputs;
+        if (scene.output.vtu)
+          outputs.push_back(
+            {"VTU",
+             [this](MethodRecord                          &record,
+                    LevelRecord                           &lr,
+                    const dealii::Triangulation<dim>      &tria,
+                    const Spaces::ApproximationSpace<dim> &space,
+                    const dealii::Vector<double>          &solution) {
+               write_level_output(record, lr.level, tria, space, solution);
+             },
+             [this](const MethodRecord               &record,
+                    const dealii::Triangulation<dim> &tria) {
+               write_pvd(record, tria);
+             }});
+        if (!probe_points.empty())
+          outputs.push_back(
+            {"probes",
+             [this](MethodRecord                          &record,
+                    LevelRecord                           &lr,
+                    const dealii::Triangulation<dim>      &tria,
+                    const Spaces::ApproximationSpace<dim> &space,
+                    const dealii::Vector<double>          &solution) {
+               lr.probe_stress_error =
+                 evaluate_probes(record, tria, space, solution);
+             },
+             {}});
+        return outputs;
+      }
+
+
+
       template <int dim>
       double
       SceneRunner<dim>::evaluate_probes(
@@ -65,6 +105,28 @@ namespace meshblend
 
 
 
+      template <int dim>
+      void
+      SceneRunner<dim>::write_pvd(const MethodRecord               &record,
+                                  const dealii::Triangulation<dim> &tria) const
+      {
+        std::vector<std::pair<double, std::string>> files;
+        for (unsigned int level = 0; level < scene.mesh.refinements; ++level)
+          files.emplace_back(
+            level,
+            Postprocess::vtu_file_name(tria,
+                                       record.label + "_level" +
+                                         std::to_string(level)));
+        std::ostringstream pvd;
+        dealii::DataOutBase::write_pvd_record(pvd, files);
+        IO::write_file_atomically(output_directory + "/" + record.label +
+                                    ".pvd",
+                                  pvd.str());
+      }
+
+
+
+      /// The DoFs each rank owned and held as ghosts ("null" on one rank).
       template class SceneRunner<1>;
       template class SceneRunner<2>;
       template class SceneRunner<3>;

@@ -150,6 +150,8 @@ namespace meshblend
                                             probe_points);
           }
 
+        level_outputs = make_level_outputs();
+
         // The output directory must be writable before any work is done.
         IO::ensure_directory(output_directory);
         IO::write_file_atomically(output_directory + "/.meshblend-write-test",
@@ -201,8 +203,9 @@ namespace meshblend
             record.levels.push_back(lr);
           }
         fit_rates(record);
-        if (scene.output.vtu)
-          write_pvd(record, tria);
+        for (const auto &output : level_outputs)
+          if (output.finish)
+            output.finish(record, tria);
       }
 
 
@@ -264,7 +267,6 @@ namespace meshblend
                                      LevelRecord                      &lr)
       {
         const auto              &space  = solution.space;
-        const unsigned int       level  = lr.level;
         const MethodDescription &method = find_method(record.choice.name);
         if (record.label.empty() && method.space == SpaceKind::hybrid &&
             equation->essential_ids().empty())
@@ -285,16 +287,12 @@ namespace meshblend
                               std::to_string(lr.results.solver.iterations) +
                               " it., " + std::to_string(lr.seconds["total"]) +
                               " s");
-        if (scene.output.vtu)
-          {
-            const auto start = Clock::now();
-            write_level_output(
-              record, level, tria, *space, solution.solution());
-            lr.seconds["output"] = seconds_since(start);
-          }
-        if (!probe_points.empty())
-          lr.probe_stress_error =
-            evaluate_probes(record, tria, *space, solution.solution());
+        // The level outputs the scene names, timed together.
+        const auto start = Clock::now();
+        for (const auto &output : level_outputs)
+          output.write(record, lr, tria, *space, solution.solution());
+        if (!level_outputs.empty())
+          lr.seconds["output"] = seconds_since(start);
         lr.peak_memory_mb = IO::peak_resident_memory_mb();
       }
 
@@ -330,28 +328,6 @@ namespace meshblend
 
 
 
-      template <int dim>
-      void
-      SceneRunner<dim>::write_pvd(const MethodRecord               &record,
-                                  const dealii::Triangulation<dim> &tria) const
-      {
-        std::vector<std::pair<double, std::string>> files;
-        for (unsigned int level = 0; level < scene.mesh.refinements; ++level)
-          files.emplace_back(
-            level,
-            Postprocess::vtu_file_name(tria,
-                                       record.label + "_level" +
-                                         std::to_string(level)));
-        std::ostringstream pvd;
-        dealii::DataOutBase::write_pvd_record(pvd, files);
-        IO::write_file_atomically(output_directory + "/" + record.label +
-                                    ".pvd",
-                                  pvd.str());
-      }
-
-
-
-      /// The DoFs each rank owned and held as ghosts ("null" on one rank).
       template <int dim>
       int
       SceneRunner<dim>::run()

@@ -17,6 +17,7 @@
 #include <meshblend/physics/steady_problem.h>
 #include <meshblend/spaces/approximation_space.h>
 
+#include <functional>
 #include <memory>
 #include <ostream>
 #include <set>
@@ -42,6 +43,26 @@ namespace meshblend
         {
           return problem->solution();
         }
+      };
+
+      /**
+       * An output of every solved level (VTU, probes), built only when the
+       * scene names it: write() after each level, finish() (if set) after
+       * the last level of a method.
+       */
+      template <int dim>
+      struct LevelOutput
+      {
+        std::string name;
+        std::function<void(MethodRecord &,
+                           LevelRecord &,
+                           const dealii::Triangulation<dim> &,
+                           const Spaces::ApproximationSpace<dim> &,
+                           const dealii::Vector<double> &)>
+          write;
+        std::function<void(const MethodRecord &,
+                           const dealii::Triangulation<dim> &)>
+          finish;
       };
 
       /**
@@ -102,6 +123,10 @@ namespace meshblend
         /// the exit code.
         int
         finish();
+        /// The outputs of every level that the scene names (Output/VTU:
+        /// the VTU files and a PVD per method; probe points: the probes).
+        std::vector<LevelOutput<dim>>
+        make_level_outputs();
         /// probes.csv rows and errors of this level (they replace those of
         /// the coarser one); returns the largest stress error at the probes
         /// (NaN without stresses or an exact solution).
@@ -137,6 +162,7 @@ namespace meshblend
         /// The equation of the scene (null for the wave equation, which
         /// has a driver of its own).
         std::unique_ptr<SteadyEquation<dim>>        equation;
+        std::vector<LevelOutput<dim>>               level_outputs;
         SceneReport                                *report;
         std::vector<MethodRecord>                   records;
         std::vector<std::pair<double, std::string>> pvd_records;

@@ -30,8 +30,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 #include "wave_discretization.h"
@@ -57,6 +59,11 @@ namespace meshblend
       using Discretization = internal::WaveDiscretization<dim>;
 
 
+
+      /// An output of a wave run, called at every step with its energies
+      /// and state.
+      using StepObserver = std::function<void(const Time::EnergyRecord &,
+                                              const dealii::Vector<double> &)>;
 
       template <int dim>
       class WaveRunner
@@ -105,8 +112,16 @@ namespace meshblend
                   const dealii::Vector<double> &u,
                   double                        time,
                   const std::string            &filename) const;
+        /// The outputs of the finest level's run, each called at every
+        /// step, built only when the scene names them: the energy history
+        /// (always), the VTU series (Output/VTU) and the profiles (1D with
+        /// Wave/Profile times).
+        std::vector<StepObserver>
+        make_step_observers(const Discretization<dim> &d,
+                            MethodRuns                &runs,
+                            const WaveRecord          &record);
         /// One leap-frog run; the finest level writes its energy history,
-        /// VTU series and profiles.
+        /// VTU series and profiles (make_step_observers).
         dealii::Vector<double>
         simulate(const Discretization<dim> &d,
                  MethodRuns                &runs,
@@ -170,6 +185,89 @@ namespace meshblend
 
 
       template <int dim>
+      std::vector<StepObserver>
+      WaveRunner<dim>::make_step_observers(const Discretization<dim> &d,
+                                           MethodRuns                &runs,
+                                           const WaveRecord          &record)
+      {
+        std::vector<StepObserver> observers;
+        const unsigned int        last = record.steps;
+        // The energy history is streamed, so that a run stopped for
+        // instability keeps every row up to the stop.
+        if (IO::is_output_rank())
+          {
+            const std::string name =
+              directory + "/energy_" + runs.label + ".csv";
+            auto energy = std::make_shared<std::ofstream>(name);
+            AssertThrow(*energy,
+                        dealii::ExcMessage("Cannot write " + name + "."));
+            *energy << "step,time,kinetic,strain,total,invariant\n"
+                    << std::setprecision(12);
+            observers.push_back(
+              [this, energy, last](const Time::EnergyRecord &r,
+                                   const dealii::Vector<double> &) {
+                if (r.step % scene.wave.energy_every == 0 || r.step == last)
+                  *energy << r.step << ',' << r.time << ',' << r.kinetic << ','
+                          << r.strain << ',' << r.total() << ',' << r.invariant
+                          << '\n';
+              });
+          }
+        if (scene.output.vtu)
+          {
+            auto pvd =
+              std::make_shared<std::vector<std::pair<double, std::string>>>();
+            observers.push_back([this, &d, &runs, pvd, last](
+                                  const Time::EnergyRecord     &r,
+                                  const dealii::Vector<double> &state) {
+              const unsigned int every = scene.wave.output_every;
+              if (!(r.step == 0 || r.step == last ||
+                    (every > 0 && r.step % every == 0)))
+                return;
+              std::ostringstream name;
+              name << runs.label << "-" << std::setw(6) << std::setfill('0')
+                   << r.step;
+              write_vtu(d,
+                        state,
+                        r.time,
+                        directory + "/" + name.str() + ".vtu");
+              pvd->emplace_back(r.time,
+                                Postprocess::vtu_file_name(d.tria, name.str()));
+              std::ostringstream series;
+              dealii::DataOutBase::write_pvd_record(series, *pvd);
+              IO::write_file_atomically(directory + "/" + runs.label + ".pvd",
+                                        series.str());
+            });
+          }
+        if (dim == 1 && !scene.wave.profile_times.empty())
+          {
+            runs.profiles.clear();
+            auto times =
+              std::make_shared<std::vector<double>>(scene.wave.profile_times);
+            std::sort(times->begin(), times->end());
+            auto next = std::make_shared<unsigned int>(0);
+            observers.push_back([this, &d, &runs, &record, times, next](
+                                  const Time::EnergyRecord     &r,
+                                  const dealii::Vector<double> &state) {
+              while (*next < times->size() &&
+                     r.time >= (*times)[*next] - 0.5 * record.dt)
+                {
+                  Profile p;
+                  p.time   = r.time;
+                  p.values = d.sample(x_left, x_right, state);
+                  p.high_frequency =
+                    Postprocess::high_frequency_fraction(p.values);
+                  p.total_variation = Postprocess::total_variation(p.values);
+                  runs.profiles.push_back(p);
+                  ++*next;
+                }
+            });
+          }
+        return observers;
+      }
+
+
+
+      template <int dim>
       dealii::Vector<double>
       WaveRunner<dim>::simulate(const Discretization<dim> &d,
                                 MethodRuns                &runs,
@@ -189,41 +287,9 @@ namespace meshblend
         record.steps = leap_frog.n_steps();
         record.dt    = leap_frog.time_step();
 
-        // The energy history is streamed, so that a run stopped for
-        // instability keeps every row up to the stop.
-        std::ofstream energy;
-        if (finest && IO::is_output_rank())
-          {
-            energy.open(directory + "/energy_" + runs.label + ".csv");
-            AssertThrow(energy,
-                        dealii::ExcMessage("Cannot write " + directory +
-                                           "/energy_" + runs.label + ".csv."));
-            energy << "step,time,kinetic,strain,total,invariant\n"
-                   << std::setprecision(12);
-          }
-        std::vector<std::pair<double, std::string>> pvd;
-        const auto write_frame = [&](const unsigned int            step,
-                                     const double                  time,
-                                     const dealii::Vector<double> &state) {
-          std::ostringstream name;
-          name << runs.label << "-" << std::setw(6) << std::setfill('0')
-               << step;
-          write_vtu(d, state, time, directory + "/" + name.str() + ".vtu");
-          pvd.emplace_back(time,
-                           Postprocess::vtu_file_name(d.tria, name.str()));
-          std::ostringstream record;
-          dealii::DataOutBase::write_pvd_record(record, pvd);
-          IO::write_file_atomically(directory + "/" + runs.label + ".pvd",
-                                    record.str());
-        };
-
-        std::vector<double> profile_times;
-        if (finest && dim == 1)
-          profile_times = scene.wave.profile_times;
-        std::sort(profile_times.begin(), profile_times.end());
-        unsigned int next_profile = 0;
-        if (finest)
-          runs.profiles.clear();
+        // The finest level's outputs, each called at every step.
+        const auto observers = finest ? make_step_observers(d, runs, record)
+                                      : std::vector<StepObserver>();
 
         double       reference = 0;
         IO::Progress progress("  " + runs.label + " level " +
@@ -232,43 +298,22 @@ namespace meshblend
         const auto   start     = Clock::now();
         const bool   symmetric = system.is_symmetric();
         record.drift           = 0;
-        leap_frog.run(
-          u,
-          v,
-          [&](const Time::EnergyRecord     &r,
-              const dealii::Vector<double> &state,
-              const dealii::Vector<double> &) {
-            progress.update(r.step);
-            const double e = symmetric ? r.invariant : r.total();
-            if (r.step == 0)
-              reference = e;
-            else if (reference > 0)
-              record.drift =
-                std::max(record.drift, std::abs(e / reference - 1));
-            const bool last = r.step == record.steps;
-            if (finest && (r.step % scene.wave.energy_every == 0 || last))
-              energy << r.step << ',' << r.time << ',' << r.kinetic << ','
-                     << r.strain << ',' << r.total() << ',' << r.invariant
-                     << '\n';
-            if (finest && scene.output.vtu &&
-                (r.step == 0 || last ||
-                 (scene.wave.output_every > 0 &&
-                  r.step % scene.wave.output_every == 0)))
-              write_frame(r.step, r.time, state);
-            while (next_profile < profile_times.size() &&
-                   r.time >= profile_times[next_profile] - 0.5 * record.dt)
-              {
-                Profile p;
-                p.time   = r.time;
-                p.values = d.sample(x_left, x_right, state);
-                p.high_frequency =
-                  Postprocess::high_frequency_fraction(p.values);
-                p.total_variation = Postprocess::total_variation(p.values);
-                runs.profiles.push_back(p);
-                ++next_profile;
-              }
-            return true;
-          });
+        leap_frog.run(u,
+                      v,
+                      [&](const Time::EnergyRecord     &r,
+                          const dealii::Vector<double> &state,
+                          const dealii::Vector<double> &) {
+                        progress.update(r.step);
+                        const double e = symmetric ? r.invariant : r.total();
+                        if (r.step == 0)
+                          reference = e;
+                        else if (reference > 0)
+                          record.drift =
+                            std::max(record.drift, std::abs(e / reference - 1));
+                        for (const auto &observe : observers)
+                          observe(r, state);
+                        return true;
+                      });
         record.stepping_seconds = seconds_since(start);
         return u;
       }
