@@ -68,6 +68,7 @@ set(MESHBLEND_SOURCES
   source/meshfree/polynomial_basis.cc
   source/meshfree/shape_function_evaluator.cc
   source/meshfree/sph_estimate.cc
+  source/physics/cell_integration.cc
   source/physics/collocation_1d.cc
   source/physics/collocation_wave_1d.cc
   source/physics/diffusion_parameters.cc

@@ -16,6 +16,11 @@ add_executable(assembly_benchmark benchmarks/assembly_benchmark.cc)
 target_link_libraries(assembly_benchmark meshblend)
 deal_ii_setup_target(assembly_benchmark)
 
+# Integration schemes: zero-energy modes of the stiffness (integration/).
+add_executable(integration_spectrum integration/integration_spectrum.cc)
+target_link_libraries(integration_spectrum meshblend)
+deal_ii_setup_target(integration_spectrum)
+
 # The stability suite (scenes/stability): the report program runs every
 # case of cases.txt.
 add_executable(stability_report stability_report/stability_report.cc)

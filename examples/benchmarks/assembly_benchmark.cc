@@ -1,13 +1,16 @@
 /*
  * Assembly cost, side by side on one mesh: FEM Q1 and Q2, the hybrid
- * Q1 + 1 and Q2 + 2, and EFG of both degrees, each assembled serially and
- * through WorkStream on every thread of the pool, for the diffusion problem
- * on the unit square with Dirichlet data on the whole boundary.
+ * Q1 + 1 and Q2 + 2, and EFG of both degrees with Gauss points, then the
+ * degree-1 hybrid and EFG with SCNI and EFG with direct nodal and
+ * stress-point integration (Method/Integration), each assembled serially
+ * and through WorkStream on every thread of the pool, for the diffusion
+ * problem on the unit square with Dirichlet data on the whole boundary.
  *
  * Per method it reports the assembly seconds (serial and threaded), the
- * seconds per quadrature point, its ratio to FEM Q2's, and the threaded
- * speed-up, into CSV. "Assembly" includes the shape functions and the
- * neighbour search, which the meshfree spaces compute during assembly.
+ * seconds per integration point, its ratio to FEM Q2's, the seconds per
+ * DoF over FEM Q1's, and the threaded speed-up, into CSV. "Assembly" includes
+ * the shape functions and the neighbour search, which the meshfree spaces
+ * compute during assembly.
  *
  * Sample runs:
  *   assembly_benchmark                              # 128 x 128 cells
@@ -43,8 +46,9 @@ namespace
 {
   struct Method
   {
-    std::string  name;
-    unsigned int degree;
+    std::string                name;
+    unsigned int               degree;
+    Physics::IntegrationScheme integration = Physics::IntegrationScheme::gauss;
   };
 
   /// The space of @p m as the method table describes it.
@@ -85,9 +89,10 @@ namespace
     data.dirichlet     = &zero;
     data.dirichlet_ids = {0};
     Physics::DiffusionSettings settings;
-    settings.method  = App::find_method(m.name).dirichlet;
-    settings.threads = threads;
-    double best      = std::numeric_limits<double>::max();
+    settings.method      = App::find_method(m.name).dirichlet;
+    settings.threads     = threads;
+    settings.integration = m.integration;
+    double best          = std::numeric_limits<double>::max();
     for (unsigned int r = 0; r < repeats; ++r)
       {
         const auto                   space = make_space(m, tria);
@@ -100,9 +105,15 @@ namespace
                               ? results.seconds.at("shape functions")
                               : 0.;
           }
+        // Points per cell: Gauss points, or those of the scheme (SCNI:
+        // the 2^dim smoothing domains; nodal: one per particle).
         const unsigned long nq = space->default_quadrature_points();
-        n_points               = tria.n_active_cells() * nq * nq;
-        n_dofs                 = results.n_dofs;
+        n_points = m.integration == Physics::IntegrationScheme::gauss
+                     ? tria.n_active_cells() * nq * nq
+                   : m.integration == Physics::IntegrationScheme::scni
+                     ? 4 * tria.n_active_cells()
+                     : space->n_dofs() - space->n_fe_dofs();
+        n_dofs   = results.n_dofs;
       }
     return best;
   }
@@ -142,17 +153,24 @@ main(int argc, char **argv)
       dealii::GridGenerator::subdivided_hyper_cube(tria, cells);
       const unsigned int threads = dealii::MultithreadInfo::n_threads();
 
-      const std::vector<Method> methods = {{"fem", 1},
-                                           {"fem", 2},
-                                           {"hybrid", 1},
-                                           {"hybrid", 2},
-                                           {"efg-nitsche", 1},
-                                           {"efg-nitsche", 2}};
-      std::ostringstream        table;
-      table << "method,degree,cells,dofs,quadrature_points,serial_seconds,"
-               "shape_function_seconds,threaded_seconds,threads,speedup,"
-               "seconds_per_point,per_point_over_fem_q2\n";
-      double fem_q2_per_point = 0;
+      using Physics::IntegrationScheme;
+      const std::vector<Method> methods = {
+        {"fem", 1},
+        {"fem", 2},
+        {"hybrid", 1},
+        {"hybrid", 2},
+        {"efg-nitsche", 1},
+        {"efg-nitsche", 2},
+        {"hybrid", 1, IntegrationScheme::scni},
+        {"efg-nitsche", 1, IntegrationScheme::scni},
+        {"efg-nitsche", 1, IntegrationScheme::nodal},
+        {"efg-nitsche", 1, IntegrationScheme::stress_points}};
+      std::ostringstream table;
+      table << "method,degree,integration,cells,dofs,quadrature_points,"
+               "serial_seconds,shape_function_seconds,threaded_seconds,"
+               "threads,speedup,seconds_per_point,per_point_over_fem_q2,"
+               "per_dof_over_fem_q1\n";
+      double fem_q2_per_point = 0, fem_q1_per_dof = 0;
       std::cout << "assembly on " << cells << " x " << cells << " cells, "
                 << threads << " threads, best of " << repeats << '\n';
       for (const auto &m : methods)
@@ -166,15 +184,20 @@ main(int argc, char **argv)
           const double per_point = serial / n_points;
           if (m.name == "fem" && m.degree == 2)
             fem_q2_per_point = per_point;
+          const double per_dof = serial / n_dofs;
+          if (m.name == "fem" && m.degree == 1)
+            fem_q1_per_dof = per_dof;
           std::ostringstream row;
-          row << m.name << ',' << m.degree << ',' << tria.n_active_cells()
-              << ',' << n_dofs << ',' << n_points << ',' << serial << ','
-              << shape << ',' << threaded << ',' << threads << ','
-              << serial / threaded << ',' << per_point << ','
+          row << m.name << ',' << m.degree << ','
+              << Physics::to_string(m.integration) << ','
+              << tria.n_active_cells() << ',' << n_dofs << ',' << n_points
+              << ',' << serial << ',' << shape << ',' << threaded << ','
+              << threads << ',' << serial / threaded << ',' << per_point << ','
               << (fem_q2_per_point > 0 ? per_point / fem_q2_per_point : 0.)
-              << '\n';
+              << ',' << per_dof / fem_q1_per_dof << '\n';
           table << row.str();
-          std::cout << std::setw(7) << m.name << ' ' << m.degree << ": serial "
+          std::cout << std::setw(7) << m.name << ' ' << m.degree << ' '
+                    << Physics::to_string(m.integration) << ": serial "
                     << serial << " s (shape functions " << shape << " s), "
                     << threads << " threads " << threaded << " s (x"
                     << std::setprecision(3) << serial / threaded << "), "
@@ -184,6 +207,7 @@ main(int argc, char **argv)
                               std::to_string(per_point / fem_q2_per_point) +
                               " x FEM Q2"
                           : std::string())
+                    << ", " << per_dof / fem_q1_per_dof << " x FEM Q1 per DoF"
                     << '\n';
         }
       IO::write_file_atomically(csv, table.str());

@@ -12,7 +12,10 @@
  *   name | scene.prm | Section/Entry=value; ... | expectation
  * where the scene is relative to the cases file, and the expectation is
  * "pass" (the scene's own Expectations hold), "error: TEXT" (the run must
- * stop with a message containing TEXT, e.g. a singular moment matrix), or
+ * stop with a message containing TEXT, e.g. a singular moment matrix),
+ * "fails: TEXT" (the run completes and one of the scene's checks whose
+ * wording contains TEXT fails, while no run stops: a method shown failing in
+ * the way that is expected of it, e.g. an unstable integration), or
  * "same as: CASE scaled S" (scale invariance: the scene is CASE on a domain
  * scaled by S, and every method's relative errors, L2 / S^(d/2) and
  * H1 / S^(d/2 - 1) for a solution of unit amplitude, must equal CASE's to
@@ -77,12 +80,13 @@ namespace
           c.overrides.push_back(o);
         AssertThrow(c.expectation == "pass" ||
                       c.expectation.rfind("error:", 0) == 0 ||
+                      c.expectation.rfind("fails:", 0) == 0 ||
                       c.expectation.rfind("same as:", 0) == 0,
                     dealii::ExcMessage(filename + ", line " +
                                        std::to_string(number) +
                                        ": the expectation is 'pass', "
-                                       "'error: TEXT' or 'same as: CASE "
-                                       "scaled S'."));
+                                       "'error: TEXT', 'fails: TEXT' or "
+                                       "'same as: CASE scaled S'."));
         cases.push_back(c);
       }
     return cases;
@@ -207,6 +211,17 @@ main(int argc, char **argv)
                 }
               comparison = "relative differences to " + reference_name + ":" +
                            differences.str();
+            }
+          else if (c.expectation.rfind("fails:", 0) == 0)
+            {
+              const std::string text =
+                dealii::Utilities::trim(c.expectation.substr(6));
+              passed             = error.empty() && status != 0;
+              bool found_failure = false;
+              for (const auto &[what, ok] : report.checks)
+                found_failure = found_failure ||
+                                (!ok && what.find(text) != std::string::npos);
+              passed = passed && found_failure;
             }
           else
             {

@@ -5,6 +5,7 @@
 #include <meshblend/app/methods.h>
 #include <meshblend/io/parameters.h>
 #include <meshblend/meshfree/kernel.h>
+#include <meshblend/physics/cell_integration.h>
 
 #include <climits>
 
@@ -65,6 +66,21 @@ namespace meshblend
               "Variationally consistent integration to the degree of the "
               "method (linear or quadratic patch test exact on any cells; "
               "fem, hybrid, hybrid-rkpm, efg-nitsche, efg-penalty).");
+      declare(
+        prm,
+        "Integration",
+        "gauss",
+        Selection(Physics::integration_scheme_names()),
+        "How meshfree cells are integrated (FE cells keep Gauss "
+        "points): gauss (Gauss points on the background cells), "
+        "nodal (direct nodal integration: the particles with their "
+        "nodal volumes; fast and unstable), stress points (the "
+        "particles with half their volumes and the face centres of "
+        "the cells with the other half), scni (stabilized conforming "
+        "nodal integration: gradients smoothed over the sub-cells "
+        "that make up the particles' dual cells; the linear patch "
+        "test holds without VCI; with VCI nodal and stress points pass it "
+        "too). Degree 1.");
       declare(prm,
               "Quadrature points",
               "0",
@@ -109,6 +125,7 @@ namespace meshblend
       fe_band_width     = prm.get_double("FE band width");
       vci               = prm.get_bool("VCI");
       quadrature_points = prm.get_integer("Quadrature points");
+      integration = Physics::parse_integration_scheme(prm.get("Integration"));
       prm.leave_subsection();
       prm.enter_subsection("Solver");
       assembly_threads = prm.get_integer("Assembly threads");

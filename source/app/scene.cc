@@ -109,6 +109,28 @@ namespace meshblend
 
 
 
+    namespace
+    {
+      /// The schemes other than Gauss points reproduce linear fields only.
+      void
+      check_integration_degrees(
+        const Physics::IntegrationScheme                         scheme,
+        const std::vector<std::pair<std::string, unsigned int>> &names)
+      {
+        for (const auto &[name, degree] : names)
+          AssertThrow(scheme == Physics::IntegrationScheme::gauss ||
+                        !find_method(name).is_meshfree() || degree == 1,
+                      dealii::ExcMessage(
+                        "Method/Integration = " + Physics::to_string(scheme) +
+                        " reproduces linear fields only, but Method/Compare "
+                        "has " +
+                        name + ":" + std::to_string(degree) +
+                        ": use degree 1 or Method/Integration = gauss."));
+      }
+    } // namespace
+
+
+
     void
     Scene::check() const
     {
@@ -119,6 +141,7 @@ namespace meshblend
         for (const auto &m : method.methods)
           names.emplace_back(m.name, m.degree);
         check_methods(names, equation, dimension, method.vci);
+        check_integration_degrees(method.integration, names);
       }
       check_expected_pairs();
       const bool is_wave = equation == "wave";
@@ -315,7 +338,10 @@ namespace meshblend
         {"Method", {"Dirichlet penalty"}, penalty, compare},
         {"Method", {"Nitsche parameter"}, nitsche, compare},
         {"Method", {"FE layers", "FE band width"}, hybrid, compare},
-        {"Method", {"Dilation", "Kernel", "Support shape"}, meshfree, compare},
+        {"Method",
+         {"Dilation", "Kernel", "Support shape", "Integration"},
+         meshfree,
+         compare},
         {"Particles", {}, particles, compare}};
 
       dealii::ParameterHandler defaults;

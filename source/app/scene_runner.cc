@@ -173,6 +173,9 @@ namespace meshblend
         // exactly: VCI would change nothing but the symmetry of the system.
         s.vci               = scene.method.vci && method.is_meshfree();
         s.quadrature_points = scene.method.quadrature_points;
+        s.integration       = method.is_meshfree()
+                                ? scene.method.integration
+                                : Physics::IntegrationScheme::gauss;
         s.solver            = scene.solver;
         s.threads           = scene.method.assembly_threads;
         return s;

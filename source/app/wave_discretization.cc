@@ -42,6 +42,9 @@ namespace meshblend
         Physics::WaveSettings settings;
         settings.mass = Physics::mass_matrix_from_string(scene.wave.mass);
         settings.quadrature_points = scene.method.quadrature_points;
+        settings.integration       = find_method(choice.name).is_meshfree()
+                                       ? scene.method.integration
+                                       : Physics::IntegrationScheme::gauss;
         galerkin = std::make_unique<Physics::WaveProblem<dim>>(tria,
                                                                *space,
                                                                data,

@@ -165,10 +165,8 @@ namespace meshblend
                                          AssemblyScratch<dim> &scratch,
                                          LocalSystems         &systems) const
     {
-      const dealii::QGauss<dim> quadrature(n_q_cell);
-      auto                     &cd = scratch.cd;
-
-      space.reinit(cell, quadrature, cd);
+      auto &cd = scratch.cd;
+      integration.reinit(cell, cd);
       const unsigned int n    = cd.n_dofs();
       auto              &part = systems.next(n);
       auto              &A    = part.A;
@@ -227,7 +225,7 @@ namespace meshblend
                                           Spaces::CellShapeData<dim> &fd,
                                           LocalSystems &systems) const
     {
-      const dealii::QGauss<dim - 1> face_quadrature(n_q_cell);
+      const auto &face_quadrature = integration.face_quadrature(cell);
       const bool lagrange_method = settings.method == DirichletMethod::lagrange;
       auto next_multiplier = lagrange_method ? multipliers.first_of(cell) : 0;
       const auto k_at      = [&](const dealii::Point<dim> &x) {
@@ -304,18 +302,6 @@ namespace meshblend
         integrand.dirichlet_parts[id] = {true};
       const auto norms  = this->integrate_errors(integrand);
       results.overshoot = data.exact ? norms.overshoot() : 0.;
-    }
-
-
-
-    template <int dim>
-    DiffusionResults
-    DiffusionProblem<dim>::assemble_only()
-    {
-      this->timed([this](dealii::TimerOutput &timer) {
-        this->set_up_and_assemble(timer);
-      });
-      return results;
     }
 
 

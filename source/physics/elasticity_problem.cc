@@ -224,13 +224,12 @@ namespace meshblend
     void
     ElasticityProblem<dim>::assemble_system()
     {
-      const dealii::QGauss<dim> quadrature(n_q_cell);
-      const auto                worker = [&](const cell_iterator    &cell,
+      const auto worker = [&](const cell_iterator    &cell,
                               ElasticityScratch<dim> &scratch,
                               LocalSystems           &systems) {
         auto &cd                = scratch.cd;
         const auto [lambda, mu] = lame(cell->material_id());
-        space.reinit(cell, quadrature, cd);
+        integration.reinit(cell, cd);
         const unsigned int n    = cd.n_dofs();
         auto              &part = systems.next(dim * n);
         auto              &A    = part.A;
@@ -277,8 +276,8 @@ namespace meshblend
                                            Spaces::CellShapeData<dim> &fd,
                                            LocalSystems &systems) const
     {
-      const dealii::QGauss<dim - 1> face_quadrature(n_q_cell);
-      const bool weak         = settings.method != DirichletMethod::constraints;
+      const auto &face_quadrature = integration.face_quadrature(cell);
+      const bool  weak        = settings.method != DirichletMethod::constraints;
       const auto [lambda, mu] = lame(cell->material_id());
       // sigma(u) n on a traction face: given, or that of the exact solution.
       const auto load = [&](const dealii::Point<dim>     &x,

@@ -36,6 +36,10 @@ namespace meshblend
     {
       {
         dealii::TimerOutput::Scope t(timer, "setup");
+        integration.initialize(triangulation,
+                               space,
+                               settings.integration,
+                               n_q_cell);
         setup_system();
       }
       if (settings.vci)
@@ -45,7 +49,8 @@ namespace meshblend
                          space,
                          n_q_cell,
                          std::clamp(space.degree(), 1u, 2u),
-                         &partition);
+                         &partition,
+                         &integration);
         }
       dealii::TimerOutput::Scope t(timer, "assembly");
       assemble_system();
@@ -123,6 +128,16 @@ namespace meshblend
       }
       if (failure)
         std::rethrow_exception(failure);
+    }
+
+
+
+    template <int dim>
+    SolveResults
+    SteadyProblem<dim>::assemble_only()
+    {
+      timed([this](dealii::TimerOutput &timer) { set_up_and_assemble(timer); });
+      return results;
     }
 
 

@@ -144,7 +144,8 @@ namespace meshblend
       const Spaces::ApproximationSpace<dim> &space,
       const unsigned int                     n_points,
       const unsigned int                     exactness,
-      const LinearAlgebra::CellPartition    *partition)
+      const LinearAlgebra::CellPartition    *partition,
+      const CellIntegration<dim>            *integration)
     {
       AssertThrow(exactness == 1 || exactness == 2,
                   dealii::ExcMessage(
@@ -185,14 +186,24 @@ namespace meshblend
           progress.update(cell->active_cell_index() + 1);
           if (partition && !partition->is_mine(cell->active_cell_index()))
             continue;
-          space.reinit(cell, quadrature, cd);
+          // The corrections make the identities exact at the points the
+          // assembly uses: Gauss points, or those of another scheme.
+          if (integration)
+            integration->reinit(cell, cd);
+          else
+            space.reinit(cell, quadrature, cd);
           add_cell_integrals(cell, cd, moments, defect);
           if (!cell->at_boundary())
             continue;
           for (const unsigned int f : cell->face_indices())
             if (cell->face(f)->at_boundary())
               {
-                space.reinit_face(cell, f, face_quadrature, cd);
+                space.reinit_face(cell,
+                                  f,
+                                  integration
+                                    ? integration->face_quadrature(cell)
+                                    : face_quadrature,
+                                  cd);
                 add_face_integrals(cell, cd, defect);
               }
         }

@@ -55,6 +55,7 @@ namespace meshblend
                     "The space '" + space.name() +
                     "' has no boundary DoFs, so it cannot hold a fixed "
                     "boundary exactly; use fem or hybrid for waves."));
+      integration.initialize(triangulation, space, settings.integration, n_q);
       assemble();
     }
 
@@ -130,7 +131,6 @@ namespace meshblend
     void
     WaveProblem<dim>::assemble_matrices(dealii::Vector<double> &row_sums)
     {
-      const dealii::QGauss<dim> quadrature(n_q);
       IO::Progress progress("  assembly", triangulation.n_active_cells());
       // Part 0 of a cell's local systems is its mass matrix, part 1 its
       // stiffness matrix, on the same DoFs.
@@ -140,7 +140,7 @@ namespace meshblend
         systems.n_parts = 0;
         if (!partition.is_mine(cell->active_cell_index()))
           return;
-        space.reinit(cell, quadrature, cd);
+        integration.reinit(cell, cd);
         const unsigned int m = cd.n_dofs();
         systems.next(m);
         systems.next(m); // (may reallocate: take the references after)
@@ -350,14 +350,15 @@ namespace meshblend
     WaveProblem<dim>::project(const dealii::Function<dim> &f,
                               dealii::Vector<double>      &coefficients) const
     {
-      const dealii::QGauss<dim>  quadrature(n_q);
+      // The points of the mass matrix, so that the projection is the
+      // L2 projection of the discrete mass.
       Spaces::CellShapeData<dim> cd;
       dealii::Vector<double>     b(size()), local;
       for (const auto &cell : triangulation.active_cell_iterators())
         {
           if (!partition.is_mine(cell->active_cell_index()))
             continue;
-          space.reinit(cell, quadrature, cd);
+          integration.reinit(cell, cd);
           local.reinit(cd.n_dofs());
           for (unsigned int q = 0; q < cd.n_points(); ++q)
             {

@@ -110,6 +110,13 @@ foreach(_line ${_case_lines})
 endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_stability_cases})
 
+# Integration schemes: the soft modes of direct nodal integration against
+# Gauss points, and none under stress points or SCNI (integration/).
+meshblend_test(NAME verification.integration.spectrum LABEL verification
+  TIMEOUT 300
+  COMMAND integration_spectrum --check
+    --output ${MESHBLEND_TEST_DIR}/integration)
+
 # Waves: the plain wave scenes (see the list above).
 set(_wave_dir ${_scenes}/wave)
 file(GLOB _plain_waves RELATIVE ${_wave_dir} CONFIGURE_DEPENDS ${_wave_dir}/*.prm)

@@ -5,6 +5,8 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <meshblend/physics/cell_integration.h>
+
 #include <map>
 #include <set>
 #include <string>
@@ -27,14 +29,16 @@ namespace meshblend
     /// the methods to compare and how their spaces and integrals are built.
     struct MethodParameters
     {
-      std::vector<MethodChoice> methods;
-      double                    dilation      = 0; ///< 0: the space's default
-      std::string               kernel        = "cubic spline";
-      std::string               support_shape = "ball";
-      unsigned int              fe_layers     = 1;
-      double                    fe_band_width = 0; ///< 0: layers only
-      bool                      vci           = false;
-      unsigned int              quadrature_points = 0; ///< 0: default
+      std::vector<MethodChoice>  methods;
+      double                     dilation      = 0; ///< 0: the space's default
+      std::string                kernel        = "cubic spline";
+      std::string                support_shape = "ball";
+      unsigned int               fe_layers     = 1;
+      double                     fe_band_width = 0; ///< 0: layers only
+      bool                       vci           = false;
+      unsigned int               quadrature_points = 0; ///< 0: default
+      Physics::IntegrationScheme integration =
+        Physics::IntegrationScheme::gauss;
       /// Solver/Assembly threads: 1 assembles serially, 0 through WorkStream.
       unsigned int assembly_threads = 0;
 

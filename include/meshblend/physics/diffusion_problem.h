@@ -88,13 +88,6 @@ namespace meshblend
                        const DiffusionData<dim>              &data,
                        const DiffusionSettings               &settings);
 
-      /**
-       * Sets up and assembles (with VCI where asked) but does not solve:
-       * for benchmarks of the assembly. The seconds of the phases are in
-       * the results.
-       */
-      DiffusionResults
-      assemble_only();
 
     private:
       /// Constraints, multipliers (one per Dirichlet face) and the matrix.
@@ -133,6 +126,7 @@ namespace meshblend
       using SteadyProblem<dim>::system_rhs;
       using SteadyProblem<dim>::solution_vector;
       using SteadyProblem<dim>::vci;
+      using SteadyProblem<dim>::integration;
       using SteadyProblem<dim>::partition;
       using SteadyProblem<dim>::dof_distribution;
       using SteadyProblem<dim>::owned_dofs;

@@ -139,6 +139,7 @@ namespace meshblend
       using SteadyProblem<dim>::system_rhs;
       using SteadyProblem<dim>::solution_vector;
       using SteadyProblem<dim>::vci;
+      using SteadyProblem<dim>::integration;
       using SteadyProblem<dim>::partition;
       using SteadyProblem<dim>::dof_distribution;
       using SteadyProblem<dim>::owned_dofs;

@@ -17,6 +17,7 @@
 #include <meshblend/io/progress.h>
 #include <meshblend/linear_algebra/cell_partition.h>
 #include <meshblend/linear_algebra/dof_distribution.h>
+#include <meshblend/physics/cell_integration.h>
 #include <meshblend/physics/error_integrator.h>
 #include <meshblend/physics/local_systems.h>
 #include <meshblend/physics/solve_results.h>
@@ -54,6 +55,20 @@ namespace meshblend
       /// Sets up, assembles, solves and (with an exact solution) measures.
       SolveResults
       run();
+
+      /**
+       * Sets up and assembles (with VCI where asked) but does not solve:
+       * the assembly benchmark's and the stiffness spectrum's entry point.
+       */
+      SolveResults
+      assemble_only();
+
+      /// The assembled matrix (after run() or assemble_only()).
+      const dealii::TrilinosWrappers::SparseMatrix &
+      matrix() const
+      {
+        return system_matrix;
+      }
 
       /// The coefficient vector (FE DoF values or particle parameters;
       /// vector problems interleave the components, [n_components * i + c]).
@@ -138,6 +153,9 @@ namespace meshblend
       dealii::TrilinosWrappers::MPI::Vector   system_rhs;
       dealii::Vector<double>                  solution_vector;
       VariationallyConsistentIntegration<dim> vci;
+      /// The points of each cell in assembly (Gauss, nodal, stress points
+      /// or smoothed domains), set up with the system.
+      CellIntegration<dim> integration;
       /// This rank's cells, and the matrix rows it owns.
       LinearAlgebra::CellPartition   partition;
       LinearAlgebra::DofDistribution dof_distribution;

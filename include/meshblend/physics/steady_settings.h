@@ -9,6 +9,7 @@
 #include <meshblend/boundary/dirichlet_method.h>
 #include <meshblend/boundary/weak_dirichlet_settings.h>
 #include <meshblend/linear_algebra/linear_solver.h>
+#include <meshblend/physics/cell_integration.h>
 
 namespace meshblend
 {
@@ -36,6 +37,9 @@ namespace meshblend
       bool vci = false;
       /// Gauss points per direction on cells; 0: the space's default.
       unsigned int quadrature_points = 0;
+      /// How the meshfree cells are integrated (CellIntegration); FE cells
+      /// keep Gauss points.
+      IntegrationScheme integration = IntegrationScheme::gauss;
       /// Assembly threads: 1 runs the cell loop serially; any other value
       /// runs it through WorkStream on deal.II's thread pool (all cores,
       /// or DEAL_II_NUM_THREADS).

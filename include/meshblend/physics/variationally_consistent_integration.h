@@ -9,6 +9,7 @@
 #include <deal.II/grid/tria.h>
 
 #include <meshblend/linear_algebra/cell_partition.h>
+#include <meshblend/physics/cell_integration.h>
 #include <meshblend/spaces/approximation_space.h>
 #include <meshblend/spaces/cell_shape_data.h>
 
@@ -67,7 +68,8 @@ namespace meshblend
                  const Spaces::ApproximationSpace<dim> &space,
                  unsigned int                           n_points,
                  unsigned int                           order,
-                 const LinearAlgebra::CellPartition    *partition = nullptr);
+                 const LinearAlgebra::CellPartition    *partition   = nullptr,
+                 const CellIntegration<dim>            *integration = nullptr);
 
       /// Whether initialize() was called.
       bool

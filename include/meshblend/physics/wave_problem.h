@@ -16,6 +16,7 @@
 
 #include <meshblend/linear_algebra/cell_partition.h>
 #include <meshblend/linear_algebra/dof_distribution.h>
+#include <meshblend/physics/cell_integration.h>
 #include <meshblend/spaces/approximation_space.h>
 #include <meshblend/time/semi_discrete_wave.h>
 
@@ -54,6 +55,8 @@ namespace meshblend
     {
       MassMatrix   mass              = MassMatrix::consistent;
       unsigned int quadrature_points = 0; ///< 0: the space's default
+      /// How the meshfree cells are integrated (FE cells keep Gauss).
+      IntegrationScheme integration = IntegrationScheme::gauss;
       /// The ranks that share the matrices (each assembles its own cells).
       MPI_Comm mpi_communicator = MPI_COMM_WORLD;
     };
@@ -145,6 +148,9 @@ namespace meshblend
       WaveData<dim>                          data;
       WaveSettings                           settings;
       unsigned int                           n_q;
+      /// The points of each cell for the mass, the stiffness and the
+      /// projections.
+      CellIntegration<dim> integration;
 
       dealii::AffineConstraints<double>                       constraints;
       dealii::TrilinosWrappers::SparseMatrix                  mass, stiffness;

@@ -1,0 +1,171 @@
+#ifndef meshblend_physics_cell_integration_h
+#define meshblend_physics_cell_integration_h
+
+#include <deal.II/base/config.h>
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/quadrature.h>
+#include <deal.II/base/thread_local_storage.h>
+
+#include <deal.II/grid/tria.h>
+
+#include <meshblend/spaces/approximation_space.h>
+#include <meshblend/spaces/cell_shape_data.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace meshblend
+{
+  namespace Physics
+  {
+    /**
+     * How the meshfree part of a Galerkin form is integrated (seed §4.3 and
+     * §6). FE cells always keep Gauss points.
+     */
+    enum class IntegrationScheme
+    {
+      /// Gauss points on the background cells.
+      gauss,
+      /// Direct nodal integration: the particles are the points, weighted by
+      /// their nodal volumes. The fastest, and unstable: the gradients at
+      /// the particles do not see the node-to-node (checkerboard) modes.
+      nodal,
+      /// The particles with half their nodal volumes, plus stress points
+      /// between them (the centres of the background cells' faces; in 1D
+      /// the cell centres) carrying the other half (Randles et al.).
+      stress_points,
+      /// Stabilized conforming nodal integration (Chen, Wu & You 2001):
+      /// strains smoothed over representative domains by the divergence
+      /// theorem, so that the linear patch test holds exactly without VCI.
+      scni
+    };
+
+    std::string
+    to_string(IntegrationScheme scheme);
+    IntegrationScheme
+    parse_integration_scheme(const std::string &name);
+    /// "gauss|nodal|stress points|scni", for a ParameterHandler pattern.
+    std::string
+    integration_scheme_names();
+
+    /**
+     * The integration points of each background cell for one scheme, and
+     * the shape data there: what the assembly loops of every equation ask
+     * for instead of a Gauss rule.
+     *
+     * Nodal volumes come from the background mesh: each Gauss point of a
+     * non-FE cell belongs to its nearest particle, so a particle's volume is
+     * the measure of its Voronoi cell inside the meshfree zone (for
+     * particles at the vertices of a uniform mesh: the dual cell). A
+     * particle's point is used in the one cell that contains it.
+     *
+     * The representative domains of SCNI are the 2^dim sub-cells that split
+     * each background cell at its midlines: for particles at mesh vertices
+     * these are the pieces of the vertices' dual cells, and the sub-cells of
+     * the cells around a vertex make up its dual cell. Smoothing on the
+     * pieces keeps the integration constraint (the divergence theorem holds
+     * on each piece, and so on their union) and keeps the couplings of a
+     * cell inside the cell, so the matrix has the sparsity of the Gauss
+     * rule; for general particle sets the same sub-cells are used. Each
+     * sub-cell face is integrated with its midpoint, which is exact for the
+     * linear fields the patch test reproduces. The value at a domain's
+     * point (for sources and masses) is the boundary average. Transition
+     * cells of the hybrid are smoothed like meshfree cells: their FE
+     * functions are smoothed too, and the integration constraint holds for
+     * every function. Direct nodal and stress-point integration use Gauss
+     * points in transition cells (the FE ramp is not reproduced by the
+     * particle points there).
+     */
+    template <int dim>
+    class CellIntegration
+    {
+    public:
+      using cell_iterator =
+        typename dealii::Triangulation<dim>::active_cell_iterator;
+
+      /// Sets the scheme up for @p space on @p triangulation; @p n_gauss
+      /// Gauss points per direction on the cells that use Gauss points (and
+      /// for the nodal volumes).
+      void
+      initialize(const dealii::Triangulation<dim>      &triangulation,
+                 const Spaces::ApproximationSpace<dim> &space,
+                 IntegrationScheme                      scheme,
+                 unsigned int                           n_gauss);
+
+      IntegrationScheme
+      scheme() const
+      {
+        return integration_scheme;
+      }
+
+      /// The shape data of @p cell at this scheme's points (for SCNI with
+      /// smoothed gradients); no points if the cell has none.
+      void
+      reinit(const cell_iterator &cell, Spaces::CellShapeData<dim> &data) const;
+
+      /// The rule on the boundary faces of @p cell: for SCNI the midpoints
+      /// of the sub-cell faces (the points of the smoothing, so that
+      /// boundary terms and smoothed gradients meet the same integration
+      /// constraint), else Gauss.
+      const dealii::Quadrature<dim - 1> &
+      face_quadrature(const cell_iterator &cell) const;
+
+      /// The nodal volume of each particle (empty unless nodal or stress
+      /// points).
+      const std::vector<double> &
+      nodal_volumes() const
+      {
+        return volumes;
+      }
+
+    private:
+      /// Fills @p data with the smoothed shape data of @p cell.
+      void
+      reinit_smoothed(const cell_iterator        &cell,
+                      Spaces::CellShapeData<dim> &data) const;
+      void
+      setup_subcells();
+      void
+      compute_nodal_points(const dealii::Triangulation<dim> &triangulation);
+
+      const Spaces::ApproximationSpace<dim> *space   = nullptr;
+      IntegrationScheme           integration_scheme = IntegrationScheme::gauss;
+      dealii::Quadrature<dim>     gauss;
+      dealii::Quadrature<dim - 1> gauss_faces, smoothing_faces;
+      std::vector<double>         volumes;
+      /// Per active cell: the particle points in it (reference coordinates)
+      /// with the volumes they carry.
+      std::vector<std::vector<std::pair<dealii::Point<dim>, double>>>
+        nodal_points;
+      /// Stress points of a cell (reference), each with half the reference
+      /// volume share.
+      dealii::Quadrature<dim> stress_points;
+
+      /// A face of a sub-cell: its midpoint (an index into
+      /// smoothing_points) and the corners of the face among the 3^dim
+      /// points {0, 1/2, 1}^dim of the reference cell, in the order that
+      /// makes the area vector point out of the sub-cell.
+      struct SubcellFace
+      {
+        unsigned int              point;
+        unsigned int              direction;
+        std::vector<unsigned int> corners;
+        double                    sign;
+      };
+      dealii::Quadrature<dim>               smoothing_points;
+      std::vector<dealii::Point<dim>>       subcell_grid;
+      std::vector<std::vector<SubcellFace>> subcell_faces;
+
+      struct Scratch
+      {
+        Spaces::CellShapeData<dim>      at_points;
+        std::vector<dealii::Point<dim>> grid;
+      };
+      mutable dealii::Threads::ThreadLocalStorage<Scratch> scratch;
+    };
+  } // namespace Physics
+} // namespace meshblend
+
+#endif

@@ -1,0 +1,176 @@
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
+
+#include <meshblend/physics/cell_integration.h>
+#include <meshblend/spaces/efg_space.h>
+#include <meshblend/spaces/fe_space.h>
+#include <meshblend/spaces/hybrid_space.h>
+
+#include <numeric>
+
+#include "test_helpers.h"
+
+using namespace meshblend;
+using Physics::IntegrationScheme;
+
+namespace
+{
+  void
+  make_distorted_square(dealii::Triangulation<2> &tria)
+  {
+    dealii::GridGenerator::subdivided_hyper_cube(tria, 10);
+    dealii::GridTools::distort_random(0.25, tria, false, 7);
+  }
+
+
+
+  /**
+   * The largest defect, over the DoFs, of the integration constraint
+   *   sum_cells sum_points grad psi_I JxW - sum_boundary psi_I n JxW
+   * under @p integration (its cell points and its boundary rule), relative
+   * to the largest single term: zero for a conforming smoothing.
+   */
+  double
+  integration_constraint_defect(const dealii::Triangulation<2>      &tria,
+                                const Spaces::ApproximationSpace<2> &space,
+                                const Physics::CellIntegration<2> &integration)
+  {
+    std::vector<dealii::Tensor<1, 2>> defect(space.n_dofs());
+    double                            scale = 0;
+    Spaces::CellShapeData<2>          cd;
+    for (const auto &cell : tria.active_cell_iterators())
+      {
+        integration.reinit(cell, cd);
+        for (unsigned int q = 0; q < cd.n_points(); ++q)
+          for (unsigned int i = 0; i < cd.n_dofs(); ++i)
+            {
+              const auto t = cd.gradient(i, q) * cd.JxW[q];
+              defect[cd.dofs[i]] += t;
+              scale = std::max(scale, t.norm());
+            }
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary())
+            {
+              space.reinit_face(cell, f, integration.face_quadrature(cell), cd);
+              for (unsigned int q = 0; q < cd.n_points(); ++q)
+                for (unsigned int i = 0; i < cd.n_dofs(); ++i)
+                  defect[cd.dofs[i]] -=
+                    cd.normals[q] * (cd.value(i, q) * cd.JxW[q]);
+            }
+      }
+    double worst = 0;
+    for (const auto &d : defect)
+      worst = std::max(worst, d.norm());
+    return worst / scale;
+  }
+} // namespace
+
+// The nodal volumes share out the meshfree zone: they sum to its area and
+// every particle gets a positive share.
+TEST(CellIntegration, NodalVolumesPartitionTheDomain)
+{
+  dealii::Triangulation<2> tria;
+  make_distorted_square(tria);
+  Spaces::EFGSettings s;
+  s.perturbation = 0.3;
+  const Spaces::EFGSpace<2>   efg(tria, s);
+  Physics::CellIntegration<2> integration;
+  integration.initialize(tria, efg, IntegrationScheme::nodal, 2);
+  const auto &v = integration.nodal_volumes();
+  ASSERT_EQ(v.size(), efg.n_dofs());
+  // (The distortion moves boundary vertices too: the area is not 1.)
+  const double area = dealii::GridTools::volume(tria);
+  EXPECT_NEAR(std::accumulate(v.begin(), v.end(), 0.), area, 1e-12);
+  EXPECT_GT(*std::min_element(v.begin(), v.end()), 0.);
+  // Every particle is a point of one cell, with its volume.
+  double                   carried = 0;
+  unsigned int             points  = 0;
+  Spaces::CellShapeData<2> cd;
+  for (const auto &cell : tria.active_cell_iterators())
+    {
+      integration.reinit(cell, cd);
+      points += cd.n_points();
+      for (const double w : cd.JxW)
+        carried += w;
+    }
+  EXPECT_EQ(points, efg.n_dofs());
+  EXPECT_NEAR(carried, area, 1e-12);
+}
+
+// SCNI's smoothed gradients meet the integration constraint to round-off
+// on distorted cells with perturbed particles, for EFG and for the hybrid
+// (whose FE cells keep Gauss points); direct nodal and stress-point
+// integration do not (which is why they fail the patch test).
+TEST(CellIntegration, SmoothedGradientsMeetTheIntegrationConstraint)
+{
+  dealii::Triangulation<2> tria;
+  make_distorted_square(tria);
+  Spaces::EFGSettings es;
+  es.perturbation = 0.3;
+  const Spaces::EFGSpace<2>    efg(tria, es);
+  const Spaces::HybridSpace<2> hybrid(tria, {0}, Spaces::HybridSettings());
+  for (const Spaces::ApproximationSpace<2> *space :
+       {static_cast<const Spaces::ApproximationSpace<2> *>(&efg),
+        static_cast<const Spaces::ApproximationSpace<2> *>(&hybrid)})
+    {
+      Physics::CellIntegration<2> scni;
+      scni.initialize(tria, *space, IntegrationScheme::scni, 2);
+      EXPECT_LT(integration_constraint_defect(tria, *space, scni), 1e-12)
+        << space->name();
+      for (const auto scheme :
+           {IntegrationScheme::nodal, IntegrationScheme::stress_points})
+        {
+          Physics::CellIntegration<2> points;
+          points.initialize(tria, *space, scheme, 2);
+          EXPECT_GT(integration_constraint_defect(tria, *space, points), 1e-4)
+            << space->name() << ' ' << Physics::to_string(scheme);
+        }
+    }
+}
+
+// The smoothed gradient of a reproduced linear field is its gradient, on
+// every smoothing domain, and the domains' volumes fill each cell.
+TEST(CellIntegration, SmoothedGradientOfALinearFieldIsExact)
+{
+  dealii::Triangulation<2> tria;
+  make_distorted_square(tria);
+  Spaces::EFGSettings es;
+  es.perturbation = 0.3;
+  const Spaces::EFGSpace<2>   efg(tria, es);
+  Physics::CellIntegration<2> scni;
+  scni.initialize(tria, efg, IntegrationScheme::scni, 2);
+  const auto                 positions = efg.dof_positions();
+  const dealii::Tensor<1, 2> slope({2., -3.});
+  Spaces::CellShapeData<2>   cd;
+  double                     worst = 0, volume = 0;
+  for (const auto &cell : tria.active_cell_iterators())
+    {
+      scni.reinit(cell, cd);
+      ASSERT_EQ(cd.n_points(), 4u);
+      for (unsigned int q = 0; q < cd.n_points(); ++q)
+        {
+          dealii::Tensor<1, 2> g;
+          for (unsigned int i = 0; i < cd.n_dofs(); ++i)
+            g += (1. + slope * positions[cd.dofs[i]]) * cd.gradient(i, q);
+          worst = std::max(worst, (g - slope).norm());
+          volume += cd.JxW[q];
+        }
+    }
+  EXPECT_LT(worst, 1e-11);
+  EXPECT_NEAR(volume, dealii::GridTools::volume(tria), 1e-12);
+}
+
+// Nodal points need particles; unknown names are refused.
+TEST(CellIntegration, RefusesNodalPointsWithoutParticlesAndUnknownNames)
+{
+  dealii::Triangulation<2> tria;
+  dealii::GridGenerator::subdivided_hyper_cube(tria, 2);
+  const Spaces::FESpace<2>    fe(tria, 1);
+  Physics::CellIntegration<2> integration;
+  EXPECT_THROW(integration.initialize(tria, fe, IntegrationScheme::nodal, 2),
+               dealii::ExceptionBase);
+  EXPECT_EQ(Physics::parse_integration_scheme("stress points"),
+            IntegrationScheme::stress_points);
+  EXPECT_THROW(Physics::parse_integration_scheme("trapezoid"),
+               dealii::ExceptionBase);
+}
