@@ -34,6 +34,8 @@ set(MESHBLEND_SOURCES
   source/app/output_parameters.cc
   source/app/postprocessors.cc
   source/app/scene.cc
+  source/app/method_comparison.cc
+  source/app/default_scene.cc
   source/app/scene_level_output.cc
   source/app/scene_mesh.cc
   source/app/scene_results.cc
@@ -90,6 +92,7 @@ set(MESHBLEND_SOURCES
   source/spaces/efg_space.cc
   source/spaces/fe_space.cc
   source/spaces/hybrid_space.cc
+  source/spaces/hybrid_zones.cc
   source/spaces/particle_layout.cc
   source/spaces/vertex_particles.cc
   source/time/critical_time_step.cc

@@ -54,6 +54,29 @@ namespace meshblend
           Bool(),
           "Check that the hybrid's Dirichlet boundary error equals FEM's "
           "of the same degree (both are the FE interpolation error of g).");
+        declare(prm,
+                "Compared method",
+                "",
+                Anything(),
+                "A method of Method/Compare (name:degree) whose finest level "
+                "the ratio entries below compare with Reference method's "
+                "errors at the same DoFs (interpolated log-log between the "
+                "reference's levels, or extrapolated from its two finest).");
+        declare(prm,
+                "Reference method",
+                "",
+                Anything(),
+                "The method of Method/Compare (name:degree) that Compared "
+                "method is measured against.");
+        for (const std::string error : {"L2", "H1", "boundary"})
+          declare(prm,
+                  "Max " + error + " ratio",
+                  "-1",
+                  Double(),
+                  "Compared method's finest-level " + error +
+                    " error over Reference method's at the same DoFs, at "
+                    "most this." +
+                    off);
       }
     } // namespace
 
@@ -167,6 +190,11 @@ namespace meshblend
       max_energy_drift           = prm.get_double("Max energy drift");
       smoothing_reduces_oscillation =
         prm.get_bool("Smoothing reduces oscillation");
+      compared_method    = prm.get("Compared method");
+      reference_method   = prm.get("Reference method");
+      max_l2_ratio       = prm.get_double("Max L2 ratio");
+      max_h1_ratio       = prm.get_double("Max H1 ratio");
+      max_boundary_ratio = prm.get_double("Max boundary ratio");
       prm.leave_subsection();
     }
   } // namespace App

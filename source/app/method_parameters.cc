@@ -60,6 +60,14 @@ namespace meshblend
               "converges at the rates of its parts. 0: only the FE layers "
               "(a band that narrows with h).");
       declare(prm,
+              "FE band degree",
+              "0",
+              Integer(0, 2),
+              "Hybrid: FE_Q degree of the band, and degree of the mapping of "
+              "every cell (curved boundaries), independent of the particles' "
+              "degree; at least the method's degree, whose polynomials the "
+              "hybrid reproduces. 0: the method's degree.");
+      declare(prm,
               "VCI",
               "false",
               Bool(),
@@ -123,6 +131,7 @@ namespace meshblend
       support_shape     = prm.get("Support shape");
       fe_layers         = prm.get_integer("FE layers");
       fe_band_width     = prm.get_double("FE band width");
+      fe_band_degree    = prm.get_integer("FE band degree");
       vci               = prm.get_bool("VCI");
       quadrature_points = prm.get_integer("Quadrature points");
       integration = Physics::parse_integration_scheme(prm.get("Integration"));

@@ -25,6 +25,7 @@ namespace meshblend
         using S = SpaceKind;
         using C = Correction;
         using D = DirichletMethod;
+        using B = Spaces::Coupling;
         // One row per method: name, space, correction, Dirichlet treatment,
         // smoothed, twin (the unsmoothed method), equations, lowest and
         // highest degree, label suffix, and its line in --help (empty:
@@ -47,7 +48,13 @@ namespace meshblend
            "hybrid: FE band at the Dirichlet boundary and MLS particles "
            "inside;"},
           {"hybrid-rkpm", S::hybrid, C::rkpm, D::constraints, false, "", all, 1, 2, "",
-           "hybrid-rkpm: the same with RKPM."},
+           "hybrid-rkpm: the same with RKPM;"},
+          {"hybrid-bridging", S::hybrid, C::mls, D::constraints, false, "", all, 1, 2, "",
+           "hybrid-bridging, hybrid-bridging-rkpm: the FE band with "
+           "bridging-scale enrichment (Wagner & Liu 2001): MLS or RKPM "
+           "particles everywhere, their FE interpolant subtracted in the "
+           "band, Dirichlet data exact at the FE nodes.", B::bridging},
+          {"hybrid-bridging-rkpm", S::hybrid, C::rkpm, D::constraints, false, "", all, 1, 2, "", "", B::bridging},
           {"hybrid-smoothed", S::hybrid, C::mls, D::constraints, true, "hybrid", wave, 1, 2, "-smoothed",
            "For waves also collocation (1D strong form, degree 2) and "
            "collocation-smoothed / hybrid-smoothed (with conservative "

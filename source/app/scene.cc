@@ -3,6 +3,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <meshblend/app/equations.h>
+#include <meshblend/app/method_comparison.h>
 #include <meshblend/app/methods.h>
 #include <meshblend/app/scene.h>
 #include <meshblend/io/error_message.h>
@@ -83,6 +84,7 @@ namespace meshblend
     {
       // Before any work: an expectation that compares two methods needs
       // both in Method/Compare.
+      check_comparison_names(*this);
       if (!expectations.hybrid_boundary_equals_fem)
         return;
       bool        found = false;
@@ -93,9 +95,11 @@ namespace meshblend
                       std::to_string(fem.degree);
           for (const auto &hybrid : method.methods)
             found =
-              found || (find_method(fem.name).space == SpaceKind::fe &&
-                        find_method(hybrid.name).space == SpaceKind::hybrid &&
-                        fem.degree == hybrid.degree);
+              found ||
+              (find_method(fem.name).space == SpaceKind::fe &&
+               find_method(hybrid.name).space == SpaceKind::hybrid &&
+               fem.degree == (method.fe_band_degree > 0 ? method.fe_band_degree
+                                                        : hybrid.degree));
         }
       AssertThrow(found,
                   dealii::ExcMessage(
@@ -337,7 +341,10 @@ namespace meshblend
          " (Output/Error vs runtime plot is false)"},
         {"Method", {"Dirichlet penalty"}, penalty, compare},
         {"Method", {"Nitsche parameter"}, nitsche, compare},
-        {"Method", {"FE layers", "FE band width"}, hybrid, compare},
+        {"Method",
+         {"FE layers", "FE band width", "FE band degree"},
+         hybrid,
+         compare},
         {"Method",
          {"Dilation", "Kernel", "Support shape", "Integration"},
          meshfree,
@@ -369,44 +376,6 @@ namespace meshblend
                     "The scene sets entries that it does not use:" + unused +
                     "\nRemove them, or change Problem/Equation or "
                     "Method/Compare so that they apply."));
-    }
-
-
-
-    std::string
-    default_scene_text()
-    {
-      return R"(# The default scene (meshblend without arguments): the hybrid against
-# pure FEM and EFG-Nitsche, degree 1, on the gmsh plate with a hole,
-# u = sin(pi x) cos(pi y) + x y, four levels, written to ./output. The
-# hybrid's FE band has the fixed width 0.1, so that it converges at the
-# rates of its parts; every method is asserted at L2 2 and H1 1 +- 0.2.
-subsection Problem
-  set Dimension = 2
-  set Title     = hybrid vs FEM vs EFG-Nitsche on the plate with a hole
-end
-subsection Mesh
-  set Mesh file                 = plate_with_hole.msh
-  set Refinements               = 4
-  set Spherical boundary ids    = 5
-  set Spherical boundary center = 0, 0
-end
-subsection Equation
-  set Exact solution         = sin(pi*x)*cos(pi*y) + x*y
-  set Right-hand side        = 2*pi^2*sin(pi*x)*cos(pi*y)
-  set Dirichlet boundary ids = 1, 5
-end
-subsection Method
-  set Compare       = fem, efg-nitsche, hybrid
-  set Degree        = 1
-  set FE band width = 0.1
-end
-subsection Expectations
-  set L2 rate                    = 2
-  set H1 rate                    = 1
-  set Hybrid boundary equals FEM = true
-end
-)";
     }
 
 

@@ -40,6 +40,8 @@ namespace meshblend
           static_cast<Spaces::ParticleSettings &>(s) = particles;
           s.n_fe_layers                              = scene.method.fe_layers;
           s.fe_band_width = scene.method.fe_band_width;
+          s.coupling      = method.coupling;
+          s.fe_degree     = scene.method.fe_band_degree;
           return std::make_unique<Spaces::HybridSpace<dim>>(tria, essential, s);
         }
       // Without an essential boundary the hybrid has no FE band: it is

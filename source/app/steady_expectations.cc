@@ -1,5 +1,6 @@
 #include <deal.II/base/exceptions.h>
 
+#include <meshblend/app/method_comparison.h>
 #include <meshblend/app/methods.h>
 #include <meshblend/app/steady_expectations.h>
 
@@ -182,12 +183,15 @@ namespace meshblend
       check_hybrid_boundary_equals_fem(const StudyResults &study,
                                        Checks             &checks)
       {
-        // Scene::check_expected_pairs() made sure such a pair exists.
+        // Scene::check_expected_pairs() made sure such a pair exists. The
+        // band's FE degree decides which FEM holds the same boundary DoFs.
+        const unsigned int band_degree = study.scene.method.fe_band_degree;
         for (const auto &fem : study.records)
           for (const auto &hybrid : study.records)
             if (find_method(fem.choice.name).space == SpaceKind::fe &&
                 find_method(hybrid.choice.name).space == SpaceKind::hybrid &&
-                fem.choice.degree == hybrid.choice.degree)
+                fem.choice.degree ==
+                  (band_degree > 0 ? band_degree : hybrid.choice.degree))
               for (unsigned int l = 0; l < fem.levels.size(); ++l)
                 {
                   const double a = fem.levels[l].results.boundary_max,
@@ -219,6 +223,7 @@ namespace meshblend
         }
       if (e.hybrid_boundary_equals_fem)
         check_hybrid_boundary_equals_fem(study, checks);
+      check_method_comparison(study, checks.list);
       return checks.list;
     }
   } // namespace App

@@ -26,10 +26,11 @@ Runs a scene: a deal.II parameter file that states the mesh, the equation
 (-div(kappa grad u) + c u = f, u = g on the Dirichlet ids, kappa du/dn = h
 on the Neumann ids, all as muparser expressions in x, y, z), the methods to
 compare (fem, efg-nitsche, efg-penalty, efg-lagrange, hybrid, hybrid-rkpm,
-each optionally with :degree), the number of refinement levels, the outputs
-and the expectations that make the scene a test. Without SCENE.prm the
-built-in default scene runs: the hybrid against pure FEM and EFG-Nitsche on
-the gmsh plate with a hole, four levels, into ./output.
+hybrid-bridging, ..., each optionally with :degree; --print-parameters lists
+them all), the number of refinement levels, the outputs and the expectations
+that make the scene a test. Without SCENE.prm the built-in default scene
+runs: the bridging-scale hybrid against pure FEM and EFG-Nitsche on the gmsh
+plate with a hole, four levels, into ./output.
 
   --set "Section/Entry=value"   changes one entry after the scene file is
                                 read (repeatable), e.g. --set Mesh/Refinements=3

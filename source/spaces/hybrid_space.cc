@@ -20,7 +20,14 @@ namespace meshblend
     namespace
     {
       constexpr auto invalid = dealii::numbers::invalid_dof_index;
-    }
+
+      /// The band's FE degree: fe_degree, or the particles' degree.
+      unsigned int
+      band_degree(const HybridSettings &s)
+      {
+        return std::max(1u, s.fe_degree > 0 ? s.fe_degree : s.degree);
+      }
+    } // namespace
 
 
 
@@ -48,8 +55,8 @@ namespace meshblend
       const HybridSettings                       &s)
         : settings(s)
         , essential_ids(essential)
-        , fe(std::max(1u, s.degree))
-        , mapping_q(std::max(1u, s.degree))
+        , fe(band_degree(s))
+        , mapping_q(band_degree(s))
         , dof_handler(triangulation)
         , kernel(s.kernel, s.shape)
         , scratch([this]() {
@@ -63,6 +70,17 @@ namespace meshblend
     {
       check_settings(triangulation);
       const auto in_band = mark_zones(triangulation);
+      AssertThrow(settings.coupling == Coupling::blended ||
+                    zone_counts()[static_cast<unsigned int>(Zone::fe)] <
+                      triangulation.n_active_cells(),
+                  dealii::ExcMessage(
+                    "The bridging-scale hybrid needs at least one cell "
+                    "outside its FE band: where the band covers every cell, "
+                    "the enrichment functions' combination sum_J p(x_J) "
+                    "(Phi_J - I_h Phi_J) = p - I_h p vanishes for every "
+                    "polynomial p of the degree, and the basis is linearly "
+                    "dependent. Narrow the band (Method/FE band width, "
+                    "Method/FE layers) or refine the mesh."));
       number_fe_nodes();
       place_particles(triangulation, in_band);
       search =
@@ -86,6 +104,16 @@ namespace meshblend
                                      "(Q1 + linear particles) or 2 (Q2 + "
                                      "quadratic particles); got " +
                                      std::to_string(settings.degree) + "."));
+      AssertThrow(
+        settings.fe_degree == 0 ||
+          (settings.fe_degree >= settings.degree && settings.fe_degree <= 2),
+        dealii::ExcMessage("The hybrid's FE band degree must lie between the "
+                           "particles' degree (" +
+                           std::to_string(settings.degree) +
+                           ", the degree it reproduces) and 2; got " +
+                           std::to_string(settings.fe_degree) +
+                           ". Use Method/FE band degree = 0 for the method's "
+                           "degree."));
       AssertThrow(settings.n_fe_layers >= 1,
                   dealii::ExcMessage("The hybrid needs at least one layer of "
                                      "FE cells along the essential boundary."));
@@ -123,88 +151,6 @@ namespace meshblend
 
 
     template <int dim>
-    std::vector<bool>
-    HybridSpace<dim>::mark_zones(
-      const dealii::Triangulation<dim> &triangulation)
-    {
-      // Zones. Layer 1: cells with a vertex on an essential boundary face;
-      // each further layer adds the cells sharing a vertex with the band.
-      // The vertices and face centres of the essential faces also serve as
-      // the boundary points of a band of fixed width (below).
-      const unsigned int              n_vertices = triangulation.n_vertices();
-      std::vector<bool>               in_band(n_vertices, false);
-      std::vector<dealii::Point<dim>> boundary_points;
-      for (const auto &cell : triangulation.active_cell_iterators())
-        for (const unsigned int f : cell->face_indices())
-          if (cell->face(f)->at_boundary() &&
-              essential_ids.count(cell->face(f)->boundary_id()))
-            {
-              boundary_points.push_back(cell->face(f)->center());
-              for (const unsigned int v : cell->face(f)->vertex_indices())
-                {
-                  in_band[cell->face(f)->vertex_index(v)] = true;
-                  boundary_points.push_back(cell->face(f)->vertex(v));
-                }
-            }
-      zones.assign(triangulation.n_active_cells(), Zone::meshfree);
-      for (unsigned int layer = 0; layer < settings.n_fe_layers; ++layer)
-        {
-          for (const auto &cell : triangulation.active_cell_iterators())
-            for (const unsigned int v : cell->vertex_indices())
-              if (in_band[cell->vertex_index(v)])
-                {
-                  zones[cell->active_cell_index()] = Zone::fe;
-                  break;
-                }
-          for (const auto &cell : triangulation.active_cell_iterators())
-            if (zones[cell->active_cell_index()] == Zone::fe)
-              for (const unsigned int v : cell->vertex_indices())
-                in_band[cell->vertex_index(v)] = true;
-        }
-      // A band of fixed physical width: every cell whose centre lies within
-      // fe_band_width of the essential boundary joins the FE zone, so that
-      // the FE share of the domain stays the same under refinement and the
-      // hybrid converges at the rates of its two parts (with a band of a
-      // fixed number of layers the band vanishes like h, and its share of
-      // the error falls faster than either part's).
-      if (settings.fe_band_width > 0)
-        {
-          // The distance to the boundary is taken to the nearest vertex or
-          // face centre of an essential face: exact for the plane faces of
-          // a structured mesh, within h/2 otherwise.
-          const auto tree = dealii::pack_rtree(boundary_points);
-          std::vector<dealii::Point<dim>> nearest;
-          for (const auto &cell : triangulation.active_cell_iterators())
-            {
-              const dealii::Point<dim> centre = cell->center();
-              nearest.clear();
-              tree.query(boost::geometry::index::nearest(centre, 1),
-                         std::back_inserter(nearest));
-              if (!nearest.empty() &&
-                  centre.distance(nearest.front()) < settings.fe_band_width)
-                {
-                  zones[cell->active_cell_index()] = Zone::fe;
-                  for (const unsigned int v : cell->vertex_indices())
-                    in_band[cell->vertex_index(v)] = true;
-                }
-            }
-        }
-      // Now in_band marks exactly the vertices of FE cells.
-      for (const auto &cell : triangulation.active_cell_iterators())
-        if (zones[cell->active_cell_index()] != Zone::fe)
-          for (const unsigned int v : cell->vertex_indices())
-            if (in_band[cell->vertex_index(v)])
-              {
-                zones[cell->active_cell_index()] = Zone::transition;
-                break;
-              }
-
-      return in_band;
-    }
-
-
-
-    template <int dim>
     void
     HybridSpace<dim>::number_fe_nodes()
     {
@@ -220,6 +166,10 @@ namespace meshblend
               if (compact_index[dof] == invalid)
                 compact_index[dof] = n_fe_nodes++;
           }
+      on_essential_boundary.assign(dof_handler.n_dofs(), false);
+      for (const auto dof : dealii::DoFTools::extract_boundary_dofs(
+             dof_handler, dealii::ComponentMask(), essential_ids))
+        on_essential_boundary[dof] = true;
       support_points.resize(dof_handler.n_dofs());
       dealii::DoFTools::map_dofs_to_support_points(mapping_q,
                                                    dof_handler,
@@ -233,57 +183,13 @@ namespace meshblend
 
 
     template <int dim>
-    void
-    HybridSpace<dim>::place_particles(
-      const dealii::Triangulation<dim> &triangulation,
-      const std::vector<bool>          &in_band)
-    {
-      // Particles: every vertex that is not an FE node, of the mesh itself
-      // or of a copy refined particle_refinement more times (a refined
-      // vertex is an FE node position when it lies on the closure of a cell
-      // whose ancestor on this mesh is an FE cell).
-      if (settings.particle_refinement == 0)
-        cloud = vertex_particles(triangulation,
-                                 settings.dilation,
-                                 settings.perturbation,
-                                 settings.seed,
-                                 in_band,
-                                 settings.shape == Meshfree::SupportShape::box);
-      else
-        {
-          dealii::Triangulation<dim> refined;
-          refined.copy_triangulation(triangulation);
-          refined.refine_global(settings.particle_refinement);
-          std::vector<bool> skip(refined.n_vertices(), false);
-          for (const auto &cell : refined.active_cell_iterators())
-            {
-              typename dealii::Triangulation<dim>::cell_iterator ancestor =
-                cell;
-              for (unsigned int r = 0; r < settings.particle_refinement; ++r)
-                ancestor = ancestor->parent();
-              const typename dealii::Triangulation<dim>::cell_iterator here(
-                &triangulation, ancestor->level(), ancestor->index());
-              if (zones[here->active_cell_index()] == Zone::fe)
-                for (const unsigned int v : cell->vertex_indices())
-                  skip[cell->vertex_index(v)] = true;
-            }
-          cloud =
-            vertex_particles(refined,
-                             settings.dilation,
-                             settings.perturbation,
-                             settings.seed,
-                             skip,
-                             settings.shape == Meshfree::SupportShape::box);
-        }
-    }
-
-
-
-    template <int dim>
     std::string
     HybridSpace<dim>::name() const
     {
-      return "hybrid-q" + std::to_string(settings.degree) + "-" +
+      return std::string(settings.coupling == Coupling::bridging
+                           ? "hybrid-bridging-q"
+                           : "hybrid-q") +
+             std::to_string(fe.degree) + "-" +
              Meshfree::to_string(settings.correction) + "-" +
              std::to_string(settings.degree);
     }
@@ -350,11 +256,64 @@ namespace meshblend
       std::vector<unsigned int>                    local;
       std::vector<dealii::types::global_dof_index> full;
       kept_fe_dofs(cell, dofs, local, full);
-      if (zone(cell) == Zone::fe)
+      if (!has_particles(cell))
         return;
       for (const unsigned int j :
            search->particles_meeting(particle_query_box<dim>(cell)))
         dofs.push_back(n_fe_nodes + j);
+    }
+
+
+
+    template <int dim>
+    void
+    HybridSpace<dim>::evaluate_particles(
+      const cell_iterator                                &cell,
+      const dealii::FEValuesBase<dim>                    &values,
+      const std::vector<unsigned int>                    &local,
+      const std::vector<dealii::types::global_dof_index> &full,
+      const std::vector<dealii::Point<dim>>              &points,
+      MeshfreeScratch<dim>                               &thread,
+      std::vector<unsigned int>                          &ids) const
+    {
+      using Clock   = std::chrono::steady_clock;
+      const auto t0 = Clock::now();
+      ids           = search->particles_meeting(particle_query_box<dim>(cell));
+      const auto         t1 = Clock::now();
+      const unsigned int nq = points.size(), nk = local.size();
+      const bool         blended = settings.coupling == Coupling::blended;
+      // Blended: the FE part that the particles must complement (DESIGN
+      // §2). Bridging: plain functions, also at the kept nodes, where
+      // fill() takes their interpolant.
+      Meshfree::ReproducedPart<dim>   part;
+      std::vector<dealii::Point<dim>> at = points;
+      if (blended && nk > 0)
+        {
+          for (const auto dof : full)
+            part.node_positions.push_back(support_points[dof]);
+          part.values.resize(nq * nk);
+          part.gradients.resize(nq * nk);
+          for (unsigned int q = 0; q < nq; ++q)
+            for (unsigned int a = 0; a < nk; ++a)
+              {
+                part.values[q * nk + a]    = values.shape_value(local[a], q);
+                part.gradients[q * nk + a] = values.shape_grad(local[a], q);
+              }
+        }
+      else
+        for (const auto dof : full)
+          at.push_back(support_points[dof]);
+      thread.evaluator.set_context("cell " + cell->id().to_string() + ", " +
+                                   to_string(zone(cell)) + " zone");
+      thread.evaluator.reinit(at,
+                              ids,
+                              cell->center(),
+                              -1,
+                              Meshfree::values | Meshfree::gradients,
+                              blended && nk > 0 ? &part : nullptr);
+      thread.search_seconds += std::chrono::duration<double>(t1 - t0).count();
+      thread.shape_function_seconds +=
+        std::chrono::duration<double>(Clock::now() - t1).count();
     }
 
 
@@ -367,7 +326,7 @@ namespace meshblend
                            MeshfreeScratch<dim>            &thread,
                            CellShapeData<dim>              &data) const
     {
-      auto &evaluator = thread.evaluator;
+      const auto &evaluator = thread.evaluator;
       copy_geometry(values, with_normals, data);
       const unsigned int                           nq = data.n_points();
       std::vector<dealii::types::global_dof_index> fe_dofs;
@@ -377,40 +336,11 @@ namespace meshblend
       const unsigned int nk = fe_dofs.size();
 
       std::vector<unsigned int> ids;
-      if (zone(cell) != Zone::fe)
-        {
-          using Clock   = std::chrono::steady_clock;
-          const auto t0 = Clock::now();
-          ids = search->particles_meeting(particle_query_box<dim>(cell));
-          const auto t1 = Clock::now();
-          // The FE part that the particles must complement (DESIGN §2).
-          Meshfree::ReproducedPart<dim> part;
-          if (nk > 0)
-            {
-              for (const auto dof : full)
-                part.node_positions.push_back(support_points[dof]);
-              part.values.resize(nq * nk);
-              part.gradients.resize(nq * nk);
-              for (unsigned int q = 0; q < nq; ++q)
-                for (unsigned int a = 0; a < nk; ++a)
-                  {
-                    part.values[q * nk + a] = values.shape_value(local[a], q);
-                    part.gradients[q * nk + a] = values.shape_grad(local[a], q);
-                  }
-            }
-          evaluator.set_context("cell " + cell->id().to_string() + ", " +
-                                to_string(zone(cell)) + " zone");
-          evaluator.reinit(data.points,
-                           ids,
-                           cell->center(),
-                           -1,
-                           Meshfree::values | Meshfree::gradients,
-                           nk > 0 ? &part : nullptr);
-          thread.search_seconds +=
-            std::chrono::duration<double>(t1 - t0).count();
-          thread.shape_function_seconds +=
-            std::chrono::duration<double>(Clock::now() - t1).count();
-        }
+      if (has_particles(cell))
+        evaluate_particles(cell, values, local, full, data.points, thread, ids);
+      // Bridging: Phi_J - sum_a N_a Phi_J(x_a), with Phi_J(x_a) evaluated
+      // after the nq points.
+      const bool bridging = settings.coupling == Coupling::bridging;
 
       const unsigned int n = nk + ids.size();
       data.dofs            = fe_dofs;
@@ -425,10 +355,36 @@ namespace meshblend
               data.values[q * n + a]    = values.shape_value(local[a], q);
               data.gradients[q * n + a] = values.shape_grad(local[a], q);
             }
+          // Bridging: the enrichment times w = 1 - sum of the essential
+          // boundary nodes' N_a, which vanishes on the essential faces
+          // (and is 1 off the first FE layer, so transition cells keep
+          // their reproduction).
+          double                 w = 1;
+          dealii::Tensor<1, dim> grad_w;
+          if (bridging)
+            for (unsigned int a = 0; a < nk; ++a)
+              if (on_essential_boundary[full[a]])
+                {
+                  w -= values.shape_value(local[a], q);
+                  grad_w -= values.shape_grad(local[a], q);
+                }
           for (unsigned int k = 0; k < ids.size(); ++k)
             {
-              data.values[q * n + nk + k]    = evaluator.value(q, k);
-              data.gradients[q * n + nk + k] = evaluator.gradient(q, k);
+              double                 v = evaluator.value(q, k);
+              dealii::Tensor<1, dim> g = evaluator.gradient(q, k);
+              if (bridging)
+                {
+                  for (unsigned int a = 0; a < nk; ++a)
+                    {
+                      const double at_node = evaluator.value(nq + a, k);
+                      v -= values.shape_value(local[a], q) * at_node;
+                      g -= values.shape_grad(local[a], q) * at_node;
+                    }
+                  g = w * g + v * grad_w;
+                  v = w * v;
+                }
+              data.values[q * n + nk + k]    = v;
+              data.gradients[q * n + nk + k] = g;
             }
         }
     }

@@ -1,6 +1,9 @@
 #include <deal.II/base/quadrature.h>
+#include <deal.II/base/quadrature_lib.h>
 
 #include <deal.II/grid/grid_generator.h>
+
+#include <deal.II/fe/fe_q.h>
 
 #include <meshblend/meshfree/polynomial_basis.h>
 #include <meshblend/spaces/hybrid_space.h>
@@ -79,23 +82,30 @@ namespace
   }
 
   /// Calls @p check(tria, space, degree, refinement) for the hybrid of
-  /// degree 1 and 2 on make_mesh(), with particles at the vertices and at
+  /// degree 1 and 2 on make_mesh() (and degree-1 particles with a Q2
+  /// band), blended and bridging, with particles at the vertices and at
   /// those of the once refined mesh.
   template <int dim, typename Check>
   void
   for_each_hybrid(const Check &check)
   {
-    for (const unsigned int refinement : {0u, 1u})
-      for (const unsigned int degree : {1u, 2u})
-        {
-          dealii::Triangulation<dim> tria;
-          make_mesh(tria);
-          HybridSettings settings;
-          settings.degree              = degree;
-          settings.particle_refinement = refinement;
-          const HybridSpace<dim> space(tria, {0}, settings);
-          check(tria, space, degree, refinement);
-        }
+    for (const auto coupling : {Coupling::blended, Coupling::bridging})
+      for (const unsigned int refinement : {0u, 1u})
+        for (const auto [degree, band] :
+             {std::pair<unsigned, unsigned>{1, 1}, {2, 2}, {1, 2}})
+          {
+            dealii::Triangulation<dim> tria;
+            make_mesh(tria);
+            HybridSettings settings;
+            settings.degree              = degree;
+            settings.fe_degree           = band;
+            settings.particle_refinement = refinement;
+            settings.coupling            = coupling;
+            const HybridSpace<dim> space(tria, {0}, settings);
+            SCOPED_TRACE(to_string(coupling) + ", Q" + std::to_string(band) +
+                         " band");
+            check(tria, space, degree, refinement);
+          }
   }
 } // namespace
 
@@ -213,6 +223,10 @@ TEST(HybridSpace, FixedWidthBandKeepsItsArea)
   HybridSettings settings;
   settings.fe_band_width = -1;
   EXPECT_THROW(HybridSpace<2>(tria, {0}, settings), dealii::ExceptionBase);
+  settings.fe_band_width = 0;
+  settings.degree        = 2;
+  settings.fe_degree     = 1;
+  EXPECT_THROW(HybridSpace<2>(tria, {0}, settings), dealii::ExceptionBase);
 }
 
 // Particles at the vertices of the once refined mesh that are not FE nodes:
@@ -244,4 +258,71 @@ TEST(HybridSpace, RefinedParticlesSitAtTheQ2NodesOutsideTheBand)
   const auto   worst = worst_reproduction_error(tria, space, 2, g);
   for (unsigned int z = 0; z < 3; ++z)
     EXPECT_LT(worst[z], 1e-12) << "zone " << to_string(Zone(z));
+}
+
+// Bridging scale: particles at every vertex, also inside the band, and
+// every particle function vanishes at every node of an FE cell and on the
+// essential faces (so the solution's trace there is the FE interpolant of
+// the Dirichlet data), to round-off.
+TEST(HybridSpace, BridgingEnrichmentVanishesAtEveryFENode)
+{
+  for (const unsigned int degree : {1u, 2u})
+    {
+      dealii::Triangulation<2> tria;
+      make_mesh(tria);
+      HybridSettings settings;
+      settings.degree   = degree;
+      settings.coupling = Coupling::bridging;
+      const HybridSpace<2> space(tria, {0}, settings);
+      EXPECT_EQ(space.particles().size(), tria.n_vertices());
+      EXPECT_EQ(space.name(),
+                "hybrid-bridging-q" + std::to_string(degree) + "-mls-" +
+                  std::to_string(degree));
+      const dealii::FE_Q<2>       fe(degree);
+      const dealii::Quadrature<2> nodes(fe.get_unit_support_points());
+      CellShapeData<2>            data;
+      double                      worst = 0, largest = 0;
+      for (const auto &cell : tria.active_cell_iterators())
+        if (space.zone(cell) == Zone::fe)
+          {
+            space.reinit(cell, nodes, data);
+            for (unsigned int i = 0; i < data.n_dofs(); ++i)
+              if (data.dofs[i] >= space.n_fe_dofs())
+                for (unsigned int q = 0; q < data.n_points(); ++q)
+                  worst = std::max(worst, std::abs(data.value(i, q)));
+            // So it does on the essential faces, between the nodes too.
+            for (const unsigned int f : cell->face_indices())
+              if (cell->at_boundary(f))
+                {
+                  space.reinit_face(cell, f, dealii::QGauss<1>(3), data);
+                  for (unsigned int i = 0; i < data.n_dofs(); ++i)
+                    if (data.dofs[i] >= space.n_fe_dofs())
+                      for (unsigned int q = 0; q < data.n_points(); ++q)
+                        worst = std::max(worst, std::abs(data.value(i, q)));
+                }
+            // Inside the cell the enrichment is alive.
+            const dealii::QGauss<2> gauss(2);
+            space.reinit(cell, gauss, data);
+            for (unsigned int i = 0; i < data.n_dofs(); ++i)
+              if (data.dofs[i] >= space.n_fe_dofs())
+                for (unsigned int q = 0; q < data.n_points(); ++q)
+                  largest = std::max(largest, std::abs(data.value(i, q)));
+          }
+      EXPECT_LT(worst, 1e-13) << "degree " << degree;
+      EXPECT_GT(largest, 1e-3) << "degree " << degree;
+    }
+}
+
+// Where the band covers every cell, the enrichment's combination
+// sum_J p(x_J) (Phi_J - I_h Phi_J) vanishes: the bridging hybrid refuses.
+TEST(HybridSpace, BridgingRefusesABandOverTheWholeMesh)
+{
+  dealii::Triangulation<2> tria;
+  dealii::GridGenerator::subdivided_hyper_cube(tria, 4);
+  HybridSettings settings;
+  settings.coupling    = Coupling::bridging;
+  settings.n_fe_layers = 2;
+  EXPECT_THROW(HybridSpace<2>(tria, {0}, settings), dealii::ExceptionBase);
+  settings.coupling = Coupling::blended;
+  EXPECT_NO_THROW(HybridSpace<2>(tria, {0}, settings));
 }

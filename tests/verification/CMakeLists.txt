@@ -85,7 +85,7 @@ file(MAKE_DIRECTORY ${_default_dir})
 meshblend_test(NAME verification.scene.default LABEL verification TIMEOUT 300
   WORKING_DIRECTORY ${_default_dir}
   COMMAND ${MESHBLEND_HARNESS}/expect_outputs.sh ${_default_dir}/output
-    "summary.json convergence.csv fem-q1.pvd fem-q1_level3.vtu efg-mls-1-nitsche_level3.vtu hybrid-q1-mls-1_level3.vtu hybrid-q1-mls-1_particles.vtu"
+    "summary.json convergence.csv fem-q1.pvd fem-q1_level3.vtu efg-mls-1-nitsche_level3.vtu hybrid-bridging-q2-mls-1_level3.vtu hybrid-bridging-q2-mls-1_particles.vtu"
     ${MESHBLEND_PROGRAM} --quiet)
 
 # --print-parameters writes a scene that reads back as the same scene, and

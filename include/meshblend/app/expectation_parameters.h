@@ -31,6 +31,11 @@ namespace meshblend
       double min_probe_stress_rate      = -1;
       double expected_time_rate = -1, min_time_rate = -1, max_energy_drift = -1;
       bool   smoothing_reduces_oscillation = false;
+      /// Two methods of Method/Compare ("name:degree") and the largest
+      /// ratios of the compared one's finest-level errors to the
+      /// reference's at the same DoFs (method_comparison.h).
+      std::string compared_method, reference_method;
+      double      max_l2_ratio = -1, max_h1_ratio = -1, max_boundary_ratio = -1;
 
       /// Declares the entries of this struct (with defaults, patterns and
       /// documentation) in their subsections of @p prm.

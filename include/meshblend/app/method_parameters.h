@@ -30,12 +30,13 @@ namespace meshblend
     struct MethodParameters
     {
       std::vector<MethodChoice>  methods;
-      double                     dilation      = 0; ///< 0: the space's default
-      std::string                kernel        = "cubic spline";
-      std::string                support_shape = "ball";
-      unsigned int               fe_layers     = 1;
-      double                     fe_band_width = 0; ///< 0: layers only
-      bool                       vci           = false;
+      double                     dilation       = 0; ///< 0: the space's default
+      std::string                kernel         = "cubic spline";
+      std::string                support_shape  = "ball";
+      unsigned int               fe_layers      = 1;
+      double                     fe_band_width  = 0; ///< 0: layers only
+      unsigned int               fe_band_degree = 0; ///< 0: the method's degree
+      bool                       vci            = false;
       unsigned int               quadrature_points = 0; ///< 0: default
       Physics::IntegrationScheme integration =
         Physics::IntegrationScheme::gauss;

@@ -3,6 +3,7 @@
 
 #include <meshblend/boundary/dirichlet_method.h>
 #include <meshblend/meshfree/shape_function_evaluator.h>
+#include <meshblend/spaces/coupling.h>
 
 #include <string>
 #include <vector>
@@ -54,6 +55,8 @@ namespace meshblend
       std::string label_suffix;
       /// One sentence for the Method/Compare documentation.
       std::string description;
+      /// How a hybrid joins band and particles (hybrid spaces only).
+      Spaces::Coupling coupling = Spaces::Coupling::blended;
 
       /// Whether Problem/Equation = @p equation accepts the method.
       bool

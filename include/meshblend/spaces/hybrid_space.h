@@ -12,6 +12,7 @@
 #include <meshblend/meshfree/shape_function_evaluator.h>
 #include <meshblend/spaces/approximation_space.h>
 #include <meshblend/spaces/cached_fe_values.h>
+#include <meshblend/spaces/coupling.h>
 #include <meshblend/spaces/efg_space.h>
 #include <meshblend/spaces/meshfree_scratch.h>
 #include <meshblend/spaces/particle_settings.h>
@@ -25,7 +26,8 @@ namespace meshblend
   namespace Spaces
   {
     /// How the hybrid space is built: the particles (their degree is also
-    /// the FE_Q degree of the band), and the band.
+    /// the FE_Q degree of the band unless fe_degree says otherwise), and
+    /// the band.
     struct HybridSettings : ParticleSettings
     {
       /// Layers of FE cells along the essential boundary (at least 1).
@@ -34,6 +36,13 @@ namespace meshblend
       /// closer than this to the essential boundary are FE cells too, on
       /// every level. 0: the layers alone decide.
       double fe_band_width = 0;
+      /// Blended (particles outside the band) or bridging-scale enrichment
+      /// (particles everywhere, FE interpolant subtracted; coupling.h).
+      Coupling coupling = Coupling::blended;
+      /// FE_Q degree of the band and degree of the mapping (curved
+      /// boundaries); at least the particles' degree, whose polynomials the
+      /// space reproduces. 0: the particles' degree.
+      unsigned int fe_degree = 0;
     };
 
     /**
@@ -54,6 +63,19 @@ namespace meshblend
      * nodes: the transition cells then need no particle functions steeper
      * than the FE functions they complement, and their error falls from
      * most of the total to a fraction of the band's (README, "Rates").
+     *
+     * With Coupling::bridging (Wagner & Liu 2001) the zones stay as they
+     * are, but particles sit at every vertex, also inside the band, and
+     * every particle function on a cell with FE nodes is
+     * Phi_J - sum_I N_I Phi_J(x_I) over the cell's kept nodes I. The sum
+     * runs over the same nodes on both sides of a face (a node of a face
+     * between a transition and a meshfree cell would make that cell a
+     * transition cell), so u_h stays continuous; the enrichment vanishes
+     * at every FE node; and with d_J = p(x_J), u_I = p(x_I) the space
+     * reproduces every polynomial p of the degree on every cell. On an FE
+     * cell the combination sum_J p(x_J) (Phi_J - I_h Phi_J) = p - I_h p
+     * vanishes, so without any meshfree cell the basis would be linearly
+     * dependent; the constructor refuses that case.
      */
     template <int dim>
     class HybridSpace : public ApproximationSpace<dim>
@@ -171,6 +193,14 @@ namespace meshblend
       /// returns which vertices belong to FE cells.
       std::vector<bool>
       mark_zones(const dealii::Triangulation<dim> &triangulation);
+      /// Whether the particle functions live on @p cell (all cells for
+      /// the bridging coupling, non-FE cells for the blended one).
+      bool
+      has_particles(const cell_iterator &cell) const
+      {
+        return settings.coupling == Coupling::bridging ||
+               zone(cell) != Zone::fe;
+      }
       /// The FE nodes: the DoFs of FE cells, numbered compactly in cell order.
       void
       number_fe_nodes();
@@ -190,6 +220,19 @@ namespace meshblend
            bool                             with_normals,
            MeshfreeScratch<dim>            &thread,
            CellShapeData<dim>              &data) const;
+      /// The particles' functions of @p cell at the points of @p values
+      /// (blended: corrected by the FE part; bridging: their FE interpolant
+      /// subtracted), into the evaluator of @p thread; their indices into
+      /// @p ids.
+      void
+      evaluate_particles(
+        const cell_iterator                                &cell,
+        const dealii::FEValuesBase<dim>                    &values,
+        const std::vector<unsigned int>                    &local,
+        const std::vector<dealii::types::global_dof_index> &full,
+        const std::vector<dealii::Point<dim>>              &points,
+        MeshfreeScratch<dim>                               &thread,
+        std::vector<unsigned int>                          &ids) const;
       /// The compact FE indices of @p cell's kept local DoFs (the FE
       /// nodes), their local numbers, and their indices in the full FE_Q
       /// numbering.
@@ -210,8 +253,10 @@ namespace meshblend
       dealii::types::global_dof_index              n_fe_nodes = 0;
       /// Real-space support points of all FE DoFs, and of the FE nodes by
       /// compact index.
-      std::vector<dealii::Point<dim>>                 support_points;
-      std::vector<dealii::Point<dim>>                 fe_node_positions;
+      std::vector<dealii::Point<dim>> support_points;
+      std::vector<dealii::Point<dim>> fe_node_positions;
+      /// Whether an FE DoF (full numbering) lies on the essential boundary.
+      std::vector<bool>                               on_essential_boundary;
       Meshfree::ParticleCloud<dim>                    cloud;
       Meshfree::Kernel<dim>                           kernel;
       std::unique_ptr<Meshfree::NeighbourSearch<dim>> search;

@@ -1,0 +1,155 @@
+#include <deal.II/numerics/rtree.h>
+
+#include <meshblend/spaces/hybrid_space.h>
+#include <meshblend/spaces/vertex_particles.h>
+
+// Where the hybrid's parts sit: the zones of the cells (FE band,
+// transition, meshfree) and the particles.
+
+namespace meshblend
+{
+  namespace Spaces
+  {
+    template <int dim>
+    std::vector<bool>
+    HybridSpace<dim>::mark_zones(
+      const dealii::Triangulation<dim> &triangulation)
+    {
+      // Zones. Layer 1: cells with a vertex on an essential boundary face;
+      // each further layer adds the cells sharing a vertex with the band.
+      // The vertices and face centres of the essential faces also serve as
+      // the boundary points of a band of fixed width (below).
+      const unsigned int              n_vertices = triangulation.n_vertices();
+      std::vector<bool>               in_band(n_vertices, false);
+      std::vector<dealii::Point<dim>> boundary_points;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary() &&
+              essential_ids.count(cell->face(f)->boundary_id()))
+            {
+              boundary_points.push_back(cell->face(f)->center());
+              for (const unsigned int v : cell->face(f)->vertex_indices())
+                {
+                  in_band[cell->face(f)->vertex_index(v)] = true;
+                  boundary_points.push_back(cell->face(f)->vertex(v));
+                }
+            }
+      zones.assign(triangulation.n_active_cells(), Zone::meshfree);
+      for (unsigned int layer = 0; layer < settings.n_fe_layers; ++layer)
+        {
+          for (const auto &cell : triangulation.active_cell_iterators())
+            for (const unsigned int v : cell->vertex_indices())
+              if (in_band[cell->vertex_index(v)])
+                {
+                  zones[cell->active_cell_index()] = Zone::fe;
+                  break;
+                }
+          for (const auto &cell : triangulation.active_cell_iterators())
+            if (zones[cell->active_cell_index()] == Zone::fe)
+              for (const unsigned int v : cell->vertex_indices())
+                in_band[cell->vertex_index(v)] = true;
+        }
+      // A band of fixed physical width: every cell whose centre lies within
+      // fe_band_width of the essential boundary joins the FE zone, so that
+      // the FE share of the domain stays the same under refinement and the
+      // hybrid converges at the rates of its two parts (with a band of a
+      // fixed number of layers the band vanishes like h, and its share of
+      // the error falls faster than either part's).
+      if (settings.fe_band_width > 0)
+        {
+          // The distance to the boundary is taken to the nearest vertex or
+          // face centre of an essential face: exact for the plane faces of
+          // a structured mesh, within h/2 otherwise.
+          const auto tree = dealii::pack_rtree(boundary_points);
+          std::vector<dealii::Point<dim>> nearest;
+          for (const auto &cell : triangulation.active_cell_iterators())
+            {
+              const dealii::Point<dim> centre = cell->center();
+              nearest.clear();
+              tree.query(boost::geometry::index::nearest(centre, 1),
+                         std::back_inserter(nearest));
+              if (!nearest.empty() &&
+                  centre.distance(nearest.front()) < settings.fe_band_width)
+                {
+                  zones[cell->active_cell_index()] = Zone::fe;
+                  for (const unsigned int v : cell->vertex_indices())
+                    in_band[cell->vertex_index(v)] = true;
+                }
+            }
+        }
+      // Now in_band marks exactly the vertices of FE cells.
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (zones[cell->active_cell_index()] != Zone::fe)
+          for (const unsigned int v : cell->vertex_indices())
+            if (in_band[cell->vertex_index(v)])
+              {
+                zones[cell->active_cell_index()] = Zone::transition;
+                break;
+              }
+
+      return in_band;
+    }
+
+
+
+    template <int dim>
+    void
+    HybridSpace<dim>::place_particles(
+      const dealii::Triangulation<dim> &triangulation,
+      const std::vector<bool>          &in_band)
+    {
+      // Bridging: particles at every vertex, also inside the band.
+      const std::vector<bool> none(in_band.size(), false);
+      const bool bridging = settings.coupling == Coupling::bridging;
+      // Particles: every vertex that is not an FE node, of the mesh itself
+      // or of a copy refined particle_refinement more times (a refined
+      // vertex is an FE node position when it lies on the closure of a cell
+      // whose ancestor on this mesh is an FE cell).
+      if (settings.particle_refinement == 0)
+        cloud = vertex_particles(triangulation,
+                                 settings.dilation,
+                                 settings.perturbation,
+                                 settings.seed,
+                                 bridging ? none : in_band,
+                                 settings.shape == Meshfree::SupportShape::box);
+      else
+        {
+          dealii::Triangulation<dim> refined;
+          refined.copy_triangulation(triangulation);
+          refined.refine_global(settings.particle_refinement);
+          std::vector<bool> skip(refined.n_vertices(), false);
+          for (const auto &cell : refined.active_cell_iterators())
+            {
+              typename dealii::Triangulation<dim>::cell_iterator ancestor =
+                cell;
+              for (unsigned int r = 0; r < settings.particle_refinement; ++r)
+                ancestor = ancestor->parent();
+              const typename dealii::Triangulation<dim>::cell_iterator here(
+                &triangulation, ancestor->level(), ancestor->index());
+              if (!bridging && zones[here->active_cell_index()] == Zone::fe)
+                for (const unsigned int v : cell->vertex_indices())
+                  skip[cell->vertex_index(v)] = true;
+            }
+          cloud =
+            vertex_particles(refined,
+                             settings.dilation,
+                             settings.perturbation,
+                             settings.seed,
+                             skip,
+                             settings.shape == Meshfree::SupportShape::box);
+        }
+    }
+
+
+
+#define MESHBLEND_INSTANTIATE(dim)                         \
+  template std::vector<bool> HybridSpace<dim>::mark_zones( \
+    const dealii::Triangulation<dim> &);                   \
+  template void HybridSpace<dim>::place_particles(         \
+    const dealii::Triangulation<dim> &, const std::vector<bool> &);
+    MESHBLEND_INSTANTIATE(1)
+    MESHBLEND_INSTANTIATE(2)
+    MESHBLEND_INSTANTIATE(3)
+#undef MESHBLEND_INSTANTIATE
+  } // namespace Spaces
+} // namespace meshblend
