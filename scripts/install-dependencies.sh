@@ -14,6 +14,7 @@ packages=(
   valgrind                # callgrind instruction counts (benchmark-smoke)
   clang-format-14         # the unit.format test and scripts/indent.sh
   python3                 # the reference-output comparison (tests/reference)
+  time                    # GNU time: peak memory per rank (benchmark-smoke)
 )
 
 missing=()

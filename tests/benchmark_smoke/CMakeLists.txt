@@ -35,6 +35,15 @@ meshblend_test(NAME benchmark-smoke.strong_scaling
     ${_csv_dir}/strong_scaling.csv "1 2"
     --set Mesh/Refinements=2)
 
+# The memory-per-rank benchmark, small: one level on one and two ranks.
+meshblend_test(NAME benchmark-smoke.memory_per_rank
+  LABEL benchmark-smoke TIMEOUT 300 PROCESSORS 2
+  COMMAND ${_expect_outputs} ${_csv_dir} "memory_per_rank.csv"
+    ${_benchmarks}/memory_per_rank.sh ${MESHBLEND_PROGRAM}
+    ${_scenes}/benchmarks/strong_scaling.prm
+    ${_csv_dir}/memory_per_rank.csv "1 2"
+    --set Mesh/Refinements=1)
+
 # The solver comparison, small: AMG sweeps 2 and 6, direct MUMPS and KLU.
 meshblend_test(NAME benchmark-smoke.solver_settings
   LABEL benchmark-smoke TIMEOUT 300
