@@ -115,7 +115,8 @@ namespace meshblend
 
     namespace
     {
-      /// The schemes other than Gauss points reproduce linear fields only.
+      /// The schemes other than Gauss points reproduce linear fields only,
+      /// and integrate the blended spaces only.
       void
       check_integration_degrees(
         const Physics::IntegrationScheme                         scheme,
@@ -130,6 +131,17 @@ namespace meshblend
                         "has " +
                         name + ":" + std::to_string(degree) +
                         ": use degree 1 or Method/Integration = gauss."));
+        // Nodal volumes and smoothing domains cover the cells outside the
+        // FE band, but the bridging hybrid has particles inside it too.
+        for (const auto &[name, degree] : names)
+          AssertThrow(scheme == Physics::IntegrationScheme::gauss ||
+                        find_method(name).coupling == Spaces::Coupling::blended,
+                      dealii::ExcMessage(
+                        "Method/Integration = " + Physics::to_string(scheme) +
+                        " builds nodal volumes outside the FE band only, but " +
+                        name +
+                        " has particles inside the band too: use "
+                        "Method/Integration = gauss for it."));
       }
     } // namespace
 
