@@ -286,7 +286,7 @@ namespace meshblend
       // §2). Bridging: plain functions, also at the kept nodes, where
       // fill() takes their interpolant.
       Meshfree::ReproducedPart<dim>   part;
-      std::vector<dealii::Point<dim>> at = points;
+      std::vector<dealii::Point<dim>> with_nodes;
       if (blended && nk > 0)
         {
           for (const auto dof : full)
@@ -300,12 +300,15 @@ namespace meshblend
                 part.gradients[q * nk + a] = values.shape_grad(local[a], q);
               }
         }
-      else
-        for (const auto dof : full)
-          at.push_back(support_points[dof]);
+      else if (nk > 0)
+        {
+          with_nodes = points;
+          for (const auto dof : full)
+            with_nodes.push_back(support_points[dof]);
+        }
       thread.evaluator.set_context("cell " + cell->id().to_string() + ", " +
                                    to_string(zone(cell)) + " zone");
-      thread.evaluator.reinit(at,
+      thread.evaluator.reinit(with_nodes.empty() ? points : with_nodes,
                               ids,
                               cell->center(),
                               -1,
