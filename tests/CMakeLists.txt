@@ -15,6 +15,7 @@ add_executable(meshblend_unit_tests
   unit/test_shape_function_evaluator.cc
   unit/test_sph_estimate.cc
   unit/test_cell_integration.cc
+  unit/test_dilatation_projection.cc
   unit/test_vci.cc
   unit/test_wave.cc
   )

@@ -5,6 +5,7 @@
 
 #include <meshblend/app/expressions.h>
 #include <meshblend/app/steady_equation.h>
+#include <meshblend/physics/dilatation_projection.h>
 #include <meshblend/physics/elasticity_problem.h>
 #include <meshblend/postprocess/solution_output.h>
 
@@ -176,7 +177,8 @@ namespace meshblend
         data.dirichlet  = displacement ? displacement.get() : exact_u.get();
         data.traction   = traction.get();
         data.exact      = exact_u.get();
-        data.traction_from_exact = scene.elasticity.traction_from_exact;
+        data.traction_from_exact  = scene.elasticity.traction_from_exact;
+        data.projected_dilatation = scene.elasticity.projected_dilatation;
         for (const auto &[id, mask] : scene.elasticity.displacement_parts)
           data.dirichlet_parts[id] =
             std::vector<bool>(mask.begin(), mask.begin() + dim);
@@ -273,7 +275,17 @@ namespace meshblend
                                                                triangulation,
                                                                x);
             const auto material = cell.first->material_id();
-            const auto sigma    = data.stress(grad, material);
+            auto       sigma    = data.stress(grad, material);
+            if (data.projected_dilatation)
+              {
+                // B-bar: the pressure is lambda Pi div u_h, not lambda div u_h.
+                const double lambda = data.lame(material).first;
+                const double shift  = Physics::projected_divergence_at(
+                                       space, cell.first, solution, x) -
+                                     dealii::trace(grad);
+                for (unsigned int a = 0; a < dim; ++a)
+                  sigma[a][a] += lambda * shift;
+              }
             for (unsigned int a = 0; a < dim; ++a)
               for (unsigned int b = a; b < dim; ++b)
                 row.push_back(sigma[a][b]);

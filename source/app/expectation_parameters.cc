@@ -158,6 +158,15 @@ namespace meshblend
               "Elasticity: lower bound on the fitted rate (finest three "
               "levels, against h) of that probe stress error." +
                 off);
+      declare(prm,
+              "Max locking growth",
+              "-1",
+              Double(),
+              "Elasticity with a Poisson ratio sweep: bound on every "
+              "method's finest L2 and H1 errors at each nu over those at the "
+              "sweep's first nu; with several levels its fitted L2 and H1 "
+              "rates must also stay within 0.1 below those at the first nu." +
+                off);
       declare_time_and_comparison_entries(prm);
       prm.leave_subsection();
     }
@@ -185,6 +194,7 @@ namespace meshblend
       max_probe_stress_error     = prm.get_double("Max probe stress error");
       min_probe_stress_rate      = prm.get_double("Min probe stress rate");
       max_overshoot              = prm.get_double("Max overshoot");
+      max_locking_growth         = prm.get_double("Max locking growth");
       expected_time_rate         = prm.get_double("Time rate");
       min_time_rate              = prm.get_double("Min time rate");
       max_energy_drift           = prm.get_double("Max energy drift");

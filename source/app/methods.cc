@@ -211,5 +211,35 @@ namespace meshblend
                         "to false."));
         }
     }
+
+
+    void
+    check_integration_degrees(
+      const Physics::IntegrationScheme                         scheme,
+      const std::vector<std::pair<std::string, unsigned int>> &names)
+    {
+      if (scheme == Physics::IntegrationScheme::gauss)
+        return;
+      for (const auto &[name, degree] : names)
+        {
+          AssertThrow(!find_method(name).is_meshfree() || degree == 1,
+                      dealii::ExcMessage(
+                        "Method/Integration = " + Physics::to_string(scheme) +
+                        " reproduces linear fields only, but "
+                        "Method/Compare has " +
+                        name + ":" + std::to_string(degree) +
+                        ": use degree 1 or Method/Integration = gauss."));
+          // Nodal volumes and smoothing domains cover the cells outside
+          // the FE band, but the bridging hybrid has particles inside it.
+          AssertThrow(find_method(name).coupling == Spaces::Coupling::blended,
+                      dealii::ExcMessage(
+                        "Method/Integration = " + Physics::to_string(scheme) +
+                        " builds nodal volumes outside the FE band only, "
+                        "but " +
+                        name +
+                        " has particles inside the band too: use "
+                        "Method/Integration = gauss for it."));
+        }
+    }
   } // namespace App
 } // namespace meshblend

@@ -115,35 +115,61 @@ namespace meshblend
 
     namespace
     {
-      /// The schemes other than Gauss points reproduce linear fields only,
-      /// and integrate the blended spaces only.
+      /// The elasticity entries, and those that need elasticity.
       void
-      check_integration_degrees(
-        const Physics::IntegrationScheme                         scheme,
-        const std::vector<std::pair<std::string, unsigned int>> &names)
+      check_elasticity(const std::string                   &equation,
+                       const Physics::ElasticityParameters &elasticity,
+                       const unsigned int                   dimension,
+                       const Physics::IntegrationScheme     integration,
+                       const double                         max_locking_growth)
       {
-        if (scheme == Physics::IntegrationScheme::gauss)
+        AssertThrow(max_locking_growth < 0 ||
+                      (equation == "elasticity" &&
+                       elasticity.poisson_sweep.size() >= 2),
+                    dealii::ExcMessage(
+                      "Expectations/Max locking growth compares the errors "
+                      "along a Poisson ratio sweep: it needs Problem/Equation "
+                      "= elasticity and Elasticity/Poisson ratio sweep with "
+                      "two values or more."));
+        if (equation != "elasticity")
           return;
-        for (const auto &[name, degree] : names)
-          {
-            AssertThrow(!find_method(name).is_meshfree() || degree == 1,
-                        dealii::ExcMessage(
-                          "Method/Integration = " + Physics::to_string(scheme) +
-                          " reproduces linear fields only, but "
-                          "Method/Compare has " +
-                          name + ":" + std::to_string(degree) +
-                          ": use degree 1 or Method/Integration = gauss."));
-            // Nodal volumes and smoothing domains cover the cells outside
-            // the FE band, but the bridging hybrid has particles inside it.
-            AssertThrow(find_method(name).coupling == Spaces::Coupling::blended,
-                        dealii::ExcMessage(
-                          "Method/Integration = " + Physics::to_string(scheme) +
-                          " builds nodal volumes outside the FE band only, "
-                          "but " +
-                          name +
-                          " has particles inside the band too: use "
-                          "Method/Integration = gauss for it."));
-          }
+        elasticity.check(dimension, integration);
+      }
+
+
+      /// The expectations on probes and rates, against what the scene has.
+      void
+      check_probe_and_rate_expectations(const Scene &scene)
+      {
+        AssertThrow(scene.expectations.max_probe_error < 0 ||
+                      ((!scene.diffusion.exact_solution.empty() ||
+                        !scene.elasticity.exact_displacement.empty()) &&
+                       (!scene.output.probe_points.empty() ||
+                        !scene.output.probe_file.empty())),
+                    dealii::ExcMessage(
+                      "Expectations/Max probe error needs an exact solution "
+                      "and probe points (Output/Probe points or Probe file)."));
+        AssertThrow(
+          (scene.expectations.max_probe_stress_error < 0 &&
+           scene.expectations.min_probe_stress_rate < 0) ||
+            (scene.equation == "elasticity" &&
+             !scene.elasticity.exact_displacement.empty() &&
+             (!scene.output.probe_points.empty() ||
+              !scene.output.probe_file.empty())),
+          dealii::ExcMessage(
+            "Expectations/Max probe stress error and Min probe stress "
+            "rate need Problem/Equation = elasticity, an "
+            "Elasticity/Exact displacement and probe points "
+            "(Output/Probe points or Probe file)."));
+        AssertThrow(scene.mesh.refinements >= 2 ||
+                      (scene.expectations.expected_l2_rate < 0 &&
+                       scene.expectations.expected_h1_rate < 0 &&
+                       !scene.expectations.optimal_rates &&
+                       scene.expectations.min_l2_rate < 0 &&
+                       scene.expectations.min_h1_rate < 0 &&
+                       scene.expectations.min_probe_stress_rate < 0),
+                    dealii::ExcMessage(
+                      "Expectations on rates need Mesh/Refinements >= 2."));
       }
     } // namespace
 
@@ -152,8 +178,11 @@ namespace meshblend
     void
     Scene::check() const
     {
-      if (equation == "elasticity")
-        elasticity.check(dimension);
+      check_elasticity(equation,
+                       elasticity,
+                       dimension,
+                       method.integration,
+                       expectations.max_locking_growth);
       {
         std::vector<std::pair<std::string, unsigned int>> names;
         for (const auto &m : method.methods)
@@ -225,33 +254,7 @@ namespace meshblend
                       std::to_string(dimension) +
                       " coordinates (Problem/"
                       "Dimension); separate points with ';'."));
-      AssertThrow(expectations.max_probe_error < 0 ||
-                    ((!diffusion.exact_solution.empty() ||
-                      !elasticity.exact_displacement.empty()) &&
-                     (!output.probe_points.empty() ||
-                      !output.probe_file.empty())),
-                  dealii::ExcMessage(
-                    "Expectations/Max probe error needs an exact solution "
-                    "and probe points (Output/Probe points or Probe file)."));
-      AssertThrow(
-        (expectations.max_probe_stress_error < 0 &&
-         expectations.min_probe_stress_rate < 0) ||
-          (equation == "elasticity" && !elasticity.exact_displacement.empty() &&
-           (!output.probe_points.empty() || !output.probe_file.empty())),
-        dealii::ExcMessage(
-          "Expectations/Max probe stress error and Min probe stress "
-          "rate need Problem/Equation = elasticity, an "
-          "Elasticity/Exact displacement and probe points "
-          "(Output/Probe points or Probe file)."));
-      AssertThrow(mesh.refinements >= 2 ||
-                    (expectations.expected_l2_rate < 0 &&
-                     expectations.expected_h1_rate < 0 &&
-                     !expectations.optimal_rates &&
-                     expectations.min_l2_rate < 0 &&
-                     expectations.min_h1_rate < 0 &&
-                     expectations.min_probe_stress_rate < 0),
-                  dealii::ExcMessage(
-                    "Expectations on rates need Mesh/Refinements >= 2."));
+      check_probe_and_rate_expectations(*this);
     }
 
 

@@ -204,6 +204,49 @@ namespace meshblend
                              std::abs(a - b) <= 1e-10 * std::max(a, 1e-300));
                 }
       }
+
+
+
+      /// Along a Poisson ratio sweep (records ordered method-fastest, as
+      /// the driver runs them), every method against itself at the first nu.
+      void
+      check_locking_growth(const StudyResults &study,
+                           const bool          has_rates,
+                           Checks             &checks)
+      {
+        const double       bound = study.scene.expectations.max_locking_growth;
+        const unsigned int n_methods = study.scene.method.methods.size();
+        for (unsigned int k = n_methods; k < study.records.size(); ++k)
+          {
+            const auto       &first = study.records[k % n_methods];
+            const auto       &now   = study.records[k];
+            const auto       &a     = first.levels.back().results;
+            const auto       &b     = now.levels.back().results;
+            const std::string over  = " over " + first.label + "'s";
+            checks.add(now.label,
+                       "finest L2 error <= " + Checks::text(bound) + " x" +
+                         over,
+                       b.l2 / a.l2,
+                       b.l2 <= bound * a.l2);
+            checks.add(now.label,
+                       "finest H1 error <= " + Checks::text(bound) + " x" +
+                         over,
+                       b.h1 / a.h1,
+                       b.h1 <= bound * a.h1);
+            if (!has_rates)
+              continue;
+            checks.add(now.label,
+                       "L2 rate at least " + first.label + "'s (" +
+                         Checks::text(first.rate_l2) + ") - 0.1",
+                       now.rate_l2,
+                       now.rate_l2 >= first.rate_l2 - 0.1);
+            checks.add(now.label,
+                       "H1 rate at least " + first.label + "'s (" +
+                         Checks::text(first.rate_h1) + ") - 0.1",
+                       now.rate_h1,
+                       now.rate_h1 >= first.rate_h1 - 0.1);
+          }
+      }
     } // namespace
 
 
@@ -223,6 +266,8 @@ namespace meshblend
         }
       if (e.hybrid_boundary_equals_fem)
         check_hybrid_boundary_equals_fem(study, checks);
+      if (e.max_locking_growth >= 0)
+        check_locking_growth(study, has_rates, checks);
       check_method_comparison(study, checks.list);
       return checks.list;
     }

@@ -101,6 +101,59 @@ namespace meshblend
 
 
 
+    namespace
+    {
+      /**
+       * The lambda part of the weak Dirichlet penalty under B-bar: beta /
+       * |F| w(u) w(v) with w(u) = int_F sum_{c fixed} u_c n_c. Why the mean:
+       * with a cell-constant Pi div the lambda part of Nitsche's term,
+       * int lambda (Pi div v) (u - g) . n, sees only w(u - g), so it is all
+       * that coercivity needs; a lambda / h penalty at every face point
+       * would add one incompressibility-strength constraint per point and
+       * lock the boundary cells again.
+       */
+      template <int dim>
+      void
+      add_projected_flux_penalty(const Spaces::CellShapeData<dim> &face,
+                                 const double                      beta,
+                                 const std::vector<bool>          &mask,
+                                 const dealii::Function<dim>      &g_function,
+                                 dealii::FullMatrix<double>       &A,
+                                 dealii::Vector<double>           &b)
+      {
+        const unsigned int     m = face.n_dofs();
+        dealii::Vector<double> w(dim * m), g(dim);
+        double                 area = 0, w_g = 0;
+        for (unsigned int q = 0; q < face.n_points(); ++q)
+          {
+            const auto  &nq  = face.normals[q];
+            const double JxW = face.JxW[q];
+            area += JxW;
+            g_function.vector_value(face.points[q], g);
+            for (unsigned int c = 0; c < dim; ++c)
+              if (mask[c])
+                {
+                  w_g += g[c] * nq[c] * JxW;
+                  for (unsigned int i = 0; i < m; ++i)
+                    w(dim * i + c) += face.value(i, q) * nq[c] * JxW;
+                }
+          }
+        if (area <= 0)
+          return;
+        const double s = beta / area;
+        for (unsigned int a = 0; a < dim * m; ++a)
+          {
+            if (w(a) == 0)
+              continue;
+            b(a) += s * w_g * w(a);
+            for (unsigned int c = 0; c < dim * m; ++c)
+              A(a, c) += s * w(a) * w(c);
+          }
+      }
+    } // namespace
+
+
+
     template <int dim>
     void
     add_weak_dirichlet(const Spaces::CellShapeData<dim> &face,
@@ -113,11 +166,18 @@ namespace meshblend
                        dealii::FullMatrix<double>       &A,
                        dealii::Vector<double>           &b)
     {
-      const bool         nitsche = method == DirichletMethod::nitsche;
-      const double       gamma   = nitsche ? weak.nitsche : weak.penalty;
-      const double       beta = gamma * (traction.lambda + 2 * traction.mu) / h;
-      const unsigned int m    = face.n_dofs();
+      const bool   nitsche   = method == DirichletMethod::nitsche;
+      const double gamma     = nitsche ? weak.nitsche : weak.penalty;
+      const bool   projected = traction.projected_divergence != nullptr;
+      // With B-bar lambda's share of the penalty acts on the face mean of
+      // the fixed normal flux only (add_projected_flux_penalty).
+      const double beta =
+        gamma * ((projected ? 0. : traction.lambda) + 2 * traction.mu) / h;
+      const unsigned int     m = face.n_dofs();
       dealii::Vector<double> g(dim);
+      if (projected)
+        add_projected_flux_penalty(
+          face, gamma * traction.lambda / h, mask, g_function, A, b);
       for (unsigned int q = 0; q < face.n_points(); ++q)
         {
           const auto  &nq  = face.normals[q];
@@ -133,7 +193,7 @@ namespace meshblend
                   if (nitsche)
                     for (unsigned int c = 0; c < dim; ++c)
                       if (mask[c])
-                        r -= g[c] * traction(gi, nq, a, c);
+                        r -= g[c] * traction(gi, nq, a, c, q, i, m);
                   b(dim * i + a) += r * JxW;
                   for (unsigned int j = 0; j < m; ++j)
                     {
@@ -146,9 +206,9 @@ namespace meshblend
                           if (nitsche)
                             {
                               if (mask[a])
-                                v -= phi_i * traction(gj, nq, bb, a);
+                                v -= phi_i * traction(gj, nq, bb, a, q, j, m);
                               if (mask[bb])
-                                v -= phi_j * traction(gi, nq, a, bb);
+                                v -= phi_j * traction(gi, nq, a, bb, q, i, m);
                             }
                           A(dim * i + a, dim * j + bb) += v * JxW;
                         }

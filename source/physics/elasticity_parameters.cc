@@ -39,6 +39,16 @@ namespace meshblend
               Selection("plane strain|plane stress"),
               "The 2D model.");
       declare(prm,
+              "Locking remedy",
+              "none",
+              Selection("none|B-bar"),
+              "B-bar: lambda multiplies the volumetric strain div u "
+              "projected on each background cell onto the polynomials of "
+              "degree p - 1 (p the method's degree): mean dilatation for "
+              "Q1, Q2-P1disc for Q2, and the same cell-wise projection for "
+              "the meshfree and hybrid spaces, so that nu -> 1/2 does not "
+              "lock. none: the plain displacement formulation.");
+      declare(prm,
               "Per material",
               "",
               Anything(),
@@ -101,7 +111,8 @@ namespace meshblend
       for (const auto &v :
            dealii::Utilities::split_string_list(prm.get("Poisson ratio sweep")))
         poisson_sweep.push_back(dealii::Utilities::string_to_double(v));
-      plane_stress = prm.get("Model") == "plane stress";
+      plane_stress         = prm.get("Model") == "plane stress";
+      projected_dilatation = prm.get("Locking remedy") == "B-bar";
       elastic_per_material.clear();
       for (const auto &item :
            dealii::Utilities::split_string_list(prm.get("Per material"), ';'))
@@ -164,8 +175,16 @@ namespace meshblend
 
 
     void
-    ElasticityParameters::check(const unsigned int dim) const
+    ElasticityParameters::check(const unsigned int      dim,
+                                const IntegrationScheme integration) const
     {
+      AssertThrow(!projected_dilatation ||
+                    integration == IntegrationScheme::gauss,
+                  dealii::ExcMessage(
+                    "Elasticity/Locking remedy = B-bar projects div u over "
+                    "each cell's Gauss points, but Method/Integration = " +
+                    to_string(integration) +
+                    ": use Method/Integration = gauss with it."));
       AssertThrow(dim >= 2,
                   dealii::ExcMessage(
                     "Elasticity needs Problem/Dimension = 2 or 3."));
@@ -179,7 +198,9 @@ namespace meshblend
                       dealii::ExcMessage(
                         where + ": Poisson ratio " + std::to_string(nu) +
                         " must lie in (-1, 0.5); 0.5 is incompressible (an "
-                        "infinite lambda). Use at most 0.4999."));
+                        "infinite lambda, which no displacement formulation "
+                        "takes). Use at most 0.4999, with Elasticity/Locking "
+                        "remedy = B-bar to avoid locking."));
         };
       check_material(youngs_modulus, poisson_ratio, "Elasticity");
       for (const double nu : poisson_sweep)

@@ -203,7 +203,32 @@ namespace meshblend
         Spaces::CellShapeData<dim>          cd, fd;
         std::vector<dealii::Tensor<1, dim>> test_gradients;
         dealii::Vector<double>              force{dim};
+        DilatationProjection<dim>           projection;
       };
+
+      /// Pi div of every face function (i, d) at the face points, in the
+      /// layout of Boundary::IsotropicTraction: the face's functions are
+      /// found in the cell's list by global index (a function that reaches
+      /// the face but none of the cell's points has Pi div = 0 there).
+      template <int dim>
+      void
+      projected_face_divergence(const Spaces::CellShapeData<dim> &cd,
+                                const DilatationProjection<dim>  &projection,
+                                const Spaces::CellShapeData<dim> &fd,
+                                std::vector<double>              &divergence)
+      {
+        const unsigned int        m = fd.n_dofs();
+        std::vector<unsigned int> in_cell(m);
+        for (unsigned int i = 0; i < m; ++i)
+          in_cell[i] = std::find(cd.dofs.begin(), cd.dofs.end(), fd.dofs[i]) -
+                       cd.dofs.begin();
+        divergence.resize(fd.n_points() * m * dim);
+        for (unsigned int q = 0; q < fd.n_points(); ++q)
+          for (unsigned int i = 0; i < m; ++i)
+            for (unsigned int d = 0; d < dim; ++d)
+              divergence[(q * m + i) * dim + d] =
+                projection.projected_divergence(fd.points[q], in_cell[i], d);
+      }
 
       /// The vector DoFs (dim per scalar DoF, interleaved) of @p d.
       template <int dim>
@@ -237,6 +262,8 @@ namespace meshblend
         // The (possibly VCI-corrected) test gradients.
         auto &test_gradients = scratch.test_gradients;
         vci.corrected_gradients(cd, test_gradients);
+        // With B-bar lambda meets the projected divergence below instead.
+        const double lambda_pointwise = data.projected_dilatation ? 0. : lambda;
         for (unsigned int q = 0; q < cd.n_points(); ++q)
           {
             const double JxW = cd.JxW[q];
@@ -252,8 +279,8 @@ namespace meshblend
                     for (unsigned int c = 0; c < dim; ++c)
                       for (unsigned int d = 0; d < dim; ++d)
                         A(dim * i + c, dim * j + d) +=
-                          (lambda * gi[c] * gj[d] + mu * gi[d] * gj[c] +
-                           (c == d ? gg : 0.)) *
+                          (lambda_pointwise * gi[c] * gj[d] +
+                           mu * gi[d] * gj[c] + (c == d ? gg : 0.)) *
                           JxW;
                   }
                 if (data.body_force)
@@ -261,9 +288,21 @@ namespace meshblend
                     b(dim * i + c) += scratch.force[c] * cd.value(i, q) * JxW;
               }
           }
+        if (data.projected_dilatation)
+          {
+            const unsigned int k = dilatation_projection_degree(space, cell);
+            scratch.projection.reinit(
+              k, cell->center(), cell->diameter(), cd, test_gradients);
+            scratch.projection.add_volumetric_matrix(lambda, A);
+          }
         lift(cd, part.dofs);
         if (cell->at_boundary())
-          assemble_faces(cell, scratch.fd, systems);
+          assemble_faces(cell,
+                         cd,
+                         data.projected_dilatation ? &scratch.projection
+                                                   : nullptr,
+                         scratch.fd,
+                         systems);
       };
       this->assemble_cells(worker, ElasticityScratch<dim>());
     }
@@ -272,12 +311,16 @@ namespace meshblend
 
     template <int dim>
     void
-    ElasticityProblem<dim>::assemble_faces(const cell_iterator        &cell,
-                                           Spaces::CellShapeData<dim> &fd,
-                                           LocalSystems &systems) const
+    ElasticityProblem<dim>::assemble_faces(
+      const cell_iterator              &cell,
+      const Spaces::CellShapeData<dim> &cd,
+      const DilatationProjection<dim>  *projection,
+      Spaces::CellShapeData<dim>       &fd,
+      LocalSystems                     &systems) const
     {
-      const auto &face_quadrature = integration.face_quadrature(cell);
-      const bool  weak        = settings.method != DirichletMethod::constraints;
+      std::vector<double> divergence;
+      const auto         &face_quadrature = integration.face_quadrature(cell);
+      const bool weak         = settings.method != DirichletMethod::constraints;
       const auto [lambda, mu] = lame(cell->material_id());
       // sigma(u) n on a traction face: given, or that of the exact solution.
       const auto load = [&](const dealii::Point<dim>     &x,
@@ -308,19 +351,28 @@ namespace meshblend
             continue;
           space.reinit_face(cell, f, face_quadrature, fd);
           auto &face = systems.next(dim * fd.n_dofs());
+          // Weak conditions meet meshfree cells only, with k = 0, which the
+          // face-mean flux penalty of add_weak_dirichlet is built for.
+          Assert(!weak_bc || !projection ||
+                   projection->projection_degree() == 0,
+                 dealii::ExcInternalError());
+          if (weak_bc && projection)
+            projected_face_divergence(cd, *projection, fd, divergence);
           if (traction)
             Boundary::add_natural<dim>(fd, load, face.b);
           else
-            Boundary::add_weak_dirichlet(fd,
-                                         settings.method,
-                                         settings.weak_dirichlet,
-                                         Boundary::penalty_length<dim>(cell),
-                                         Boundary::IsotropicTraction{lambda,
-                                                                     mu},
-                                         dirichlet->second,
-                                         *data.dirichlet,
-                                         face.A,
-                                         face.b);
+            Boundary::add_weak_dirichlet(
+              fd,
+              settings.method,
+              settings.weak_dirichlet,
+              Boundary::penalty_length<dim>(cell),
+              Boundary::IsotropicTraction{lambda,
+                                          mu,
+                                          projection ? &divergence : nullptr},
+              dirichlet->second,
+              *data.dirichlet,
+              face.A,
+              face.b);
           lift(fd, face.dofs);
         }
     }

@@ -3,6 +3,7 @@
 
 #include <meshblend/boundary/dirichlet_method.h>
 #include <meshblend/meshfree/shape_function_evaluator.h>
+#include <meshblend/physics/cell_integration.h>
 #include <meshblend/spaces/coupling.h>
 
 #include <string>
@@ -96,6 +97,14 @@ namespace meshblend
       const std::string                                       &equation,
       const unsigned int                                       dimension,
       const bool                                               vci);
+
+    /// Throws unless every method of @p names can be integrated by
+    /// @p scheme: the schemes other than Gauss points reproduce linear
+    /// fields only, and build nodal volumes for the blended spaces only.
+    void
+    check_integration_degrees(
+      Physics::IntegrationScheme                               scheme,
+      const std::vector<std::pair<std::string, unsigned int>> &names);
   } // namespace App
 } // namespace meshblend
 

@@ -84,15 +84,27 @@ namespace meshblend
     struct IsotropicTraction
     {
       double lambda, mu;
+      /// With the B-bar remedy (physics/dilatation_projection.h): Pi div of
+      /// (phi_i e_d) at the face points, [(q m + i) dim + d] for m face
+      /// functions, in place of d_d phi_i in the lambda term, so that the
+      /// Nitsche terms are those of the projected operator. Null: plain.
+      const std::vector<double> *projected_divergence = nullptr;
 
+      /// Component c of sigma(phi_i e_d) n at face point q.
       template <int dim>
       double
       operator()(const dealii::Tensor<1, dim> &grad,
                  const dealii::Tensor<1, dim> &n,
                  const unsigned int            d,
-                 const unsigned int            c) const
+                 const unsigned int            c,
+                 const unsigned int            q,
+                 const unsigned int            i,
+                 const unsigned int            m) const
       {
-        return lambda * grad[d] * n[c] +
+        const double divergence =
+          projected_divergence ? (*projected_divergence)[(q * m + i) * dim + d]
+                               : grad[d];
+        return lambda * divergence * n[c] +
                mu * ((c == d ? grad * n : 0.) + grad[c] * n[d]);
       }
     };
@@ -101,7 +113,11 @@ namespace meshblend
      * u_c = g_c weakly on the components @p mask of a vector problem:
      * penalty with beta = gamma (lambda + 2 mu) / h, or symmetric Nitsche,
      * which adds -int (sigma(u) n . v + sigma(v) n . (u - g)) restricted to
-     * the masked components.
+     * the masked components. With B-bar (@p traction has a projected
+     * divergence) the penalty is gamma 2 mu / h at the points plus
+     * gamma lambda / h on the face mean of the fixed normal flux: the
+     * share that the projected Nitsche term needs, without one
+     * incompressibility-strength constraint per face point.
      */
     template <int dim>
     void

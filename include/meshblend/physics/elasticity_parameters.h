@@ -5,6 +5,8 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <meshblend/physics/cell_integration.h>
+
 #include <map>
 #include <set>
 #include <string>
@@ -28,6 +30,8 @@ namespace meshblend
       std::string exact_displacement, body_force, displacement_data,
         traction_data;
       bool traction_from_exact = false;
+      /// Elasticity/Locking remedy = B-bar
+      bool projected_dilatation = false;
       /// boundary id -> fixed components (x, y, z)
       std::map<unsigned int, std::vector<bool>> displacement_parts;
       std::set<unsigned int>                    traction_ids;
@@ -40,9 +44,9 @@ namespace meshblend
       void
       parse_parameters(dealii::ParameterHandler &prm);
       /// Refuses values no elastic material or boundary can have, in a
-      /// problem of dimension @p dim.
+      /// problem of dimension @p dim integrated by @p integration.
       void
-      check(unsigned int dim) const;
+      check(unsigned int dim, IntegrationScheme integration) const;
     };
   } // namespace Physics
 } // namespace meshblend

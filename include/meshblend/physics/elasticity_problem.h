@@ -17,6 +17,7 @@
 #include <meshblend/linear_algebra/dof_distribution.h>
 #include <meshblend/linear_algebra/linear_solver.h>
 #include <meshblend/physics/diffusion_problem.h>
+#include <meshblend/physics/dilatation_projection.h>
 #include <meshblend/physics/solve_results.h>
 #include <meshblend/physics/steady_problem.h>
 #include <meshblend/physics/variationally_consistent_integration.h>
@@ -60,6 +61,9 @@ namespace meshblend
       /// parts (instead of @p traction): for manufactured and benchmark
       /// solutions whose boundary loads are their own stresses.
       bool traction_from_exact = false;
+      /// The B-bar remedy for locking (physics/dilatation_projection.h):
+      /// lambda meets the cell-wise projection of div u onto P_{p-1}.
+      bool projected_dilatation = false;
       /// Dirichlet parts and which components they fix (all: clamped; one:
       /// a symmetry or roller condition).
       std::map<dealii::types::boundary_id, std::vector<bool>> dirichlet_parts;
@@ -122,11 +126,16 @@ namespace meshblend
       void
       assemble_system() override;
       /// The penalty, Nitsche and traction terms of @p cell's boundary
-      /// faces, one local system each (boundary/face_terms.h).
+      /// faces, one local system each (boundary/face_terms.h); with B-bar,
+      /// the Nitsche terms use the cell's @p projection of div u (over the
+      /// functions of @p cd) so that they are those of the projected
+      /// operator.
       void
-      assemble_faces(const cell_iterator        &cell,
-                     Spaces::CellShapeData<dim> &fd,
-                     LocalSystems               &systems) const;
+      assemble_faces(const cell_iterator              &cell,
+                     const Spaces::CellShapeData<dim> &cd,
+                     const DilatationProjection<dim>  *projection,
+                     Spaces::CellShapeData<dim>       &fd,
+                     LocalSystems                     &systems) const;
       void
       compute_errors() override;
 

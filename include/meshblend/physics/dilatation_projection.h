@@ -1,0 +1,125 @@
+#ifndef meshblend_physics_dilatation_projection_h
+#define meshblend_physics_dilatation_projection_h
+
+#include <deal.II/base/config.h>
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <meshblend/spaces/approximation_space.h>
+#include <meshblend/spaces/cell_shape_data.h>
+
+#include <array>
+#include <vector>
+
+namespace meshblend
+{
+  namespace Physics
+  {
+    /**
+     * The B-bar remedy for volumetric locking: the volumetric strain div u
+     * is L2-projected, on each background cell, onto the polynomials of
+     * total degree k (P_k) before it meets lambda,
+     *
+     *   a_vol(u, v) = int lambda (Pi div u) (Pi div v)
+     *               = lambda G_v^T M^{-1} G_u,
+     *
+     * with M_kl = int q_k q_l and G_k(j, d) = int q_k d_d N_j over the cell's
+     * quadrature points. With k = p - 1 (p the method's degree) this is
+     * Hughes' mean dilatation for Q1 (Q1-P0), the stable Q2-P1disc pair
+     * for Q2, and for the meshfree and hybrid spaces the same cell-wise
+     * pressure projection on the background cells (Chen, Yoon, Wang & Liu
+     * 2000 project the pressure of RKPM the same way). Why it is consistent
+     * across zones: the operator is the same on every cell whatever the
+     * space, and Pi reproduces div u exactly whenever div u is in P_k, so a
+     * displacement of degree k + 1 (the patch tests) is integrated exactly
+     * as without the projection.
+     *
+     * Why the incompressible limit is reached: lambda multiplies only the
+     * dim(P_k) projected constraints per cell, not one per quadrature
+     * point, so a discrete divergence-free field need not vanish; the
+     * constraint count per cell (1 for k = 0, dim + 1 for k = 1) stays
+     * below the DoFs per cell of every method here.
+     */
+    template <int dim>
+    class DilatationProjection
+    {
+    public:
+      /// The projection onto P_@p degree around @p center, with
+      /// coordinates scaled by @p size (the cell diameter) so that the
+      /// small moment matrix stays well conditioned.
+      void
+      reinit(unsigned int                               degree,
+             const dealii::Point<dim>                  &center,
+             double                                     size,
+             const Spaces::CellShapeData<dim>          &cd,
+             const std::vector<dealii::Tensor<1, dim>> &test_gradients);
+
+      /// A(dim i + c, dim j + d) += lambda (Pi div v_ic, Pi div u_jd) for
+      /// the cell of the last reinit().
+      void
+      add_volumetric_matrix(double lambda, dealii::FullMatrix<double> &A) const;
+
+      /// Pi div of the trial function (j, d) of the cell's DoF list, at
+      /// @p x (a point of the cell or of its faces); 0 for j beyond it.
+      double
+      projected_divergence(const dealii::Point<dim> &x,
+                           unsigned int              j,
+                           unsigned int              d) const;
+
+      /// The degree k of the last reinit().
+      unsigned int
+      projection_degree() const
+      {
+        return degree;
+      }
+
+      /// The cell's number of trial functions (scalar DoFs).
+      unsigned int
+      n_dofs() const
+      {
+        return n_scalar;
+      }
+
+    private:
+      /// q_k(x), k < n_basis().
+      void
+      basis(const dealii::Point<dim> &x, std::vector<double> &q) const;
+
+      unsigned int                               degree = 0, n_scalar = 0;
+      dealii::Point<dim>                         center;
+      double                                     size = 1;
+      std::vector<std::array<unsigned int, dim>> exponents;
+      /// M^{-1} G_u and G_v, each n_basis x (dim n_dofs).
+      dealii::FullMatrix<double>  projected_trial, test_moments;
+      mutable std::vector<double> q_scratch;
+    };
+
+    /// The degree k of the projection on @p cell: p - 1 on FE cells (Q1-P0,
+    /// Q2-P1disc), 0 where particles live, since about one particle per
+    /// cell gives dim DoFs per cell, fewer than the dim + 1 constraints of
+    /// P1, which lock again (measured on locking_square.prm).
+    template <int dim>
+    unsigned int
+    dilatation_projection_degree(
+      const Spaces::ApproximationSpace<dim>                           &space,
+      const typename dealii::Triangulation<dim>::active_cell_iterator &cell);
+
+    /// Pi div u_h at @p x in @p cell for the interleaved vector @p solution
+    /// (dim entries per scalar DoF), projected over the cell's Gauss points
+    /// as the assembly does: the pressure -lambda Pi div u_h that B-bar
+    /// solutions carry, where lambda div u_h itself is meaningless.
+    template <int dim>
+    double
+    projected_divergence_at(
+      const Spaces::ApproximationSpace<dim>                           &space,
+      const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+      const dealii::Vector<double>                                    &solution,
+      const dealii::Point<dim>                                        &x);
+  } // namespace Physics
+} // namespace meshblend
+
+#endif
