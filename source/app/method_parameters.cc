@@ -60,6 +60,15 @@ namespace meshblend
               "converges at the rates of its parts. 0: only the FE layers "
               "(a band that narrows with h).");
       declare(prm,
+              "FE band at interfaces",
+              "false",
+              Bool(),
+              "Hybrid: faces between cells of different material id (gmsh "
+              "physical regions) seed the FE band as Dirichlet faces do, "
+              "with the same FE layers and FE band width, so that FE "
+              "functions carry the kink of u at a coefficient jump (smooth "
+              "particle functions cannot).");
+      declare(prm,
               "FE band degree",
               "0",
               Integer(0, 2),
@@ -126,14 +135,15 @@ namespace meshblend
             m.degree = dealii::Utilities::string_to_int(item.substr(colon + 1));
           methods.push_back(m);
         }
-      dilation          = prm.get_double("Dilation");
-      kernel            = prm.get("Kernel");
-      support_shape     = prm.get("Support shape");
-      fe_layers         = prm.get_integer("FE layers");
-      fe_band_width     = prm.get_double("FE band width");
-      fe_band_degree    = prm.get_integer("FE band degree");
-      vci               = prm.get_bool("VCI");
-      quadrature_points = prm.get_integer("Quadrature points");
+      dilation              = prm.get_double("Dilation");
+      kernel                = prm.get("Kernel");
+      support_shape         = prm.get("Support shape");
+      fe_layers             = prm.get_integer("FE layers");
+      fe_band_width         = prm.get_double("FE band width");
+      fe_band_at_interfaces = prm.get_bool("FE band at interfaces");
+      fe_band_degree        = prm.get_integer("FE band degree");
+      vci                   = prm.get_bool("VCI");
+      quadrature_points     = prm.get_integer("Quadrature points");
       integration = Physics::parse_integration_scheme(prm.get("Integration"));
       prm.leave_subsection();
       prm.enter_subsection("Solver");

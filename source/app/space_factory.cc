@@ -34,14 +34,16 @@ namespace meshblend
       particles.perturbation        = scene.particles.perturbation;
       particles.seed                = scene.particles.seed;
       particles.particle_refinement = scene.particles.particle_refinement;
-      if (method.space == SpaceKind::hybrid && !essential.empty())
+      if (method.space == SpaceKind::hybrid &&
+          (!essential.empty() || scene.method.fe_band_at_interfaces))
         {
           Spaces::HybridSettings s;
           static_cast<Spaces::ParticleSettings &>(s) = particles;
           s.n_fe_layers                              = scene.method.fe_layers;
-          s.fe_band_width = scene.method.fe_band_width;
-          s.coupling      = method.coupling;
-          s.fe_degree     = scene.method.fe_band_degree;
+          s.fe_band_width         = scene.method.fe_band_width;
+          s.fe_band_at_interfaces = scene.method.fe_band_at_interfaces;
+          s.coupling              = method.coupling;
+          s.fe_degree             = scene.method.fe_band_degree;
           return std::make_unique<Spaces::HybridSpace<dim>>(tria, essential, s);
         }
       // Without an essential boundary the hybrid has no FE band: it is

@@ -15,17 +15,35 @@ namespace meshblend
     HybridSpace<dim>::mark_zones(
       const dealii::Triangulation<dim> &triangulation)
     {
-      // Zones. Layer 1: cells with a vertex on an essential boundary face;
+      // Zones. Layer 1: cells with a vertex on an essential boundary face
+      // (or a material interface);
       // each further layer adds the cells sharing a vertex with the band.
       // The vertices and face centres of the essential faces also serve as
       // the boundary points of a band of fixed width (below).
       const unsigned int              n_vertices = triangulation.n_vertices();
       std::vector<bool>               in_band(n_vertices, false);
       std::vector<dealii::Point<dim>> boundary_points;
+      // With fe_band_at_interfaces, faces between materials seed it too.
+      const auto seeds_band = [&](const auto &cell, const unsigned int f) {
+        if (cell->face(f)->at_boundary())
+          return essential_ids.count(cell->face(f)->boundary_id()) > 0;
+        return settings.fe_band_at_interfaces &&
+               cell->neighbor(f)->material_id() != cell->material_id();
+      };
+      bool has_interface = false;
       for (const auto &cell : triangulation.active_cell_iterators())
         for (const unsigned int f : cell->face_indices())
-          if (cell->face(f)->at_boundary() &&
-              essential_ids.count(cell->face(f)->boundary_id()))
+          has_interface = has_interface || (!cell->face(f)->at_boundary() &&
+                                            seeds_band(cell, f));
+      AssertThrow(!settings.fe_band_at_interfaces || has_interface,
+                  dealii::ExcMessage(
+                    "Method/FE band at interfaces = true, but no two "
+                    "neighbouring cells of the mesh have different material "
+                    "ids: give the regions gmsh physical groups of their "
+                    "own, or set it to false."));
+      for (const auto &cell : triangulation.active_cell_iterators())
+        for (const unsigned int f : cell->face_indices())
+          if (seeds_band(cell, f))
             {
               boundary_points.push_back(cell->face(f)->center());
               for (const unsigned int v : cell->face(f)->vertex_indices())

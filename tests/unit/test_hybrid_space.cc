@@ -326,3 +326,48 @@ TEST(HybridSpace, BridgingRefusesABandOverTheWholeMesh)
   settings.coupling = Coupling::blended;
   EXPECT_NO_THROW(HybridSpace<2>(tria, {0}, settings));
 }
+
+
+
+// Faces between materials seed the band as essential faces do: the cells on
+// either side of the interface x = 1/2 become FE cells (and their
+// neighbours transition cells), those away from it and from the essential
+// boundary stay meshfree. A mesh of one material is refused by name.
+TEST(HybridSpace, BandFollowsMaterialInterfaces)
+{
+  dealii::Triangulation<2> tria;
+  // Colorized: boundary id 0 is the edge x = 0 only.
+  dealii::GridGenerator::subdivided_hyper_cube(tria, 12, 0, 1, true);
+  for (const auto &cell : tria.active_cell_iterators())
+    cell->set_material_id(cell->center()[0] > 0.5 ? 2 : 1);
+  HybridSettings settings;
+  settings.fe_band_at_interfaces = true;
+  const HybridSpace<2> space(tria, {0}, settings);
+  unsigned int         at_interface = 0, away = 0;
+  for (const auto &cell : tria.active_cell_iterators())
+    {
+      const double x = cell->center()[0], y = cell->center()[1];
+      if (std::abs(x - 0.5) < 1. / 12)
+        {
+          EXPECT_EQ(space.zone(cell), Zone::fe) << cell->center();
+          ++at_interface;
+        }
+      else if (std::abs(x - 0.5) > 3. / 12 && x > 3. / 12 && y > 3. / 12 &&
+               y < 9. / 12)
+        {
+          EXPECT_EQ(space.zone(cell), Zone::meshfree) << cell->center();
+          ++away;
+        }
+    }
+  EXPECT_EQ(at_interface, 24u);
+  EXPECT_GT(away, 0u);
+  HybridSettings       plain;
+  const HybridSpace<2> without(tria, {0}, plain);
+  for (const auto &cell : tria.active_cell_iterators())
+    if (std::abs(cell->center()[0] - 0.5) < 1. / 12 &&
+        std::abs(cell->center()[1] - 0.5) < 0.2)
+      EXPECT_EQ(without.zone(cell), Zone::meshfree);
+  for (const auto &cell : tria.active_cell_iterators())
+    cell->set_material_id(0);
+  EXPECT_THROW(HybridSpace<2>(tria, {0}, settings), dealii::ExceptionBase);
+}

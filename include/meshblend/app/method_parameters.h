@@ -29,15 +29,16 @@ namespace meshblend
     /// the methods to compare and how their spaces and integrals are built.
     struct MethodParameters
     {
-      std::vector<MethodChoice>  methods;
-      double                     dilation       = 0; ///< 0: the space's default
-      std::string                kernel         = "cubic spline";
-      std::string                support_shape  = "ball";
-      unsigned int               fe_layers      = 1;
-      double                     fe_band_width  = 0; ///< 0: layers only
-      unsigned int               fe_band_degree = 0; ///< 0: the method's degree
-      bool                       vci            = false;
-      unsigned int               quadrature_points = 0; ///< 0: default
+      std::vector<MethodChoice> methods;
+      double                    dilation      = 0; ///< 0: the space's default
+      std::string               kernel        = "cubic spline";
+      std::string               support_shape = "ball";
+      unsigned int              fe_layers     = 1;
+      double                    fe_band_width = 0; ///< 0: layers only
+      bool         fe_band_at_interfaces = false;  ///< FE band at interfaces
+      unsigned int fe_band_degree        = 0;      ///< 0: the method's degree
+      bool         vci                   = false;
+      unsigned int quadrature_points     = 0; ///< 0: default
       Physics::IntegrationScheme integration =
         Physics::IntegrationScheme::gauss;
       /// Solver/Assembly threads: 1 assembles serially, 0 through WorkStream.

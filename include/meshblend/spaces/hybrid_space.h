@@ -36,6 +36,10 @@ namespace meshblend
       /// closer than this to the essential boundary are FE cells too, on
       /// every level. 0: the layers alone decide.
       double fe_band_width = 0;
+      /// Material interfaces (faces between cells of different material id)
+      /// seed the band as essential boundary faces do, with the same layer
+      /// and width rules, so that FE functions carry the kink of u there.
+      bool fe_band_at_interfaces = false;
       /// Blended (particles outside the band) or bridging-scale enrichment
       /// (particles everywhere, FE interpolant subtracted; coupling.h).
       Coupling coupling = Coupling::blended;
