@@ -5,6 +5,7 @@
 
 #include <meshblend/app/expressions.h>
 #include <meshblend/app/steady_equation.h>
+#include <meshblend/io/short_number.h>
 #include <meshblend/physics/dilatation_projection.h>
 #include <meshblend/physics/elasticity_problem.h>
 #include <meshblend/postprocess/solution_output.h>
@@ -115,14 +116,7 @@ namespace meshblend
 
 
 
-      /// A number as a short label ("0.4999", "1e+04").
-      std::string
-      short_number(const double x)
-      {
-        std::ostringstream s;
-        s << x;
-        return s.str();
-      }
+      using IO::short_number;
 
 
 

@@ -241,5 +241,18 @@ namespace meshblend
                         "Method/Integration = gauss for it."));
         }
     }
+
+
+    bool
+    holds_the_same_boundary_dofs(
+      const std::pair<std::string, unsigned int> &fem,
+      const std::pair<std::string, unsigned int> &hybrid,
+      const unsigned int                          fe_band_degree)
+    {
+      return find_method(fem.first).space == SpaceKind::fe &&
+             find_method(hybrid.first).space == SpaceKind::hybrid &&
+             fem.second ==
+               (fe_band_degree > 0 ? fe_band_degree : hybrid.second);
+    }
   } // namespace App
 } // namespace meshblend

@@ -94,12 +94,10 @@ namespace meshblend
           compared += (compared.empty() ? "" : ", ") + fem.name + ":" +
                       std::to_string(fem.degree);
           for (const auto &hybrid : method.methods)
-            found =
-              found ||
-              (find_method(fem.name).space == SpaceKind::fe &&
-               find_method(hybrid.name).space == SpaceKind::hybrid &&
-               fem.degree == (method.fe_band_degree > 0 ? method.fe_band_degree
-                                                        : hybrid.degree));
+            found = found ||
+                    holds_the_same_boundary_dofs({fem.name, fem.degree},
+                                                 {hybrid.name, hybrid.degree},
+                                                 method.fe_band_degree);
         }
       AssertThrow(found,
                   dealii::ExcMessage(

@@ -343,7 +343,7 @@ namespace meshblend
                                     : mesh.path())
             << ", " << mesh.coarse().n_active_cells() << " coarse cells, "
             << scene.mesh.refinements << " level(s)\n";
-        if (scene.equation == "wave")
+        if (!equation) // the wave equation, which has its own driver
           {
             WaveSceneContext<dim> context{
               scene, output_directory, out, mesh, report};

@@ -3,6 +3,7 @@
 #include <meshblend/app/method_comparison.h>
 #include <meshblend/app/methods.h>
 #include <meshblend/app/steady_expectations.h>
+#include <meshblend/io/short_number.h>
 
 #include <cmath>
 #include <iomanip>
@@ -35,9 +36,7 @@ namespace meshblend
         static std::string
         text(const double x)
         {
-          std::ostringstream s;
-          s << x;
-          return s.str();
+          return IO::short_number(x);
         }
       };
 
@@ -188,10 +187,10 @@ namespace meshblend
         const unsigned int band_degree = study.scene.method.fe_band_degree;
         for (const auto &fem : study.records)
           for (const auto &hybrid : study.records)
-            if (find_method(fem.choice.name).space == SpaceKind::fe &&
-                find_method(hybrid.choice.name).space == SpaceKind::hybrid &&
-                fem.choice.degree ==
-                  (band_degree > 0 ? band_degree : hybrid.choice.degree))
+            if (holds_the_same_boundary_dofs(
+                  {fem.choice.name, fem.choice.degree},
+                  {hybrid.choice.name, hybrid.choice.degree},
+                  band_degree))
               for (unsigned int l = 0; l < fem.levels.size(); ++l)
                 {
                   const double a = fem.levels[l].results.boundary_max,

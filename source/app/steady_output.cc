@@ -5,6 +5,7 @@
 #include <meshblend/io/atomic_file.h>
 #include <meshblend/io/gnuplot.h>
 #include <meshblend/io/json.h>
+#include <meshblend/io/short_number.h>
 #include <meshblend/postprocess/convergence_rate.h>
 
 #include <algorithm>
@@ -27,14 +28,7 @@ namespace meshblend
       using IO::json_number;
       using IO::json_string;
 
-      /// A number as a short label ("0.4999", "1e+04").
-      std::string
-      short_number(const double x)
-      {
-        std::ostringstream s;
-        s << x;
-        return s.str();
-      }
+      using IO::short_number;
 
       /// The seconds of @p phase on a level, 0 where it did not run.
       double

@@ -64,12 +64,16 @@ meshblend_test(NAME bad-input.diffusion.unwritable_output
 
 # Mutated scenes (tests/harness/fuzz_scenes.py, a fixed seed): every run
 # ends with a result or the program's own error message, never a signal,
-# an uncaught exception or a hang. Bases: the FEM square above, the
-# meshfree square (hybrid, EFG-Nitsche, EFG-penalty, probes) and the
-# elasticity patch test.
+# an uncaught exception or a hang, and a result is complete (summary.json
+# parses, errors finite, CSV rows whole). Bases: the FEM square above, the
+# meshfree square (hybrid, EFG-Nitsche, EFG-penalty, probes), the
+# elasticity patch test, and two scenes whose gmsh mesh and particle file
+# the harness also damages (fuzz_files.py).
 meshblend_test(NAME bad-input.fuzz_scenes LABEL bad-input TIMEOUT 280
   COMMAND python3 ${MESHBLEND_HARNESS}/fuzz_scenes.py ${MESHBLEND_PROGRAM}
     ${_out}/fuzz_scenes 20261218 40
     ${CMAKE_CURRENT_SOURCE_DIR}/diffusion_square.prm
     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_meshfree_square.prm
-    ${_scenes}/elasticity_patch_fem.prm)
+    ${_scenes}/elasticity_patch_fem.prm
+    ${_scenes}/efg_particle_file_square.prm
+    ${_scenes}/fem_q1_plate.prm)

@@ -98,6 +98,16 @@ namespace meshblend
       const unsigned int                                       dimension,
       const bool                                               vci);
 
+    /// Whether FEM @p fem (name, degree) holds the same boundary DoFs as
+    /// the hybrid @p hybrid: the band's FE degree (@p fe_band_degree, 0 for
+    /// the hybrid's own degree) decides (Expectations/Hybrid boundary
+    /// equals FEM).
+    bool
+    holds_the_same_boundary_dofs(
+      const std::pair<std::string, unsigned int> &fem,
+      const std::pair<std::string, unsigned int> &hybrid,
+      unsigned int                                fe_band_degree);
+
     /// Throws unless every method of @p names can be integrated by
     /// @p scheme: the schemes other than Gauss points reproduce linear
     /// fields only, and build nodal volumes for the blended spaces only.
