@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 namespace meshblend
@@ -274,9 +275,10 @@ namespace meshblend
               {
                 // B-bar: the pressure is lambda Pi div u_h, not lambda div u_h.
                 const double lambda = data.lame(material).first;
-                const double shift  = Physics::projected_divergence_at(
-                                       space, cell.first, solution, x) -
-                                     dealii::trace(grad);
+                const double shift =
+                  Physics::ProjectedDivergence<dim>(space, solution)
+                    .value(cell.first, x) -
+                  dealii::trace(grad);
                 for (unsigned int a = 0; a < dim; ++a)
                   sigma[a][a] += lambda * shift;
               }
@@ -338,12 +340,20 @@ namespace meshblend
           for (unsigned int b = a; b < dim; ++b)
             names.push_back(std::string("sigma_") + axes[a] + axes[b]);
         names.push_back("von_mises");
+        std::shared_ptr<Physics::ProjectedDivergence<dim>> projected;
+        if (data.projected_dilatation)
+          projected =
+            std::make_shared<Physics::ProjectedDivergence<dim>>(space,
+                                                                solution);
         const auto evaluate =
-          [this](const dealii::Point<dim>                  &x,
-                 const dealii::types::material_id           m,
-                 const std::vector<double>                 &u,
-                 const std::vector<dealii::Tensor<1, dim>> &g,
-                 std::vector<double>                       &fields) {
+          [this, projected](
+            const dealii::Point<dim> &x,
+            const typename dealii::Triangulation<dim>::active_cell_iterator
+                                                      &cell,
+            const std::vector<double>                 &u,
+            const std::vector<dealii::Tensor<1, dim>> &g,
+            std::vector<double>                       &fields) {
+            const auto   m = cell->material_id();
             unsigned int k = 0;
             for (unsigned int d = 0; d < dim; ++d)
               fields[k++] = u[d];
@@ -353,7 +363,15 @@ namespace meshblend
             dealii::Tensor<2, dim> grad;
             for (unsigned int d = 0; d < dim; ++d)
               grad[d] = g[d];
-            const auto sigma = data.stress(grad, m);
+            auto sigma = data.stress(grad, m);
+            if (projected)
+              {
+                // B-bar: the pressure is lambda Pi div u_h (as in the probes).
+                const double shift =
+                  projected->value(cell, x) - dealii::trace(grad);
+                for (unsigned int a = 0; a < dim; ++a)
+                  sigma[a][a] += data.lame(m).first * shift;
+              }
             for (unsigned int a = 0; a < dim; ++a)
               for (unsigned int b = a; b < dim; ++b)
                 fields[k++] = sigma[a][b];

@@ -168,23 +168,33 @@ namespace meshblend
 
 
     template <int dim>
+    ProjectedDivergence<dim>::ProjectedDivergence(
+      const Spaces::ApproximationSpace<dim> &space,
+      const dealii::Vector<double>          &solution)
+        : space(space)
+        , solution(solution)
+    {}
+
+
+
+    template <int dim>
     double
-    projected_divergence_at(
-      const Spaces::ApproximationSpace<dim>                           &space,
-      const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
-      const dealii::Vector<double>                                    &solution,
-      const dealii::Point<dim>                                        &x)
+    ProjectedDivergence<dim>::value(const cell_iterator      &cell,
+                                    const dealii::Point<dim> &x)
     {
-      Spaces::CellShapeData<dim> cd;
-      space.reinit(cell,
-                   dealii::QGauss<dim>(space.default_quadrature_points()),
-                   cd);
-      DilatationProjection<dim> projection;
-      projection.reinit(dilatation_projection_degree(space, cell),
-                        cell->center(),
-                        cell->diameter(),
-                        cd,
-                        cd.gradients);
+      if (!has_current || cell != current)
+        {
+          space.reinit(cell,
+                       dealii::QGauss<dim>(space.default_quadrature_points()),
+                       cd);
+          projection.reinit(dilatation_projection_degree(space, cell),
+                            cell->center(),
+                            cell->diameter(),
+                            cd,
+                            cd.gradients);
+          current     = cell;
+          has_current = true;
+        }
       double divergence = 0;
       for (unsigned int j = 0; j < cd.n_dofs(); ++j)
         for (unsigned int d = 0; d < dim; ++d)
@@ -200,11 +210,7 @@ namespace meshblend
   template unsigned int dilatation_projection_degree<dim>(              \
     const Spaces::ApproximationSpace<dim> &,                            \
     const typename dealii::Triangulation<dim>::active_cell_iterator &); \
-  template double projected_divergence_at<dim>(                         \
-    const Spaces::ApproximationSpace<dim> &,                            \
-    const typename dealii::Triangulation<dim>::active_cell_iterator &,  \
-    const dealii::Vector<double> &,                                     \
-    const dealii::Point<dim> &);
+  template class ProjectedDivergence<dim>;
     MESHBLEND_INSTANTIATE(1)
     MESHBLEND_INSTANTIATE(2)
     MESHBLEND_INSTANTIATE(3)

@@ -156,18 +156,14 @@ namespace meshblend
     template <int dim>
     void
     write_fields_vtu(
-      const dealii::Triangulation<dim>                 &triangulation,
-      const Spaces::ApproximationSpace<dim>            &space,
-      const dealii::Vector<double>                     &coefficients,
-      const unsigned int                                n_components,
-      const std::vector<std::string>                   &names,
-      const std::function<void(const dealii::Point<dim> &,
-                               dealii::types::material_id,
-                               const std::vector<double> &,
-                               const std::vector<dealii::Tensor<1, dim>> &,
-                               std::vector<double> &)> &evaluate,
-      const std::string                                &filename,
-      const unsigned int                                subdivisions,
+      const dealii::Triangulation<dim>      &triangulation,
+      const Spaces::ApproximationSpace<dim> &space,
+      const dealii::Vector<double>          &coefficients,
+      const unsigned int                     n_components,
+      const std::vector<std::string>        &names,
+      const PointFields<dim>                &evaluate,
+      const std::string                     &filename,
+      const unsigned int                     subdivisions,
       const std::vector<std::pair<std::string, dealii::Vector<float>>>
         &cell_fields)
     {
@@ -207,7 +203,7 @@ namespace meshblend
                     grad[c] += a * data.gradient(i, q);
                   }
               values.assign(n_fields, 0.);
-              evaluate(data.points[q], cell->material_id(), u, grad, values);
+              evaluate(data.points[q], tria_cell, u, grad, values);
               for (unsigned int k = 0; k < n_fields; ++k)
                 per_point[q * n_fields + k] = values[k];
             }
@@ -357,11 +353,7 @@ namespace meshblend
       const dealii::Vector<double> &,
       unsigned int,
       const std::vector<std::string> &,
-      const std::function<void(const dealii::Point<1> &,
-                               dealii::types::material_id,
-                               const std::vector<double> &,
-                               const std::vector<dealii::Tensor<1, 1>> &,
-                               std::vector<double> &)> &,
+      const PointFields<1> &,
       const std::string &,
       unsigned int,
       const std::vector<std::pair<std::string, dealii::Vector<float>>> &);
@@ -372,11 +364,7 @@ namespace meshblend
       const dealii::Vector<double> &,
       unsigned int,
       const std::vector<std::string> &,
-      const std::function<void(const dealii::Point<2> &,
-                               dealii::types::material_id,
-                               const std::vector<double> &,
-                               const std::vector<dealii::Tensor<1, 2>> &,
-                               std::vector<double> &)> &,
+      const PointFields<2> &,
       const std::string &,
       unsigned int,
       const std::vector<std::pair<std::string, dealii::Vector<float>>> &);
@@ -387,11 +375,7 @@ namespace meshblend
       const dealii::Vector<double> &,
       unsigned int,
       const std::vector<std::string> &,
-      const std::function<void(const dealii::Point<3> &,
-                               dealii::types::material_id,
-                               const std::vector<double> &,
-                               const std::vector<dealii::Tensor<1, 3>> &,
-                               std::vector<double> &)> &,
+      const PointFields<3> &,
       const std::string &,
       unsigned int,
       const std::vector<std::pair<std::string, dealii::Vector<float>>> &);

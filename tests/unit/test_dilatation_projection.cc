@@ -40,14 +40,13 @@ namespace
                  const dealii::Vector<double>        &coefficients,
                  const F                             &expected)
   {
-    double worst = 0;
+    double                          worst = 0;
+    Physics::ProjectedDivergence<2> divergence(space, coefficients);
     for (const auto &cell : tria.active_cell_iterators())
       for (const auto &x :
            {cell->center(), cell->vertex(0) * 0.7 + cell->center() * 0.3})
-        worst = std::max(worst,
-                         std::abs(Physics::projected_divergence_at(
-                                    space, cell, coefficients, x) -
-                                  expected(x)));
+        worst =
+          std::max(worst, std::abs(divergence.value(cell, x) - expected(x)));
     return worst;
   }
 } // namespace

@@ -108,17 +108,37 @@ namespace meshblend
       const Spaces::ApproximationSpace<dim>                           &space,
       const typename dealii::Triangulation<dim>::active_cell_iterator &cell);
 
-    /// Pi div u_h at @p x in @p cell for the interleaved vector @p solution
-    /// (dim entries per scalar DoF), projected over the cell's Gauss points
-    /// as the assembly does: the pressure -lambda Pi div u_h that B-bar
-    /// solutions carry, where lambda div u_h itself is meaningless.
+    /**
+     * Pi div u_h of the interleaved vector @p solution (dim entries per
+     * scalar DoF), projected over each cell's Gauss points as the assembly
+     * does: the pressure -lambda Pi div u_h that B-bar solutions carry,
+     * where lambda div u_h itself is meaningless. The projection of the
+     * last cell asked is kept, so that many points of one cell (VTU
+     * output) cost one projection.
+     */
     template <int dim>
-    double
-    projected_divergence_at(
-      const Spaces::ApproximationSpace<dim>                           &space,
-      const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
-      const dealii::Vector<double>                                    &solution,
-      const dealii::Point<dim>                                        &x);
+    class ProjectedDivergence
+    {
+    public:
+      using cell_iterator =
+        typename dealii::Triangulation<dim>::active_cell_iterator;
+
+      ProjectedDivergence(const Spaces::ApproximationSpace<dim> &space,
+                          const dealii::Vector<double>          &solution);
+
+      /// Pi div u_h at @p x, a point of @p cell.
+      double
+      value(const cell_iterator &cell, const dealii::Point<dim> &x);
+
+    private:
+      const Spaces::ApproximationSpace<dim> &space;
+      const dealii::Vector<double>          &solution;
+      cell_iterator                          current;
+      bool                                   has_current = false;
+      Spaces::CellShapeData<dim>             cd;
+      DilatationProjection<dim>              projection;
+    };
+
   } // namespace Physics
 } // namespace meshblend
 

@@ -53,6 +53,17 @@ namespace meshblend
               const std::vector<std::pair<std::string, dealii::Vector<float>>>
                 &cell_fields = {});
 
+    /// The fields write_fields_vtu() writes at a point x of a cell, from
+    /// the components of u_h and their gradients there (the cell, for
+    /// fields that need more than the point: its material, a projection).
+    template <int dim>
+    using PointFields = std::function<
+      void(const dealii::Point<dim> &,
+           const typename dealii::Triangulation<dim>::active_cell_iterator &,
+           const std::vector<double> &,
+           const std::vector<dealii::Tensor<1, dim>> &,
+           std::vector<double> &)>;
+
     /**
      * Writes fields computed from a vector solution of any space: the
      * coefficients are interleaved [n_components * i + c] over the space's
@@ -65,18 +76,14 @@ namespace meshblend
     template <int dim>
     void
     write_fields_vtu(
-      const dealii::Triangulation<dim>                 &triangulation,
-      const Spaces::ApproximationSpace<dim>            &space,
-      const dealii::Vector<double>                     &coefficients,
-      unsigned int                                      n_components,
-      const std::vector<std::string>                   &names,
-      const std::function<void(const dealii::Point<dim> &,
-                               dealii::types::material_id,
-                               const std::vector<double> &,
-                               const std::vector<dealii::Tensor<1, dim>> &,
-                               std::vector<double> &)> &evaluate,
-      const std::string                                &filename,
-      unsigned int                                      subdivisions = 2,
+      const dealii::Triangulation<dim>      &triangulation,
+      const Spaces::ApproximationSpace<dim> &space,
+      const dealii::Vector<double>          &coefficients,
+      unsigned int                           n_components,
+      const std::vector<std::string>        &names,
+      const PointFields<dim>                &evaluate,
+      const std::string                     &filename,
+      unsigned int                           subdivisions = 2,
       const std::vector<std::pair<std::string, dealii::Vector<float>>>
         &cell_fields = {});
 
