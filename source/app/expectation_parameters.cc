@@ -163,8 +163,10 @@ namespace meshblend
               "-1",
               Double(),
               "Elasticity with a Poisson ratio sweep: bound on every "
-              "method's finest L2 and H1 errors at each nu over those at the "
-              "sweep's first nu; with several levels its fitted L2 and H1 "
+              "method's finest L2, H1 and energy errors at each nu over those "
+              "at the sweep's first nu (with Elasticity/Locking remedy = B-bar "
+              "the energy of the projected operator); with several levels its "
+              "fitted L2 and H1 "
               "rates must also stay within 0.1 below those at the first nu." +
                 off);
       declare_time_and_comparison_entries(prm);

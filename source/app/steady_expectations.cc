@@ -232,6 +232,11 @@ namespace meshblend
                          over,
                        b.h1 / a.h1,
                        b.h1 <= bound * a.h1);
+            checks.add(now.label,
+                       "finest energy error <= " + Checks::text(bound) + " x" +
+                         over,
+                       b.energy / a.energy,
+                       b.energy <= bound * a.energy);
             if (!has_rates)
               continue;
             checks.add(now.label,

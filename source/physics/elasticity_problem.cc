@@ -1,4 +1,5 @@
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/thread_local_storage.h>
 #include <deal.II/base/timer.h>
 
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
@@ -11,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 namespace meshblend
@@ -385,16 +387,37 @@ namespace meshblend
     {
       ErrorIntegrand<dim> integrand;
       integrand.exact = data.exact;
+      // Under B-bar the energy is that of the projected operator, with the
+      // pressure error: 2 mu |eps(e)|^2 + lambda (div u - Pi div u_h)^2 (the
+      // full lambda (div e)^2 grows like sqrt(lambda) although the method
+      // converges: div u_h is small only in projection). Each thread keeps
+      // its own projection cache.
+      using Projected  = ProjectedDivergence<dim>;
+      auto projections = std::make_shared<
+        dealii::Threads::ThreadLocalStorage<std::shared_ptr<Projected>>>();
       integrand.energy_density =
-        [this](const cell_iterator &cell,
-               const dealii::Point<dim> &,
-               dealii::ArrayView<const double>,
-               dealii::ArrayView<const dealii::Tensor<1, dim>> grad_e) {
+        [this,
+         projections](const cell_iterator      &cell,
+                      const dealii::Point<dim> &x,
+                      dealii::ArrayView<const double>,
+                      dealii::ArrayView<const dealii::Tensor<1, dim>> grad_e) {
           dealii::Tensor<2, dim> grad;
           for (unsigned int c = 0; c < dim; ++c)
             grad[c] = grad_e[c];
-          return dealii::scalar_product(stress(grad, cell->material_id()),
-                                        dealii::symmetrize(grad));
+          if (!data.projected_dilatation)
+            return dealii::scalar_product(stress(grad, cell->material_id()),
+                                          dealii::symmetrize(grad));
+          auto &projection = projections->get();
+          if (!projection)
+            projection = std::make_shared<Projected>(space, solution_vector);
+          const auto [lambda, mu] = lame(cell->material_id());
+          double div_u            = 0;
+          for (unsigned int c = 0; c < dim; ++c)
+            div_u += data.exact->gradient(x, c)[c];
+          const double pressure_error = projection->value(cell, x) - div_u;
+          const auto   eps            = dealii::symmetrize(grad);
+          return 2 * mu * (eps * eps) +
+                 lambda * pressure_error * pressure_error;
         };
       integrand.dirichlet       = data.dirichlet;
       integrand.dirichlet_parts = data.dirichlet_parts;

@@ -29,8 +29,9 @@ namespace meshblend
       double max_probe_error            = -1;
       double max_probe_stress_error     = -1;
       double min_probe_stress_rate      = -1;
-      /// Elasticity with a Poisson ratio sweep: every method's finest L2
-      /// and H1 errors at each nu at most this times those at the first
+      /// Elasticity with a Poisson ratio sweep: every method's finest L2,
+      /// H1 and energy errors at each nu at most this times those at the
+      /// first
       /// nu, and (with rates) its fitted rates at most 0.1 below them.
       double max_locking_growth = -1;
       double expected_time_rate = -1, min_time_rate = -1, max_energy_drift = -1;
