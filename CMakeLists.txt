@@ -34,6 +34,7 @@ set(MESHBLEND_SOURCES
   source/app/output_parameters.cc
   source/app/postprocessors.cc
   source/app/scene.cc
+  source/app/unused_entries.cc
   source/app/method_comparison.cc
   source/app/default_scene.cc
   source/app/scene_level_output.cc

@@ -1,10 +1,12 @@
 /*
  * Assembly cost, side by side on one mesh: FEM Q1 and Q2, the hybrid
  * Q1 + 1 and Q2 + 2, and EFG of both degrees with Gauss points, then the
- * degree-1 hybrid and EFG with SCNI and EFG with direct nodal and
- * stress-point integration (Method/Integration), each assembled serially
- * and through WorkStream on every thread of the pool, for the diffusion
- * problem on the unit square with Dirichlet data on the whole boundary.
+ * degree-1 hybrid and EFG with SCNI and EFG with direct nodal,
+ * stress-point and nodal + least-squares integration (Method/Integration;
+ * the last evaluates second derivatives at the particles), each assembled
+ * serially and through WorkStream on every thread of the pool, for the
+ * diffusion problem on the unit square with Dirichlet data on the whole
+ * boundary.
  *
  * Per method it reports the assembly seconds (serial and threaded), the
  * seconds per integration point, its ratio to FEM Q2's, the seconds per
@@ -89,10 +91,10 @@ namespace
     data.dirichlet     = &zero;
     data.dirichlet_ids = {0};
     Physics::DiffusionSettings settings;
-    settings.method      = App::find_method(m.name).dirichlet;
-    settings.threads     = threads;
-    settings.integration = m.integration;
-    double best          = std::numeric_limits<double>::max();
+    settings.method             = App::find_method(m.name).dirichlet;
+    settings.threads            = threads;
+    settings.integration.scheme = m.integration;
+    double best                 = std::numeric_limits<double>::max();
     for (unsigned int r = 0; r < repeats; ++r)
       {
         const auto                   space = make_space(m, tria);
@@ -164,7 +166,8 @@ main(int argc, char **argv)
         {"hybrid", 1, IntegrationScheme::scni},
         {"efg-nitsche", 1, IntegrationScheme::scni},
         {"efg-nitsche", 1, IntegrationScheme::nodal},
-        {"efg-nitsche", 1, IntegrationScheme::stress_points}};
+        {"efg-nitsche", 1, IntegrationScheme::stress_points},
+        {"efg-nitsche", 1, IntegrationScheme::nodal_least_squares}};
       std::ostringstream table;
       table << "method,degree,integration,cells,dofs,quadrature_points,"
                "serial_seconds,shape_function_seconds,threaded_seconds,"

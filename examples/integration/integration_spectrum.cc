@@ -24,8 +24,9 @@
  * side), or runs one of each with --dilation D and --cells N. Writes
  * DIR/integration_spectrum.csv and .md (DIR: "."). With --check it exits
  * with 1 unless direct nodal integration has modes with mu < 0.1 at the
- * smallest dilation on the finest lattice, and stress points and SCNI have
- * none anywhere.
+ * smallest dilation on the finest lattice, and stress points, SCNI and
+ * nodal + least squares (factor 0.1) have none anywhere. SCNI with
+ * beta = 0 (gradients smoothed over whole cells) is reported beside them.
  */
 #include <deal.II/base/function.h>
 #include <deal.II/base/mpi.h>
@@ -53,20 +54,32 @@ using namespace meshblend;
 
 namespace
 {
-  const std::vector<Physics::IntegrationScheme> schemes = {
-    Physics::IntegrationScheme::gauss,
-    Physics::IntegrationScheme::nodal,
-    Physics::IntegrationScheme::stress_points,
-    Physics::IntegrationScheme::scni};
+  /// The schemes compared, each with its name in the tables and whether
+  /// --check expects it free of soft modes.
+  struct SchemeRow
+  {
+    std::string                  name;
+    Physics::IntegrationSettings settings;
+    bool                         stable;
+  };
+  const std::vector<SchemeRow> schemes = {
+    {"gauss", Physics::IntegrationScheme::gauss, true},
+    {"nodal", Physics::IntegrationScheme::nodal, false},
+    {"stress points", Physics::IntegrationScheme::stress_points, true},
+    {"scni", Physics::IntegrationScheme::scni, true},
+    {"scni, beta 0", {Physics::IntegrationScheme::scni, 0.1, 0.}, false},
+    {"nodal + least squares",
+     Physics::IntegrationScheme::nodal_least_squares,
+     true}};
 
   /// The stiffness, held by the penalty term on the whole boundary, of
   /// diffusion or plane-strain elasticity on @p space with @p scheme, as a
   /// dense matrix.
   dealii::LAPACKFullMatrix<double>
-  stiffness(const dealii::Triangulation<2>  &tria,
-            const Spaces::EFGSpace<2>       &space,
-            const bool                       elasticity,
-            const Physics::IntegrationScheme scheme)
+  stiffness(const dealii::Triangulation<2>     &tria,
+            const Spaces::EFGSpace<2>          &space,
+            const bool                          elasticity,
+            const Physics::IntegrationSettings &scheme)
   {
     const dealii::Functions::ZeroFunction<2> zero(elasticity ? 2 : 1);
     const auto dense = [](const dealii::TrilinosWrappers::SparseMatrix &m) {
@@ -176,7 +189,7 @@ main(int argc, char **argv)
             "smallest mu | modes with mu < 0.1 |\n"
          << "|---|---|---|---|---|---|---|---|\n";
       // What --check asks: nodal integration has soft modes at the smallest
-      // supports on the finest lattice, stress points and SCNI none.
+      // supports on the finest lattice, the stable schemes none.
       bool nodal_soft = false, remedies_stable = true;
       for (const double dilation : dilations)
         for (const auto cells : cell_counts)
@@ -198,13 +211,14 @@ main(int argc, char **argv)
                                 space,
                                 elasticity,
                                 Physics::IntegrationScheme::gauss);
-                    for (const auto scheme : schemes)
+                    for (const auto &scheme : schemes)
                       {
                         const auto sp = spectrum_of(
-                          stiffness(tria, space, elasticity, scheme), k_gauss);
+                          stiffness(tria, space, elasticity, scheme.settings),
+                          k_gauss);
                         const std::string equation =
                           elasticity ? "elasticity" : "diffusion";
-                        const std::string  name = Physics::to_string(scheme);
+                        const std::string &name = scheme.name;
                         std::ostringstream row;
                         row << dilation << ',' << cells << ',' << layout << ','
                             << equation << ',' << name << ',' << sp.rows << ','
@@ -222,13 +236,11 @@ main(int argc, char **argv)
                                   << equation << ", " << name
                                   << ": smallest mu " << sp.smallest_mu << ", "
                                   << sp.soft_modes << " modes with mu < 0.1\n";
-                        if (scheme == Physics::IntegrationScheme::nodal &&
+                        if (scheme.name == "nodal" &&
                             dilation == dilations.front() &&
                             cells == cell_counts.back() && perturbation == 0)
                           nodal_soft = sp.soft_modes > 0;
-                        if (scheme ==
-                              Physics::IntegrationScheme::stress_points ||
-                            scheme == Physics::IntegrationScheme::scni)
+                        if (scheme.stable && scheme.name != "gauss")
                           remedies_stable =
                             remedies_stable && sp.soft_modes == 0;
                       }
@@ -245,7 +257,8 @@ main(int argc, char **argv)
           std::cout << "FAIL: expected modes with mu < 0.1 under nodal "
                        "integration (smallest dilation, finest lattice: "
                     << (nodal_soft ? "yes" : "no")
-                    << ") and none under stress points or scni ("
+                    << ") and none under stress points, scni and nodal + "
+                       "least squares ("
                     << (remedies_stable ? "none" : "some") << ")\n";
           return 1;
         }

@@ -115,10 +115,7 @@ namespace meshblend
       DiffusionEquation<dim>::setup(const SceneMesh<dim> &mesh,
                                     const double          value)
       {
-        mesh.check_boundary_ids(scene.diffusion.dirichlet_ids,
-                                "Equation/Dirichlet boundary ids");
-        mesh.check_boundary_ids(scene.diffusion.neumann_ids,
-                                "Equation/Neumann boundary ids");
+        mesh.check_equation_boundary_ids(scene);
         const auto expression = [&](const std::string &entry,
                                     const std::string &text) {
           return parse_expression<dim>(

@@ -13,6 +13,63 @@ namespace meshblend
 {
   namespace App
   {
+    namespace
+    {
+      /// Method/VCI, Integration and the parameters of its schemes.
+      void
+      declare_integration_parameters(dealii::ParameterHandler &prm)
+      {
+        using namespace dealii::Patterns;
+        using IO::declare;
+        declare(prm,
+                "VCI",
+                "false",
+                Bool(),
+                "Variationally consistent integration to the degree of the "
+                "method (linear or quadratic patch test exact on any cells; "
+                "fem, hybrid, hybrid-rkpm, efg-nitsche, efg-penalty).");
+        declare(
+          prm,
+          "Integration",
+          "gauss",
+          Selection(Physics::integration_scheme_names()),
+          "How meshfree cells are integrated (FE cells keep Gauss "
+          "points): gauss (Gauss points on the background cells), "
+          "nodal (direct nodal integration: the particles with their "
+          "nodal volumes; fast and unstable), stress points (the "
+          "particles with half their volumes and the face centres of "
+          "the cells with the other half), scni (stabilized conforming "
+          "nodal integration: gradients smoothed over the sub-cells "
+          "that make up the particles' dual cells; the linear patch "
+          "test holds without VCI; with VCI nodal and stress points pass it "
+          "too), nodal + least squares (nodal integration stabilised by the "
+          "squared strong residual at the particles, Beissel & Belytschko; "
+          "its weight is Method/Least squares factor). Degree 1.");
+        declare(
+          prm,
+          "Least squares factor",
+          "0.1",
+          Double(0, 1e3),
+          "Integration = nodal + least squares: the dimensionless factor "
+          "alpha of the term alpha h^2 / c (R(u), R(v)) at each particle, "
+          "with R the strong residual, h the particle's spacing (nodal "
+          "volume^(1/dim)) and c the leading coefficient (conductivity, "
+          "lambda + 2 mu, speed^2). 0 gives direct nodal integration.");
+        declare(
+          prm,
+          "SCNI stabilisation",
+          "1",
+          Double(0, 1),
+          "Integration = scni: the weight beta of the sub-cell gradients' "
+          "deviation from their cell's mean (Puso et al. 2008, the cell as "
+          "representative domain). 1: gradients smoothed over each "
+          "sub-cell; 0: one gradient per cell, which leaves hourglass "
+          "modes; the patch test holds for every beta.");
+      }
+    } // namespace
+
+
+
     void
     MethodParameters::declare_parameters(dealii::ParameterHandler &prm)
     {
@@ -76,28 +133,7 @@ namespace meshblend
               "every cell (curved boundaries), independent of the particles' "
               "degree; at least the method's degree, whose polynomials the "
               "hybrid reproduces. 0: the method's degree.");
-      declare(prm,
-              "VCI",
-              "false",
-              Bool(),
-              "Variationally consistent integration to the degree of the "
-              "method (linear or quadratic patch test exact on any cells; "
-              "fem, hybrid, hybrid-rkpm, efg-nitsche, efg-penalty).");
-      declare(
-        prm,
-        "Integration",
-        "gauss",
-        Selection(Physics::integration_scheme_names()),
-        "How meshfree cells are integrated (FE cells keep Gauss "
-        "points): gauss (Gauss points on the background cells), "
-        "nodal (direct nodal integration: the particles with their "
-        "nodal volumes; fast and unstable), stress points (the "
-        "particles with half their volumes and the face centres of "
-        "the cells with the other half), scni (stabilized conforming "
-        "nodal integration: gradients smoothed over the sub-cells "
-        "that make up the particles' dual cells; the linear patch "
-        "test holds without VCI; with VCI nodal and stress points pass it "
-        "too). Degree 1.");
+      declare_integration_parameters(prm);
       declare(prm,
               "Quadrature points",
               "0",
@@ -144,7 +180,10 @@ namespace meshblend
       fe_band_degree        = prm.get_integer("FE band degree");
       vci                   = prm.get_bool("VCI");
       quadrature_points     = prm.get_integer("Quadrature points");
-      integration = Physics::parse_integration_scheme(prm.get("Integration"));
+      integration.scheme =
+        Physics::parse_integration_scheme(prm.get("Integration"));
+      integration.least_squares_factor = prm.get_double("Least squares factor");
+      integration.scni_stabilisation   = prm.get_double("SCNI stabilisation");
       prm.leave_subsection();
       prm.enter_subsection("Solver");
       assembly_threads = prm.get_integer("Assembly threads");

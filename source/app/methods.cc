@@ -214,6 +214,29 @@ namespace meshblend
 
 
     void
+    check_band_degree(
+      const std::vector<std::pair<std::string, unsigned int>> &names,
+      const unsigned int                                       fe_band_degree)
+    {
+      if (fe_band_degree == 0)
+        return;
+      for (const auto &[name, degree] : names)
+        AssertThrow(
+          find_method(name).space != SpaceKind::hybrid ||
+            (fe_band_degree >= degree && fe_band_degree <= 2),
+          dealii::ExcMessage(
+            "Method/Compare: '" + name + ":" + std::to_string(degree) +
+            "': the hybrid's FE band degree must lie between "
+            "the particles' degree (" +
+            std::to_string(degree) + ", the degree it reproduces) and 2; got " +
+            std::to_string(fe_band_degree) +
+            ". Use Method/FE band degree = 0 for the "
+            "method's degree."));
+    }
+
+
+
+    void
     check_integration_degrees(
       const Physics::IntegrationScheme                         scheme,
       const std::vector<std::pair<std::string, unsigned int>> &names)

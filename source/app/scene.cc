@@ -6,6 +6,7 @@
 #include <meshblend/app/method_comparison.h>
 #include <meshblend/app/methods.h>
 #include <meshblend/app/scene.h>
+#include <meshblend/app/unused_entries.h>
 #include <meshblend/io/error_message.h>
 #include <meshblend/io/parameters.h>
 #include <meshblend/meshfree/kernel.h>
@@ -179,14 +180,15 @@ namespace meshblend
       check_elasticity(equation,
                        elasticity,
                        dimension,
-                       method.integration,
+                       method.integration.scheme,
                        expectations.max_locking_growth);
       {
         std::vector<std::pair<std::string, unsigned int>> names;
         for (const auto &m : method.methods)
           names.emplace_back(m.name, m.degree);
         check_methods(names, equation, dimension, method.vci);
-        check_integration_degrees(method.integration, names);
+        check_integration_degrees(method.integration.scheme, names);
+        check_band_degree(names, method.fe_band_degree);
       }
       check_expected_pairs();
       const bool is_wave = equation == "wave";
@@ -268,29 +270,6 @@ namespace meshblend
             return true;
         return false;
       }
-
-      /// The names of the entries of every top-level subsection of @p prm.
-      std::map<std::string, std::vector<std::string>>
-      section_entries(const dealii::ParameterHandler &prm)
-      {
-        std::ostringstream listing;
-        prm.print_parameters(listing, dealii::ParameterHandler::ShortPRM);
-        std::istringstream                              in(listing.str());
-        std::vector<std::string>                        path;
-        std::map<std::string, std::vector<std::string>> names;
-        for (std::string line; std::getline(in, line);)
-          {
-            line = dealii::Utilities::trim(line);
-            if (line.rfind("subsection ", 0) == 0)
-              path.push_back(dealii::Utilities::trim(line.substr(11)));
-            else if (line == "end" && !path.empty())
-              path.pop_back();
-            else if (line.rfind("set ", 0) == 0 && path.size() == 1)
-              names[path[0]].push_back(
-                dealii::Utilities::trim(line.substr(4, line.find(" = ") - 4)));
-          }
-        return names;
-      }
     } // namespace
 
 
@@ -298,15 +277,6 @@ namespace meshblend
     void
     Scene::check_entries_apply(dealii::ParameterHandler &prm) const
     {
-      // (section, entries or {} for all of it, whether they are used, why
-      // not when they are not)
-      struct Rule
-      {
-        std::string              section;
-        std::vector<std::string> entries;
-        bool                     used;
-        std::string              reason;
-      };
       const bool is_wave   = equation == "wave";
       const bool penalty   = any_method(*this, [](const MethodDescription &m) {
         return m.dirichlet == Boundary::DirichletMethod::penalty;
@@ -324,7 +294,7 @@ namespace meshblend
         return m.is_meshfree();
       });
       const std::string compare = " (no method of Method/Compare uses it)";
-      const std::vector<Rule> rules{
+      const std::vector<EntryRule> rules{
         {"Elasticity",
          {},
          equation == "elasticity",
@@ -367,33 +337,20 @@ namespace meshblend
          {"Dilation", "Kernel", "Support shape", "Integration"},
          meshfree,
          compare},
+        {"Method",
+         {"Least squares factor"},
+         method.integration.scheme ==
+           Physics::IntegrationScheme::nodal_least_squares,
+         " (Method/Integration is not nodal + least squares)"},
+        {"Method",
+         {"SCNI stabilisation"},
+         method.integration.scheme == Physics::IntegrationScheme::scni,
+         " (Method/Integration is not scni)"},
         {"Particles", {}, particles, compare}};
 
       dealii::ParameterHandler defaults;
       declare_parameters(defaults);
-      const auto  all_entries = section_entries(defaults);
-      std::string unused;
-      for (const auto &rule : rules)
-        {
-          if (rule.used)
-            continue;
-          std::vector<std::string> entries = rule.entries;
-          if (entries.empty())
-            entries = all_entries.at(rule.section);
-          prm.enter_subsection(rule.section);
-          defaults.enter_subsection(rule.section);
-          for (const auto &entry : entries)
-            if (prm.get(entry) != defaults.get(entry))
-              unused += "\n  " + rule.section + "/" + entry + " = " +
-                        prm.get(entry) + rule.reason;
-          prm.leave_subsection();
-          defaults.leave_subsection();
-        }
-      AssertThrow(unused.empty(),
-                  dealii::ExcMessage(
-                    "The scene sets entries that it does not use:" + unused +
-                    "\nRemove them, or change Problem/Equation or "
-                    "Method/Compare so that they apply."));
+      refuse_unused_entries(prm, defaults, rules);
     }
 
 

@@ -120,6 +120,18 @@ namespace meshblend
 
     template <int dim>
     void
+    SceneMesh<dim>::check_equation_boundary_ids(const Scene &scene) const
+    {
+      check_boundary_ids(scene.diffusion.dirichlet_ids,
+                         "Equation/Dirichlet boundary ids");
+      check_boundary_ids(scene.diffusion.neumann_ids,
+                         "Equation/Neumann boundary ids");
+    }
+
+
+
+    template <int dim>
+    void
     SceneMesh<dim>::refine(const unsigned int          level,
                            dealii::Triangulation<dim> &tria) const
     {

@@ -94,13 +94,7 @@ namespace meshblend
         if (equation)
           equation->setup(mesh, equation->sweep().front());
         else
-          {
-            // The wave equation's fixed and free parts.
-            mesh.check_boundary_ids(scene.diffusion.dirichlet_ids,
-                                    "Equation/Dirichlet boundary ids");
-            mesh.check_boundary_ids(scene.diffusion.neumann_ids,
-                                    "Equation/Neumann boundary ids");
-          }
+          mesh.check_equation_boundary_ids(scene); // the wave equation
 
         // Probe points from the scene and from a file.
         std::vector<std::vector<double>> points = scene.output.probe_points;
@@ -173,9 +167,8 @@ namespace meshblend
         // exactly: VCI would change nothing but the symmetry of the system.
         s.vci               = scene.method.vci && method.is_meshfree();
         s.quadrature_points = scene.method.quadrature_points;
-        s.integration       = method.is_meshfree()
-                                ? scene.method.integration
-                                : Physics::IntegrationScheme::gauss;
+        s.integration       = method.is_meshfree() ? scene.method.integration
+                                                   : Physics::IntegrationSettings();
         s.solver            = scene.solver;
         s.threads           = scene.method.assembly_threads;
         return s;

@@ -44,7 +44,7 @@ namespace meshblend
         settings.quadrature_points = scene.method.quadrature_points;
         settings.integration       = find_method(choice.name).is_meshfree()
                                        ? scene.method.integration
-                                       : Physics::IntegrationScheme::gauss;
+                                       : Physics::IntegrationSettings();
         galerkin = std::make_unique<Physics::WaveProblem<dim>>(tria,
                                                                *space,
                                                                data,

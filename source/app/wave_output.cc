@@ -38,7 +38,8 @@ namespace meshblend
           << std::setw(6) << "level" << std::setw(9) << "DoFs" << std::setw(12)
           << "dt_crit" << std::setw(12) << "dt" << std::setw(8) << "steps"
           << std::setw(12) << "L2 error" << std::setw(7) << "rate"
-          << std::setw(12) << "drift" << std::setw(10) << "time [s]" << '\n';
+          << std::setw(12) << "drift" << std::setw(12) << "solution s"
+          << std::setw(10) << "errors s" << '\n';
       for (const auto &m : study.methods)
         for (unsigned int l = 0; l < m.levels.size(); ++l)
           {
@@ -54,9 +55,10 @@ namespace meshblend
                           std::log(m.levels[l - 1].h / r.h)
                       : nan)
                 << std::scientific << std::setprecision(2) << std::setw(12)
-                << r.drift << std::fixed << std::setw(10)
-                << r.setup_seconds + r.critical_seconds + r.stepping_seconds
-                << std::defaultfloat << '\n';
+                << r.drift << std::fixed << std::setw(12)
+                << r.seconds_to_solution() << std::setw(10)
+                << r.error_seconds + r.output_seconds << std::defaultfloat
+                << '\n';
           }
       for (const auto &m : study.methods)
         if (std::isfinite(m.rate_l2))
@@ -95,7 +97,8 @@ namespace meshblend
       std::ostringstream csv;
       csv << "method,level,dofs,h,dt_critical,power_iterations,dt,steps,"
              "l2,energy_drift,setup_seconds,critical_seconds,"
-             "stepping_seconds\n"
+             "stepping_seconds,seconds_to_solution,seconds_errors,"
+             "seconds_output\n"
           << std::setprecision(10);
       for (const auto &m : study.methods)
         for (const auto &r : m.levels)
@@ -103,7 +106,8 @@ namespace meshblend
               << r.dt_critical << ',' << r.power_iterations << ',' << r.dt
               << ',' << r.steps << ',' << r.l2 << ',' << r.drift << ','
               << r.setup_seconds << ',' << r.critical_seconds << ','
-              << r.stepping_seconds << '\n';
+              << r.stepping_seconds << ',' << r.seconds_to_solution() << ','
+              << r.error_seconds << ',' << r.output_seconds << '\n';
       IO::write_file_atomically(study.directory + "/convergence.csv",
                                 csv.str());
 
@@ -317,7 +321,9 @@ namespace meshblend
                 << json_number(r.setup_seconds)
                 << ", \"critical step\": " << json_number(r.critical_seconds)
                 << ", \"stepping\": " << json_number(r.stepping_seconds)
-                << "}}";
+                << ", \"to solution\": " << json_number(r.seconds_to_solution())
+                << ", \"errors\": " << json_number(r.error_seconds)
+                << ", \"output\": " << json_number(r.output_seconds) << "}}";
             }
           j << "],\n     \"oscillation\": [";
           for (unsigned int k = 0; k < m.profiles.size(); ++k)

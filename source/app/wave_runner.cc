@@ -298,6 +298,7 @@ namespace meshblend
         const auto   start     = Clock::now();
         const bool   symmetric = system.is_symmetric();
         record.drift           = 0;
+        record.output_seconds  = 0;
         leap_frog.run(u,
                       v,
                       [&](const Time::EnergyRecord     &r,
@@ -310,11 +311,17 @@ namespace meshblend
                         else if (reference > 0)
                           record.drift =
                             std::max(record.drift, std::abs(e / reference - 1));
-                        for (const auto &observe : observers)
-                          observe(r, state);
+                        if (!observers.empty())
+                          {
+                            const auto output_start = Clock::now();
+                            for (const auto &observe : observers)
+                              observe(r, state);
+                            record.output_seconds +=
+                              seconds_since(output_start);
+                          }
                         return true;
                       });
-        record.stepping_seconds = seconds_since(start);
+        record.stepping_seconds = seconds_since(start) - record.output_seconds;
         return u;
       }
 
@@ -402,8 +409,10 @@ namespace meshblend
         record.critical_seconds = seconds_since(critical_start);
         check_time_step(runs, critical, record);
 
-        auto state = simulate(*d, runs, record, is_finest);
-        record.l2  = l2_error(*d, state, end_time(record));
+        auto       state       = simulate(*d, runs, record, is_finest);
+        const auto error_start = Clock::now();
+        record.l2              = l2_error(*d, state, end_time(record));
+        record.error_seconds   = seconds_since(error_start);
         out << "  " << runs.label << " level " << level << ": " << record.dofs
             << " DoFs, dt_crit " << std::setprecision(4) << record.dt_critical
             << ", dt " << record.dt << ", " << record.steps

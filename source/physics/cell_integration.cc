@@ -32,6 +32,8 @@ namespace meshblend
             return "stress points";
           case IntegrationScheme::scni:
             return "scni";
+          case IntegrationScheme::nodal_least_squares:
+            return "nodal + least squares";
         }
       return "gauss";
     }
@@ -44,7 +46,8 @@ namespace meshblend
       for (const auto s : {IntegrationScheme::gauss,
                            IntegrationScheme::nodal,
                            IntegrationScheme::stress_points,
-                           IntegrationScheme::scni})
+                           IntegrationScheme::scni,
+                           IntegrationScheme::nodal_least_squares})
         if (to_string(s) == name)
           return s;
       AssertThrow(false,
@@ -59,7 +62,7 @@ namespace meshblend
     std::string
     integration_scheme_names()
     {
-      return "gauss|nodal|stress points|scni";
+      return "gauss|nodal|stress points|scni|nodal + least squares";
     }
 
 
@@ -108,9 +111,13 @@ namespace meshblend
     CellIntegration<dim>::initialize(
       const dealii::Triangulation<dim>      &triangulation,
       const Spaces::ApproximationSpace<dim> &approximation_space,
-      const IntegrationScheme                scheme,
+      const IntegrationSettings             &settings,
       const unsigned int                     n_gauss)
     {
+      const IntegrationScheme scheme = settings.scheme;
+      AssertThrow(settings.least_squares_factor >= 0,
+                  dealii::ExcMessage(
+                    "Method/Least squares factor must not be negative."));
       AssertThrow(scheme == IntegrationScheme::gauss ||
                     approximation_space.degree() == 1,
                   dealii::ExcMessage(
@@ -121,11 +128,17 @@ namespace meshblend
                     std::to_string(approximation_space.degree()) + ")."));
       space              = &approximation_space;
       integration_scheme = scheme;
-      gauss              = dealii::QGauss<dim>(n_gauss);
-      gauss_faces        = dealii::QGauss<dim - 1>(n_gauss);
+      factor             = settings.least_squares_factor;
+      beta               = settings.scni_stabilisation;
+      AssertThrow(beta >= 0 && beta <= 1,
+                  dealii::ExcMessage(
+                    "Method/SCNI stabilisation must lie in [0, 1]."));
+      gauss       = dealii::QGauss<dim>(n_gauss);
+      gauss_faces = dealii::QGauss<dim - 1>(n_gauss);
       volumes.clear();
       nodal_points.clear();
       if (scheme == IntegrationScheme::nodal ||
+          scheme == IntegrationScheme::nodal_least_squares ||
           scheme == IntegrationScheme::stress_points)
         {
           AssertThrow(space->particle_cloud() != nullptr,
@@ -342,7 +355,12 @@ namespace meshblend
           data.resize(0, 0);
           return;
         }
-      space->reinit(cell, dealii::Quadrature<dim>(points, weights), data);
+      const dealii::Quadrature<dim> rule(points, weights);
+      if (integration_scheme == IntegrationScheme::nodal_least_squares &&
+          zone == Spaces::Zone::meshfree)
+        space->reinit_with_hessians(cell, rule, data);
+      else
+        space->reinit(cell, rule, data);
       // The particle points carry their volumes (half of them next to
       // stress points), not a reference weight.
       const double share = stress ? 0.5 : 1.;
@@ -406,6 +424,35 @@ namespace meshblend
             }
           data.points[sc] = centre + mean_point / boundary;
           data.JxW[sc]    = volume;
+        }
+      if (beta < 1)
+        stabilise(data);
+    }
+
+
+
+    template <int dim>
+    void
+    CellIntegration<dim>::stabilise(Spaces::CellShapeData<dim> &data) const
+    {
+      // g_s = g_c + sqrt(beta) (g_s - g_c), g_c the volume mean of the g_s:
+      // the gradient smoothed over the whole cell.
+      const unsigned int n = data.n_dofs(), n_subcells = data.n_points();
+      double             cell_volume = 0;
+      for (unsigned int sc = 0; sc < n_subcells; ++sc)
+        cell_volume += data.JxW[sc];
+      const double root_beta = std::sqrt(beta);
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          dealii::Tensor<1, dim> mean;
+          for (unsigned int sc = 0; sc < n_subcells; ++sc)
+            mean += data.JxW[sc] * data.gradients[sc * n + i];
+          mean /= cell_volume;
+          for (unsigned int sc = 0; sc < n_subcells; ++sc)
+            {
+              auto &g = data.gradients[sc * n + i];
+              g       = mean + root_beta * (g - mean);
+            }
         }
     }
 

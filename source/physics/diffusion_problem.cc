@@ -212,9 +212,49 @@ namespace meshblend
         for (unsigned int i = 0; i < n; ++i)
           for (unsigned int j = 0; j < i; ++j)
             A(j, i) = A(i, j);
+      if (!cd.hessians.empty())
+        add_least_squares(cell, cd, part);
 
       if (cell->at_boundary())
         assemble_faces(cell, scratch.fd, systems);
+    }
+
+
+
+    template <int dim>
+    void
+    DiffusionProblem<dim>::add_least_squares(
+      const cell_iterator              &cell,
+      const Spaces::CellShapeData<dim> &cd,
+      LocalSystems::Part               &part) const
+    {
+      // alpha h^2 / kappa (L u - f, L v) at each particle (Beissel &
+      // Belytschko 1996), with L u = -kappa lap u + c u: the strong operator
+      // where kappa is constant near the particle. It vanishes for the
+      // exact solution, so the scheme stays consistent; kappa's own
+      // gradient is not in L, so across a kink of kappa it is not.
+      const double        alpha = integration.least_squares_factor();
+      const unsigned int  n     = cd.n_dofs();
+      std::vector<double> residual(n);
+      for (unsigned int q = 0; q < cd.n_points(); ++q)
+        {
+          const auto  &x      = cd.points[q];
+          const double k      = kappa(x, cell->material_id());
+          const double c      = reaction(x, cell->material_id());
+          const double f      = data.source ? data.source->value(x) : 0;
+          const double V      = cd.JxW[q];
+          const double weight = alpha * std::pow(V, 2. / dim) / k * V;
+          for (unsigned int i = 0; i < n; ++i)
+            residual[i] = -k * dealii::trace(cd.hessians[q * n + i]) +
+                          c * cd.values[q * n + i];
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              const double w_r = weight * residual[i];
+              for (unsigned int j = 0; j < n; ++j)
+                part.A(i, j) += w_r * residual[j];
+              part.b(i) += w_r * f;
+            }
+        }
     }
 
 

@@ -161,6 +161,8 @@ namespace meshblend
                   }
               }
           }
+        if (!cd.hessians.empty())
+          add_least_squares(cd, Kc);
         systems.parts[0].dofs = cd.dofs;
       };
       unsigned int done   = 0;
@@ -187,6 +189,35 @@ namespace meshblend
                           LocalSystems());
       mass.compress(dealii::VectorOperation::add);
       stiffness.compress(dealii::VectorOperation::add);
+    }
+
+
+
+    template <int dim>
+    void
+    WaveProblem<dim>::add_least_squares(const Spaces::CellShapeData<dim> &cd,
+                                        dealii::FullMatrix<double> &K) const
+    {
+      // alpha h^2 / c^2 (c^2 lap u, c^2 lap v) at each particle: the
+      // stiffness part of the static residual's least-squares term. The
+      // acceleration is not in it, so in time it is a consistent term only
+      // to O(alpha h^2 |u_tt|): the price of keeping the mass matrix as
+      // it is (and explicit steps possible).
+      const double       alpha = integration.least_squares_factor();
+      const unsigned int n     = cd.n_dofs();
+      for (unsigned int q = 0; q < cd.n_points(); ++q)
+        {
+          const double c = data.speed ? data.speed->value(cd.points[q]) : 1.0;
+          const double V = cd.JxW[q];
+          const double w = alpha * std::pow(V, 2. / dim) * c * c * V;
+          const auto  *H = &cd.hessians[q * n];
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              const double w_lap_i = w * dealii::trace(H[i]);
+              for (unsigned int j = 0; j < n; ++j)
+                K(i, j) += w_lap_i * dealii::trace(H[j]);
+            }
+        }
     }
 
 

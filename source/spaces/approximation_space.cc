@@ -20,6 +20,25 @@ namespace meshblend
                     "imposed as constraints; use penalty or Nitsche."));
     }
 
+
+
+    template <int dim>
+    void
+    ApproximationSpace<dim>::reinit_with_hessians(
+      const cell_iterator &,
+      const dealii::Quadrature<dim> &,
+      CellShapeData<dim> &) const
+    {
+      AssertThrow(false,
+                  dealii::ExcMessage(
+                    "The space '" + name() +
+                    "' gives no second derivatives of its shape functions, "
+                    "which Method/Integration = nodal + least squares needs: "
+                    "choose an EFG or hybrid method, or another scheme."));
+    }
+
+
+
     template class ApproximationSpace<1>;
     template class ApproximationSpace<2>;
     template class ApproximationSpace<3>;

@@ -213,6 +213,7 @@ namespace meshblend
     void
     EFGSpace<dim>::evaluate(const cell_iterator                   &cell,
                             const std::vector<dealii::Point<dim>> &points,
+                            const unsigned int                     flags,
                             MeshfreeScratch<dim>                  &thread,
                             CellShapeData<dim>                    &data) const
     {
@@ -222,24 +223,12 @@ namespace meshblend
       const auto ids = search->particles_meeting(particle_query_box<dim>(cell));
       const auto t1  = Clock::now();
       evaluator.set_context("cell " + cell->id().to_string());
-      evaluator.reinit(points,
-                       ids,
-                       cell->center(),
-                       -1,
-                       Meshfree::values | Meshfree::gradients);
+      evaluator.reinit(points, ids, cell->center(), -1, flags);
       thread.search_seconds += std::chrono::duration<double>(t1 - t0).count();
       thread.shape_function_seconds +=
         std::chrono::duration<double>(Clock::now() - t1).count();
-      const unsigned int n = ids.size(), nq = points.size();
-      data.dofs.assign(ids.begin(), ids.end());
-      data.values.resize(n * nq);
-      data.gradients.resize(n * nq);
-      for (unsigned int q = 0; q < nq; ++q)
-        for (unsigned int k = 0; k < n; ++k)
-          {
-            data.values[q * n + k]    = evaluator.value(q, k);
-            data.gradients[q * n + k] = evaluator.gradient(q, k);
-          }
+      copy_particle_functions(
+        evaluator, ids, 0, (flags & Meshfree::hessians) != 0, data);
     }
 
 
@@ -252,7 +241,29 @@ namespace meshblend
     {
       auto &thread = scratch.get();
       copy_geometry(thread.fe_values.reinit(cell, quadrature), false, data);
-      evaluate(cell, data.points, thread, data);
+      evaluate(cell,
+               data.points,
+               Meshfree::values | Meshfree::gradients,
+               thread,
+               data);
+    }
+
+
+
+    template <int dim>
+    void
+    EFGSpace<dim>::reinit_with_hessians(
+      const cell_iterator           &cell,
+      const dealii::Quadrature<dim> &quadrature,
+      CellShapeData<dim>            &data) const
+    {
+      auto &thread = scratch.get();
+      copy_geometry(thread.fe_values.reinit(cell, quadrature), false, data);
+      evaluate(cell,
+               data.points,
+               Meshfree::values | Meshfree::gradients | Meshfree::hessians,
+               thread,
+               data);
     }
 
 
@@ -268,7 +279,11 @@ namespace meshblend
       copy_geometry(thread.fe_values.reinit(cell, face, quadrature),
                     true,
                     data);
-      evaluate(cell, data.points, thread, data);
+      evaluate(cell,
+               data.points,
+               Meshfree::values | Meshfree::gradients,
+               thread,
+               data);
     }
 
 

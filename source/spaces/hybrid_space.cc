@@ -413,6 +413,44 @@ namespace meshblend
 
     template <int dim>
     void
+    HybridSpace<dim>::reinit_with_hessians(
+      const cell_iterator           &cell,
+      const dealii::Quadrature<dim> &quadrature,
+      CellShapeData<dim>            &data) const
+    {
+      AssertThrow(zone(cell) == Zone::meshfree &&
+                    settings.coupling == Coupling::blended,
+                  dealii::ExcMessage(
+                    "The hybrid gives second derivatives of its functions on "
+                    "meshfree cells of the blended coupling only (cell " +
+                    cell->id().to_string() + " is a " + to_string(zone(cell)) +
+                    " cell)."));
+      auto &thread = scratch.get();
+      copy_geometry(thread.fe_values.reinit(to_dof_cell(cell), quadrature),
+                    false,
+                    data);
+      using Clock    = std::chrono::steady_clock;
+      const auto t0  = Clock::now();
+      const auto ids = search->particles_meeting(particle_query_box<dim>(cell));
+      const auto t1  = Clock::now();
+      thread.evaluator.set_context("cell " + cell->id().to_string() +
+                                   ", meshfree zone");
+      thread.evaluator.reinit(data.points,
+                              ids,
+                              cell->center(),
+                              -1,
+                              Meshfree::values | Meshfree::gradients |
+                                Meshfree::hessians);
+      thread.search_seconds += std::chrono::duration<double>(t1 - t0).count();
+      thread.shape_function_seconds +=
+        std::chrono::duration<double>(Clock::now() - t1).count();
+      copy_particle_functions(thread.evaluator, ids, n_fe_nodes, true, data);
+    }
+
+
+
+    template <int dim>
+    void
     HybridSpace<dim>::reinit_face(const cell_iterator               &cell,
                                   const unsigned int                 face,
                                   const dealii::Quadrature<dim - 1> &quadrature,

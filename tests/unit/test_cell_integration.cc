@@ -1,3 +1,5 @@
+#include <deal.II/base/quadrature_lib.h>
+
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
 
@@ -172,5 +174,101 @@ TEST(CellIntegration, RefusesNodalPointsWithoutParticlesAndUnknownNames)
   EXPECT_EQ(Physics::parse_integration_scheme("stress points"),
             IntegrationScheme::stress_points);
   EXPECT_THROW(Physics::parse_integration_scheme("trapezoid"),
+               dealii::ExceptionBase);
+}
+
+// SCNI with beta < 1 keeps the integration constraint (each gradient mixes
+// sub-cell gradients with their cell mean, both conforming); at beta = 0
+// every sub-cell of a cell carries the same gradient.
+TEST(CellIntegration, StabilisedScniKeepsTheConstraint)
+{
+  dealii::Triangulation<2> tria;
+  make_distorted_square(tria);
+  Spaces::EFGSettings es;
+  es.perturbation = 0.3;
+  const Spaces::EFGSpace<2> efg(tria, es);
+  for (const double beta : {0., 0.25})
+    {
+      Physics::CellIntegration<2> scni;
+      scni.initialize(tria, efg, {IntegrationScheme::scni, 0.1, beta}, 2);
+      EXPECT_LT(integration_constraint_defect(tria, efg, scni), 1e-12)
+        << "beta " << beta;
+      Spaces::CellShapeData<2> cd;
+      scni.reinit(tria.begin_active(), cd);
+      double spread = 0;
+      for (unsigned int i = 0; i < cd.n_dofs(); ++i)
+        for (unsigned int q = 1; q < cd.n_points(); ++q)
+          spread =
+            std::max(spread, (cd.gradient(i, q) - cd.gradient(i, 0)).norm());
+      if (beta == 0)
+        EXPECT_LT(spread, 1e-12);
+      else
+        EXPECT_GT(spread, 1e-3);
+    }
+  Physics::CellIntegration<2> bad;
+  EXPECT_THROW(bad.initialize(tria, efg, {IntegrationScheme::scni, 0.1, 2.}, 2),
+               dealii::ExceptionBase);
+}
+
+// Nodal + least squares hands the weak forms second derivatives at the
+// particles of meshfree cells, and they reproduce those of linear fields
+// (zero) to round-off; the hybrid's transition cells get none (their
+// particle points are not stabilised); FE spaces refuse.
+TEST(CellIntegration, LeastSquaresPointsCarrySecondDerivatives)
+{
+  dealii::Triangulation<2> tria;
+  make_distorted_square(tria);
+  Spaces::EFGSettings es;
+  es.perturbation = 0.3;
+  const Spaces::EFGSpace<2>    efg(tria, es);
+  const Spaces::HybridSpace<2> hybrid(tria, {0}, Spaces::HybridSettings());
+  const dealii::Tensor<1, 2>   slope({2., -3.});
+  for (const Spaces::ApproximationSpace<2> *space :
+       {static_cast<const Spaces::ApproximationSpace<2> *>(&efg),
+        static_cast<const Spaces::ApproximationSpace<2> *>(&hybrid)})
+    {
+      Physics::CellIntegration<2> ls;
+      ls.initialize(tria, *space, IntegrationScheme::nodal_least_squares, 2);
+      EXPECT_DOUBLE_EQ(ls.least_squares_factor(), 0.1);
+      const auto               positions = space->dof_positions();
+      Spaces::CellShapeData<2> cd;
+      double                   worst = 0, scale = 0;
+      unsigned int             stabilised = 0, transition_with = 0;
+      for (const auto &cell : tria.active_cell_iterators())
+        {
+          ls.reinit(cell, cd);
+          if (cd.hessians.empty())
+            {
+              // (A meshfree cell without particles has no points.)
+              EXPECT_TRUE(cd.n_points() == 0 ||
+                          space->zone(cell) != Spaces::Zone::meshfree);
+              continue;
+            }
+          transition_with += space->zone(cell) != Spaces::Zone::meshfree;
+          ASSERT_EQ(cd.hessians.size(), cd.n_dofs() * cd.n_points());
+          for (unsigned int q = 0; q < cd.n_points(); ++q, ++stabilised)
+            {
+              dealii::Tensor<2, 2> h;
+              for (unsigned int i = 0; i < cd.n_dofs(); ++i)
+                {
+                  const auto &H = cd.hessians[q * cd.n_dofs() + i];
+                  h += (1. + slope * positions[cd.dofs[i]]) * H;
+                  scale = std::max(scale, H.norm());
+                }
+              worst = std::max(worst, h.norm());
+            }
+        }
+      EXPECT_GT(stabilised, 0u) << space->name();
+      EXPECT_EQ(transition_with, 0u) << space->name();
+      EXPECT_LT(worst, 1e-10 * scale) << space->name();
+    }
+  Physics::CellIntegration<2> plain;
+  plain.initialize(tria, efg, IntegrationScheme::nodal, 2);
+  EXPECT_EQ(plain.least_squares_factor(), 0.);
+  const Spaces::FESpace<2> fe(tria, 1);
+  Spaces::CellShapeData<2> cd;
+  EXPECT_THROW(fe.reinit_with_hessians(tria.begin_active(),
+                                       dealii::QGauss<2>(2),
+                                       cd),
                dealii::ExceptionBase);
 }

@@ -39,8 +39,8 @@ namespace meshblend
       unsigned int fe_band_degree        = 0;      ///< 0: the method's degree
       bool         vci                   = false;
       unsigned int quadrature_points     = 0; ///< 0: default
-      Physics::IntegrationScheme integration =
-        Physics::IntegrationScheme::gauss;
+      /// Method/Integration and Method/Least squares factor.
+      Physics::IntegrationSettings integration;
       /// Solver/Assembly threads: 1 assembles serially, 0 through WorkStream.
       unsigned int assembly_threads = 0;
 

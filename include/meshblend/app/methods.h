@@ -108,6 +108,14 @@ namespace meshblend
       const std::pair<std::string, unsigned int> &hybrid,
       unsigned int                                fe_band_degree);
 
+    /// Throws unless Method/FE band degree @p fe_band_degree (0: each
+    /// method's own) suits every hybrid of @p names: at least its degree,
+    /// at most 2. Checked before any work, as the space checks it again.
+    void
+    check_band_degree(
+      const std::vector<std::pair<std::string, unsigned int>> &names,
+      unsigned int                                             fe_band_degree);
+
     /// Throws unless every method of @p names can be integrated by
     /// @p scheme: the schemes other than Gauss points reproduce linear
     /// fields only, and build nodal volumes for the blended spaces only.

@@ -48,6 +48,10 @@ namespace meshblend
       void
       check_boundary_ids(const std::set<unsigned int> &ids,
                          const std::string            &entry) const;
+      /// The ids of Equation/Dirichlet and Neumann boundary ids, which the
+      /// diffusion and the wave equation read (their fixed and free parts).
+      void
+      check_equation_boundary_ids(const Scene &scene) const;
 
       const dealii::Triangulation<dim> &
       coarse() const

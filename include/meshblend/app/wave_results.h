@@ -23,7 +23,16 @@ namespace meshblend
       double       base_dt          = 0;
       unsigned int power_iterations = 0, steps = 0;
       double       l2 = std::numeric_limits<double>::quiet_NaN(), drift = 0;
+      /// To the solution: setup, critical step and stepping (without the
+      /// step observers' output); apart: the L2 error and the output.
       double setup_seconds = 0, critical_seconds = 0, stepping_seconds = 0;
+      double error_seconds = 0, output_seconds = 0;
+
+      double
+      seconds_to_solution() const
+      {
+        return setup_seconds + critical_seconds + stepping_seconds;
+      }
     };
 
     /// A sampled string at one time (1D).

@@ -39,14 +39,59 @@ namespace meshblend
       /// Stabilized conforming nodal integration (Chen, Wu & You 2001):
       /// strains smoothed over representative domains by the divergence
       /// theorem, so that the linear patch test holds exactly without VCI.
-      scni
+      scni,
+      /// Direct nodal integration plus the least-squares stabilisation of
+      /// Beissel & Belytschko (1996): at each particle, the square of the
+      /// equation's strong residual, weighted by the factor times the
+      /// particle's spacing squared. The residual needs second derivatives,
+      /// which the checkerboard modes that nodal gradients miss do have.
+      nodal_least_squares
+    };
+
+    /// The scheme with its parameter: what a scene's Method/Integration and
+    /// Method/Least squares factor choose.
+    struct IntegrationSettings
+    {
+      /// Implicit: a scheme alone takes the default parameters.
+      IntegrationSettings(IntegrationScheme scheme = IntegrationScheme::gauss,
+                          double            least_squares_factor = 0.1,
+                          double            scni_stabilisation   = 1)
+          : scheme(scheme)
+          , least_squares_factor(least_squares_factor)
+          , scni_stabilisation(scni_stabilisation)
+      {}
+
+      IntegrationScheme scheme;
+      /**
+       * The dimensionless factor alpha of the least-squares term
+       * alpha h_I^2 / c V_I R(u)(x_I) R'(v)(x_I) (nodal + least squares
+       * only), h_I = V_I^(1/dim) the particle's spacing and c the
+       * equation's leading coefficient (conductivity; lambda + 2 mu).
+       */
+      double least_squares_factor;
+      /**
+       * The weight beta in [0, 1] of the sub-cell gradients' deviation from
+       * their cell's mean (scni only): the smoothed gradient of sub-cell s
+       * is g_s = g_c + sqrt(beta) (g_s^0 - g_c), with g_s^0 smoothed over
+       * the sub-cell and g_c over the whole cell, so that
+       * sum_s V_s g_s(u) g_s(v) = V_c g_c(u) g_c(v)
+       *   + beta sum_s V_s (g_s^0 - g_c)(u) (g_s^0 - g_c)(v),
+       * the stabilised SCNI of Puso, Chen, Zywicz & Elmer (2008) with the
+       * cell as the representative domain. beta = 0 smooths over whole
+       * cells (one gradient per cell: the hourglass modes of one-point
+       * integration); beta = 1 is the sub-cell smoothing. Each g_s keeps
+       * the divergence theorem on the cell, so the patch test holds for
+       * every beta.
+       */
+      double scni_stabilisation;
     };
 
     std::string
     to_string(IntegrationScheme scheme);
     IntegrationScheme
     parse_integration_scheme(const std::string &name);
-    /// "gauss|nodal|stress points|scni", for a ParameterHandler pattern.
+    /// "gauss|nodal|stress points|scni|nodal + least squares", for a
+    /// ParameterHandler pattern.
     std::string
     integration_scheme_names();
 
@@ -91,7 +136,7 @@ namespace meshblend
       void
       initialize(const dealii::Triangulation<dim>      &triangulation,
                  const Spaces::ApproximationSpace<dim> &space,
-                 IntegrationScheme                      scheme,
+                 const IntegrationSettings             &settings,
                  unsigned int                           n_gauss);
 
       IntegrationScheme
@@ -100,8 +145,20 @@ namespace meshblend
         return integration_scheme;
       }
 
+      /// alpha of the least-squares term; 0 unless nodal + least squares.
+      double
+      least_squares_factor() const
+      {
+        return integration_scheme == IntegrationScheme::nodal_least_squares
+                 ? factor
+                 : 0.;
+      }
+
       /// The shape data of @p cell at this scheme's points (for SCNI with
-      /// smoothed gradients); no points if the cell has none.
+      /// smoothed gradients); no points if the cell has none. With nodal +
+      /// least squares the meshfree cells' data hold second derivatives
+      /// too, and every point of such a cell is a particle (the points to
+      /// stabilise); elsewhere data.hessians is empty.
       void
       reinit(const cell_iterator &cell, Spaces::CellShapeData<dim> &data) const;
 
@@ -125,6 +182,10 @@ namespace meshblend
       void
       reinit_smoothed(const cell_iterator        &cell,
                       Spaces::CellShapeData<dim> &data) const;
+      /// Mixes the sub-cell gradients of @p data with their cell's mean
+      /// (IntegrationSettings::scni_stabilisation below 1).
+      void
+      stabilise(Spaces::CellShapeData<dim> &data) const;
       void
       setup_subcells();
       void
@@ -132,6 +193,8 @@ namespace meshblend
 
       const Spaces::ApproximationSpace<dim> *space   = nullptr;
       IntegrationScheme           integration_scheme = IntegrationScheme::gauss;
+      double                      factor             = 0;
+      double                      beta               = 1;
       dealii::Quadrature<dim>     gauss;
       dealii::Quadrature<dim - 1> gauss_faces, smoothing_faces;
       std::vector<double>         volumes;

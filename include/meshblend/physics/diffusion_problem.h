@@ -107,6 +107,12 @@ namespace meshblend
       assemble_faces(const cell_iterator        &cell,
                      Spaces::CellShapeData<dim> &fd,
                      LocalSystems               &systems) const;
+      /// The least-squares stabilisation of nodal integration at the
+      /// particle points of @p cd (which hold second derivatives).
+      void
+      add_least_squares(const cell_iterator              &cell,
+                        const Spaces::CellShapeData<dim> &cd,
+                        LocalSystems::Part               &part) const;
       void
       compute_errors() override;
 

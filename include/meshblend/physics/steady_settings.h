@@ -39,7 +39,7 @@ namespace meshblend
       unsigned int quadrature_points = 0;
       /// How the meshfree cells are integrated (CellIntegration); FE cells
       /// keep Gauss points.
-      IntegrationScheme integration = IntegrationScheme::gauss;
+      IntegrationSettings integration;
       /// Assembly threads: 1 runs the cell loop serially; any other value
       /// runs it through WorkStream on deal.II's thread pool (all cores,
       /// or DEAL_II_NUM_THREADS).

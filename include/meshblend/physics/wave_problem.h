@@ -7,6 +7,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
@@ -56,7 +57,7 @@ namespace meshblend
       MassMatrix   mass              = MassMatrix::consistent;
       unsigned int quadrature_points = 0; ///< 0: the space's default
       /// How the meshfree cells are integrated (FE cells keep Gauss).
-      IntegrationScheme integration = IntegrationScheme::gauss;
+      IntegrationSettings integration;
       /// The ranks that share the matrices (each assembles its own cells).
       MPI_Comm mpi_communicator = MPI_COMM_WORLD;
     };
@@ -128,6 +129,11 @@ namespace meshblend
       /// row sums of M before the fixed DoFs are eliminated.
       void
       assemble_matrices(dealii::Vector<double> &row_sums);
+      /// The least-squares stiffness of nodal integration at the particle
+      /// points of @p cd (which hold second derivatives) into @p K.
+      void
+      add_least_squares(const Spaces::CellShapeData<dim> &cd,
+                        dealii::FullMatrix<double>       &K) const;
       /// The inverse of the row-sum lumped mass; refuses a row sum that is
       /// not positive.
       void

@@ -78,6 +78,16 @@ namespace meshblend
       reinit(const cell_iterator           &cell,
              const dealii::Quadrature<dim> &quadrature,
              CellShapeData<dim>            &data) const = 0;
+      /**
+       * As reinit(), with the second derivatives of the shape functions too:
+       * for terms built from the strong residual of an equation (the
+       * least-squares stabilisation of nodal integration). The default
+       * refuses: a space gives them only where its functions have them.
+       */
+      virtual void
+      reinit_with_hessians(const cell_iterator           &cell,
+                           const dealii::Quadrature<dim> &quadrature,
+                           CellShapeData<dim>            &data) const;
       /// Shape data on face @p face of @p cell (with normals).
       virtual void
       reinit_face(const cell_iterator               &cell,

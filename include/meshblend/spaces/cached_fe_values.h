@@ -77,7 +77,8 @@ namespace meshblend
 
     /**
      * Copies the quadrature points, JxW and (for faces) the normals of
-     * @p fe_values into @p data; the shape functions are left to the caller.
+     * @p fe_values into @p data; the shape functions are left to the caller
+     * (second derivatives are cleared: only a caller that asks fills them).
      */
     template <int dim>
     void
@@ -87,6 +88,7 @@ namespace meshblend
     {
       data.points = fe_values.get_quadrature_points();
       data.JxW    = fe_values.get_JxW_values();
+      data.hessians.clear();
       if (with_normals)
         data.normals = fe_values.get_normal_vectors();
       else

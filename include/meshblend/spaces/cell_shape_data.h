@@ -30,6 +30,9 @@ namespace meshblend
       /// Indexed [q * n_dofs() + i].
       std::vector<double>                 values;
       std::vector<dealii::Tensor<1, dim>> gradients;
+      /// Second derivatives, [q * n_dofs() + i]; empty unless asked for
+      /// (ApproximationSpace::reinit_with_hessians()).
+      std::vector<dealii::Tensor<2, dim>> hessians;
 
       unsigned int
       n_dofs() const
@@ -61,6 +64,7 @@ namespace meshblend
         JxW.resize(n_points);
         values.assign(n_dofs * n_points, 0.);
         gradients.assign(n_dofs * n_points, dealii::Tensor<1, dim>());
+        hessians.clear();
       }
     };
   } // namespace Spaces

@@ -96,6 +96,10 @@ namespace meshblend
              const dealii::Quadrature<dim> &quadrature,
              CellShapeData<dim>            &data) const override;
       void
+      reinit_with_hessians(const cell_iterator           &cell,
+                           const dealii::Quadrature<dim> &quadrature,
+                           CellShapeData<dim>            &data) const override;
+      void
       reinit_face(const cell_iterator               &cell,
                   unsigned int                       face,
                   const dealii::Quadrature<dim - 1> &quadrature,
@@ -148,10 +152,12 @@ namespace meshblend
       add_file_particles(const dealii::Triangulation<dim> &mesh);
 
 
-      /// Copies the evaluator's result for @p cell into @p data.
+      /// The shape functions of @p cell at @p points into @p data (with
+      /// second derivatives if @p flags asks for them).
       void
       evaluate(const cell_iterator                   &cell,
                const std::vector<dealii::Point<dim>> &points,
+               unsigned int                           flags,
                MeshfreeScratch<dim>                  &thread,
                CellShapeData<dim>                    &data) const;
 

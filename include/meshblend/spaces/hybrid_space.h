@@ -123,6 +123,13 @@ namespace meshblend
       reinit(const cell_iterator           &cell,
              const dealii::Quadrature<dim> &quadrature,
              CellShapeData<dim>            &data) const override;
+      /// Only on meshfree cells of the blended coupling, where the
+      /// functions are plain particle functions; refused elsewhere (the
+      /// ramp's and the enrichment's second derivatives are not built).
+      void
+      reinit_with_hessians(const cell_iterator           &cell,
+                           const dealii::Quadrature<dim> &quadrature,
+                           CellShapeData<dim>            &data) const override;
       void
       reinit_face(const cell_iterator               &cell,
                   unsigned int                       face,

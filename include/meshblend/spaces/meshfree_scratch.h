@@ -9,6 +9,7 @@
 #include <meshblend/base/per_thread.h>
 #include <meshblend/meshfree/shape_function_evaluator.h>
 #include <meshblend/spaces/cached_fe_values.h>
+#include <meshblend/spaces/cell_shape_data.h>
 
 #include <algorithm>
 #include <limits>
@@ -42,6 +43,38 @@ namespace meshblend
       double                                search_seconds         = 0;
       double                                shape_function_seconds = 0;
     };
+
+    /**
+     * Copies the functions that @p evaluator holds into @p data, as the
+     * DoFs @p offset + particle index (a cell of particle functions only):
+     * values and gradients, and second derivatives when @p with_hessians
+     * (the evaluator must have computed them).
+     */
+    template <int dim>
+    void
+    copy_particle_functions(
+      const Meshfree::ShapeFunctionEvaluator<dim> &evaluator,
+      const std::vector<unsigned int>             &ids,
+      const dealii::types::global_dof_index        offset,
+      const bool                                   with_hessians,
+      CellShapeData<dim>                          &data)
+    {
+      const unsigned int n = ids.size(), nq = data.n_points();
+      data.dofs.resize(n);
+      for (unsigned int k = 0; k < n; ++k)
+        data.dofs[k] = offset + ids[k];
+      data.values.resize(n * nq);
+      data.gradients.resize(n * nq);
+      data.hessians.resize(with_hessians ? n * nq : 0);
+      for (unsigned int q = 0; q < nq; ++q)
+        for (unsigned int k = 0; k < n; ++k)
+          {
+            data.values[q * n + k]    = evaluator.value(q, k);
+            data.gradients[q * n + k] = evaluator.gradient(q, k);
+            if (with_hessians)
+              data.hessians[q * n + k] = evaluator.hessian(q, k);
+          }
+    }
 
     /// The worst moment-matrix condition number over all threads.
     template <int dim>
