@@ -17,6 +17,7 @@ add_executable(meshblend_unit_tests
   unit/test_cell_integration.cc
   unit/test_dilatation_projection.cc
   unit/test_vci.cc
+  unit/test_error_quadrature.cc
   unit/test_wave.cc
   )
 target_link_libraries(meshblend_unit_tests meshblend GTest::gtest)

@@ -130,7 +130,8 @@ namespace meshblend
        * The error integral of @p integrand against the solution, at
        * n_q_cell + 2 Gauss points per direction in the cells (more than
        * assembly, so that the error of the quadrature stays below the
-       * error measured) and 8 on the faces (the same points for every
+       * error measured: within 0.1 % of a rule four points finer, unit
+       * test ErrorQuadrature) and 8 on the faces (the same points for every
        * method, so that boundary errors compare point by point); the norms
        * are stored in the results.
        */
