@@ -7,7 +7,6 @@
 #include <meshblend/spaces/vertex_particles.h>
 
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -211,41 +210,19 @@ namespace meshblend
 
     template <int dim>
     void
-    EFGSpace<dim>::evaluate(const cell_iterator                   &cell,
-                            const std::vector<dealii::Point<dim>> &points,
-                            const unsigned int                     flags,
-                            MeshfreeScratch<dim>                  &thread,
-                            CellShapeData<dim>                    &data) const
-    {
-      auto &evaluator = thread.evaluator;
-      using Clock     = std::chrono::steady_clock;
-      const auto t0   = Clock::now();
-      const auto ids = search->particles_meeting(particle_query_box<dim>(cell));
-      const auto t1  = Clock::now();
-      evaluator.set_context("cell " + cell->id().to_string());
-      evaluator.reinit(points, ids, cell->center(), -1, flags);
-      thread.search_seconds += std::chrono::duration<double>(t1 - t0).count();
-      thread.shape_function_seconds +=
-        std::chrono::duration<double>(Clock::now() - t1).count();
-      copy_particle_functions(
-        evaluator, ids, 0, (flags & Meshfree::hessians) != 0, data);
-    }
-
-
-
-    template <int dim>
-    void
     EFGSpace<dim>::reinit(const cell_iterator           &cell,
                           const dealii::Quadrature<dim> &quadrature,
                           CellShapeData<dim>            &data) const
     {
       auto &thread = scratch.get();
       copy_geometry(thread.fe_values.reinit(cell, quadrature), false, data);
-      evaluate(cell,
-               data.points,
-               Meshfree::values | Meshfree::gradients,
-               thread,
-               data);
+      evaluate_particle_functions(*search,
+                                  cell,
+                                  "cell " + cell->id().to_string(),
+                                  Meshfree::values | Meshfree::gradients,
+                                  0,
+                                  thread,
+                                  data);
     }
 
 
@@ -259,11 +236,14 @@ namespace meshblend
     {
       auto &thread = scratch.get();
       copy_geometry(thread.fe_values.reinit(cell, quadrature), false, data);
-      evaluate(cell,
-               data.points,
-               Meshfree::values | Meshfree::gradients | Meshfree::hessians,
-               thread,
-               data);
+      evaluate_particle_functions(*search,
+                                  cell,
+                                  "cell " + cell->id().to_string(),
+                                  Meshfree::values | Meshfree::gradients |
+                                    Meshfree::hessians,
+                                  0,
+                                  thread,
+                                  data);
     }
 
 
@@ -279,11 +259,13 @@ namespace meshblend
       copy_geometry(thread.fe_values.reinit(cell, face, quadrature),
                     true,
                     data);
-      evaluate(cell,
-               data.points,
-               Meshfree::values | Meshfree::gradients,
-               thread,
-               data);
+      evaluate_particle_functions(*search,
+                                  cell,
+                                  "cell " + cell->id().to_string(),
+                                  Meshfree::values | Meshfree::gradients,
+                                  0,
+                                  thread,
+                                  data);
     }
 
 

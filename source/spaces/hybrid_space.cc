@@ -429,22 +429,15 @@ namespace meshblend
       copy_geometry(thread.fe_values.reinit(to_dof_cell(cell), quadrature),
                     false,
                     data);
-      using Clock    = std::chrono::steady_clock;
-      const auto t0  = Clock::now();
-      const auto ids = search->particles_meeting(particle_query_box<dim>(cell));
-      const auto t1  = Clock::now();
-      thread.evaluator.set_context("cell " + cell->id().to_string() +
-                                   ", meshfree zone");
-      thread.evaluator.reinit(data.points,
-                              ids,
-                              cell->center(),
-                              -1,
-                              Meshfree::values | Meshfree::gradients |
-                                Meshfree::hessians);
-      thread.search_seconds += std::chrono::duration<double>(t1 - t0).count();
-      thread.shape_function_seconds +=
-        std::chrono::duration<double>(Clock::now() - t1).count();
-      copy_particle_functions(thread.evaluator, ids, n_fe_nodes, true, data);
+      evaluate_particle_functions(*search,
+                                  cell,
+                                  "cell " + cell->id().to_string() +
+                                    ", meshfree zone",
+                                  Meshfree::values | Meshfree::gradients |
+                                    Meshfree::hessians,
+                                  n_fe_nodes,
+                                  thread,
+                                  data);
     }
 
 

@@ -152,14 +152,6 @@ namespace meshblend
       add_file_particles(const dealii::Triangulation<dim> &mesh);
 
 
-      /// The shape functions of @p cell at @p points into @p data (with
-      /// second derivatives if @p flags asks for them).
-      void
-      evaluate(const cell_iterator                   &cell,
-               const std::vector<dealii::Point<dim>> &points,
-               unsigned int                           flags,
-               MeshfreeScratch<dim>                  &thread,
-               CellShapeData<dim>                    &data) const;
 
       EFGSettings                                     settings;
       dealii::MappingQ<dim>                           mapping_q;

@@ -7,11 +7,14 @@
 #include <deal.II/fe/mapping.h>
 
 #include <meshblend/base/per_thread.h>
+#include <meshblend/meshfree/neighbour_search.h>
 #include <meshblend/meshfree/shape_function_evaluator.h>
 #include <meshblend/spaces/cached_fe_values.h>
 #include <meshblend/spaces/cell_shape_data.h>
+#include <meshblend/spaces/vertex_particles.h>
 
 #include <algorithm>
+#include <chrono>
 #include <limits>
 #include <map>
 #include <string>
@@ -74,6 +77,37 @@ namespace meshblend
             if (with_hessians)
               data.hessians[q * n + k] = evaluator.hessian(q, k);
           }
+    }
+
+    /**
+     * The functions of the particles whose supports meet @p cell, at the
+     * points already in @p data (as @p flags asks: values, gradients,
+     * second derivatives), into @p data as the DoFs @p offset + particle
+     * index, with the search and evaluation seconds added to @p thread.
+     * @p context names the cell in a singular-moment-matrix message.
+     */
+    template <int dim>
+    void
+    evaluate_particle_functions(
+      const Meshfree::NeighbourSearch<dim>                            &search,
+      const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+      const std::string                                               &context,
+      const unsigned int                                               flags,
+      const dealii::types::global_dof_index                            offset,
+      MeshfreeScratch<dim>                                            &thread,
+      CellShapeData<dim>                                              &data)
+    {
+      using Clock    = std::chrono::steady_clock;
+      const auto t0  = Clock::now();
+      const auto ids = search.particles_meeting(particle_query_box<dim>(cell));
+      const auto t1  = Clock::now();
+      thread.evaluator.set_context(context);
+      thread.evaluator.reinit(data.points, ids, cell->center(), -1, flags);
+      thread.search_seconds += std::chrono::duration<double>(t1 - t0).count();
+      thread.shape_function_seconds +=
+        std::chrono::duration<double>(Clock::now() - t1).count();
+      copy_particle_functions(
+        thread.evaluator, ids, offset, (flags & Meshfree::hessians) != 0, data);
     }
 
     /// The worst moment-matrix condition number over all threads.
