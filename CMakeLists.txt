@@ -76,6 +76,7 @@ set(MESHBLEND_SOURCES
   source/physics/collocation_wave_1d.cc
   source/physics/diffusion_parameters.cc
   source/physics/dilatation_projection.cc
+  source/physics/incompatible_modes.cc
   source/physics/diffusion_problem.cc
   source/physics/elasticity_parameters.cc
   source/physics/elasticity_problem.cc

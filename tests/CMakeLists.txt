@@ -16,6 +16,7 @@ add_executable(meshblend_unit_tests
   unit/test_sph_estimate.cc
   unit/test_cell_integration.cc
   unit/test_dilatation_projection.cc
+  unit/test_incompatible_modes.cc
   unit/test_vci.cc
   unit/test_error_quadrature.cc
   unit/test_wave.cc

@@ -41,13 +41,18 @@ namespace meshblend
       declare(prm,
               "Locking remedy",
               "none",
-              Selection("none|B-bar"),
+              Selection("none|B-bar|B-bar + incompatible modes"),
               "B-bar: lambda multiplies the volumetric strain div u "
               "projected on each background cell onto the polynomials of "
               "degree p - 1 (p the method's degree): mean dilatation for "
               "Q1, Q2-P1disc for Q2, and the same cell-wise projection for "
               "the meshfree and hybrid spaces, so that nu -> 1/2 does not "
-              "lock. none: the plain displacement formulation.");
+              "lock. B-bar + incompatible modes: B-bar, except on Q1 "
+              "cells (FEM Q1, the hybrid's Q1 band), which get the bubbles "
+              "1 - xi_k^2 of each component, condensed per cell, with the "
+              "full lambda, so that Q1 can bend (Taylor-Beresford-Wilson; "
+              "Q1/E4 on parallelograms). none: the plain displacement "
+              "formulation.");
       declare(prm,
               "Per material",
               "",
@@ -112,7 +117,9 @@ namespace meshblend
            dealii::Utilities::split_string_list(prm.get("Poisson ratio sweep")))
         poisson_sweep.push_back(dealii::Utilities::string_to_double(v));
       plane_stress         = prm.get("Model") == "plane stress";
-      projected_dilatation = prm.get("Locking remedy") == "B-bar";
+      const auto remedy    = prm.get("Locking remedy");
+      projected_dilatation = remedy != "none";
+      incompatible_modes   = remedy == "B-bar + incompatible modes";
       elastic_per_material.clear();
       for (const auto &item :
            dealii::Utilities::split_string_list(prm.get("Per material"), ';'))

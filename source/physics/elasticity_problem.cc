@@ -8,6 +8,7 @@
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/physics/elasticity_problem.h>
+#include <meshblend/physics/incompatible_modes.h>
 
 #include <algorithm>
 #include <cmath>
@@ -74,6 +75,10 @@ namespace meshblend
       check_material(data.material, "the material");
       for (const auto &[id, m] : data.per_material)
         check_material(m, "material " + std::to_string(id));
+      AssertThrow(!data.incompatible_modes || data.projected_dilatation,
+                  dealii::ExcMessage("The incompatible modes come with "
+                                     "B-bar: Elasticity/Locking remedy = "
+                                     "B-bar + incompatible modes."));
       AssertThrow(!data.plane_stress || dim == 2,
                   dealii::ExcMessage("Plane stress is a 2D model."));
       AssertThrow(settings.method != DirichletMethod::lagrange,
@@ -206,6 +211,7 @@ namespace meshblend
         std::vector<dealii::Tensor<1, dim>> test_gradients;
         dealii::Vector<double>              force{dim};
         DilatationProjection<dim>           projection;
+        IncompatibleModes<dim>              modes;
       };
 
       /// Pi div of every face function (i, d) at the face points, in the
@@ -322,7 +328,13 @@ namespace meshblend
         auto &test_gradients = scratch.test_gradients;
         vci.corrected_gradients(cd, test_gradients);
         // With B-bar lambda meets the projected divergence below instead.
-        const double lambda_pointwise = data.projected_dilatation ? 0. : lambda;
+        // Q1 cells with incompatible modes take the full lambda div div:
+        // mean dilatation would leave the modes' volumetric strain free.
+        const bool modes = data.incompatible_modes &&
+                           IncompatibleModes<dim>::applies(
+                             space, cell, cd, integration.gauss_rule());
+        const bool   projected        = data.projected_dilatation && !modes;
+        const double lambda_pointwise = projected ? 0. : lambda;
         for (unsigned int q = 0; q < cd.n_points(); ++q)
           {
             const double JxW = cd.JxW[q];
@@ -355,19 +367,26 @@ namespace meshblend
                             data.body_force,
                             scratch.force,
                             part);
-        if (data.projected_dilatation)
+        if (projected)
           {
             const unsigned int k = dilatation_projection_degree(space, cell);
             scratch.projection.reinit(
               k, cell->center(), cell->diameter(), cd, test_gradients);
             scratch.projection.add_volumetric_matrix(lambda, A);
           }
+        if (modes)
+          scratch.modes.condense(cell,
+                                 integration.gauss_rule(),
+                                 cd,
+                                 test_gradients,
+                                 mu,
+                                 lambda_pointwise,
+                                 A);
         lift(cd, part.dofs);
         if (cell->at_boundary())
           assemble_faces(cell,
                          cd,
-                         data.projected_dilatation ? &scratch.projection
-                                                   : nullptr,
+                         projected ? &scratch.projection : nullptr,
                          scratch.fd,
                          systems);
       };

@@ -169,6 +169,13 @@ namespace meshblend
       const dealii::Quadrature<dim - 1> &
       face_quadrature(const cell_iterator &cell) const;
 
+      /// The Gauss rule of the cells that use Gauss points (every FE cell).
+      const dealii::Quadrature<dim> &
+      gauss_rule() const
+      {
+        return gauss;
+      }
+
       /// The nodal volume of each particle (empty unless nodal or stress
       /// points).
       const std::vector<double> &

@@ -30,8 +30,10 @@ namespace meshblend
       std::string exact_displacement, body_force, displacement_data,
         traction_data;
       bool traction_from_exact = false;
-      /// Elasticity/Locking remedy = B-bar
+      /// Elasticity/Locking remedy = B-bar (or B-bar + incompatible modes)
       bool projected_dilatation = false;
+      /// Elasticity/Locking remedy = B-bar + incompatible modes
+      bool incompatible_modes = false;
       /// boundary id -> fixed components (x, y, z)
       std::map<unsigned int, std::vector<bool>> displacement_parts;
       std::set<unsigned int>                    traction_ids;

@@ -64,6 +64,10 @@ namespace meshblend
       /// The B-bar remedy for locking (physics/dilatation_projection.h):
       /// lambda meets the cell-wise projection of div u onto P_{p-1}.
       bool projected_dilatation = false;
+      /// With B-bar, the condensed incompatible modes on Q1 cells
+      /// (physics/incompatible_modes.h) in place of the projection there,
+      /// so that Q1 cells can bend.
+      bool incompatible_modes = false;
       /// Dirichlet parts and which components they fix (all: clamped; one:
       /// a symmetry or roller condition).
       std::map<dealii::types::boundary_id, std::vector<bool>> dirichlet_parts;
