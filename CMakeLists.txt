@@ -110,6 +110,23 @@ deal_ii_setup_target(meshblend)
 # Where scenes find the gmsh meshes generated from meshes/*.geo, and the
 # gnuplot that draws error_vs_runtime.png.
 set(MESHBLEND_MESH_DIR ${CMAKE_BINARY_DIR}/meshes)
+# The shape functions are most of every meshfree run's time. Their batched
+# loops (source/meshfree/shape_function_evaluator.cc) vectorize at -O3 once
+# sqrt need not set errno and selects may run both sides (no FP traps are
+# used anywhere); contraction into FMAs stays off, so that the
+# results are those of the general path to the bit. Only that unit uses
+# Eigen, and deal.II's VectorizedArray width is fixed by its own build, so a
+# wider instruction set there (MESHBLEND_NATIVE_SHAPE_FUNCTIONS: the build
+# machine's, -march=native) changes no layout shared with other units.
+option(MESHBLEND_NATIVE_SHAPE_FUNCTIONS
+  "Compile the shape-function evaluator for the build machine's vector width" OFF)
+set(_shape_function_options -O3 -fno-math-errno -fno-trapping-math -ffp-contract=off)
+if(MESHBLEND_NATIVE_SHAPE_FUNCTIONS)
+  list(APPEND _shape_function_options -march=native)
+endif()
+set_source_files_properties(source/meshfree/shape_function_evaluator.cc
+  PROPERTIES COMPILE_OPTIONS "${_shape_function_options}")
+
 set_source_files_properties(source/app/scene_mesh.cc source/app/steady_output.cc source/app/wave_output.cc PROPERTIES
   COMPILE_DEFINITIONS
   "MESHBLEND_DEFAULT_MESH_DIR=\"${MESHBLEND_MESH_DIR}\";MESHBLEND_GNUPLOT=\"${GNUPLOT_EXECUTABLE}\"")

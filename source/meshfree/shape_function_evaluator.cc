@@ -1,11 +1,14 @@
 #include <deal.II/base/exceptions.h>
 
+#include <meshblend/meshfree/ball_weights.h>
 #include <meshblend/meshfree/exceptions.h>
 #include <meshblend/meshfree/shape_function_evaluator.h>
 
 #include <Eigen/Dense>
 
+#include <cmath>
 #include <sstream>
+#include <type_traits>
 
 namespace meshblend
 {
@@ -142,6 +145,12 @@ namespace meshblend
       // Basis at the particles (fixed centre: once per batch).
       if (data.correction == Correction::mls)
         fill_particle_basis(centre, inv_scale);
+      const bool batched = data.correction == Correction::mls &&
+                           !want_hessians &&
+                           kernel.shape() == SupportShape::ball &&
+                           kernel.type() != KernelType::gaussian;
+      if (batched)
+        prepare_batch();
 
       PointSystem s;
       for (unsigned int q = 0; q < n_q; ++q)
@@ -160,9 +169,14 @@ namespace meshblend
               point_vanishes[q] = true;
               continue;
             }
-          covering[q] = moment_matrices(x, want_gradients, want_hessians, s);
+          covering[q] =
+            batched ? batched_moment_matrices(x, want_gradients, s)
+                    : moment_matrices(x, want_gradients, want_hessians, s);
           factor_moment_matrix(x, covering[q], s);
-          combine(q, want_gradients, want_hessians, s);
+          if (batched)
+            batched_combine(q, want_gradients, s);
+          else
+            combine(q, want_gradients, want_hessians, s);
         }
     }
 
@@ -433,6 +447,143 @@ namespace meshblend
                 hess_psi[qk][d][e] = h;
                 hess_psi[qk][e][d] = h;
               }
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    ShapeFunctionEvaluator<dim>::prepare_batch()
+    {
+      const unsigned int n = particle_ids.size(), m = poly.size();
+      batch_positions.resize(dim * n);
+      batch_radii.resize(dim * n);
+      batch_basis.resize(m * n);
+      batch_products.resize(m * (m + 1) / 2 * n);
+      batch_weights.resize((3 + dim) * n);
+      batch_combined.resize((1 + dim) * n);
+      for (unsigned int k = 0; k < n; ++k)
+        {
+          const unsigned int j = particle_ids[k];
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              batch_positions[d * n + k] = cloud.position(j)[d];
+              batch_radii[d * n + k]     = cloud.radii(j)[d];
+            }
+          for (unsigned int a = 0; a < m; ++a)
+            batch_basis[a * n + k] = p_particles[k * m + a];
+        }
+      const unsigned int n_pairs = m * (m + 1) / 2;
+      for (unsigned int k = 0; k < n; ++k)
+        {
+          unsigned int pair = 0;
+          for (unsigned int a = 0; a < m; ++a)
+            for (unsigned int c = 0; c <= a; ++c, ++pair)
+              batch_products[k * n_pairs + pair] =
+                batch_basis[a * n + k] * batch_basis[c * n + k];
+        }
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    ShapeFunctionEvaluator<dim>::batched_moment_matrices(
+      const dealii::Point<dim> &x, const bool want_gradients, PointSystem &s)
+    {
+      const unsigned int n = particle_ids.size(), m = poly.size();
+      const unsigned int n_cover = ball_weights(kernel,
+                                                want_gradients,
+                                                x,
+                                                n,
+                                                batch_positions.data(),
+                                                batch_radii.data(),
+                                                batch_weights.data());
+      // The lower triangles of M and dM_d, [column * n_pairs + pair]: each
+      // entry sums the covering particles in their order, as the general
+      // path does (so the results agree to the bit), and the loop over the
+      // pairs of one particle vectorizes.
+      const unsigned int n_pairs   = m * (m + 1) / 2;
+      const unsigned int n_columns = want_gradients ? 1 + dim : 1;
+      double             sums[(1 + dim) * max_terms * (max_terms + 1) / 2];
+      for (unsigned int i = 0; i < n_columns * n_pairs; ++i)
+        sums[i] = 0;
+      for (unsigned int k = 0; k < n; ++k)
+        {
+          if (batch_weights[k] == 0)
+            continue;
+          const double *const pp = &batch_products[k * n_pairs];
+          for (unsigned int column = 0; column < n_columns; ++column)
+            {
+              const double  weight = batch_weights[column * n + k];
+              double *const sum    = &sums[column * n_pairs];
+              for (unsigned int pair = 0; pair < n_pairs; ++pair)
+                sum[pair] += weight * pp[pair];
+            }
+        }
+      s.M.resize(m, m);
+      if (want_gradients)
+        for (unsigned int d = 0; d < dim; ++d)
+          s.dM[d].resize(m, m);
+      unsigned int pair = 0;
+      for (unsigned int a = 0; a < m; ++a)
+        for (unsigned int c = 0; c <= a; ++c, ++pair)
+          {
+            s.M(a, c) = s.M(c, a) = sums[pair];
+            for (unsigned int d = 0; d + 1 < n_columns; ++d)
+              s.dM[d](a, c) = s.dM[d](c, a) = sums[(1 + d) * n_pairs + pair];
+          }
+      return n_cover;
+    }
+
+
+
+    template <int dim>
+    void
+    ShapeFunctionEvaluator<dim>::batched_combine(const unsigned int q,
+                                                 const bool   want_gradients,
+                                                 PointSystem &s)
+    {
+      const unsigned int m = poly.size();
+      const unsigned int n = particle_ids.size();
+      s.alpha              = s.ldlt.solve(s.b);
+      if (want_gradients)
+        for (unsigned int d = 0; d < dim; ++d)
+          s.dalpha[d] = s.ldlt.solve(s.db[d] - s.dM[d] * s.alpha);
+      // P alpha and P dalpha_d, [c * n + k]: sums over the few basis terms
+      // in each lane, a loop over particles that vectorizes.
+      const unsigned int n_columns = want_gradients ? 1 + dim : 1;
+      for (unsigned int column = 0; column < n_columns; ++column)
+        {
+          const Vector &coefficients =
+            column == 0 ? s.alpha : s.dalpha[column - 1];
+          double *const out = &batch_combined[column * n];
+          for (unsigned int k = 0; k < n; ++k)
+            out[k] = 0;
+          for (unsigned int a = 0; a < m; ++a)
+            {
+              const double        alpha_a = coefficients[a];
+              const double *const p_a     = &batch_basis[a * n];
+              for (unsigned int k = 0; k < n; ++k)
+                out[k] += p_a[k] * alpha_a;
+            }
+        }
+      const double *const weight = batch_weights.data();
+      const double *const pa     = batch_combined.data();
+      double *const       values = &psi[q * n];
+      for (unsigned int k = 0; k < n; ++k)
+        values[k] = weight[k] > 0 ? weight[k] * pa[k] : 0.;
+      if (!want_gradients)
+        return;
+      dealii::Tensor<1, dim> *const gradients = &grad_psi[q * n];
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          const double *const dweight = &batch_weights[(1 + d) * n];
+          const double *const pda     = &batch_combined[(1 + d) * n];
+          for (unsigned int k = 0; k < n; ++k)
+            gradients[k][d] =
+              weight[k] > 0 ? dweight[k] * pa[k] + weight[k] * pda[k] : 0.;
         }
     }
 

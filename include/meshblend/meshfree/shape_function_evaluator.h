@@ -228,6 +228,29 @@ namespace meshblend
               bool         want_hessians,
               PointSystem &s);
 
+      /**
+       * The batched path of reinit() for MLS on ball supports without
+       * second derivatives (EFG and the hybrid's assembly, VCI and errors):
+       * the particles' data in structure-of-arrays form once per batch, the
+       * weights of all particles at a point in one loop that vectorizes,
+       * the moment matrices as dot products of the weights with the
+       * products p_a p_c of the particles' basis (also once per batch), and
+       * the shape functions as one small product P alpha. The results are
+       * those of the general path up to the order of the sums.
+       */
+      void
+      prepare_batch();
+      /// The weights (and gradients) of every listed particle at @p x into
+      /// batch_weights; the moment matrices from them; returns the number of
+      /// particles covering @p x.
+      unsigned int
+      batched_moment_matrices(const dealii::Point<dim> &x,
+                              bool                      want_gradients,
+                              PointSystem              &s);
+      /// combine() for the batched path.
+      void
+      batched_combine(unsigned int q, bool want_gradients, PointSystem &s);
+
       const ParticleCloud<dim> &cloud;
       const Kernel<dim>        &kernel;
       AdditionalData            data;
@@ -247,6 +270,12 @@ namespace meshblend
       std::vector<dealii::Tensor<1, dim>> dw;
       std::vector<dealii::Tensor<2, dim>> d2w;
       std::vector<double>                 p_particles;
+      // The batched path's scratch: positions and radii [d * n + k], the
+      // basis [a * n + k], the basis products [pair * n + k] (pairs a >= c),
+      // the weights [0 * n + k] with their gradients [(1 + d) * n + k], and
+      // P alpha likewise.
+      std::vector<double> batch_positions, batch_radii, batch_basis,
+        batch_products, batch_weights, batch_combined;
 
       double       worst_condition = 0;
       unsigned int fewest_covering = static_cast<unsigned int>(-1);
