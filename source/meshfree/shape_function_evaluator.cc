@@ -8,7 +8,6 @@
 
 #include <cmath>
 #include <sstream>
-#include <type_traits>
 
 namespace meshblend
 {
@@ -24,6 +23,27 @@ namespace meshblend
 
       /// b(x) counts as zero below this (its first entry is 1 without FE).
       constexpr double vanishing_tolerance = 1e-12;
+
+      /// alpha = M^-1 b and its derivatives (from M alpha = b) at a point.
+      template <int dim, typename PointSystem>
+      void
+      solve_coefficients(const bool   want_gradients,
+                         const bool   want_hessians,
+                         PointSystem &s)
+      {
+        s.alpha = s.ldlt.solve(s.b);
+        if (want_gradients)
+          for (unsigned int d = 0; d < dim; ++d)
+            s.dalpha[d] = s.ldlt.solve(s.db[d] - s.dM[d] * s.alpha);
+        if (want_hessians)
+          for (unsigned int d = 0; d < dim; ++d)
+            for (unsigned int e = d; e < dim; ++e)
+              s.d2alpha[d][e] =
+                s.ldlt.solve(s.d2b[d][e] - s.dM[d] * s.dalpha[e] -
+                             s.dM[e] * s.dalpha[d] - s.d2M[d][e] * s.alpha);
+      }
+
+
 
       template <int dim>
       std::string
@@ -404,16 +424,7 @@ namespace meshblend
     {
       const unsigned int m = poly.size();
       const unsigned int n = particle_ids.size();
-      s.alpha              = s.ldlt.solve(s.b);
-      if (want_gradients)
-        for (unsigned int d = 0; d < dim; ++d)
-          s.dalpha[d] = s.ldlt.solve(s.db[d] - s.dM[d] * s.alpha);
-      if (want_hessians)
-        for (unsigned int d = 0; d < dim; ++d)
-          for (unsigned int e = d; e < dim; ++e)
-            s.d2alpha[d][e] =
-              s.ldlt.solve(s.d2b[d][e] - s.dM[d] * s.dalpha[e] -
-                           s.dM[e] * s.dalpha[d] - s.d2M[d][e] * s.alpha);
+      solve_coefficients<dim>(want_gradients, want_hessians, s);
 
       for (unsigned int k = 0; k < n; ++k)
         {
@@ -500,10 +511,8 @@ namespace meshblend
                                                 batch_positions.data(),
                                                 batch_radii.data(),
                                                 batch_weights.data());
-      // The lower triangles of M and dM_d, [column * n_pairs + pair]: each
-      // entry sums the covering particles in their order, as the general
-      // path does (so the results agree to the bit), and the loop over the
-      // pairs of one particle vectorizes.
+      // M and dM_d, [column * n_pairs + pair], summed in the general path's
+      // order (the same bits); the loop over one particle's pairs vectorizes.
       const unsigned int n_pairs   = m * (m + 1) / 2;
       const unsigned int n_columns = want_gradients ? 1 + dim : 1;
       double             sums[(1 + dim) * max_terms * (max_terms + 1) / 2];
@@ -523,9 +532,8 @@ namespace meshblend
             }
         }
       s.M.resize(m, m);
-      if (want_gradients)
-        for (unsigned int d = 0; d < dim; ++d)
-          s.dM[d].resize(m, m);
+      for (unsigned int d = 0; d + 1 < n_columns; ++d)
+        s.dM[d].resize(m, m);
       unsigned int pair = 0;
       for (unsigned int a = 0; a < m; ++a)
         for (unsigned int c = 0; c <= a; ++c, ++pair)
@@ -545,14 +553,9 @@ namespace meshblend
                                                  const bool   want_gradients,
                                                  PointSystem &s)
     {
-      const unsigned int m = poly.size();
-      const unsigned int n = particle_ids.size();
-      s.alpha              = s.ldlt.solve(s.b);
-      if (want_gradients)
-        for (unsigned int d = 0; d < dim; ++d)
-          s.dalpha[d] = s.ldlt.solve(s.db[d] - s.dM[d] * s.alpha);
-      // P alpha and P dalpha_d, [c * n + k]: sums over the few basis terms
-      // in each lane, a loop over particles that vectorizes.
+      const unsigned int m = poly.size(), n = particle_ids.size();
+      solve_coefficients<dim>(want_gradients, false, s);
+      // P alpha and P dalpha_d, [c * n + k]: a loop over particles.
       const unsigned int n_columns = want_gradients ? 1 + dim : 1;
       for (unsigned int column = 0; column < n_columns; ++column)
         {
