@@ -7,6 +7,9 @@ packages=(
   cmake g++ make
   libdeal.ii-dev          # deal.II 9.4.1 with Trilinos, MPI, p4est, gmsh API
   libeigen3-dev           # small dense moment-matrix algebra
+  libopenblas0-serial     # an optimised BLAS for MUMPS (Debian's default is the
+                          # reference BLAS: 3.5x slower factorisations); serial,
+                          # so that MPI ranks and ctest -j2 do not oversubscribe
   gmsh libgmsh-dev        # .geo -> .msh during the build
   libgtest-dev            # unit tests
   gnuplot-nox             # PNG plots written by the examples

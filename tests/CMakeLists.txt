@@ -20,8 +20,11 @@ add_executable(meshblend_unit_tests
   unit/test_vci.cc
   unit/test_error_quadrature.cc
   unit/test_wave.cc
+  unit/test_scene_parameters.cc
   )
 target_link_libraries(meshblend_unit_tests meshblend GTest::gtest)
+set_source_files_properties(unit/test_scene_parameters.cc PROPERTIES
+  COMPILE_DEFINITIONS "MESHBLEND_SCENE_DIR=\"${PROJECT_SOURCE_DIR}/examples/scenes\"")
 deal_ii_setup_target(meshblend_unit_tests)
 gtest_discover_tests(meshblend_unit_tests
   PROPERTIES LABELS unit TIMEOUT 300

@@ -1,4 +1,5 @@
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
 
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
@@ -9,9 +10,15 @@
 #include <meshblend/io/parameters.h>
 #include <meshblend/linear_algebra/linear_solver.h>
 
+#include <Amesos.h>
+#include <Amesos_BaseSolver.h>
+#include <Epetra_LinearProblem.h>
+#include <Epetra_Vector.h>
+#include <Teuchos_ParameterList.hpp>
 #include <algorithm>
 #include <chrono>
 #include <iomanip>
+#include <memory>
 #include <sstream>
 
 namespace meshblend
@@ -115,24 +122,73 @@ namespace meshblend
 
 
 
-      /// Amesos KLU or MUMPS: factor, then solve.
+      /// Whether A has a zero on its diagonal on any rank: the multiplier
+      /// block of a saddle-point system (Lagrange multipliers).
+      bool
+      has_zero_diagonal(const dealii::TrilinosWrappers::SparseMatrix &A)
+      {
+        Epetra_Vector diagonal(A.trilinos_matrix().RowMap());
+        A.trilinos_matrix().ExtractDiagonalCopy(diagonal);
+        int zero = 0;
+        for (int i = 0; i < diagonal.MyLength() && zero == 0; ++i)
+          zero = diagonal[i] == 0. ? 1 : 0;
+        return dealii::Utilities::MPI::max(zero, A.get_mpi_communicator()) > 0;
+      }
+
+
+
+      /**
+       * Amesos KLU or MUMPS: factor, then solve. MUMPS pivots within each
+       * front only where a pivot is at least CNTL(1) times the largest entry
+       * of its column there (0.01 by default). A saddle-point matrix has
+       * zeros on its multiplier block's diagonal, and at 0.01 MUMPS accepts
+       * pivots that leave it numerically singular (INFO(1) = -10 on the
+       * coarsest level of efg_lagrange_1_square.prm); 0.5 delays them to
+       * where a larger pivot exists. Other matrices keep the default: 0.5
+       * costs 20 % more on the Kirsch plate's EFG matrix.
+       */
       void
       solve_direct(const dealii::TrilinosWrappers::SparseMatrix &A,
                    dealii::TrilinosWrappers::MPI::Vector        &x,
                    const dealii::TrilinosWrappers::MPI::Vector  &b,
                    const SolverSettings                         &settings,
-                   dealii::SolverControl                        &control,
                    SolverReport                                 &report)
       {
-        auto                                   t0 = Clock::now();
-        dealii::TrilinosWrappers::SolverDirect direct(
-          control,
-          dealii::TrilinosWrappers::SolverDirect::AdditionalData(
-            false, settings.direct == "klu" ? "Amesos_Klu" : "Amesos_Mumps"));
-        direct.initialize(A);
+        auto                 t0 = Clock::now();
+        Epetra_LinearProblem problem(
+          const_cast<Epetra_CrsMatrix *>(&A.trilinos_matrix()),
+          &x.trilinos_vector(),
+          const_cast<Epetra_MultiVector *>(
+            static_cast<const Epetra_MultiVector *>(&b.trilinos_vector())));
+        const std::string name =
+          settings.direct == "klu" ? "Amesos_Klu" : "Amesos_Mumps";
+        Amesos                             factory;
+        std::unique_ptr<Amesos_BaseSolver> solver(
+          factory.Create(name, problem));
+        AssertThrow(solver != nullptr,
+                    dealii::ExcMessage("This Trilinos has no " + name +
+                                       "; set Solver/Direct solver to the "
+                                       "other one."));
+        Teuchos::ParameterList parameters;
+        if (settings.direct == "mumps" && has_zero_diagonal(A))
+          parameters.sublist("mumps").set("CNTL(1)", 0.5);
+        solver->SetParameters(parameters);
+        const auto check = [&](const int error, const char *phase) {
+          AssertThrow(error == 0,
+                      dealii::ExcMessage(
+                        name + " failed in its " + phase + " (error " +
+                        std::to_string(error) +
+                        "): the system matrix is singular to working "
+                        "precision or the factors do not fit in memory. "
+                        "Check the boundary conditions and the moment-matrix "
+                        "condition numbers in summary.json, or try the "
+                        "other Solver/Direct solver."));
+        };
+        check(solver->SymbolicFactorization(), "symbolic factorisation");
+        check(solver->NumericFactorization(), "numeric factorisation");
         report.setup_seconds = seconds_since(t0);
         t0                   = Clock::now();
-        direct.solve(x, b);
+        check(solver->Solve(), "solve");
         report.solve_seconds = seconds_since(t0);
         report.iterations    = 1;
       }
@@ -234,7 +290,7 @@ namespace meshblend
                                     false,
                                     false);
       if (type == "direct")
-        solve_direct(A, x, b, settings, control, report);
+        solve_direct(A, x, b, settings, report);
       else
         solve_iteratively(type, A, x, b, settings, target, control, report);
       report.residual = relative_residual(A, x, b);

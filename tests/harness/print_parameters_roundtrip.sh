@@ -2,7 +2,9 @@
 # Checks that `meshblend --print-parameters` writes a scene that reads back
 # as the same scene (printing it again gives the same text), for the
 # built-in default scene and every scene given, and that the default scene
-# equals the shipped file given first.
+# equals the shipped file given first. (The unit test
+# SceneParameters.PrintedSceneReadsBackAsTheSameScene does the round trip of
+# every shipped scene in one process, without 0.7 s of start-up per call.)
 # usage: print_parameters_roundtrip.sh MESHBLEND WORKDIR DEFAULT_FILE [SCENE...]
 set -eu
 meshblend=$1

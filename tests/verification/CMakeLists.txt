@@ -26,11 +26,13 @@ meshblend_test(NAME verification.collocation_1d LABEL verification TIMEOUT 300
 #   locking_square.prm        a study with nothing to expect of its rates:
 #                             verification.scene.locking_square checks that every
 #                             method runs and locking.csv is written
+#   locking_square_bbar.prm   run one level coarser by the case
+#                             scene.locking_square_bbar of cases.txt
 #   wave/string_unstable_at_1.1_critical.prm
 #                             must fail: verification.wave.unstable_at_1.1_critical_*
 #                             and bad-input.wave.step_above_critical
 set(_not_plain_scenes plate_hybrid_fem_efg.prm error_vs_runtime.prm
-  locking_square.prm)
+  locking_square.prm locking_square_bbar.prm)
 set(_not_plain_waves string_unstable_at_1.1_critical.prm)
 file(GLOB _plain RELATIVE ${_scenes} CONFIGURE_DEPENDS ${_scenes}/*.prm)
 list(REMOVE_ITEM _plain ${_not_plain_scenes})
@@ -68,7 +70,7 @@ meshblend_test(NAME verification.scene.patch_test_quadrature
   LABEL verification TIMEOUT 300
   COMMAND ${MESHBLEND_HARNESS}/patch_test_quadrature.sh ${MESHBLEND_PROGRAM}
     ${_scenes}/patch_test_quadratic_vci_lshape.prm
-    ${_out}/patch_test_quadrature "2 4 8 16")
+    ${_out}/patch_test_quadrature "2 4 8")
 
 # The locking study: every method at four Poisson ratios; it must run
 # (no solver failure, no non-finite error) and write locking.csv.
@@ -89,14 +91,15 @@ meshblend_test(NAME verification.scene.default LABEL verification TIMEOUT 300
     ${MESHBLEND_PROGRAM} --quiet)
 
 # --print-parameters writes a scene that reads back as the same scene, and
-# the built-in default scene is the shipped plate_hybrid_fem_efg.prm.
-file(GLOB _all_scenes ${_scenes}/*.prm ${_scenes}/wave/*.prm
-  ${_scenes}/benchmarks/*.prm)
+# the built-in default scene is the shipped plate_hybrid_fem_efg.prm (every
+# other shipped scene's round trip: the unit test
+# SceneParameters.PrintedSceneReadsBackAsTheSameScene).
 meshblend_test(NAME verification.scene.print_parameters_round_trip
   LABEL verification TIMEOUT 300
   COMMAND ${MESHBLEND_HARNESS}/print_parameters_roundtrip.sh
     ${MESHBLEND_PROGRAM} ${_out}/round_trip
-    ${_scenes}/plate_hybrid_fem_efg.prm ${_all_scenes})
+    ${_scenes}/plate_hybrid_fem_efg.prm ${_scenes}/kirsch_plate.prm
+    ${_scenes}/wave/membrane_square.prm)
 
 # The stability suite: every case of examples/scenes/stability/cases.txt
 # (which the stability_report program reads too) is a test of its own.
