@@ -1,6 +1,6 @@
 # meshblend: a deal.II finite-element band at essential boundaries blended with
 # interior EFG/RKPM particles in one Trilinos system.
-cmake_minimum_required(VERSION 3.13)
+cmake_minimum_required(VERSION 3.16)
 
 find_package(deal.II 9.4 REQUIRED
   HINTS ${deal.II_DIR} ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
@@ -11,6 +11,16 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 deal_ii_initialize_cached_variables()
 project(meshblend LANGUAGES CXX)
+# Debian's deal.II passes -g in its Release flags, which deal_ii_setup_target
+# gives every target. Without debug information a unit compiles in a fifth
+# less time and its object is 17x smaller (scene_runner.cc: 17.0 s and
+# 0.8 MB against 21.6 s and 13.7 MB); symbols remain for profilers and
+# callgrind. BUILD_TYPE=Debug keeps -g.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  foreach(_flags DEAL_II_CXX_FLAGS DEAL_II_CXX_FLAGS_RELEASE)
+    string(REGEX REPLACE "(^| )-g( |$)" " " ${_flags} "${${_flags}}")
+  endforeach()
+endif()
 
 foreach(_feature DEAL_II_WITH_TRILINOS DEAL_II_WITH_MPI)
   if(NOT ${_feature})
@@ -107,6 +117,16 @@ add_library(meshblend ${MESHBLEND_SOURCES})
 target_include_directories(meshblend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(meshblend Eigen3::Eigen)
 deal_ii_setup_target(meshblend)
+# The deal.II and Trilinos headers most units include, parsed once: the
+# heaviest units compile in about half the time (scene_runner.cc 9.0 s
+# against 17.1 s, diffusion_problem.cc 9.0 s against 15.0 s).
+target_precompile_headers(meshblend PRIVATE
+  <deal.II/base/function.h> <deal.II/base/mpi.h>
+  <deal.II/base/parameter_handler.h> <deal.II/base/quadrature_lib.h>
+  <deal.II/base/timer.h> <deal.II/dofs/dof_handler.h>
+  <deal.II/fe/fe_values.h> <deal.II/grid/grid_tools.h> <deal.II/grid/tria.h>
+  <deal.II/lac/affine_constraints.h> <deal.II/lac/full_matrix.h>
+  <deal.II/lac/trilinos_sparse_matrix.h> <deal.II/lac/trilinos_vector.h>)
 # Where scenes find the gmsh meshes generated from meshes/*.geo, and the
 # gnuplot that draws error_vs_runtime.png.
 set(MESHBLEND_MESH_DIR ${CMAKE_BINARY_DIR}/meshes)
@@ -124,8 +144,10 @@ set(_shape_function_options -O3 -fno-math-errno -fno-trapping-math -ffp-contract
 if(MESHBLEND_NATIVE_SHAPE_FUNCTIONS)
   list(APPEND _shape_function_options -march=native)
 endif()
+# (Its flags differ from the precompiled header's, so it parses its own.)
 set_source_files_properties(source/meshfree/shape_function_evaluator.cc
-  PROPERTIES COMPILE_OPTIONS "${_shape_function_options}")
+  PROPERTIES COMPILE_OPTIONS "${_shape_function_options}"
+  SKIP_PRECOMPILE_HEADERS ON)
 
 set_source_files_properties(source/app/scene_mesh.cc source/app/steady_output.cc source/app/wave_output.cc PROPERTIES
   COMPILE_DEFINITIONS
