@@ -5,7 +5,6 @@
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/trilinos_precondition.h>
-#include <deal.II/lac/trilinos_solver.h>
 
 #include <meshblend/io/parameters.h>
 #include <meshblend/linear_algebra/linear_solver.h>
