@@ -266,6 +266,57 @@ namespace meshblend
     }
 
 
+    LinearAlgebra::ParallelMesh
+    parallel_mesh(const std::string       &setting,
+                  const MethodDescription &method,
+                  const std::string       &equation,
+                  const unsigned int       dimension)
+    {
+      const bool possible = method.runs_on_distributed_mesh() &&
+                            equation != "wave" && dimension > 1;
+      return setting != "shared" && possible
+               ? LinearAlgebra::ParallelMesh::distributed
+               : LinearAlgebra::ParallelMesh::shared;
+    }
+
+
+
+    void
+    check_parallel_mesh(
+      const std::string                                       &setting,
+      const std::vector<std::pair<std::string, unsigned int>> &names,
+      const std::string                                       &equation,
+      const unsigned int                                       dimension)
+    {
+      if (setting != "distributed")
+        return;
+      const std::string change =
+        " Set Mesh/Parallel mesh = auto (a distributed mesh where it can "
+        "be, a shared one elsewhere) or shared.";
+      AssertThrow(dimension > 1,
+                  dealii::ExcMessage(
+                    "Mesh/Parallel mesh = distributed needs p4est, which "
+                    "meshes two and three dimensions; this scene is 1D." +
+                    change));
+      AssertThrow(equation != "wave",
+                  dealii::ExcMessage(
+                    "Mesh/Parallel mesh = distributed runs the steady "
+                    "equations; the wave equation still needs a shared "
+                    "mesh." +
+                    change));
+      for (const auto &[name, degree] : names)
+        AssertThrow(find_method(name).runs_on_distributed_mesh(),
+                    dealii::ExcMessage(
+                      "Mesh/Parallel mesh = distributed runs the FEM "
+                      "methods; " +
+                      name +
+                      " builds particles, which still need every cell on "
+                      "every rank (a shared mesh)." +
+                      change));
+    }
+
+
+
     bool
     holds_the_same_boundary_dofs(
       const std::pair<std::string, unsigned int> &fem,

@@ -189,6 +189,7 @@ namespace meshblend
         check_methods(names, equation, dimension, method.vci);
         check_integration_degrees(method.integration.scheme, names);
         check_band_degree(names, method.fe_band_degree);
+        check_parallel_mesh(mesh.parallel_mesh, names, equation, dimension);
       }
       check_expected_pairs();
       const bool is_wave = equation == "wave";

@@ -1,8 +1,15 @@
 #include <deal.II/base/data_out_base.h>
+#include <deal.II/base/mpi.h>
 
+#include <deal.II/grid/grid_tools.h>
+
+#include <meshblend/base/distributed_mesh.h>
 #include <meshblend/io/atomic_file.h>
 #include <meshblend/postprocess/particle_output.h>
 #include <meshblend/postprocess/solution_output.h>
+
+#include <cmath>
+#include <tuple>
 
 #include "steady_driver.h"
 
@@ -57,10 +64,83 @@ namespace meshblend
         const dealii::Vector<double>          &solution) const
       {
         auto probes =
-          equation->evaluate_probes(tria, space, solution, probe_points);
+          Base::is_distributed(tria)
+            ? evaluate_owned_probes(tria, space, solution)
+            : equation->evaluate_probes(tria, space, solution, probe_points);
         record.probes       = std::move(probes.rows);
         record.probe_errors = std::move(probes.errors);
         return probes.worst_stress;
+      }
+
+
+
+      template <int dim>
+      ProbeValues
+      SceneRunner<dim>::evaluate_owned_probes(
+        const dealii::Triangulation<dim>      &tria,
+        const Spaces::ApproximationSpace<dim> &space,
+        const dealii::Vector<double>          &solution) const
+      {
+        // On a distributed mesh a rank knows the solution on its own cells
+        // only: each probe is evaluated by the lowest rank that owns a cell
+        // around it, and every rank gets the rows in the probes' order.
+        const MPI_Comm     comm = MPI_COMM_WORLD;
+        const unsigned int rank =
+          dealii::Utilities::MPI::this_mpi_process(comm);
+        const unsigned int n = dealii::Utilities::MPI::n_mpi_processes(comm);
+        std::vector<unsigned int> owner(probe_points.size(), n);
+        for (unsigned int k = 0; k < probe_points.size(); ++k)
+          try
+            {
+              const auto found =
+                dealii::GridTools::find_active_cell_around_point(
+                  space.mapping(), tria, probe_points[k]);
+              if (found.first.state() == dealii::IteratorState::valid &&
+                  found.first->is_locally_owned())
+                owner[k] = rank;
+            }
+          catch (...)
+            {}
+        dealii::Utilities::MPI::min(owner, comm, owner);
+        std::vector<dealii::Point<dim>> points;
+        std::vector<unsigned int>       which;
+        for (unsigned int k = 0; k < probe_points.size(); ++k)
+          {
+            AssertThrow(owner[k] < n,
+                        dealii::ExcMessage("No rank owns a cell around probe "
+                                           "point " +
+                                           std::to_string(k + 1) +
+                                           "; move it into the domain."));
+            if (owner[k] == rank)
+              {
+                points.push_back(probe_points[k]);
+                which.push_back(k);
+              }
+          }
+        const auto local =
+          equation->evaluate_probes(tria, space, solution, points);
+        const auto all = dealii::Utilities::MPI::all_gather(
+          comm,
+          std::make_tuple(which, local.rows, local.errors, local.worst_stress));
+        ProbeValues probes;
+        probes.rows.resize(probe_points.size());
+        probes.errors.resize(probe_points.size());
+        bool any_stress = false;
+        for (const auto &[indices, rows, errors, worst] : all)
+          {
+            for (unsigned int i = 0; i < indices.size(); ++i)
+              {
+                probes.rows[indices[i]]   = rows[i];
+                probes.errors[indices[i]] = errors[i];
+              }
+            if (!indices.empty() && !std::isnan(worst))
+              {
+                probes.worst_stress =
+                  any_stress ? std::max(probes.worst_stress, worst) : worst;
+                any_stress = true;
+              }
+          }
+        return probes;
       }
 
 

@@ -15,6 +15,7 @@
 #include <meshblend/app/steady_output.h>
 #include <meshblend/app/study_results.h>
 #include <meshblend/app/wave_runner.h>
+#include <meshblend/base/distributed_mesh.h>
 #include <meshblend/io/atomic_file.h>
 #include <meshblend/io/error_message.h>
 #include <meshblend/io/gnuplot.h>
@@ -180,11 +181,18 @@ namespace meshblend
       void
       SceneRunner<dim>::run_method(MethodRecord &record)
       {
-        // On several ranks the mesh is deal.II's parallel::shared
-        // triangulation: every rank holds all of it, and its subdomain ids
-        // (METIS, weighted by cost once the space exists) say which rank
-        // assembles, integrates and writes which cell.
-        const auto mesh = LinearAlgebra::make_triangulation<dim>();
+        // On several ranks the mesh is distributed (p4est: each rank holds
+        // its cells and a ghost layer) for the methods that run on it, or
+        // deal.II's parallel::shared triangulation: every rank holds all of
+        // it, and its subdomain ids (METIS, weighted by cost once the space
+        // exists) say which rank assembles, integrates and writes which
+        // cell.
+        const auto mesh = LinearAlgebra::make_triangulation<dim>(
+          MPI_COMM_WORLD,
+          parallel_mesh(scene.mesh.parallel_mesh,
+                        find_method(record.choice.name),
+                        scene.equation,
+                        dim));
         dealii::Triangulation<dim> &tria = *mesh;
         for (unsigned int level = 0; level < scene.mesh.refinements; ++level)
           {
@@ -277,7 +285,11 @@ namespace meshblend
         if (const auto *cloud = space->particle_cloud())
           lr.particle_dofs = cloud->size();
         for (const auto &cell : tria.active_cell_iterators())
-          ++lr.zones[static_cast<unsigned int>(space->zone(cell))];
+          if (cell->is_locally_owned() || !Base::is_distributed(tria))
+            ++lr.zones[static_cast<unsigned int>(space->zone(cell))];
+        if (Base::is_distributed(tria))
+          for (auto &count : lr.zones)
+            count = dealii::Utilities::MPI::sum(count, MPI_COMM_WORLD);
         IO::Progress::message("  " + std::to_string(lr.results.n_dofs) +
                               " DoFs, " + lr.results.solver.solver + " " +
                               std::to_string(lr.results.solver.iterations) +

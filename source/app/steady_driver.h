@@ -135,6 +135,12 @@ namespace meshblend
                         const dealii::Triangulation<dim>      &tria,
                         const Spaces::ApproximationSpace<dim> &space,
                         const dealii::Vector<double>          &solution) const;
+        /// The probes of a distributed mesh, each evaluated by a rank that
+        /// owns its cell, gathered on every rank.
+        ProbeValues
+        evaluate_owned_probes(const dealii::Triangulation<dim>      &tria,
+                              const Spaces::ApproximationSpace<dim> &space,
+                              const dealii::Vector<double> &solution) const;
         /// Whether probe stresses are compared with an exact solution.
         bool
         has_probe_stress() const

@@ -50,7 +50,8 @@ namespace meshblend
             j << (k ? ", " : "") << values[k];
           j << ']';
         };
-        j << "{\"owned_dofs\": ";
+        j << "{\"mesh\": \"" << (r.distributed_mesh ? "distributed" : "shared")
+          << "\", \"owned_dofs\": ";
         list(r.owned_dofs_per_rank);
         j << ", \"ghost_dofs\": ";
         list(r.ghost_dofs_per_rank);

@@ -86,6 +86,18 @@ namespace meshblend
               "t^(1 + grading), so that cells and vertex particles cluster "
               "there (the far cells grow to 1 + grading times the uniform "
               "size). 0: off.");
+      declare(prm,
+              "Parallel mesh",
+              "auto",
+              Selection("auto|shared|distributed"),
+              "The mesh on several MPI ranks: distributed (deal.II's "
+              "parallel::distributed on p4est: each rank holds its own cells "
+              "and a ghost layer, so the memory per rank falls with the "
+              "ranks; FEM methods of steady equations in 2D and 3D), shared "
+              "(parallel::shared: every rank holds the whole mesh, which "
+              "every method runs on), or auto (distributed for the methods "
+              "that run on it, shared for the others). One rank: the serial "
+              "mesh.");
       prm.leave_subsection();
     }
 
@@ -121,7 +133,8 @@ namespace meshblend
       for (const auto &c : dealii::Utilities::split_string_list(
              prm.get("Spherical boundary center")))
         spherical_center.push_back(dealii::Utilities::string_to_double(c));
-      grading = prm.get_double("Grading");
+      grading       = prm.get_double("Grading");
+      parallel_mesh = prm.get("Parallel mesh");
       prm.leave_subsection();
     }
 

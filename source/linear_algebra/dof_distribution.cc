@@ -30,6 +30,14 @@ namespace meshblend
           relevant_dofs = owned_dofs;
           return;
         }
+      distributed                        = false;
+      const dealii::IndexSet space_owned = space.locally_owned_dofs();
+      if (space_owned.size() > 0)
+        {
+          reinit_from_space(triangulation, space, space_owned, components);
+          Assert(extra_homes.empty(), dealii::ExcNotImplemented());
+          return;
+        }
       constexpr unsigned int none    = std::numeric_limits<unsigned int>::max();
       const auto             where   = space.dof_positions();
       const auto            &mapping = space.mapping();
@@ -99,6 +107,43 @@ namespace meshblend
 
 
 
+    template <int dim>
+    void
+    DofDistribution::reinit_from_space(
+      const dealii::Triangulation<dim>      &triangulation,
+      const Spaces::ApproximationSpace<dim> &space,
+      const dealii::IndexSet                &space_owned,
+      const unsigned int                     components)
+    {
+      // A space numbered across the ranks (FE on a distributed mesh) says
+      // which DoFs are this rank's; its relevant ones are those on its own
+      // cells, which is all that assembly, errors and output read.
+      distributed = true;
+      owned_dofs.clear();
+      owned_dofs.set_size(n_dofs);
+      for (const auto i : space_owned)
+        owned_dofs.add_range(components * i, components * (i + 1));
+      owned_dofs.compress();
+      std::vector<dealii::types::global_dof_index> dofs, mine;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (partition->is_mine(cell->active_cell_index()))
+          {
+            space.get_dof_indices(cell, dofs);
+            for (const auto i : dofs)
+              for (unsigned int k = 0; k < components; ++k)
+                mine.push_back(components * i + k);
+          }
+      std::sort(mine.begin(), mine.end());
+      mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
+      relevant_dofs.clear();
+      relevant_dofs.set_size(n_dofs);
+      relevant_dofs.add_indices(mine.begin(), mine.end());
+      relevant_dofs.add_indices(owned_dofs);
+      relevant_dofs.compress();
+    }
+
+
+
     void
     DofDistribution::counts_per_rank(
       std::vector<dealii::types::global_dof_index> &owned_per_rank,
@@ -117,11 +162,23 @@ namespace meshblend
     DofDistribution::gather(const dealii::TrilinosWrappers::MPI::Vector &x,
                             dealii::Vector<double> &full) const
     {
+      full.reinit(n_dofs);
+      if (distributed)
+        {
+          // The owners send what this rank's cells need; the rest of
+          // @p full stays zero, since no rank holds every value.
+          dealii::TrilinosWrappers::MPI::Vector ghosted(owned_dofs,
+                                                        relevant_dofs,
+                                                        communicator);
+          ghosted = x;
+          for (const auto i : relevant_dofs)
+            full[i] = ghosted[i];
+          return;
+        }
       std::vector<double> values(n_dofs, 0.);
       for (const auto i : owned_dofs)
         values[i] = x[i];
       dealii::Utilities::MPI::sum(values, communicator, values);
-      full.reinit(n_dofs);
       std::copy(values.begin(), values.end(), full.begin());
     }
 

@@ -1,5 +1,7 @@
 #include <deal.II/grid/grid_tools.h>
 
+#include <deal.II/distributed/tria.h>
+
 #include <meshblend/linear_algebra/partition_by_cost.h>
 
 #include <algorithm>
@@ -44,10 +46,18 @@ namespace meshblend
 
     template <int dim>
     std::unique_ptr<dealii::Triangulation<dim>>
-    make_triangulation(const MPI_Comm communicator)
+    make_triangulation(const MPI_Comm communicator, const ParallelMesh kind)
     {
-      if (dealii::Utilities::MPI::job_supports_mpi() &&
-          dealii::Utilities::MPI::n_mpi_processes(communicator) > 1)
+      const bool parallel =
+        dealii::Utilities::MPI::job_supports_mpi() &&
+        dealii::Utilities::MPI::n_mpi_processes(communicator) > 1;
+      if constexpr (dim > 1)
+        if (parallel && kind == ParallelMesh::distributed)
+          return std::make_unique<
+            dealii::parallel::distributed::Triangulation<dim>>(communicator);
+      Assert(kind == ParallelMesh::shared || dim > 1,
+             dealii::ExcMessage("p4est meshes have two or three dimensions."));
+      if (parallel)
         return std::make_unique<dealii::parallel::shared::Triangulation<dim>>(
           communicator,
           dealii::Triangulation<dim>::none,
@@ -63,16 +73,16 @@ namespace meshblend
     partition_by_cost(dealii::Triangulation<1> &,
                       const Spaces::ApproximationSpace<1> &);
     template std::unique_ptr<dealii::Triangulation<1>>
-      make_triangulation(MPI_Comm);
+      make_triangulation(MPI_Comm, ParallelMesh);
     template void
     partition_by_cost(dealii::Triangulation<2> &,
                       const Spaces::ApproximationSpace<2> &);
     template std::unique_ptr<dealii::Triangulation<2>>
-      make_triangulation(MPI_Comm);
+      make_triangulation(MPI_Comm, ParallelMesh);
     template void
     partition_by_cost(dealii::Triangulation<3> &,
                       const Spaces::ApproximationSpace<3> &);
     template std::unique_ptr<dealii::Triangulation<3>>
-      make_triangulation(MPI_Comm);
+      make_triangulation(MPI_Comm, ParallelMesh);
   } // namespace LinearAlgebra
 } // namespace meshblend

@@ -4,6 +4,7 @@
 
 #include <deal.II/numerics/vector_tools.h>
 
+#include <meshblend/base/distributed_mesh.h>
 #include <meshblend/spaces/fe_space.h>
 
 #include <map>
@@ -143,6 +144,17 @@ namespace meshblend
                                                    dof_handler,
                                                    points);
       return points;
+    }
+
+
+
+    template <int dim>
+    dealii::IndexSet
+    FESpace<dim>::locally_owned_dofs() const
+    {
+      if (Base::is_distributed(dof_handler.get_triangulation()))
+        return dof_handler.locally_owned_dofs();
+      return {};
     }
 
 

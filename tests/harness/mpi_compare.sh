@@ -5,8 +5,11 @@
 # first three, wave scenes the last three): they must agree to the relative
 # tolerance TOL. Errors that are at round-off in
 # both runs (below 1e-10: the exactness cases) agree by definition; their
-# digits are noise. Also checks that the parallel run wrote a summary.json.
-# usage: mpi_compare.sh MESHBLEND SCENE DIR NP TOL [meshblend options...]
+# digits are noise. Also compares probe_stress_error where the scene has
+# probes, and checks that the parallel run wrote a summary.json.
+# With MESH (shared or distributed) the parallel run must report that mesh
+# for every level in summary.json (ranks.mesh).
+# usage: mpi_compare.sh MESHBLEND SCENE DIR NP TOL [--mesh MESH] [meshblend options...]
 set -u
 meshblend=$1
 scene=$2
@@ -14,6 +17,11 @@ directory=$3
 np=$4
 tolerance=$5
 shift 5
+mesh=
+if [ "${1:-}" = --mesh ]; then
+  mesh=$2
+  shift 2
+fi
 rm -rf "$directory/serial" "$directory/parallel"
 mkdir -p "$directory"
 if ! "$meshblend" "$scene" --quiet --output "$directory/serial" "$@" \
@@ -33,6 +41,14 @@ if [ ! -s "$directory/parallel/summary.json" ]; then
   echo "mpi_compare: the run on $np ranks wrote no summary.json" >&2
   exit 1
 fi
+if [ -n "$mesh" ]; then
+  levels=$(grep -c '"ranks": {' "$directory/parallel/summary.json")
+  on_mesh=$(grep -c "\"ranks\": {\"mesh\": \"$mesh\"" "$directory/parallel/summary.json")
+  if [ "$levels" = 0 ] || [ "$levels" != "$on_mesh" ]; then
+    echo "mpi_compare: $on_mesh of $levels levels ran on a $mesh mesh (summary.json, ranks.mesh)" >&2
+    exit 1
+  fi
+fi
 awk -F, -v tol="$tolerance" -v np="$np" '
   function abs(x) { return x < 0 ? -x : x }
   FNR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
@@ -50,7 +66,7 @@ awk -F, -v tol="$tolerance" -v np="$np" '
       if (d > tol) { printf "FAIL %s %s: serial %s, %d ranks %s (relative %.2e)\n", key, c, s, np, p, d; bad = 1 }
     }
   }
-  BEGIN { wanted["l2"]; wanted["h1"]; wanted["boundary_max"]; wanted["energy_drift"]; wanted["dt_critical"] }
+  BEGIN { wanted["l2"]; wanted["h1"]; wanted["boundary_max"]; wanted["energy_drift"]; wanted["dt_critical"]; wanted["probe_stress_error"] }
   END {
     if (rows == 0 || compared == 0) { print "FAIL: no rows compared"; exit 1 }
     printf "mpi_compare: %d rows, largest relative difference %.2e (tolerance %s); %d values at round-off in both\n", rows, worst, tol, roundoff

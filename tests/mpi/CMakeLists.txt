@@ -1,5 +1,5 @@
-# MPI: runs on two ranks. Each test holds PROCESSORS 2, so that ctest -j
-# does not oversubscribe the machine.
+# MPI: runs on two ranks (the distributed cases on two or three). Each test
+# holds PROCESSORS 2, so that ctest -j does not oversubscribe the machine.
 set(_scenes ${MESHBLEND_SCENES})
 set(_out ${MESHBLEND_SCENE_OUT})
 set(_mpirun mpirun --allow-run-as-root --oversubscribe -np 2)
@@ -13,6 +13,20 @@ foreach(_line ${_cases})
   meshblend_test(NAME mpi.${_field0} LABEL mpi TIMEOUT 300 PROCESSORS 2
     COMMAND ${MESHBLEND_HARNESS}/mpi_compare.sh ${MESHBLEND_PROGRAM}
       ${_scene} ${_out}/mpi_${_field0} 2 ${_field2} ${_arguments})
+endforeach()
+
+# Serial against parallel on a distributed mesh: distributed_cases.txt.
+meshblend_read_cases(${CMAKE_CURRENT_SOURCE_DIR}/distributed_cases.txt _cases)
+foreach(_line ${_cases})
+  meshblend_case_fields("${_line}" 5 _field)
+  meshblend_case_scene("${_field1}" _scene ${CMAKE_CURRENT_SOURCE_DIR})
+  meshblend_case_arguments("${_field4}" _arguments ${CMAKE_CURRENT_SOURCE_DIR})
+  meshblend_test(NAME mpi.distributed.${_field0} LABEL mpi TIMEOUT 300
+    PROCESSORS 2
+    COMMAND ${MESHBLEND_HARNESS}/mpi_compare.sh ${MESHBLEND_PROGRAM}
+      ${_scene} ${_out}/mpi_distributed_${_field0} ${_field2} ${_field3}
+      --mesh distributed --set "Mesh/Parallel mesh=distributed"
+      ${_arguments})
 endforeach()
 
 # What is not distributed yet says so and stops, on every rank.

@@ -2,6 +2,7 @@
 #define meshblend_app_methods_h
 
 #include <meshblend/boundary/dirichlet_method.h>
+#include <meshblend/linear_algebra/partition_by_cost.h>
 #include <meshblend/meshfree/shape_function_evaluator.h>
 #include <meshblend/physics/cell_integration.h>
 #include <meshblend/spaces/coupling.h>
@@ -69,6 +70,16 @@ namespace meshblend
         return space == SpaceKind::efg || space == SpaceKind::hybrid ||
                space == SpaceKind::collocation;
       }
+      /**
+       * Whether the method runs on a parallel::distributed mesh: FE spaces
+       * do (deal.II's DoFHandler numbers their DoFs across the ranks); the
+       * particle spaces still need every cell on every rank.
+       */
+      bool
+      runs_on_distributed_mesh() const
+      {
+        return space == SpaceKind::fe;
+      }
     };
 
     /// Every method, in the order the documentation lists them.
@@ -97,6 +108,29 @@ namespace meshblend
       const std::string                                       &equation,
       const unsigned int                                       dimension,
       const bool                                               vci);
+
+    /**
+     * The mesh @p method runs on under Mesh/Parallel mesh = @p setting
+     * (auto, shared or distributed) in @p dimension: "auto" is distributed
+     * where the method and the equation @p equation run on it (steady
+     * equations, 2D and 3D), shared elsewhere. On one rank either is the
+     * serial mesh.
+     */
+    LinearAlgebra::ParallelMesh
+    parallel_mesh(const std::string       &setting,
+                  const MethodDescription &method,
+                  const std::string       &equation,
+                  unsigned int             dimension);
+
+    /// Throws, naming the entry and what to change, if Mesh/Parallel mesh
+    /// = @p setting asks for a distributed mesh that a method of @p names,
+    /// the equation or the dimension cannot run on.
+    void
+    check_parallel_mesh(
+      const std::string                                       &setting,
+      const std::vector<std::pair<std::string, unsigned int>> &names,
+      const std::string                                       &equation,
+      unsigned int                                             dimension);
 
     /// Whether FEM @p fem (name, degree) holds the same boundary DoFs as
     /// the hybrid @p hybrid: the band's FE degree (@p fe_band_degree, 0 for

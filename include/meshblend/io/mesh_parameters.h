@@ -31,6 +31,8 @@ namespace meshblend
       unsigned int              refinements        = 1; ///< number of levels
       std::set<unsigned int>    spherical_boundary_ids;
       std::vector<double>       spherical_center;
+      /// auto, shared or distributed (App::parallel_mesh).
+      std::string parallel_mesh = "auto";
 
       /// Declares the entries of this struct (with defaults, patterns and
       /// documentation) in their subsections of @p prm.

@@ -98,13 +98,27 @@ namespace meshblend
         std::vector<dealii::types::global_dof_index> &owned_per_rank,
         std::vector<dealii::types::global_dof_index> &ghosts_per_rank) const;
 
-      /// Every entry of the distributed @p x on every rank, in @p full.
+      /**
+       * The entries of the distributed @p x in @p full: every entry on
+       * every rank, except for a space numbered across the ranks of a
+       * distributed mesh (Spaces::ApproximationSpace::locally_owned_dofs),
+       * where a rank gets the relevant ones (those of its cells) and zeros.
+       */
       void
       gather(const dealii::TrilinosWrappers::MPI::Vector &x,
              dealii::Vector<double>                      &full) const;
 
     private:
+      /// The rows of a space that numbers its own DoFs across the ranks.
+      template <int dim>
+      void
+      reinit_from_space(const dealii::Triangulation<dim>      &triangulation,
+                        const Spaces::ApproximationSpace<dim> &space,
+                        const dealii::IndexSet                &space_owned,
+                        unsigned int                           components);
+
       MPI_Comm                        communicator = MPI_COMM_WORLD;
+      bool                            distributed  = false;
       const CellPartition            *partition    = nullptr;
       dealii::types::global_dof_index n_dofs       = 0;
       dealii::IndexSet                owned_dofs, relevant_dofs;

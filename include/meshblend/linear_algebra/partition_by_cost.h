@@ -32,15 +32,28 @@ namespace meshblend
     partition_by_cost(dealii::Triangulation<dim>            &triangulation,
                       const Spaces::ApproximationSpace<dim> &space);
 
+    /// The two parallel meshes of deal.II a method can run on.
+    enum class ParallelMesh
+    {
+      /// parallel::shared::Triangulation: every rank holds every cell.
+      shared,
+      /// parallel::distributed::Triangulation (p4est): a rank holds its
+      /// own cells, one layer of ghost cells and the coarse mesh.
+      distributed
+    };
+
     /**
      * The program's mesh: on more than one rank of @p communicator a
      * parallel::shared::Triangulation with partition_custom_signal (to be
-     * partitioned by partition_by_cost() once a space exists), else a
+     * partitioned by partition_by_cost() once a space exists) or, with
+     * @p kind distributed (dim > 1), a parallel::distributed::Triangulation
+     * partitioned by p4est along its space-filling curve; on one rank a
      * serial one, which partition_by_cost() leaves alone.
      */
     template <int dim>
     std::unique_ptr<dealii::Triangulation<dim>>
-    make_triangulation(MPI_Comm communicator = MPI_COMM_WORLD);
+    make_triangulation(MPI_Comm     communicator = MPI_COMM_WORLD,
+                       ParallelMesh kind         = ParallelMesh::shared);
   } // namespace LinearAlgebra
 } // namespace meshblend
 

@@ -14,6 +14,7 @@
 #include <deal.II/grid/tria.h>
 
 #include <meshblend/base/cell_loop.h>
+#include <meshblend/base/distributed_mesh.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/linear_algebra/cell_partition.h>
 #include <meshblend/linear_algebra/dof_distribution.h>
@@ -180,8 +181,11 @@ namespace meshblend
         triangulation, space, partition, n_components, extra_homes);
       owned_dofs = dof_distribution.owned();
       if (partition.size() > 1)
-        dof_distribution.counts_per_rank(results.owned_dofs_per_rank,
-                                         results.ghost_dofs_per_rank);
+        {
+          dof_distribution.counts_per_rank(results.owned_dofs_per_rank,
+                                           results.ghost_dofs_per_rank);
+          results.distributed_mesh = Base::is_distributed(triangulation);
+        }
       dof_distribution.make_matrix(triangulation,
                                    constraints,
                                    cell_systems,
@@ -189,10 +193,14 @@ namespace meshblend
       system_rhs.reinit(owned_dofs, partition.comm());
       solution_vector.reinit(n_rows);
       results.n_dofs  = n_rows;
-      results.n_cells = triangulation.n_active_cells();
+      results.n_cells = triangulation.n_global_active_cells();
       results.h       = 0;
+      // A distributed mesh knows its own and its ghost cells only.
       for (const auto &cell : triangulation.active_cell_iterators())
-        results.h = std::max(results.h, cell->diameter());
+        if (!cell->is_artificial())
+          results.h = std::max(results.h, cell->diameter());
+      if (Base::is_distributed(triangulation))
+        results.h = dealii::Utilities::MPI::max(results.h, partition.comm());
     }
 
 

@@ -4,6 +4,7 @@
 #include <deal.II/base/config.h>
 
 #include <deal.II/base/function.h>
+#include <deal.II/base/index_set.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/quadrature.h>
 
@@ -115,6 +116,19 @@ namespace meshblend
        */
       virtual std::vector<dealii::Point<dim>>
       dof_positions() const = 0;
+
+      /**
+       * On a parallel::distributed mesh, where no rank sees every cell: the
+       * DoFs this rank owns, as the space numbers them across the ranks
+       * (deal.II's DoFHandler does for FE). An empty set (of size 0)
+       * everywhere else: there every rank knows where every DoF sits, and
+       * LinearAlgebra::DofDistribution gives each to the rank of its cell.
+       */
+      virtual dealii::IndexSet
+      locally_owned_dofs() const
+      {
+        return {};
+      }
 
       /// How many DoFs are FE DoFs; they are numbered first, the particles'
       /// DoFs follow (n_dofs() for FE, 0 for a pure meshfree space).

@@ -70,6 +70,9 @@ namespace meshblend
                   CellShapeData<dim>                &data) const override;
       std::vector<dealii::Point<dim>>
       dof_positions() const override;
+      /// The DoFHandler's own DoFs on a distributed mesh, else empty.
+      dealii::IndexSet
+      locally_owned_dofs() const override;
       bool
       has_boundary_dofs() const override
       {
