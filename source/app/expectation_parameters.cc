@@ -14,35 +14,36 @@ namespace meshblend
     {
       /// The expectations of wave runs and those comparing two methods.
       void
-      declare_time_and_comparison_entries(dealii::ParameterHandler &prm)
+      declare_time_and_comparison_entries(dealii::ParameterHandler    &prm,
+                                          const ExpectationParameters &defaults)
       {
         using namespace dealii::Patterns;
         using IO::declare;
         const std::string off = " Negative: not checked.";
         declare(prm,
                 "Time rate",
-                "-1",
+                IO::parameter_text(defaults.expected_time_rate),
                 Double(),
                 "Expected fitted temporal rate (2 for leap-frog), within Rate "
                 "tolerance." +
                   off);
         declare(prm,
                 "Min time rate",
-                "-1",
+                IO::parameter_text(defaults.min_time_rate),
                 Double(),
                 "Lower bound on the fitted temporal rate (Wave/Time "
                 "refinements)." +
                   off);
         declare(prm,
                 "Max energy drift",
-                "-1",
+                IO::parameter_text(defaults.max_energy_drift),
                 Double(),
                 "Bound on max_n |E_n / E_0 - 1| (waves; the leap-frog "
                 "invariant for Galerkin methods)." +
                   off);
         declare(prm,
                 "Smoothing reduces oscillation",
-                "false",
+                IO::parameter_text(defaults.smoothing_reduces_oscillation),
                 Bool(),
                 "Check that every *-smoothed wave method has less energy in "
                 "the upper third of the spectrum than its unsmoothed twin at "
@@ -50,13 +51,13 @@ namespace meshblend
         declare(
           prm,
           "Hybrid boundary equals FEM",
-          "false",
+          IO::parameter_text(defaults.hybrid_boundary_equals_fem),
           Bool(),
           "Check that the hybrid's Dirichlet boundary error equals FEM's "
           "of the same degree (both are the FE interpolation error of g).");
         declare(prm,
                 "Compared method",
-                "",
+                defaults.compared_method,
                 Anything(),
                 "A method of Method/Compare (name:degree) whose finest level "
                 "the ratio entries below compare with Reference method's "
@@ -64,14 +65,17 @@ namespace meshblend
                 "reference's levels, or extrapolated from its two finest).");
         declare(prm,
                 "Reference method",
-                "",
+                defaults.reference_method,
                 Anything(),
                 "The method of Method/Compare (name:degree) that Compared "
                 "method is measured against.");
-        for (const std::string error : {"L2", "H1", "boundary"})
+        for (const auto &[error, bound] :
+             {std::pair<std::string, double>{"L2", defaults.max_l2_ratio},
+              {"H1", defaults.max_h1_ratio},
+              {"boundary", defaults.max_boundary_ratio}})
           declare(prm,
                   "Max " + error + " ratio",
-                  "-1",
+                  IO::parameter_text(bound),
                   Double(),
                   "Compared method's finest-level " + error +
                     " error over Reference method's at the same DoFs, at "
@@ -87,65 +91,78 @@ namespace meshblend
     {
       using namespace dealii::Patterns;
       using IO::declare;
+      const ExpectationParameters defaults;
       prm.enter_subsection("Expectations");
       const std::string off = " Negative: not checked.";
       declare(prm,
               "L2 rate",
-              "-1",
+              IO::parameter_text(defaults.expected_l2_rate),
               Double(),
               "Expected fitted L2 rate (finest three levels)." + off);
-      declare(prm, "H1 rate", "-1", Double(), "Expected fitted H1 rate." + off);
+      declare(prm,
+              "H1 rate",
+              IO::parameter_text(defaults.expected_h1_rate),
+              Double(),
+              "Expected fitted H1 rate." + off);
       declare(prm,
               "Optimal rates",
-              "false",
+              IO::parameter_text(defaults.optimal_rates),
               Bool(),
               "Every method's fitted L2 and H1 rates within the rate "
               "tolerance of p + 1 and p, for its degree p (for scenes that "
               "compare methods of different degrees).");
       declare(prm,
               "Rate tolerance",
-              "0.2",
+              IO::parameter_text(defaults.rate_tolerance),
               Double(0),
               "Allowed distance of the fitted rates from the expected ones.");
-      declare(prm, "Min L2 rate", "-1", Double(), "Lower bound." + off);
-      declare(prm, "Min H1 rate", "-1", Double(), "Lower bound." + off);
+      declare(prm,
+              "Min L2 rate",
+              IO::parameter_text(defaults.min_l2_rate),
+              Double(),
+              "Lower bound." + off);
+      declare(prm,
+              "Min H1 rate",
+              IO::parameter_text(defaults.min_h1_rate),
+              Double(),
+              "Lower bound." + off);
       declare(prm,
               "Max L2 error",
-              "-1",
+              IO::parameter_text(defaults.max_l2_error),
               Double(),
               "Bound on the finest level's L2 error." + off);
       declare(prm,
               "Max H1 error",
-              "-1",
+              IO::parameter_text(defaults.max_h1_error),
               Double(),
               "Bound on the finest level's H1 error." + off);
       declare(prm,
               "Max boundary error",
-              "-1",
+              IO::parameter_text(defaults.max_boundary_error),
               Double(),
               "Bound on max |u_h - g| on the Dirichlet boundary." + off);
       declare(prm,
               "Min boundary error",
-              "-1",
+              IO::parameter_text(defaults.min_boundary_error),
               Double(),
               "Lower bound on it (a visible error, e.g. Nitsche)." + off);
       declare(prm,
               "Max overshoot",
-              "-1",
+              IO::parameter_text(defaults.max_overshoot),
               Double(),
               "Bound on how far u_h leaves the range of the exact solution "
               "(max u_h - max u, min u - min u_h) on every level." +
                 off);
       declare(prm,
               "Max probe error",
-              "-1",
+              IO::parameter_text(defaults.max_probe_error),
               Double(),
               "Bound on max |u_h - u| at the probe points (needs an exact "
               "solution)." +
                 off);
       declare(prm,
               "Max probe stress error",
-              "-1",
+              IO::parameter_text(defaults.max_probe_stress_error),
               Double(),
               "Elasticity: bound on the finest level's max |sigma_h - "
               "sigma(u)| over the probe points and stress components (needs "
@@ -153,14 +170,14 @@ namespace meshblend
                 off);
       declare(prm,
               "Min probe stress rate",
-              "-1",
+              IO::parameter_text(defaults.min_probe_stress_rate),
               Double(),
               "Elasticity: lower bound on the fitted rate (finest three "
               "levels, against h) of that probe stress error." +
                 off);
       declare(prm,
               "Max locking growth",
-              "-1",
+              IO::parameter_text(defaults.max_locking_growth),
               Double(),
               "Elasticity with a Poisson ratio sweep: bound on every "
               "method's finest L2, H1 and energy errors at each nu over those "
@@ -169,7 +186,7 @@ namespace meshblend
               "fitted L2 and H1 "
               "rates must also stay within 0.1 below those at the first nu." +
                 off);
-      declare_time_and_comparison_entries(prm);
+      declare_time_and_comparison_entries(prm, defaults);
       prm.leave_subsection();
     }
 

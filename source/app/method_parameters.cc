@@ -17,13 +17,14 @@ namespace meshblend
     {
       /// Method/VCI, Integration and the parameters of its schemes.
       void
-      declare_integration_parameters(dealii::ParameterHandler &prm)
+      declare_integration_parameters(dealii::ParameterHandler &prm,
+                                     const MethodParameters   &defaults)
       {
         using namespace dealii::Patterns;
         using IO::declare;
         declare(prm,
                 "VCI",
-                "false",
+                IO::parameter_text(defaults.vci),
                 Bool(),
                 "Variationally consistent integration to the degree of the "
                 "method (linear or quadratic patch test exact on any cells; "
@@ -31,7 +32,7 @@ namespace meshblend
         declare(
           prm,
           "Integration",
-          "gauss",
+          Physics::to_string(defaults.integration.scheme),
           Selection(Physics::integration_scheme_names()),
           "How meshfree cells are integrated (FE cells keep Gauss "
           "points): gauss (Gauss points on the background cells), "
@@ -48,7 +49,7 @@ namespace meshblend
         declare(
           prm,
           "Least squares factor",
-          "0.1",
+          IO::parameter_text(defaults.integration.least_squares_factor),
           Double(0, 1e3),
           "Integration = nodal + least squares: the dimensionless factor "
           "alpha of the term alpha h^2 / c (R(u), R(v)) at each particle, "
@@ -58,7 +59,7 @@ namespace meshblend
         declare(
           prm,
           "SCNI stabilisation",
-          "1",
+          IO::parameter_text(defaults.integration.scni_stabilisation),
           Double(0, 1),
           "Integration = scni: the weight beta of the sub-cell gradients' "
           "deviation from their cell's mean (Puso et al. 2008, the cell as "
@@ -75,7 +76,9 @@ namespace meshblend
     {
       using namespace dealii::Patterns;
       using IO::declare;
+      const MethodParameters defaults;
       prm.enter_subsection("Method");
+      // Declared as text: methods holds it parsed, with Degree.
       declare(prm,
               "Compare",
               "hybrid",
@@ -83,33 +86,33 @@ namespace meshblend
               methods_documentation());
       declare(prm,
               "Degree",
-              "1",
+              IO::parameter_text(MethodChoice().degree),
               Integer(1, 3),
               "FE_Q degree and degree of the particle basis (3: FEM only).");
       declare(prm,
               "Dilation",
-              "0",
+              IO::parameter_text(defaults.dilation),
               Double(0),
               "Support radius over local particle spacing. 0: the default "
               "(2.5 for degree 1, 3.5 for degree 2).");
       declare(prm,
               "Kernel",
-              "cubic spline",
+              defaults.kernel,
               Selection(Meshfree::kernel_type_names()),
               "Weight function of the particles.");
       declare(prm,
               "Support shape",
-              "ball",
+              defaults.support_shape,
               Selection("ball|box"),
               "Shape of the particle supports.");
       declare(prm,
               "FE layers",
-              "1",
+              IO::parameter_text(defaults.fe_layers),
               Integer(1, 20),
               "Layers of FE cells along the Dirichlet boundary (hybrid).");
       declare(prm,
               "FE band width",
-              "0",
+              IO::parameter_text(defaults.fe_band_width),
               Double(0),
               "Hybrid: the cells whose centre is closer than this to the "
               "Dirichlet boundary are FE cells too, on every level, so that "
@@ -118,7 +121,7 @@ namespace meshblend
               "(a band that narrows with h).");
       declare(prm,
               "FE band at interfaces",
-              "false",
+              IO::parameter_text(defaults.fe_band_at_interfaces),
               Bool(),
               "Hybrid: faces between cells of different material id (gmsh "
               "physical regions) seed the FE band as Dirichlet faces do, "
@@ -127,16 +130,16 @@ namespace meshblend
               "particle functions cannot).");
       declare(prm,
               "FE band degree",
-              "0",
+              IO::parameter_text(defaults.fe_band_degree),
               Integer(0, 2),
               "Hybrid: FE_Q degree of the band, and degree of the mapping of "
               "every cell (curved boundaries), independent of the particles' "
               "degree; at least the method's degree, whose polynomials the "
               "hybrid reproduces. 0: the method's degree.");
-      declare_integration_parameters(prm);
+      declare_integration_parameters(prm, defaults);
       declare(prm,
               "Quadrature points",
-              "0",
+              IO::parameter_text(defaults.quadrature_points),
               Integer(0, 20),
               "Gauss points per direction on the cells; 0: the space's "
               "default.");
@@ -144,7 +147,7 @@ namespace meshblend
       prm.enter_subsection("Solver");
       declare(prm,
               "Assembly threads",
-              "0",
+              IO::parameter_text(defaults.assembly_threads),
               Integer(0, 1),
               "0: assemble cell by cell through WorkStream on deal.II's "
               "thread pool (every core, or DEAL_II_NUM_THREADS); 1: "

@@ -15,22 +15,23 @@ namespace meshblend
     {
       using namespace dealii::Patterns;
       using IO::declare;
+      const OutputParameters defaults;
       prm.enter_subsection("Output");
       declare(prm,
               "Directory",
-              "output",
+              defaults.output_directory,
               Anything(),
               "Where summary.json, the CSV tables and the VTU files go (the "
               "command line's --output wins).");
       declare(prm,
               "VTU",
-              "true",
+              IO::parameter_text(defaults.vtu),
               Bool(),
               "Write u_h, the error and the zones of every level, a PVD per "
               "method, and the particles of the finest level.");
       declare(prm,
               "Subdivisions",
-              "2",
+              IO::parameter_text(defaults.subdivisions),
               Integer(1, 8),
               "Subdivisions of every cell in the VTU output.");
       declare(prm,
@@ -41,25 +42,25 @@ namespace meshblend
               "'0.5, 0.5; 0.25, 0.75'.");
       declare(prm,
               "Probe file",
-              "",
+              defaults.probe_file,
               Anything(),
               "A text file of probe points (dim numbers a line), added to "
               "those above.");
       declare(prm,
               "Timing repeats",
-              "1",
+              IO::parameter_text(defaults.timing_repeats),
               Integer(1, 15),
               "Runs of every level; the reported seconds are the medians.");
       declare(prm,
               "Error vs runtime plot",
-              "false",
+              IO::parameter_text(defaults.error_vs_runtime),
               Bool(),
               "Write error_vs_runtime.csv and error_vs_runtime.png (L2 and H1 "
               "error against the wall time to the solution, gnuplot), and "
               "time_to_accuracy.csv.");
       declare(prm,
               "Accuracy target",
-              "1e-6",
+              IO::parameter_text(defaults.accuracy_target),
               Double(1e-300),
               "The L2 error of time_to_accuracy.csv: per method, the first "
               "level at or below it and its seconds to the solution (with "

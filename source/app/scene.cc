@@ -27,20 +27,21 @@ namespace meshblend
     {
       using namespace dealii::Patterns;
       using IO::declare;
+      const Scene defaults;
       prm.enter_subsection("Problem");
       declare(prm,
               "Dimension",
-              "2",
+              IO::parameter_text(defaults.dimension),
               Integer(1, 3),
               "Space dimension of the mesh and the problem.");
       declare(prm,
               "Title",
-              "",
+              defaults.title,
               Anything(),
               "A name for the scene, printed above its tables.");
       declare(prm,
               "Equation",
-              "diffusion",
+              defaults.equation,
               Selection(equation_names()),
               equations_documentation());
       prm.leave_subsection();

@@ -16,10 +16,11 @@ namespace meshblend
     {
       using namespace dealii::Patterns;
       using IO::declare;
+      const MeshParameters defaults;
       prm.enter_subsection("Mesh");
       declare(prm,
               "Mesh file",
-              "",
+              defaults.mesh_file,
               Anything(),
               "A gmsh .msh file (physical tags become boundary and material "
               "ids). A relative name is looked up next to the scene, in the "
@@ -27,7 +28,7 @@ namespace meshblend
               "(meshes/*.geo). Empty: the deal.II generator below.");
       declare(prm,
               "Generator",
-              "hyper_cube",
+              defaults.generator,
               Selection("hyper_cube|hyper_rectangle"),
               "deal.II GridGenerator shape when no mesh file is given. "
               "hyper_cube: [left, right]^dim; hyper_rectangle: the box "
@@ -35,51 +36,59 @@ namespace meshblend
               "1: x maximal, 2: y minimal, ...).");
       declare(prm,
               "Generator subdivisions",
-              "4",
+              IO::parameter_text(defaults.generator_subdivisions),
               Integer(1, 1000),
               "Cells per direction of the hyper_cube.");
-      declare(prm, "Generator left", "0", Double(), "hyper_cube: lower end.");
-      declare(prm, "Generator right", "1", Double(), "hyper_cube: upper end.");
+      declare(prm,
+              "Generator left",
+              IO::parameter_text(defaults.generator_left),
+              Double(),
+              "hyper_cube: lower end.");
+      declare(prm,
+              "Generator right",
+              IO::parameter_text(defaults.generator_right),
+              Double(),
+              "hyper_cube: upper end.");
       declare(prm,
               "Lower corner",
-              "0, 0, 0",
+              IO::parameter_text(defaults.lower_corner),
               List(Double(), 1, 3),
               "hyper_rectangle: lower corner (the first dim numbers).");
       declare(prm,
               "Upper corner",
-              "1, 1, 1",
+              IO::parameter_text(defaults.upper_corner),
               List(Double(), 1, 3),
               "hyper_rectangle: upper corner.");
       declare(prm,
               "Rectangle subdivisions",
-              "4, 4, 4",
+              IO::parameter_text(defaults.rectangle_subdivisions),
               List(Integer(1, 1000), 1, 3),
               "hyper_rectangle: cells per direction.");
       declare(prm,
               "Initial refinement",
-              "0",
+              IO::parameter_text(defaults.initial_refinement),
               Integer(0, 12),
               "Global refinements before the first level.");
       declare(prm,
               "Refinements",
-              "1",
+              IO::parameter_text(defaults.refinements),
               Integer(1, 12),
               "Number of levels, each refined once more; with more than one, "
               "a convergence table with rates is printed and written.");
       declare(prm,
               "Spherical boundary ids",
-              "",
+              IO::parameter_text(defaults.spherical_boundary_ids),
               List(Integer(0, 255)),
               "Boundary ids of circular (spherical) boundary parts, which get "
               "a SphericalManifold so that refinement follows the curve.");
       declare(prm,
               "Spherical boundary center",
-              "0, 0, 0",
+              IO::parameter_text(defaults.spherical_center),
               List(Double(), 1, 3),
               "Centre of those circles (the first dim numbers are used).");
       declare(prm,
               "Grading",
-              "0",
+              IO::parameter_text(defaults.grading),
               Double(0, 4),
               "Grades a box domain's mesh (on every level, after refining) "
               "towards its lower corner: each box coordinate t goes to "

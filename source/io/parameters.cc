@@ -28,7 +28,85 @@ namespace meshblend
     {
       std::ostringstream s;
       s << value;
-      return s.str();
+      // operator<< pads the exponent to two digits (1e-06); parameter
+      // files write 1e-6. Drops the exponent's leading zeros, keeping one.
+      std::string text = s.str();
+      const auto  e    = text.find('e');
+      if (e != std::string::npos)
+        {
+          const auto digits = e + 2; // after the exponent's sign
+          while (digits + 1 < text.size() && text[digits] == '0')
+            text.erase(digits, 1);
+        }
+      return text;
+    }
+
+
+
+    std::string
+    parameter_text(const unsigned int value)
+    {
+      return std::to_string(value);
+    }
+
+
+
+    std::string
+    parameter_text(const bool value)
+    {
+      return value ? "true" : "false";
+    }
+
+
+
+    namespace
+    {
+      /// The items of @p values as @p text writes them, separated by ", ".
+      template <typename Container, typename Text>
+      std::string
+      joined(const Container &values, const Text &text)
+      {
+        std::string list;
+        for (const auto &v : values)
+          list += (list.empty() ? "" : ", ") + text(v);
+        return list;
+      }
+    } // namespace
+
+
+
+    std::string
+    parameter_text(const std::vector<double> &values)
+    {
+      return joined(values, [](const double v) { return parameter_text(v); });
+    }
+
+
+
+    std::string
+    parameter_text(const std::vector<unsigned int> &values)
+    {
+      return joined(values,
+                    [](const unsigned int v) { return parameter_text(v); });
+    }
+
+
+
+    std::string
+    parameter_text(const std::set<unsigned int> &ids)
+    {
+      return joined(ids,
+                    [](const unsigned int id) { return parameter_text(id); });
+    }
+
+
+
+    std::string
+    parameter_text(const std::map<unsigned int, double> &values)
+    {
+      return joined(values, [](const std::pair<const unsigned int, double> &v) {
+        return parameter_text(v.first) + ":" + parameter_text(v.second);
+      });
     }
 
 

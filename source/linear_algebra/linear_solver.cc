@@ -46,7 +46,7 @@ namespace meshblend
               "on meshfree matrices) or KLU.");
       declare(prm,
               "AMG smoother sweeps",
-              std::to_string(defaults.amg_sweeps),
+              IO::parameter_text(defaults.amg_sweeps),
               Integer(1, 20),
               "Chebyshev smoother degree of the ML AMG. More sweeps cut the "
               "iterations on meshfree matrices, not the run time.");
@@ -57,7 +57,7 @@ namespace meshblend
               "Strength-of-connection threshold of the ML AMG aggregation.");
       declare(prm,
               "AMG details",
-              defaults.amg_details ? "true" : "false",
+              IO::parameter_text(defaults.amg_details),
               Bool(),
               "Let ML print its hierarchy (levels, aggregates, smoother) to "
               "stdout.");
@@ -68,7 +68,7 @@ namespace meshblend
               "Relative residual of the iterative solvers.");
       declare(prm,
               "Max iterations",
-              std::to_string(defaults.max_iterations),
+              IO::parameter_text(defaults.max_iterations),
               Integer(1),
               "Iteration limit; exceeding it is an error.");
       prm.leave_subsection();

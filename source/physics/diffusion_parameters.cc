@@ -16,6 +16,7 @@ namespace meshblend
     {
       using namespace dealii::Patterns;
       using IO::declare;
+      const DiffusionParameters defaults;
       prm.enter_subsection("Equation");
       declare(prm,
               "Constants",
@@ -25,52 +26,56 @@ namespace meshblend
               "pi is always defined.");
       declare(prm,
               "Exact solution",
-              "",
+              defaults.exact_solution,
               Anything(),
               "u(x, y, z) as a muparser expression; when given, L2, H1, energy "
               "and Dirichlet-boundary errors are computed. Empty: none.");
-      declare(prm, "Right-hand side", "0", Anything(), "f(x, y, z).");
+      declare(prm,
+              "Right-hand side",
+              defaults.right_hand_side,
+              Anything(),
+              "f(x, y, z).");
       declare(prm,
               "Diffusion coefficient",
-              "1",
+              defaults.coefficient,
               Anything(),
               "kappa(x, y, z); must be positive.");
       declare(prm,
               "Reaction coefficient",
-              "0",
+              defaults.reaction,
               Anything(),
               "c(x, y, z); must not be negative.");
       declare(
         prm,
         "Dirichlet data",
-        "",
+        defaults.dirichlet_data,
         Anything(),
         "g(x, y, z) on the Dirichlet boundary. Empty: the exact solution.");
       declare(prm,
               "Neumann data",
-              "0",
+              defaults.neumann_data,
               Anything(),
               "h(x, y, z) = kappa du/dn on the Neumann boundary.");
       declare(prm,
               "Dirichlet boundary ids",
-              "",
+              IO::parameter_text(defaults.dirichlet_ids),
               List(Integer(0, 255)),
               "Boundary ids (gmsh physical tags) with u = g. The hybrid puts "
               "its FE band along these; without any, it is pure meshfree.");
       declare(prm,
               "Neumann boundary ids",
-              "",
+              IO::parameter_text(defaults.neumann_ids),
               List(Integer(0, 255)),
               "Boundary ids with kappa du/dn = h (others: natural, h = 0).");
       declare(prm,
               "Diffusion per material",
-              "",
+              IO::parameter_text(defaults.diffusion_per_material),
               Map(Integer(0, 255), Double(0)),
               "Factors of kappa per material id (gmsh physical region), e.g. "
               "'1:1, 2:1e4'; unlisted materials keep factor 1.");
       declare(prm,
               "Reaction per material",
-              "",
+              IO::parameter_text(defaults.reaction_per_material),
               Map(Integer(0, 255), Double(0)),
               "Factors of c per material id.");
       prm.leave_subsection();

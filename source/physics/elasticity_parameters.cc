@@ -11,36 +11,51 @@ namespace meshblend
 {
   namespace Physics
   {
+    namespace
+    {
+      /// Elasticity/Locking remedy as parse_parameters() reads it.
+      std::string
+      locking_remedy_name(const ElasticityParameters &p)
+      {
+        if (p.incompatible_modes)
+          return "B-bar + incompatible modes";
+        return p.projected_dilatation ? "B-bar" : "none";
+      }
+    } // namespace
+
+
+
     void
     ElasticityParameters::declare_parameters(dealii::ParameterHandler &prm)
     {
       using namespace dealii::Patterns;
       using IO::declare;
+      const ElasticityParameters defaults;
       prm.enter_subsection("Elasticity");
       declare(prm,
               "Young's modulus",
-              "1",
+              IO::parameter_text(defaults.youngs_modulus),
               Double(),
               "E of the material (all cells without a Per material entry).");
       declare(prm,
               "Poisson ratio",
-              "0.3",
+              IO::parameter_text(defaults.poisson_ratio),
               Double(),
               "nu, below 0.5 (0.5 is incompressible).");
       declare(prm,
               "Poisson ratio sweep",
-              "",
+              IO::parameter_text(defaults.poisson_sweep),
               List(Double()),
               "Runs every method once per value of nu (the locking study) "
               "and writes locking.csv. Empty: only Poisson ratio.");
       declare(prm,
               "Model",
-              "plane strain",
+              defaults.plane_stress ? "plane stress" : "plane strain",
               Selection("plane strain|plane stress"),
               "The 2D model.");
       declare(prm,
               "Locking remedy",
-              "none",
+              locking_remedy_name(defaults),
               Selection("none|B-bar|B-bar + incompatible modes"),
               "B-bar: lambda multiplies the volumetric strain div u "
               "projected on each background cell onto the polynomials of "
@@ -61,30 +76,30 @@ namespace meshblend
               "'1: 3e7, 0.3; 2: 1e5, 0.49'.");
       declare(prm,
               "Exact displacement",
-              "",
+              defaults.exact_displacement,
               Anything(),
               "u as dim expressions separated by ';' (errors are computed "
               "against it). Empty: none.");
       declare(prm,
               "Body force",
-              "",
+              defaults.body_force,
               Anything(),
               "b as dim expressions separated by ';'. Empty: zero.");
       declare(prm,
               "Displacement data",
-              "",
+              defaults.displacement_data,
               Anything(),
               "g on the displacement parts, dim expressions. Empty: the exact "
               "displacement.");
       declare(prm,
               "Traction data",
-              "",
+              defaults.traction_data,
               Anything(),
               "t on the traction parts, dim expressions. Empty: zero (or the "
               "exact traction, see below).");
       declare(prm,
               "Traction from exact",
-              "false",
+              IO::parameter_text(defaults.traction_from_exact),
               Bool(),
               "Use sigma(u_exact) n as the traction on the traction parts.");
       declare(prm,
@@ -96,7 +111,7 @@ namespace meshblend
               "fixes u_x, 3 fixes u_y: symmetry lines).");
       declare(prm,
               "Traction boundary ids",
-              "",
+              IO::parameter_text(defaults.traction_ids),
               List(Integer(0, 255)),
               "Boundary ids with sigma n = t (others: traction free).");
       prm.leave_subsection();

@@ -11,98 +11,126 @@ namespace meshblend
 {
   namespace Physics
   {
+    namespace
+    {
+      /// The entries on unstable runs, smoothing and what a run writes.
+      void
+      declare_stability_and_output_entries(dealii::ParameterHandler &prm,
+                                           const WaveParameters     &defaults)
+      {
+        using namespace dealii::Patterns;
+        using IO::declare;
+        declare(prm,
+                "Allow unstable",
+                IO::parameter_text(defaults.allow_unstable),
+                Bool(),
+                "Run a step above the critical one anyway; the run then stops "
+                "with a message when the energy grows beyond the bound.");
+        declare(prm,
+                "Energy growth bound",
+                IO::parameter_text(defaults.energy_growth_bound),
+                Double(1),
+                "Total energy over its initial value at which a run is called "
+                "unstable and stopped.");
+        declare(prm,
+                "Output every",
+                IO::parameter_text(defaults.output_every),
+                Integer(0),
+                "VTU of the finest level every N steps (and the first and "
+                "last). 0: first and last only.");
+        declare(prm,
+                "Energy every",
+                IO::parameter_text(defaults.energy_every),
+                Integer(1),
+                "Rows of energy_<method>.csv: every N steps.");
+        declare(prm,
+                "Smoothing parameter",
+                IO::parameter_text(defaults.smoothing),
+                Double(0, 0.5),
+                "alpha of conservative smoothing (Wen, Hicks & Swegle): "
+                "v_i += alpha sum_j w_ij (v_j - v_i) / sum_j w_ij after every "
+                "step, for the *-smoothed methods.");
+        declare(prm,
+                "Profile times",
+                IO::parameter_text(defaults.profile_times),
+                List(Double(0)),
+                "Times at which the finest level's u_h is sampled for "
+                "profiles.csv, the plot and the oscillation table (1D).");
+        declare(prm,
+                "Critical step iterations",
+                IO::parameter_text(defaults.power_iterations),
+                Integer(10),
+                "Most power iterations for the critical step.");
+      }
+    } // namespace
+
+
+
     void
     WaveParameters::declare_parameters(dealii::ParameterHandler &prm)
     {
       using namespace dealii::Patterns;
       using IO::declare;
+      const WaveParameters defaults;
       prm.enter_subsection("Wave");
-      declare(prm, "Wave speed", "1", Double(0), "c in u_tt = c^2 lap u.");
+      declare(prm,
+              "Wave speed",
+              IO::parameter_text(defaults.wave_speed),
+              Double(0),
+              "c in u_tt = c^2 lap u.");
       declare(prm,
               "Initial displacement",
-              "0",
+              defaults.initial_displacement,
               Anything(),
               "u(x, 0), an expression in x (y, z) and the constants.");
-      declare(prm, "Initial velocity", "0", Anything(), "u_t(x, 0).");
+      declare(prm,
+              "Initial velocity",
+              defaults.initial_velocity,
+              Anything(),
+              "u_t(x, 0).");
       declare(prm,
               "Exact solution",
-              "",
+              defaults.wave_exact,
               Anything(),
               "u(x, t), in x (y, z) and t: L2 errors at the end time. Empty: "
               "none.");
-      declare(prm, "End time", "1", Double(0), "The run ends here.");
+      declare(prm,
+              "End time",
+              IO::parameter_text(defaults.end_time),
+              Double(0),
+              "The run ends here.");
       declare(prm,
               "Number of steps",
-              "0",
+              IO::parameter_text(defaults.n_steps),
               Integer(0),
               "Run this many steps of each method's own step instead (the end "
               "time is then steps times dt). 0: use End time.");
       declare(prm,
               "Time step",
-              "0",
+              IO::parameter_text(defaults.time_step),
               Double(0),
               "The leap-frog step (shortened to end on the end time); it "
               "must lie below the computed critical step. 0: CFL times the "
               "critical step of each method and level.");
       declare(prm,
               "CFL",
-              "0.5",
+              IO::parameter_text(defaults.cfl),
               Double(0),
               "The step as a fraction of the critical one (when Time step "
               "= 0); above 1 is unstable.");
       declare(prm,
               "Time refinements",
-              "0",
+              IO::parameter_text(defaults.time_refinements),
               Integer(0, 8),
               "Halve the step this many times on the finest level and fit "
               "the rate of |u_dt - u_dt/2| (temporal convergence).");
       declare(prm,
               "Mass",
-              "consistent",
+              defaults.mass,
               Selection("consistent|lumped"),
               "Galerkin mass matrix; lumped is row-sum lumping (refused "
               "where a row sum is not positive).");
-      declare(prm,
-              "Allow unstable",
-              "false",
-              Bool(),
-              "Run a step above the critical one anyway; the run then stops "
-              "with a message when the energy grows beyond the bound.");
-      declare(prm,
-              "Energy growth bound",
-              "10",
-              Double(1),
-              "Total energy over its initial value at which a run is called "
-              "unstable and stopped.");
-      declare(prm,
-              "Output every",
-              "0",
-              Integer(0),
-              "VTU of the finest level every N steps (and the first and "
-              "last). 0: first and last only.");
-      declare(prm,
-              "Energy every",
-              "1",
-              Integer(1),
-              "Rows of energy_<method>.csv: every N steps.");
-      declare(prm,
-              "Smoothing parameter",
-              "0.1",
-              Double(0, 0.5),
-              "alpha of conservative smoothing (Wen, Hicks & Swegle): "
-              "v_i += alpha sum_j w_ij (v_j - v_i) / sum_j w_ij after every "
-              "step, for the *-smoothed methods.");
-      declare(prm,
-              "Profile times",
-              "",
-              List(Double(0)),
-              "Times at which the finest level's u_h is sampled for "
-              "profiles.csv, the plot and the oscillation table (1D).");
-      declare(prm,
-              "Critical step iterations",
-              "20000",
-              Integer(10),
-              "Most power iterations for the critical step.");
+      declare_stability_and_output_entries(prm, defaults);
       prm.leave_subsection();
     }
 

@@ -15,10 +15,11 @@ namespace meshblend
     {
       using namespace dealii::Patterns;
       using IO::declare;
+      const ParticleLayout defaults;
       prm.enter_subsection("Particles");
       declare(prm,
               "Refinement",
-              "0",
+              IO::parameter_text(defaults.particle_refinement),
               Integer(0, 4),
               "Particles at the vertices of the mesh refined this many "
               "more times (EFG: all of them; the hybrid: those that are not "
@@ -26,14 +27,18 @@ namespace meshblend
               "nodes outside the band).");
       declare(prm,
               "Perturbation",
-              "0",
+              IO::parameter_text(defaults.perturbation),
               Double(0, 0.49),
               "Random interior particle displacement, as a fraction of the "
               "spacing (EFG and the hybrid's particles).");
-      declare(prm, "Seed", "1", Integer(0), "Seed of that perturbation.");
+      declare(prm,
+              "Seed",
+              IO::parameter_text(defaults.seed),
+              Integer(0),
+              "Seed of that perturbation.");
       declare(prm,
               "File",
-              "",
+              defaults.particle_file,
               Anything(),
               "A text file of particle positions (dim numbers a line) used "
               "instead of the mesh vertices (EFG).");

@@ -29,6 +29,9 @@ namespace meshblend
     /// the methods to compare and how their spaces and integrals are built.
     struct MethodParameters
     {
+      /// Method/Compare, an entry without ":degree" at Method/Degree (whose
+      /// default is MethodChoice's). No initialiser: Compare's default is the
+      /// text of its declaration.
       std::vector<MethodChoice> methods;
       double                    dilation      = 0; ///< 0: the space's default
       std::string               kernel        = "cubic spline";

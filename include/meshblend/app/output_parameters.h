@@ -17,9 +17,11 @@ namespace meshblend
     /// Output/*: where results go and which files are written.
     struct OutputParameters
     {
-      std::string                      output_directory = "output";
-      bool                             vtu              = true;
-      unsigned int                     subdivisions     = 2;
+      std::string  output_directory = "output";
+      bool         vtu              = true;
+      unsigned int subdivisions     = 2;
+      /// No initialiser: Output/Probe points' default ("") is declared as
+      /// text.
       std::vector<std::vector<double>> probe_points;
       std::string                      probe_file;
       unsigned int                     timing_repeats   = 1;

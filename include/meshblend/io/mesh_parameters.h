@@ -23,14 +23,15 @@ namespace meshblend
       std::string  generator              = "hyper_cube";
       unsigned int generator_subdivisions = 4;
       double       generator_left = 0, generator_right = 1;
-      /// hyper_rectangle: corners and cells per direction.
-      std::vector<double>       lower_corner, upper_corner;
-      std::vector<unsigned int> rectangle_subdivisions;
-      unsigned int              initial_refinement = 0;
-      double                    grading            = 0;
-      unsigned int              refinements        = 1; ///< number of levels
+      /// hyper_rectangle: corners and cells per direction (the first dim
+      /// entries are used).
+      std::vector<double> lower_corner = {0, 0, 0}, upper_corner = {1, 1, 1};
+      std::vector<unsigned int> rectangle_subdivisions = {4, 4, 4};
+      unsigned int              initial_refinement     = 0;
+      double                    grading                = 0;
+      unsigned int              refinements = 1; ///< number of levels
       std::set<unsigned int>    spherical_boundary_ids;
-      std::vector<double>       spherical_center;
+      std::vector<double>       spherical_center = {0, 0, 0};
 
       /// Declares the entries of this struct (with defaults, patterns and
       /// documentation) in their subsections of @p prm.

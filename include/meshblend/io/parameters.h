@@ -24,10 +24,41 @@ namespace meshblend
             const dealii::Patterns::PatternBase &pattern,
             const std::string                   &documentation);
 
-    /// A default value as an entry's text ("0.0001", "100", "1e-12"), so
-    /// that a struct's member initialiser is the only default.
+    /// A default value as an entry's text ("0.0001", "100", "1e-6"), so
+    /// that a struct's member initialiser is the only default: declare an
+    /// entry with parameter_text(defaults.member) of a default-constructed
+    /// struct. Doubles as operator<< writes them, the exponent unpadded.
     std::string
     parameter_text(double value);
+
+    /// "3", for Integer entries.
+    std::string
+    parameter_text(unsigned int value);
+
+    /// "true" or "false", for Bool entries.
+    std::string
+    parameter_text(bool value);
+
+    /// A string is its own text; without this overload a literal would
+    /// convert to bool.
+    std::string
+    parameter_text(const char *value) = delete;
+
+    /// "0, 1.5, 2", the text doubles() reads.
+    std::string
+    parameter_text(const std::vector<double> &values);
+
+    /// "4, 4, 4", for a list of Integer entries.
+    std::string
+    parameter_text(const std::vector<unsigned int> &values);
+
+    /// "1, 5", the text id_set() reads.
+    std::string
+    parameter_text(const std::set<unsigned int> &ids);
+
+    /// "1:0.5, 2:10000", the text id_map() reads.
+    std::string
+    parameter_text(const std::map<unsigned int, double> &values);
 
     /// "1, 5" as a set of ids.
     std::set<unsigned int>

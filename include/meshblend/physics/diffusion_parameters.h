@@ -19,6 +19,7 @@ namespace meshblend
     /// the wave equation takes its fixed parts from here too.
     struct DiffusionParameters
     {
+      /// No initialiser: Equation/Constants' default ("") is declared as text.
       std::map<std::string, double>  constants;
       std::string                    exact_solution;
       std::string                    right_hand_side = "0";

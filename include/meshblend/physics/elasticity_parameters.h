@@ -24,7 +24,8 @@ namespace meshblend
       double              youngs_modulus = 1, poisson_ratio = 0.3;
       std::vector<double> poisson_sweep; ///< one run per value when given
       bool                plane_stress = false;
-      /// material id -> (E, nu)
+      /// material id -> (E, nu). No initialiser: Elasticity/Per material's
+      /// default ("") is declared as text.
       std::map<unsigned int, std::pair<double, double>> elastic_per_material;
       /// dim expressions each, separated by ';' (empty: zero / the exact).
       std::string exact_displacement, body_force, displacement_data,
@@ -34,7 +35,9 @@ namespace meshblend
       bool projected_dilatation = false;
       /// Elasticity/Locking remedy = B-bar + incompatible modes
       bool incompatible_modes = false;
-      /// boundary id -> fixed components (x, y, z)
+      /// boundary id -> fixed components (x, y, z). No initialiser:
+      /// Elasticity/Displacement boundary ids' default ("") is declared as
+      /// text.
       std::map<unsigned int, std::vector<bool>> displacement_parts;
       std::set<unsigned int>                    traction_ids;
 
