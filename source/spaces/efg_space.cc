@@ -122,13 +122,13 @@ namespace meshblend
                                  settings.seed,
                                  {},
                                  settings.shape == Meshfree::SupportShape::box);
-      search =
-        std::make_unique<Meshfree::NeighbourSearch<dim>>(cloud, settings.shape);
-      evaluator = std::make_unique<Meshfree::ShapeFunctionEvaluator<dim>>(
-        cloud,
-        kernel,
-        typename Meshfree::ShapeFunctionEvaluator<dim>::AdditionalData(
-          settings.correction, settings.degree));
+      make_particle_functions(cloud,
+                              kernel,
+                              settings.shape,
+                              settings.correction,
+                              settings.degree,
+                              search,
+                              evaluator);
     }
 
 

@@ -83,13 +83,13 @@ namespace meshblend
                     "Method/FE layers) or refine the mesh."));
       number_fe_nodes();
       place_particles(triangulation, in_band);
-      search =
-        std::make_unique<Meshfree::NeighbourSearch<dim>>(cloud, settings.shape);
-      evaluator = std::make_unique<Meshfree::ShapeFunctionEvaluator<dim>>(
-        cloud,
-        kernel,
-        typename Meshfree::ShapeFunctionEvaluator<dim>::AdditionalData(
-          settings.correction, settings.degree));
+      make_particle_functions(cloud,
+                              kernel,
+                              settings.shape,
+                              settings.correction,
+                              settings.degree,
+                              search,
+                              evaluator);
     }
 
 

@@ -17,6 +17,7 @@
 #include <chrono>
 #include <limits>
 #include <map>
+#include <memory>
 #include <string>
 
 namespace meshblend
@@ -46,6 +47,31 @@ namespace meshblend
       double                                search_seconds         = 0;
       double                                shape_function_seconds = 0;
     };
+
+    /**
+     * The search and the shape-function prototype over @p cloud that every
+     * meshfree space builds once its particles are placed: the particles'
+     * neighbour search (for @p shape supports) and an evaluator of
+     * @p kernel with @p correction to @p degree.
+     */
+    template <int dim>
+    void
+    make_particle_functions(
+      const Meshfree::ParticleCloud<dim>                     &cloud,
+      const Meshfree::Kernel<dim>                            &kernel,
+      const Meshfree::SupportShape                            shape,
+      const Meshfree::Correction                              correction,
+      const unsigned int                                      degree,
+      std::unique_ptr<Meshfree::NeighbourSearch<dim>>        &search,
+      std::unique_ptr<Meshfree::ShapeFunctionEvaluator<dim>> &evaluator)
+    {
+      search    = std::make_unique<Meshfree::NeighbourSearch<dim>>(cloud, shape);
+      evaluator = std::make_unique<Meshfree::ShapeFunctionEvaluator<dim>>(
+        cloud,
+        kernel,
+        typename Meshfree::ShapeFunctionEvaluator<dim>::AdditionalData(
+          correction, degree));
+    }
 
     /**
      * Copies the functions that @p evaluator holds into @p data, as the
