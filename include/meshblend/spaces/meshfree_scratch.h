@@ -65,7 +65,7 @@ namespace meshblend
       std::unique_ptr<Meshfree::NeighbourSearch<dim>>        &search,
       std::unique_ptr<Meshfree::ShapeFunctionEvaluator<dim>> &evaluator)
     {
-      search    = std::make_unique<Meshfree::NeighbourSearch<dim>>(cloud, shape);
+      search = std::make_unique<Meshfree::NeighbourSearch<dim>>(cloud, shape);
       evaluator = std::make_unique<Meshfree::ShapeFunctionEvaluator<dim>>(
         cloud,
         kernel,
