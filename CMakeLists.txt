@@ -102,6 +102,7 @@ set(MESHBLEND_SOURCES
   source/postprocess/particle_output.cc
   source/postprocess/solution_output.cc
   source/spaces/approximation_space.cc
+  source/spaces/distributed_particles.cc
   source/spaces/efg_space.cc
   source/spaces/fe_space.cc
   source/spaces/hybrid_space.cc

@@ -274,9 +274,10 @@ namespace meshblend
     {
       const bool possible = method.runs_on_distributed_mesh() &&
                             equation != "wave" && dimension > 1;
-      return setting != "shared" && possible
-               ? LinearAlgebra::ParallelMesh::distributed
-               : LinearAlgebra::ParallelMesh::shared;
+      const bool wanted = setting == "distributed" ||
+                          (setting == "auto" && method.space == SpaceKind::fe);
+      return wanted && possible ? LinearAlgebra::ParallelMesh::distributed
+                                : LinearAlgebra::ParallelMesh::shared;
     }
 
 
@@ -286,7 +287,10 @@ namespace meshblend
       const std::string                                       &setting,
       const std::vector<std::pair<std::string, unsigned int>> &names,
       const std::string                                       &equation,
-      const unsigned int                                       dimension)
+      const unsigned int                                       dimension,
+      const bool                                               vci,
+      const Physics::IntegrationScheme                         scheme,
+      const bool                                               vertex_particles)
     {
       if (setting != "distributed")
         return;
@@ -305,14 +309,34 @@ namespace meshblend
                     "mesh." +
                     change));
       for (const auto &[name, degree] : names)
-        AssertThrow(find_method(name).runs_on_distributed_mesh(),
-                    dealii::ExcMessage(
-                      "Mesh/Parallel mesh = distributed runs the FEM "
-                      "methods; " +
-                      name +
-                      " builds particles, which still need every cell on "
-                      "every rank (a shared mesh)." +
-                      change));
+        {
+          const auto &method = find_method(name);
+          AssertThrow(method.runs_on_distributed_mesh(),
+                      dealii::ExcMessage(
+                        "Mesh/Parallel mesh = distributed runs FEM and EFG "
+                        "with penalty or Nitsche terms; " +
+                        name +
+                        " still needs every cell on every rank (a shared "
+                        "mesh)." +
+                        change));
+          AssertThrow(!method.is_meshfree() ||
+                        (!vci && scheme == Physics::IntegrationScheme::gauss),
+                      dealii::ExcMessage(
+                        "Mesh/Parallel mesh = distributed runs EFG with Gauss "
+                        "points and without VCI; " +
+                        name +
+                        " with Method/VCI or Method/Integration other than "
+                        "gauss still needs the shared mesh." +
+                        change));
+          AssertThrow(!method.is_meshfree() || vertex_particles,
+                      dealii::ExcMessage(
+                        "Mesh/Parallel mesh = distributed places EFG's "
+                        "particles at the mesh vertices, unperturbed; a "
+                        "particle file, Particles/Refinement or "
+                        "Particles/Perturbation still need the shared "
+                        "mesh." +
+                        change));
+        }
     }
 
 

@@ -190,7 +190,15 @@ namespace meshblend
         check_methods(names, equation, dimension, method.vci);
         check_integration_degrees(method.integration.scheme, names);
         check_band_degree(names, method.fe_band_degree);
-        check_parallel_mesh(mesh.parallel_mesh, names, equation, dimension);
+        check_parallel_mesh(mesh.parallel_mesh,
+                            names,
+                            equation,
+                            dimension,
+                            method.vci,
+                            method.integration.scheme,
+                            particles.particle_file.empty() &&
+                              particles.particle_refinement == 0 &&
+                              particles.perturbation == 0);
       }
       check_expected_pairs();
       const bool is_wave = equation == "wave";

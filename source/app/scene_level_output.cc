@@ -171,12 +171,48 @@ namespace meshblend
         if (level + 1 != scene.mesh.refinements || particles == nullptr)
           return;
         // The particles' parameters where there is one per particle.
-        const auto            &cloud  = *particles;
-        const unsigned int     first  = space.n_fe_dofs();
-        const bool             scalar = equation->is_scalar();
-        dealii::Vector<double> parameters(cloud.size());
-        for (unsigned int j = 0; j < cloud.size(); ++j)
-          parameters[j] = scalar ? solution[first + j] : 0.;
+        const bool  scalar = equation->is_scalar();
+        const auto &held   = *particles;
+        // On a distributed mesh a rank holds its own particles and ghosts:
+        // rank 0 writes everyone's own particles.
+        const bool         split = Base::is_distributed(tria);
+        const unsigned int n_own =
+          split ? space.locally_owned_dofs().n_elements() : held.size();
+        std::vector<double> records; // position, radii, volume, parameter
+        for (unsigned int j = 0; j < n_own; ++j)
+          {
+            for (unsigned int d = 0; d < dim; ++d)
+              records.push_back(held.position(j)[d]);
+            for (unsigned int d = 0; d < dim; ++d)
+              records.push_back(held.radii(j)[d]);
+            records.push_back(held.volume(j));
+            records.push_back(scalar ? solution[space.global_dof_index(j)]
+                                     : 0.);
+          }
+        if (split)
+          {
+            std::vector<double> all;
+            for (const auto &part :
+                 dealii::Utilities::MPI::all_gather(MPI_COMM_WORLD, records))
+              all.insert(all.end(), part.begin(), part.end());
+            records = std::move(all);
+          }
+        Meshfree::ParticleCloud<dim> cloud;
+        std::vector<double>          values;
+        for (unsigned int k = 0; k + 2 * dim + 2 <= records.size();
+             k += 2 * dim + 2)
+          {
+            dealii::Point<dim>     x;
+            dealii::Tensor<1, dim> radii;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                x[d]     = records[k + d];
+                radii[d] = records[k + dim + d];
+              }
+            cloud.add(x, radii, records[k + 2 * dim]);
+            values.push_back(records[k + 2 * dim + 1]);
+          }
+        const dealii::Vector<double> parameters(values.begin(), values.end());
         Postprocess::write_particles_vtu(cloud,
                                          output_directory + "/" + record.label +
                                            "_particles.vtu",

@@ -282,8 +282,8 @@ namespace meshblend
           record.label = space->name() + method.label_suffix +
                          equation->sweep_label(record.nu);
         lr.fe_dofs = space->n_fe_dofs();
-        if (const auto *cloud = space->particle_cloud())
-          lr.particle_dofs = cloud->size();
+        if (space->particle_cloud())
+          lr.particle_dofs = space->n_dofs() - space->n_fe_dofs();
         for (const auto &cell : tria.active_cell_iterators())
           if (cell->is_locally_owned() || !Base::is_distributed(tria))
             ++lr.zones[static_cast<unsigned int>(space->zone(cell))];

@@ -3,6 +3,10 @@
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/grid_tools_cache.h>
 
+#include <deal.II/distributed/tria_base.h>
+
+#include <meshblend/base/distributed_mesh.h>
+#include <meshblend/spaces/distributed_particles.h>
 #include <meshblend/spaces/efg_space.h>
 #include <meshblend/spaces/vertex_particles.h>
 
@@ -100,7 +104,9 @@ namespace meshblend
                     "The particle perturbation must lie in [0, 0.5) of the "
                     "spacing (got " +
                     std::to_string(settings.perturbation) + ")."));
-      if (!settings.particle_file.empty())
+      if (Base::is_distributed(triangulation))
+        add_distributed_particles(triangulation);
+      else if (!settings.particle_file.empty())
         add_file_particles(triangulation);
       else if (settings.particle_refinement > 0)
         {
@@ -129,6 +135,45 @@ namespace meshblend
                               settings.degree,
                               search,
                               evaluator);
+    }
+
+
+
+    template <int dim>
+    void
+    EFGSpace<dim>::add_distributed_particles(
+      const dealii::Triangulation<dim> &mesh)
+    {
+      AssertThrow(settings.particle_file.empty() &&
+                    settings.particle_refinement == 0 &&
+                    settings.perturbation == 0,
+                  dealii::ExcMessage(
+                    "EFG on a distributed mesh places its particles at the "
+                    "mesh vertices, unperturbed: a particle file, "
+                    "Particles/Refinement or Particles/Perturbation need "
+                    "the shared mesh (Mesh/Parallel mesh = shared)."));
+      distributed    = true;
+      auto particles = distributed_vertex_particles(
+        mesh,
+        settings.dilation,
+        settings.shape == Meshfree::SupportShape::box,
+        dynamic_cast<const dealii::parallel::TriangulationBase<dim> &>(mesh)
+          .get_communicator());
+      cloud        = std::move(particles.cloud);
+      global_index = std::move(particles.global_index);
+      owned        = std::move(particles.owned);
+      n_global     = particles.n_global;
+    }
+
+
+
+    template <int dim>
+    void
+    EFGSpace<dim>::to_global(CellShapeData<dim> &data) const
+    {
+      if (distributed)
+        for (auto &dof : data.dofs)
+          dof = global_index[dof];
     }
 
 
@@ -203,7 +248,9 @@ namespace meshblend
       std::vector<dealii::types::global_dof_index> &dofs) const
     {
       const auto ids = search->particles_meeting(particle_query_box<dim>(cell));
-      dofs.assign(ids.begin(), ids.end());
+      dofs.resize(ids.size());
+      for (unsigned int i = 0; i < ids.size(); ++i)
+        dofs[i] = distributed ? global_index[ids[i]] : ids[i];
     }
 
 
@@ -223,6 +270,7 @@ namespace meshblend
                                   0,
                                   thread,
                                   data);
+      to_global(data);
     }
 
 
@@ -244,6 +292,7 @@ namespace meshblend
                                   0,
                                   thread,
                                   data);
+      to_global(data);
     }
 
 
@@ -266,6 +315,7 @@ namespace meshblend
                                   0,
                                   thread,
                                   data);
+      to_global(data);
     }
 
 
@@ -274,6 +324,8 @@ namespace meshblend
     std::vector<dealii::Point<dim>>
     EFGSpace<dim>::dof_positions() const
     {
+      // On a distributed mesh the space says which DoFs are whose itself.
+      Assert(!distributed, dealii::ExcNotImplemented());
       std::vector<dealii::Point<dim>> points(cloud.size());
       for (unsigned int j = 0; j < cloud.size(); ++j)
         points[j] = cloud.position(j);

@@ -72,13 +72,17 @@ namespace meshblend
       }
       /**
        * Whether the method runs on a parallel::distributed mesh: FE spaces
-       * do (deal.II's DoFHandler numbers their DoFs across the ranks); the
-       * particle spaces still need every cell on every rank.
+       * (deal.II's DoFHandler numbers their DoFs across the ranks) and EFG
+       * with penalty or Nitsche terms (vertex particles owned by the rank
+       * of their cells, ghost particles from the others); the hybrids and
+       * the multipliers still need every cell on every rank.
        */
       bool
       runs_on_distributed_mesh() const
       {
-        return space == SpaceKind::fe;
+        return space == SpaceKind::fe ||
+               (space == SpaceKind::efg &&
+                dirichlet != Boundary::DirichletMethod::lagrange);
       }
     };
 
@@ -112,9 +116,9 @@ namespace meshblend
     /**
      * The mesh @p method runs on under Mesh/Parallel mesh = @p setting
      * (auto, shared or distributed) in @p dimension: "auto" is distributed
-     * where the method and the equation @p equation run on it (steady
-     * equations, 2D and 3D), shared elsewhere. On one rank either is the
-     * serial mesh.
+     * for FEM where the equation @p equation runs on it (steady equations,
+     * 2D and 3D), shared elsewhere; "distributed" is distributed for every
+     * method that runs on it. On one rank either is the serial mesh.
      */
     LinearAlgebra::ParallelMesh
     parallel_mesh(const std::string       &setting,
@@ -124,13 +128,18 @@ namespace meshblend
 
     /// Throws, naming the entry and what to change, if Mesh/Parallel mesh
     /// = @p setting asks for a distributed mesh that a method of @p names,
-    /// the equation or the dimension cannot run on.
+    /// the equation, the dimension, VCI (@p vci), the integration
+    /// @p scheme or particles other than the unperturbed mesh vertices
+    /// (@p vertex_particles false) of the particle methods cannot run on.
     void
     check_parallel_mesh(
       const std::string                                       &setting,
       const std::vector<std::pair<std::string, unsigned int>> &names,
       const std::string                                       &equation,
-      unsigned int                                             dimension);
+      unsigned int                                             dimension,
+      bool                                                     vci,
+      Physics::IntegrationScheme                               scheme,
+      bool vertex_particles);
 
     /// Whether FEM @p fem (name, degree) holds the same boundary DoFs as
     /// the hybrid @p hybrid: the band's FE degree (@p fe_band_degree, 0 for

@@ -143,6 +143,15 @@ namespace meshblend
         return nullptr;
       }
 
+      /// The DoF of particle @p particle of particle_cloud(): n_fe_dofs()
+      /// + @p particle, unless the space numbers its particles across the
+      /// ranks of a distributed mesh.
+      virtual dealii::types::global_dof_index
+      global_dof_index(const unsigned int particle) const
+      {
+        return n_fe_dofs() + particle;
+      }
+
       /// Wall time of the space's own phases so far (for meshfree spaces:
       /// "search" and "shape functions"); empty for FE.
       virtual std::map<std::string, double>

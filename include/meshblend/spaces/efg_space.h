@@ -62,7 +62,7 @@ namespace meshblend
       dealii::types::global_dof_index
       n_dofs() const override
       {
-        return cloud.size();
+        return distributed ? n_global : cloud.size();
       }
       unsigned int
       degree() const override
@@ -136,10 +136,26 @@ namespace meshblend
       {
         return 0;
       }
+      /// On a distributed mesh: the range of this rank's own particles.
+      dealii::IndexSet
+      locally_owned_dofs() const override
+      {
+        return owned;
+      }
+      /**
+       * The particles this rank holds: on a distributed mesh its own ones
+       * (locally_owned_dofs(), in that order) and then its ghost particles,
+       * whose DoFs global_dof_index() gives.
+       */
       const Meshfree::ParticleCloud<dim> *
       particle_cloud() const override
       {
         return &cloud;
+      }
+      dealii::types::global_dof_index
+      global_dof_index(unsigned int particle) const override
+      {
+        return distributed ? global_index[particle] : particle;
       }
 
       /// The dilation used when the settings leave it at 0.
@@ -150,13 +166,24 @@ namespace meshblend
       /// Particles read from settings.particle_file, each inside @p mesh.
       void
       add_file_particles(const dealii::Triangulation<dim> &mesh);
+      /// This rank's own and ghost particles on a distributed @p mesh.
+      void
+      add_distributed_particles(const dealii::Triangulation<dim> &mesh);
+      /// The particle indices of @p data's DoFs as global DoF indices.
+      void
+      to_global(CellShapeData<dim> &data) const;
 
 
 
-      EFGSettings                                     settings;
-      dealii::MappingQ<dim>                           mapping_q;
-      dealii::FE_Q<dim>                               geometry_fe;
-      Meshfree::ParticleCloud<dim>                    cloud;
+      EFGSettings                  settings;
+      dealii::MappingQ<dim>        mapping_q;
+      dealii::FE_Q<dim>            geometry_fe;
+      Meshfree::ParticleCloud<dim> cloud;
+      /// On a distributed mesh (cloud: own particles, then ghosts).
+      bool                                            distributed = false;
+      std::vector<dealii::types::global_dof_index>    global_index;
+      dealii::IndexSet                                owned;
+      dealii::types::global_dof_index                 n_global = 0;
       Meshfree::Kernel<dim>                           kernel;
       std::unique_ptr<Meshfree::NeighbourSearch<dim>> search;
       /// Copied into every thread's scratch.

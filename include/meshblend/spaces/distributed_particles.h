@@ -1,0 +1,64 @@
+#ifndef meshblend_spaces_distributed_particles_h
+#define meshblend_spaces_distributed_particles_h
+
+#include <deal.II/base/config.h>
+
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/mpi.h>
+
+#include <deal.II/grid/tria.h>
+
+#include <meshblend/meshfree/particle_cloud.h>
+
+#include <vector>
+
+namespace meshblend
+{
+  namespace Spaces
+  {
+    /**
+     * The particles one rank of a distributed mesh holds: its own, then the
+     * ghost particles of other ranks whose supports may reach its cells,
+     * each with the global index of its DoF.
+     */
+    template <int dim>
+    struct DistributedParticles
+    {
+      /// Owned particles first (in global order), then the ghosts.
+      Meshfree::ParticleCloud<dim> cloud;
+      /// The global index of every particle of the cloud.
+      std::vector<dealii::types::global_dof_index> global_index;
+      /// How many of the cloud's particles are this rank's.
+      unsigned int n_owned = 0;
+      /// The global indices of the owned particles: one contiguous range.
+      dealii::IndexSet owned;
+      /// The particles of all ranks.
+      dealii::types::global_dof_index n_global = 0;
+    };
+
+    /**
+     * Vertex particles (as vertex_particles() places them, unperturbed) on a
+     * parallel::distributed @p mesh, without any rank holding them all.
+     *
+     * A particle sits at each vertex of the locally owned cells; its
+     * spacing, nodal volume and support come from the cells around it,
+     * which p4est's ghost layer (all cells that share a vertex with an
+     * owned one) provides, so they equal the serial ones. It belongs to the
+     * lowest rank among the owners of those cells; each rank numbers its
+     * own after those of the ranks before it. A rank then sends each own
+     * particle whose support box meets another rank's cells (the bounding
+     * box of that rank's owned cells, widened by the cell search's 0.1 cell
+     * diameter) to that rank (Utilities::MPI::some_to_some), so every
+     * particle whose support reaches a cell is known to the rank that owns
+     * the cell.
+     */
+    template <int dim>
+    DistributedParticles<dim>
+    distributed_vertex_particles(const dealii::Triangulation<dim> &mesh,
+                                 double                            dilation,
+                                 bool           per_direction,
+                                 const MPI_Comm communicator);
+  } // namespace Spaces
+} // namespace meshblend
+
+#endif
