@@ -29,6 +29,14 @@ foreach(_line ${_cases})
       ${_arguments})
 endforeach()
 
+# The distributed particles on three ranks: every particle once, the ghost
+# particles cover every own cell (the unit test, run by one rank as unit.*).
+meshblend_test(NAME mpi.distributed.particles LABEL mpi TIMEOUT 120
+  PROCESSORS 2
+  COMMAND mpirun --allow-run-as-root --oversubscribe -np 3
+    $<TARGET_FILE:meshblend_unit_tests>
+    --gtest_filter=DistributedParticles.*)
+
 # What is not distributed yet says so and stops, on every rank.
 meshblend_test(NAME mpi.wave_smoothing_is_refused LABEL mpi TIMEOUT 120
   PROCESSORS 2

@@ -1,0 +1,113 @@
+#include <deal.II/base/mpi.h>
+
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
+
+#include <deal.II/distributed/tria.h>
+
+#include <meshblend/spaces/distributed_particles.h>
+#include <meshblend/spaces/vertex_particles.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <vector>
+
+using namespace meshblend;
+
+namespace
+{
+  bool
+  meets(const dealii::BoundingBox<2> &a, const dealii::BoundingBox<2> &b)
+  {
+    for (unsigned int d = 0; d < 2; ++d)
+      if (a.lower_bound(d) > b.upper_bound(d) ||
+          a.upper_bound(d) < b.lower_bound(d))
+        return false;
+    return true;
+  }
+} // namespace
+
+// On any number of ranks (ctest runs this on one, and mpi.distributed.
+// particles on three): the own particles of all ranks are the serial
+// vertex particles, with the same supports and volumes and the indices
+// 0 ... N-1 once each, and a rank holds every particle whose support meets
+// one of its own cells, so its cells' shape functions are the serial ones.
+TEST(DistributedParticles, OwnParticlesAreTheSerialOnesAndGhostsCoverEveryCell)
+{
+  const MPI_Comm           comm = MPI_COMM_WORLD;
+  dealii::Triangulation<2> coarse;
+  dealii::GridGenerator::subdivided_hyper_cube(coarse, 4);
+  // Distorted, so that spacings and volumes differ from vertex to vertex.
+  dealii::GridTools::distort_random(0.2, coarse, true, 7);
+  dealii::Triangulation<2> serial;
+  serial.copy_triangulation(coarse);
+  serial.refine_global(3);
+  dealii::parallel::distributed::Triangulation<2> mesh(comm);
+  mesh.copy_triangulation(coarse);
+  mesh.refine_global(3);
+
+  const double dilation = 2.5;
+  const auto   reference =
+    Spaces::vertex_particles(serial, dilation, 0, 1, {}, false);
+  const auto held =
+    Spaces::distributed_vertex_particles(mesh, dilation, false, comm);
+  ASSERT_EQ(held.n_global, reference.size());
+  ASSERT_EQ(held.global_index.size(), held.cloud.size());
+  std::map<std::array<double, 2>, unsigned int> serial_index;
+  for (unsigned int j = 0; j < reference.size(); ++j)
+    serial_index[{{reference.position(j)[0], reference.position(j)[1]}}] = j;
+
+  // Every held particle (own or ghost) is a serial one, with its support
+  // and (to the round-off of a sum in another order) its volume.
+  for (unsigned int j = 0; j < held.cloud.size(); ++j)
+    {
+      const auto &x  = held.cloud.position(j);
+      const auto  it = serial_index.find({{x[0], x[1]}});
+      ASSERT_NE(it, serial_index.end()) << "particle at " << x;
+      EXPECT_EQ(held.cloud.radii(j), reference.radii(it->second));
+      EXPECT_NEAR(held.cloud.volume(j),
+                  reference.volume(it->second),
+                  1e-14 * reference.volume(it->second));
+    }
+
+  // The own particles of all ranks: each serial particle once, indices
+  // 0 ... N-1 once each.
+  std::vector<double> own;
+  for (unsigned int j = 0; j < held.n_owned; ++j)
+    {
+      own.push_back(held.global_index[j]);
+      own.push_back(held.cloud.position(j)[0]);
+      own.push_back(held.cloud.position(j)[1]);
+      EXPECT_TRUE(held.owned.is_element(held.global_index[j]));
+    }
+  std::vector<unsigned int> index_seen(reference.size(), 0),
+    particle_seen(reference.size(), 0);
+  for (const auto &part : dealii::Utilities::MPI::all_gather(comm, own))
+    for (unsigned int k = 0; k + 3 <= part.size(); k += 3)
+      {
+        ++index_seen.at(static_cast<unsigned int>(part[k]));
+        ++particle_seen.at(serial_index.at({{part[k + 1], part[k + 2]}}));
+      }
+  for (unsigned int j = 0; j < reference.size(); ++j)
+    {
+      EXPECT_EQ(index_seen[j], 1u) << "index " << j;
+      EXPECT_EQ(particle_seen[j], 1u) << "particle " << reference.position(j);
+    }
+
+  // Each own cell meets the same particles as in the serial cloud.
+  for (const auto &cell : mesh.active_cell_iterators())
+    if (cell->is_locally_owned())
+      {
+        const auto   box      = Spaces::particle_query_box<2>(cell);
+        unsigned int n_serial = 0;
+        unsigned int n_held   = 0;
+        for (unsigned int j = 0; j < reference.size(); ++j)
+          n_serial += meets(reference.support_box(j), box);
+        for (unsigned int j = 0; j < held.cloud.size(); ++j)
+          n_held += meets(held.cloud.support_box(j), box);
+        EXPECT_EQ(n_held, n_serial) << "cell " << cell->id().to_string();
+      }
+}
