@@ -128,13 +128,7 @@ namespace meshblend
                                  settings.seed,
                                  {},
                                  settings.shape == Meshfree::SupportShape::box);
-      make_particle_functions(cloud,
-                              kernel,
-                              settings.shape,
-                              settings.correction,
-                              settings.degree,
-                              search,
-                              evaluator);
+      make_particle_functions(cloud, kernel, settings, search, evaluator);
     }
 
 

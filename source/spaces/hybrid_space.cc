@@ -83,13 +83,7 @@ namespace meshblend
                     "Method/FE layers) or refine the mesh."));
       number_fe_nodes();
       place_particles(triangulation, in_band);
-      make_particle_functions(cloud,
-                              kernel,
-                              settings.shape,
-                              settings.correction,
-                              settings.degree,
-                              search,
-                              evaluator);
+      make_particle_functions(cloud, kernel, settings, search, evaluator);
     }
 
 

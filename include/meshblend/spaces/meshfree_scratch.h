@@ -11,6 +11,7 @@
 #include <meshblend/meshfree/shape_function_evaluator.h>
 #include <meshblend/spaces/cached_fe_values.h>
 #include <meshblend/spaces/cell_shape_data.h>
+#include <meshblend/spaces/particle_settings.h>
 #include <meshblend/spaces/vertex_particles.h>
 
 #include <algorithm>
@@ -51,26 +52,25 @@ namespace meshblend
     /**
      * The search and the shape-function prototype over @p cloud that every
      * meshfree space builds once its particles are placed: the particles'
-     * neighbour search (for @p shape supports) and an evaluator of
-     * @p kernel with @p correction to @p degree.
+     * neighbour search (for the supports' shape) and an evaluator of
+     * @p kernel with the correction and degree of @p settings.
      */
     template <int dim>
     void
     make_particle_functions(
       const Meshfree::ParticleCloud<dim>                     &cloud,
       const Meshfree::Kernel<dim>                            &kernel,
-      const Meshfree::SupportShape                            shape,
-      const Meshfree::Correction                              correction,
-      const unsigned int                                      degree,
+      const ParticleSettings                                 &settings,
       std::unique_ptr<Meshfree::NeighbourSearch<dim>>        &search,
       std::unique_ptr<Meshfree::ShapeFunctionEvaluator<dim>> &evaluator)
     {
-      search = std::make_unique<Meshfree::NeighbourSearch<dim>>(cloud, shape);
+      search =
+        std::make_unique<Meshfree::NeighbourSearch<dim>>(cloud, settings.shape);
       evaluator = std::make_unique<Meshfree::ShapeFunctionEvaluator<dim>>(
         cloud,
         kernel,
         typename Meshfree::ShapeFunctionEvaluator<dim>::AdditionalData(
-          correction, degree));
+          settings.correction, settings.degree));
     }
 
     /**
