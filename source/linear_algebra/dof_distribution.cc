@@ -115,9 +115,10 @@ namespace meshblend
       const dealii::IndexSet                &space_owned,
       const unsigned int                     components)
     {
-      // A space numbered across the ranks (FE on a distributed mesh) says
-      // which DoFs are this rank's; its relevant ones are those on its own
-      // cells, which is all that assembly, errors and output read.
+      // A space numbered across the ranks (FE or EFG on a distributed
+      // mesh) says which DoFs are this rank's; its relevant ones are those
+      // on its own cells, which is all that assembly, errors and output
+      // read.
       distributed = true;
       owned_dofs.clear();
       owned_dofs.set_size(n_dofs);

@@ -38,6 +38,10 @@ namespace meshblend
      * its ghosts travel to their owners (SparsityTools::
      * distribute_sparsity_pattern), as in deal.II's step-40.
      *
+     * On a distributed mesh the space numbers its DoFs across the ranks
+     * itself (ApproximationSpace::locally_owned_dofs): its ownership is
+     * taken as it is, and the relevant DoFs are those of the rank's cells.
+     *
      * Usage: reinit(), then make_matrix(); assemble on the cells where
      * CellPartition::is_mine(); solve; gather(). On one rank every DoF is
      * owned and there are no ghosts.
