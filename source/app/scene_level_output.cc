@@ -19,6 +19,54 @@ namespace meshblend
   {
     namespace internal
     {
+      namespace
+      {
+        /// The own particles of every rank of a distributed mesh, with
+        /// their parameters in @p parameters (zeros unless @p scalar).
+        template <int dim>
+        Meshfree::ParticleCloud<dim>
+        gather_own_particles(const Spaces::ApproximationSpace<dim> &space,
+                             const dealii::Vector<double>          &solution,
+                             const bool                             scalar,
+                             dealii::Vector<double>                &parameters)
+        {
+          const auto         &held  = *space.particle_cloud();
+          const unsigned int  n_own = space.locally_owned_dofs().n_elements();
+          std::vector<double> records; // position, radii, volume, parameter
+          for (unsigned int j = 0; j < n_own; ++j)
+            {
+              for (unsigned int d = 0; d < dim; ++d)
+                records.push_back(held.position(j)[d]);
+              for (unsigned int d = 0; d < dim; ++d)
+                records.push_back(held.radii(j)[d]);
+              records.push_back(held.volume(j));
+              records.push_back(scalar ? solution[space.global_dof_index(j)]
+                                       : 0.);
+            }
+          Meshfree::ParticleCloud<dim> cloud;
+          std::vector<double>          values;
+          for (const auto &part :
+               dealii::Utilities::MPI::all_gather(MPI_COMM_WORLD, records))
+            for (unsigned int k = 0; k + 2 * dim + 2 <= part.size();
+                 k += 2 * dim + 2)
+              {
+                dealii::Point<dim>     x;
+                dealii::Tensor<1, dim> radii;
+                for (unsigned int d = 0; d < dim; ++d)
+                  {
+                    x[d]     = part[k + d];
+                    radii[d] = part[k + dim + d];
+                  }
+                cloud.add(x, radii, part[k + 2 * dim]);
+                values.push_back(part[k + 2 * dim + 1]);
+              }
+          parameters.reinit(values.size());
+          std::copy(values.begin(), values.end(), parameters.begin());
+          return cloud;
+        }
+      } // namespace
+
+
       template <int dim>
       std::vector<LevelOutput<dim>>
       SceneRunner<dim>::make_level_outputs()
@@ -171,51 +219,26 @@ namespace meshblend
         if (level + 1 != scene.mesh.refinements || particles == nullptr)
           return;
         // The particles' parameters where there is one per particle.
-        const bool  scalar = equation->is_scalar();
-        const auto &held   = *particles;
-        // On a distributed mesh a rank holds its own particles and ghosts:
-        // rank 0 writes everyone's own particles.
-        const bool         split = Base::is_distributed(tria);
-        const unsigned int n_own =
-          split ? space.locally_owned_dofs().n_elements() : held.size();
-        std::vector<double> records; // position, radii, volume, parameter
-        for (unsigned int j = 0; j < n_own; ++j)
+        const bool        scalar = equation->is_scalar();
+        const std::string file =
+          output_directory + "/" + record.label + "_particles.vtu";
+        dealii::Vector<double> parameters;
+        if (Base::is_distributed(tria))
           {
-            for (unsigned int d = 0; d < dim; ++d)
-              records.push_back(held.position(j)[d]);
-            for (unsigned int d = 0; d < dim; ++d)
-              records.push_back(held.radii(j)[d]);
-            records.push_back(held.volume(j));
-            records.push_back(scalar ? solution[space.global_dof_index(j)]
-                                     : 0.);
+            // A rank holds its own particles and ghosts: rank 0 writes
+            // everyone's own particles.
+            const auto cloud =
+              gather_own_particles(space, solution, scalar, parameters);
+            Postprocess::write_particles_vtu(cloud,
+                                             file,
+                                             scalar ? &parameters : nullptr);
+            return;
           }
-        if (split)
-          {
-            std::vector<double> all;
-            for (const auto &part :
-                 dealii::Utilities::MPI::all_gather(MPI_COMM_WORLD, records))
-              all.insert(all.end(), part.begin(), part.end());
-            records = std::move(all);
-          }
-        Meshfree::ParticleCloud<dim> cloud;
-        std::vector<double>          values;
-        for (unsigned int k = 0; k + 2 * dim + 2 <= records.size();
-             k += 2 * dim + 2)
-          {
-            dealii::Point<dim>     x;
-            dealii::Tensor<1, dim> radii;
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                x[d]     = records[k + d];
-                radii[d] = records[k + dim + d];
-              }
-            cloud.add(x, radii, records[k + 2 * dim]);
-            values.push_back(records[k + 2 * dim + 1]);
-          }
-        const dealii::Vector<double> parameters(values.begin(), values.end());
-        Postprocess::write_particles_vtu(cloud,
-                                         output_directory + "/" + record.label +
-                                           "_particles.vtu",
+        parameters.reinit(particles->size());
+        for (unsigned int j = 0; j < particles->size(); ++j)
+          parameters[j] = scalar ? solution[space.global_dof_index(j)] : 0.;
+        Postprocess::write_particles_vtu(*particles,
+                                         file,
                                          scalar ? &parameters : nullptr);
       }
 

@@ -284,10 +284,11 @@ namespace meshblend
         lr.fe_dofs = space->n_fe_dofs();
         if (space->particle_cloud())
           lr.particle_dofs = space->n_dofs() - space->n_fe_dofs();
+        const bool distributed = Base::is_distributed(tria);
         for (const auto &cell : tria.active_cell_iterators())
-          if (cell->is_locally_owned() || !Base::is_distributed(tria))
+          if (cell->is_locally_owned() || !distributed)
             ++lr.zones[static_cast<unsigned int>(space->zone(cell))];
-        if (Base::is_distributed(tria))
+        if (distributed)
           for (auto &count : lr.zones)
             count = dealii::Utilities::MPI::sum(count, MPI_COMM_WORLD);
         IO::Progress::message("  " + std::to_string(lr.results.n_dofs) +
