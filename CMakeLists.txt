@@ -105,6 +105,7 @@ set(MESHBLEND_SOURCES
   source/spaces/distributed_particles.cc
   source/spaces/efg_space.cc
   source/spaces/fe_space.cc
+  source/spaces/hybrid_distributed.cc
   source/spaces/hybrid_space.cc
   source/spaces/hybrid_zones.cc
   source/spaces/particle_layout.cc

@@ -22,6 +22,7 @@ add_executable(meshblend_unit_tests
   unit/test_wave.cc
   unit/test_scene_parameters.cc
   unit/test_distributed_particles.cc
+  unit/test_distributed_hybrid.cc
   )
 target_link_libraries(meshblend_unit_tests meshblend GTest::gtest)
 set_source_files_properties(unit/test_scene_parameters.cc PROPERTIES

@@ -266,18 +266,47 @@ namespace meshblend
     }
 
 
-    LinearAlgebra::ParallelMesh
-    parallel_mesh(const std::string       &setting,
-                  const MethodDescription &method,
-                  const std::string       &equation,
-                  const unsigned int       dimension)
+    std::string
+    why_shared_mesh(const MethodDescription     &method,
+                    const DistributedConditions &scene)
     {
-      const bool possible = method.runs_on_distributed_mesh() &&
-                            equation != "wave" && dimension > 1;
-      const bool wanted = setting == "distributed" ||
-                          (setting == "auto" && method.space == SpaceKind::fe);
-      return wanted && possible ? LinearAlgebra::ParallelMesh::distributed
-                                : LinearAlgebra::ParallelMesh::shared;
+      if (scene.dimension < 2)
+        return "Mesh/Parallel mesh = distributed needs p4est, which meshes "
+               "two and three dimensions; this scene is 1D.";
+      if (scene.equation == "wave")
+        return "Mesh/Parallel mesh = distributed runs the steady equations; "
+               "the wave equation still needs a shared mesh.";
+      if (!method.runs_on_distributed_mesh())
+        return "Mesh/Parallel mesh = distributed runs FEM, the hybrids and "
+               "EFG with penalty or Nitsche terms; " +
+               method.name +
+               " still needs every cell on every rank (a "
+               "shared mesh).";
+      if (method.is_meshfree() &&
+          (scene.vci || scene.scheme != Physics::IntegrationScheme::gauss))
+        return "Mesh/Parallel mesh = distributed runs meshfree methods with "
+               "Gauss points and without VCI; " +
+               method.name +
+               " with Method/VCI or Method/Integration other "
+               "than gauss still needs the shared mesh.";
+      if (method.is_meshfree() && !scene.vertex_particles)
+        return "Mesh/Parallel mesh = distributed places the particles at the "
+               "mesh vertices, unperturbed; a particle file, "
+               "Particles/Refinement or Particles/Perturbation still need "
+               "the shared mesh.";
+      return "";
+    }
+
+
+
+    LinearAlgebra::ParallelMesh
+    parallel_mesh(const std::string           &setting,
+                  const MethodDescription     &method,
+                  const DistributedConditions &scene)
+    {
+      return setting != "shared" && why_shared_mesh(method, scene).empty()
+               ? LinearAlgebra::ParallelMesh::distributed
+               : LinearAlgebra::ParallelMesh::shared;
     }
 
 
@@ -286,56 +315,19 @@ namespace meshblend
     check_parallel_mesh(
       const std::string                                       &setting,
       const std::vector<std::pair<std::string, unsigned int>> &names,
-      const std::string                                       &equation,
-      const unsigned int                                       dimension,
-      const bool                                               vci,
-      const Physics::IntegrationScheme                         scheme,
-      const bool                                               vertex_particles)
+      const DistributedConditions                             &scene)
     {
       if (setting != "distributed")
         return;
-      const std::string change =
-        " Set Mesh/Parallel mesh = auto (a distributed mesh where it can "
-        "be, a shared one elsewhere) or shared.";
-      AssertThrow(dimension > 1,
-                  dealii::ExcMessage(
-                    "Mesh/Parallel mesh = distributed needs p4est, which "
-                    "meshes two and three dimensions; this scene is 1D." +
-                    change));
-      AssertThrow(equation != "wave",
-                  dealii::ExcMessage(
-                    "Mesh/Parallel mesh = distributed runs the steady "
-                    "equations; the wave equation still needs a shared "
-                    "mesh." +
-                    change));
       for (const auto &[name, degree] : names)
         {
-          const auto &method = find_method(name);
-          AssertThrow(method.runs_on_distributed_mesh(),
+          const std::string why = why_shared_mesh(find_method(name), scene);
+          AssertThrow(why.empty(),
                       dealii::ExcMessage(
-                        "Mesh/Parallel mesh = distributed runs FEM and EFG "
-                        "with penalty or Nitsche terms; " +
-                        name +
-                        " still needs every cell on every rank (a shared "
-                        "mesh)." +
-                        change));
-          AssertThrow(!method.is_meshfree() ||
-                        (!vci && scheme == Physics::IntegrationScheme::gauss),
-                      dealii::ExcMessage(
-                        "Mesh/Parallel mesh = distributed runs EFG with Gauss "
-                        "points and without VCI; " +
-                        name +
-                        " with Method/VCI or Method/Integration other than "
-                        "gauss still needs the shared mesh." +
-                        change));
-          AssertThrow(!method.is_meshfree() || vertex_particles,
-                      dealii::ExcMessage(
-                        "Mesh/Parallel mesh = distributed places EFG's "
-                        "particles at the mesh vertices, unperturbed; a "
-                        "particle file, Particles/Refinement or "
-                        "Particles/Perturbation still need the shared "
-                        "mesh." +
-                        change));
+                        why +
+                        " Set Mesh/Parallel mesh = auto (a distributed mesh "
+                        "where it can be, a shared one elsewhere) or "
+                        "shared."));
         }
     }
 

@@ -81,6 +81,22 @@ namespace meshblend
 
 
 
+    DistributedConditions
+    Scene::distributed_conditions() const
+    {
+      DistributedConditions conditions;
+      conditions.equation         = equation;
+      conditions.dimension        = dimension;
+      conditions.vci              = method.vci;
+      conditions.scheme           = method.integration.scheme;
+      conditions.vertex_particles = particles.particle_file.empty() &&
+                                    particles.particle_refinement == 0 &&
+                                    particles.perturbation == 0;
+      return conditions;
+    }
+
+
+
     void
     Scene::check_expected_pairs() const
     {
@@ -192,13 +208,7 @@ namespace meshblend
         check_band_degree(names, method.fe_band_degree);
         check_parallel_mesh(mesh.parallel_mesh,
                             names,
-                            equation,
-                            dimension,
-                            method.vci,
-                            method.integration.scheme,
-                            particles.particle_file.empty() &&
-                              particles.particle_refinement == 0 &&
-                              particles.perturbation == 0);
+                            distributed_conditions());
       }
       check_expected_pairs();
       const bool is_wave = equation == "wave";

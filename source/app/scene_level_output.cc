@@ -31,7 +31,7 @@ namespace meshblend
                              dealii::Vector<double>                &parameters)
         {
           const auto         &held  = *space.particle_cloud();
-          const unsigned int  n_own = space.locally_owned_dofs().n_elements();
+          const unsigned int  n_own = space.n_locally_owned_particles();
           std::vector<double> records; // position, radii, volume, parameter
           for (unsigned int j = 0; j < n_own; ++j)
             {

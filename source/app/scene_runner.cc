@@ -191,8 +191,7 @@ namespace meshblend
           MPI_COMM_WORLD,
           parallel_mesh(scene.mesh.parallel_mesh,
                         find_method(record.choice.name),
-                        scene.equation,
-                        dim));
+                        scene.distributed_conditions()));
         dealii::Triangulation<dim> &tria = *mesh;
         for (unsigned int level = 0; level < scene.mesh.refinements; ++level)
           {

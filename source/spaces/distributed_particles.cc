@@ -66,8 +66,9 @@ namespace meshblend
     DistributedParticles<dim>
     distributed_vertex_particles(const dealii::Triangulation<dim> &mesh,
                                  const double                      dilation,
-                                 const bool     per_direction,
-                                 const MPI_Comm communicator)
+                                 const bool               per_direction,
+                                 const MPI_Comm           communicator,
+                                 const std::vector<bool> &skip)
     {
       const unsigned int rank =
         dealii::Utilities::MPI::this_mpi_process(communicator);
@@ -106,7 +107,7 @@ namespace meshblend
       DistributedParticles<dim> result;
       auto                     &cloud = result.cloud;
       for (unsigned int v = 0; v < vertices.size(); ++v)
-        if (touched[v] && owner[v] == rank)
+        if (touched[v] && owner[v] == rank && (skip.empty() || !skip[v]))
           {
             if (per_direction)
               cloud.add(vertices[v], dilation * extent[v], volume[v]);
@@ -174,16 +175,19 @@ namespace meshblend
     distributed_vertex_particles(const dealii::Triangulation<1> &,
                                  double,
                                  bool,
-                                 MPI_Comm);
+                                 MPI_Comm,
+                                 const std::vector<bool> &);
     template DistributedParticles<2>
     distributed_vertex_particles(const dealii::Triangulation<2> &,
                                  double,
                                  bool,
-                                 MPI_Comm);
+                                 MPI_Comm,
+                                 const std::vector<bool> &);
     template DistributedParticles<3>
     distributed_vertex_particles(const dealii::Triangulation<3> &,
                                  double,
                                  bool,
-                                 MPI_Comm);
+                                 MPI_Comm,
+                                 const std::vector<bool> &);
   } // namespace Spaces
 } // namespace meshblend

@@ -5,6 +5,7 @@
 #include <deal.II/numerics/rtree.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <meshblend/base/distributed_mesh.h>
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/spaces/efg_space.h>
 #include <meshblend/spaces/hybrid_space.h>
@@ -58,6 +59,7 @@ namespace meshblend
         , fe(band_degree(s))
         , mapping_q(band_degree(s))
         , dof_handler(triangulation)
+        , distributed(Base::is_distributed(triangulation))
         , kernel(s.kernel, s.shape)
         , scratch([this]() {
           return std::make_unique<MeshfreeScratch<dim>>(
@@ -72,7 +74,7 @@ namespace meshblend
       const auto in_band = mark_zones(triangulation);
       AssertThrow(settings.coupling == Coupling::blended ||
                     zone_counts()[static_cast<unsigned int>(Zone::fe)] <
-                      triangulation.n_active_cells(),
+                      triangulation.n_global_active_cells(),
                   dealii::ExcMessage(
                     "The bridging-scale hybrid needs at least one cell "
                     "outside its FE band: where the band covers every cell, "
@@ -82,7 +84,10 @@ namespace meshblend
                     "dependent. Narrow the band (Method/FE band width, "
                     "Method/FE layers) or refine the mesh."));
       number_fe_nodes();
-      place_particles(triangulation, in_band);
+      if (distributed)
+        place_distributed_particles(triangulation, in_band);
+      else
+        place_particles(triangulation, in_band);
       make_particle_functions(cloud, kernel, settings, search, evaluator);
     }
 
@@ -150,7 +155,21 @@ namespace meshblend
     {
       // FE nodes: the DoFs of FE cells, numbered compactly in cell order.
       dof_handler.distribute_dofs(fe);
-      compact_index.assign(dof_handler.n_dofs(), invalid);
+      relevant_fe =
+        distributed
+          ? dealii::DoFTools::extract_locally_relevant_dofs(dof_handler)
+          : dealii::complete_index_set(dof_handler.n_dofs());
+      compact_index.assign(relevant_fe.n_elements(), invalid);
+      on_essential_boundary.assign(relevant_fe.n_elements(), false);
+      for (const auto dof : dealii::DoFTools::extract_boundary_dofs(
+             dof_handler, dealii::ComponentMask(), essential_ids))
+        if (relevant_fe.is_element(dof))
+          on_essential_boundary[known_fe_index(dof)] = true;
+      if (distributed)
+        {
+          number_fe_nodes_across_ranks();
+          return;
+        }
       std::vector<dealii::types::global_dof_index> local(fe.n_dofs_per_cell());
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (zones[cell->active_cell_index()] == Zone::fe)
@@ -160,10 +179,6 @@ namespace meshblend
               if (compact_index[dof] == invalid)
                 compact_index[dof] = n_fe_nodes++;
           }
-      on_essential_boundary.assign(dof_handler.n_dofs(), false);
-      for (const auto dof : dealii::DoFTools::extract_boundary_dofs(
-             dof_handler, dealii::ComponentMask(), essential_ids))
-        on_essential_boundary[dof] = true;
       support_points.resize(dof_handler.n_dofs());
       dealii::DoFTools::map_dofs_to_support_points(mapping_q,
                                                    dof_handler,
@@ -206,9 +221,16 @@ namespace meshblend
     std::array<unsigned int, 3>
     HybridSpace<dim>::zone_counts() const
     {
+      // On a distributed mesh: the own cells of every rank.
       std::array<unsigned int, 3> counts{{0, 0, 0}};
-      for (const Zone z : zones)
-        ++counts[static_cast<unsigned int>(z)];
+      for (const auto &cell :
+           dof_handler.get_triangulation().active_cell_iterators())
+        if (!distributed || cell->is_locally_owned())
+          ++counts[static_cast<unsigned int>(zone(cell))];
+      if (distributed)
+        for (auto &count : counts)
+          count =
+            dealii::Utilities::MPI::sum(count, dof_handler.get_communicator());
       return counts;
     }
 
@@ -231,12 +253,15 @@ namespace meshblend
       std::vector<dealii::types::global_dof_index> full(fe.n_dofs_per_cell());
       dof_cell->get_dof_indices(full);
       for (unsigned int i = 0; i < full.size(); ++i)
-        if (compact_index[full[i]] != invalid)
-          {
-            compact.push_back(compact_index[full[i]]);
-            local.push_back(i);
-            kept_full.push_back(full[i]);
-          }
+        {
+          const auto known = known_fe_index(full[i]);
+          if (compact_index[known] != invalid)
+            {
+              compact.push_back(compact_index[known]);
+              local.push_back(i);
+              kept_full.push_back(known);
+            }
+        }
     }
 
 
@@ -254,7 +279,7 @@ namespace meshblend
         return;
       for (const unsigned int j :
            search->particles_meeting(particle_query_box<dim>(cell)))
-        dofs.push_back(n_fe_nodes + j);
+        dofs.push_back(global_dof_index(j));
     }
 
 
@@ -342,7 +367,7 @@ namespace meshblend
       const unsigned int n = nk + ids.size();
       data.dofs            = fe_dofs;
       for (const unsigned int j : ids)
-        data.dofs.push_back(n_fe_nodes + j);
+        data.dofs.push_back(global_dof_index(j));
       data.values.assign(n * nq, 0.);
       data.gradients.assign(n * nq, dealii::Tensor<1, dim>());
       for (unsigned int q = 0; q < nq; ++q)
@@ -429,9 +454,11 @@ namespace meshblend
                                     ", meshfree zone",
                                   Meshfree::values | Meshfree::gradients |
                                     Meshfree::hessians,
-                                  n_fe_nodes,
+                                  0,
                                   thread,
                                   data);
+      for (auto &dof : data.dofs)
+        dof = global_dof_index(dof);
     }
 
 
@@ -479,7 +506,7 @@ namespace meshblend
                                                        boundary_values);
       for (const auto &[dof, value] : boundary_values)
         {
-          const auto c = compact_index[dof];
+          const auto c = compact_index[known_fe_index(dof)];
           Assert(c != invalid, dealii::ExcInternalError());
           constraints.add_line(c);
           constraints.set_inhomogeneity(c, value);
@@ -492,6 +519,7 @@ namespace meshblend
     std::vector<dealii::Point<dim>>
     HybridSpace<dim>::dof_positions() const
     {
+      Assert(!distributed, dealii::ExcNotImplemented());
       std::vector<dealii::Point<dim>> points(n_dofs());
       for (dealii::types::global_dof_index i = 0; i < points.size(); ++i)
         points[i] = dof_position(i);

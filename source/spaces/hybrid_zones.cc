@@ -1,5 +1,8 @@
+#include <deal.II/base/mpi.h>
+
 #include <deal.II/numerics/rtree.h>
 
+#include <meshblend/base/distributed_mesh.h>
 #include <meshblend/spaces/hybrid_space.h>
 #include <meshblend/spaces/vertex_particles.h>
 
@@ -10,6 +13,66 @@ namespace meshblend
 {
   namespace Spaces
   {
+    namespace
+    {
+      /// The points of the faces that seed the band (essential boundary
+      /// faces and, with @p at_interfaces, faces between materials), their
+      /// vertices marked in @p in_band. On a distributed mesh every rank
+      /// gets the points of all ranks' own cells (a surface's worth): the
+      /// distance of a band of fixed width is measured to all of them.
+      template <int dim>
+      std::vector<dealii::Point<dim>>
+      seed_band(const dealii::Triangulation<dim>           &triangulation,
+                const std::set<dealii::types::boundary_id> &essential_ids,
+                const bool                                  at_interfaces,
+                std::vector<bool>                          &in_band)
+      {
+        const bool distributed = Base::is_distributed(triangulation);
+        const auto seeds       = [&](const auto &cell, const unsigned int f) {
+          if (cell->face(f)->at_boundary())
+            return essential_ids.count(cell->face(f)->boundary_id()) > 0;
+          return at_interfaces &&
+                 cell->neighbor(f)->material_id() != cell->material_id();
+        };
+        bool                            has_interface = false;
+        std::vector<dealii::Point<dim>> points;
+        for (const auto &cell : triangulation.active_cell_iterators())
+          if (!cell->is_artificial())
+            for (const unsigned int f : cell->face_indices())
+              if (seeds(cell, f))
+                {
+                  has_interface =
+                    has_interface || !cell->face(f)->at_boundary();
+                  if (cell->is_locally_owned() || !distributed)
+                    points.push_back(cell->face(f)->center());
+                  for (const unsigned int v : cell->face(f)->vertex_indices())
+                    {
+                      in_band[cell->face(f)->vertex_index(v)] = true;
+                      if (cell->is_locally_owned() || !distributed)
+                        points.push_back(cell->face(f)->vertex(v));
+                    }
+                }
+        if (distributed)
+          has_interface = dealii::Utilities::MPI::logical_or(
+            has_interface, triangulation.get_communicator());
+        AssertThrow(!at_interfaces || has_interface,
+                    dealii::ExcMessage(
+                      "Method/FE band at interfaces = true, but no two "
+                      "neighbouring cells of the mesh have different "
+                      "material ids: give the regions gmsh physical groups "
+                      "of their own, or set it to false."));
+        if (!distributed)
+          return points;
+        std::vector<dealii::Point<dim>> all;
+        for (const auto &part : dealii::Utilities::MPI::all_gather(
+               triangulation.get_communicator(), points))
+          all.insert(all.end(), part.begin(), part.end());
+        return all;
+      }
+    } // namespace
+
+
+
     template <int dim>
     std::vector<bool>
     HybridSpace<dim>::mark_zones(
@@ -19,51 +82,33 @@ namespace meshblend
       // (or a material interface);
       // each further layer adds the cells sharing a vertex with the band.
       // The vertices and face centres of the essential faces also serve as
-      // the boundary points of a band of fixed width (below).
-      const unsigned int              n_vertices = triangulation.n_vertices();
-      std::vector<bool>               in_band(n_vertices, false);
-      std::vector<dealii::Point<dim>> boundary_points;
-      // With fe_band_at_interfaces, faces between materials seed it too.
-      const auto seeds_band = [&](const auto &cell, const unsigned int f) {
-        if (cell->face(f)->at_boundary())
-          return essential_ids.count(cell->face(f)->boundary_id()) > 0;
-        return settings.fe_band_at_interfaces &&
-               cell->neighbor(f)->material_id() != cell->material_id();
+      // the boundary points of a band of fixed width (below). On a
+      // distributed mesh a rank decides for its own cells (p4est's ghost
+      // layer holds every cell that shares a vertex with them) and learns
+      // its ghost cells' zones from their owners after each step.
+      const unsigned int n_vertices = triangulation.n_vertices();
+      std::vector<bool>  in_band(n_vertices, false);
+      const auto         boundary_points = seed_band(triangulation,
+                                             essential_ids,
+                                             settings.fe_band_at_interfaces,
+                                             in_band);
+      const auto         known           = [](const auto &cell) {
+        return !cell->is_artificial();
       };
-      bool has_interface = false;
-      for (const auto &cell : triangulation.active_cell_iterators())
-        for (const unsigned int f : cell->face_indices())
-          has_interface = has_interface || (!cell->face(f)->at_boundary() &&
-                                            seeds_band(cell, f));
-      AssertThrow(!settings.fe_band_at_interfaces || has_interface,
-                  dealii::ExcMessage(
-                    "Method/FE band at interfaces = true, but no two "
-                    "neighbouring cells of the mesh have different material "
-                    "ids: give the regions gmsh physical groups of their "
-                    "own, or set it to false."));
-      for (const auto &cell : triangulation.active_cell_iterators())
-        for (const unsigned int f : cell->face_indices())
-          if (seeds_band(cell, f))
-            {
-              boundary_points.push_back(cell->face(f)->center());
-              for (const unsigned int v : cell->face(f)->vertex_indices())
-                {
-                  in_band[cell->face(f)->vertex_index(v)] = true;
-                  boundary_points.push_back(cell->face(f)->vertex(v));
-                }
-            }
       zones.assign(triangulation.n_active_cells(), Zone::meshfree);
       for (unsigned int layer = 0; layer < settings.n_fe_layers; ++layer)
         {
           for (const auto &cell : triangulation.active_cell_iterators())
-            for (const unsigned int v : cell->vertex_indices())
-              if (in_band[cell->vertex_index(v)])
-                {
-                  zones[cell->active_cell_index()] = Zone::fe;
-                  break;
-                }
+            if (known(cell))
+              for (const unsigned int v : cell->vertex_indices())
+                if (in_band[cell->vertex_index(v)])
+                  {
+                    zones[cell->active_cell_index()] = Zone::fe;
+                    break;
+                  }
+          exchange_zones(triangulation);
           for (const auto &cell : triangulation.active_cell_iterators())
-            if (zones[cell->active_cell_index()] == Zone::fe)
+            if (known(cell) && zones[cell->active_cell_index()] == Zone::fe)
               for (const unsigned int v : cell->vertex_indices())
                 in_band[cell->vertex_index(v)] = true;
         }
@@ -82,6 +127,8 @@ namespace meshblend
           std::vector<dealii::Point<dim>> nearest;
           for (const auto &cell : triangulation.active_cell_iterators())
             {
+              if (!known(cell))
+                continue;
               const dealii::Point<dim> centre = cell->center();
               nearest.clear();
               tree.query(boost::geometry::index::nearest(centre, 1),
@@ -95,16 +142,17 @@ namespace meshblend
                 }
             }
         }
-      // Now in_band marks exactly the vertices of FE cells.
+      // Now in_band marks exactly the vertices of FE cells (on a
+      // distributed mesh: those of the rank's own cells).
       for (const auto &cell : triangulation.active_cell_iterators())
-        if (zones[cell->active_cell_index()] != Zone::fe)
+        if (known(cell) && zones[cell->active_cell_index()] != Zone::fe)
           for (const unsigned int v : cell->vertex_indices())
             if (in_band[cell->vertex_index(v)])
               {
                 zones[cell->active_cell_index()] = Zone::transition;
                 break;
               }
-
+      exchange_zones(triangulation);
       return in_band;
     }
 

@@ -37,6 +37,14 @@ meshblend_test(NAME mpi.distributed.particles LABEL mpi TIMEOUT 120
     $<TARGET_FILE:meshblend_unit_tests>
     --gtest_filter=DistributedParticles.*)
 
+# The hybrid on three ranks: each own cell's zone and functions as in the
+# serial space, every DoF owned once (the unit test, run by one rank too).
+meshblend_test(NAME mpi.distributed.hybrid_space LABEL mpi TIMEOUT 120
+  PROCESSORS 2
+  COMMAND mpirun --allow-run-as-root --oversubscribe -np 3
+    $<TARGET_FILE:meshblend_unit_tests>
+    --gtest_filter=DistributedHybrid.*)
+
 # What is not distributed yet says so and stops, on every rank.
 meshblend_test(NAME mpi.wave_smoothing_is_refused LABEL mpi TIMEOUT 120
   PROCESSORS 2

@@ -72,15 +72,16 @@ namespace meshblend
       }
       /**
        * Whether the method runs on a parallel::distributed mesh: FE spaces
-       * (deal.II's DoFHandler numbers their DoFs across the ranks) and EFG
-       * with penalty or Nitsche terms (vertex particles owned by the rank
-       * of their cells, ghost particles from the others); the hybrids and
-       * the multipliers still need every cell on every rank.
+       * (deal.II's DoFHandler numbers their DoFs across the ranks), EFG
+       * with penalty or Nitsche terms and both hybrids (vertex particles
+       * owned by the rank of their cells, ghost particles from the others;
+       * the hybrid's FE nodes numbered by the DoFHandler's owners); the
+       * multipliers and collocation still need every cell on every rank.
        */
       bool
       runs_on_distributed_mesh() const
       {
-        return space == SpaceKind::fe ||
+        return space == SpaceKind::fe || space == SpaceKind::hybrid ||
                (space == SpaceKind::efg &&
                 dirichlet != Boundary::DirichletMethod::lagrange);
       }
@@ -113,33 +114,44 @@ namespace meshblend
       const unsigned int                                       dimension,
       const bool                                               vci);
 
+    /// What of a scene decides whether its methods can run on a
+    /// parallel::distributed mesh.
+    struct DistributedConditions
+    {
+      std::string                equation;
+      unsigned int               dimension = 2;
+      bool                       vci       = false;
+      Physics::IntegrationScheme scheme    = Physics::IntegrationScheme::gauss;
+      /// Particles at the mesh vertices, unperturbed (no particle file, no
+      /// particle refinement or perturbation).
+      bool vertex_particles = true;
+    };
+
+    /// Why @p method needs the shared mesh in @p scene (a sentence naming
+    /// the entry), or an empty text where it runs on a distributed one.
+    std::string
+    why_shared_mesh(const MethodDescription     &method,
+                    const DistributedConditions &scene);
+
     /**
      * The mesh @p method runs on under Mesh/Parallel mesh = @p setting
-     * (auto, shared or distributed) in @p dimension: "auto" is distributed
-     * for FEM where the equation @p equation runs on it (steady equations,
-     * 2D and 3D), shared elsewhere; "distributed" is distributed for every
-     * method that runs on it. On one rank either is the serial mesh.
+     * (auto, shared or distributed): distributed for auto and distributed
+     * wherever why_shared_mesh() has no reason against it, shared
+     * elsewhere. On one rank either is the serial mesh.
      */
     LinearAlgebra::ParallelMesh
-    parallel_mesh(const std::string       &setting,
-                  const MethodDescription &method,
-                  const std::string       &equation,
-                  unsigned int             dimension);
+    parallel_mesh(const std::string           &setting,
+                  const MethodDescription     &method,
+                  const DistributedConditions &scene);
 
     /// Throws, naming the entry and what to change, if Mesh/Parallel mesh
-    /// = @p setting asks for a distributed mesh that a method of @p names,
-    /// the equation, the dimension, VCI (@p vci), the integration
-    /// @p scheme or particles other than the unperturbed mesh vertices
-    /// (@p vertex_particles false) of the particle methods cannot run on.
+    /// = @p setting asks for a distributed mesh that a method of @p names
+    /// cannot run on in @p scene.
     void
     check_parallel_mesh(
       const std::string                                       &setting,
       const std::vector<std::pair<std::string, unsigned int>> &names,
-      const std::string                                       &equation,
-      unsigned int                                             dimension,
-      bool                                                     vci,
-      Physics::IntegrationScheme                               scheme,
-      bool vertex_particles);
+      const DistributedConditions                             &scene);
 
     /// Whether FEM @p fem (name, degree) holds the same boundary DoFs as
     /// the hybrid @p hybrid: the band's FE degree (@p fe_band_degree, 0 for

@@ -7,6 +7,7 @@
 
 #include <meshblend/app/expectation_parameters.h>
 #include <meshblend/app/method_parameters.h>
+#include <meshblend/app/methods.h>
 #include <meshblend/app/output_parameters.h>
 #include <meshblend/boundary/weak_dirichlet_settings.h>
 #include <meshblend/io/mesh_parameters.h>
@@ -76,6 +77,10 @@ namespace meshblend
       /// equation or methods do not use differ from their defaults.
       void
       check_entries_apply(dealii::ParameterHandler &prm) const;
+      /// The entries that decide whether a method can run on a distributed
+      /// mesh (why_shared_mesh()).
+      DistributedConditions
+      distributed_conditions() const;
     };
 
     /// The default scene (the README's main job) as parameter-file text.

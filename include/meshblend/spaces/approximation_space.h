@@ -152,6 +152,15 @@ namespace meshblend
         return n_fe_dofs() + particle;
       }
 
+      /// How many particles of particle_cloud(), from its first, are this
+      /// rank's own: all of them but on a distributed mesh, where the
+      /// ghost particles follow.
+      virtual unsigned int
+      n_locally_owned_particles() const
+      {
+        return particle_cloud() ? particle_cloud()->size() : 0;
+      }
+
       /// Wall time of the space's own phases so far (for meshfree spaces:
       /// "search" and "shape functions"); empty for FE.
       virtual std::map<std::string, double>

@@ -50,14 +50,17 @@ namespace meshblend
      * box of that rank's owned cells, widened by the cell search's 0.1 cell
      * diameter) to that rank (Utilities::MPI::some_to_some), so every
      * particle whose support reaches a cell is known to the rank that owns
-     * the cell.
+     * the cell. A vertex marked in @p skip (the hybrid's FE nodes; empty:
+     * none) gets no particle; the marks of the vertices of owned cells
+     * must be right.
      */
     template <int dim>
     DistributedParticles<dim>
     distributed_vertex_particles(const dealii::Triangulation<dim> &mesh,
                                  double                            dilation,
-                                 bool           per_direction,
-                                 const MPI_Comm communicator);
+                                 bool                     per_direction,
+                                 const MPI_Comm           communicator,
+                                 const std::vector<bool> &skip = {});
   } // namespace Spaces
 } // namespace meshblend
 

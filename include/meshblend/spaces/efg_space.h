@@ -157,6 +157,11 @@ namespace meshblend
       {
         return distributed ? global_index[particle] : particle;
       }
+      unsigned int
+      n_locally_owned_particles() const override
+      {
+        return distributed ? owned.n_elements() : cloud.size();
+      }
 
       /// The dilation used when the settings leave it at 0.
       static double

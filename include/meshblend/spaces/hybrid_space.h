@@ -20,6 +20,7 @@
 #include <limits>
 #include <memory>
 #include <set>
+#include <utility>
 
 namespace meshblend
 {
@@ -96,7 +97,7 @@ namespace meshblend
       dealii::types::global_dof_index
       n_dofs() const override
       {
-        return n_fe_nodes + cloud.size();
+        return n_fe_nodes + (distributed ? n_particles : cloud.size());
       }
       unsigned int
       degree() const override
@@ -176,10 +177,33 @@ namespace meshblend
       {
         return n_fe_nodes;
       }
+      /**
+       * The particles this rank holds: on a distributed mesh its own ones
+       * and then its ghost particles (as for EFG), whose DoFs
+       * global_dof_index() gives.
+       */
       const Meshfree::ParticleCloud<dim> *
       particle_cloud() const override
       {
         return &cloud;
+      }
+      dealii::types::global_dof_index
+      global_dof_index(const unsigned int particle) const override
+      {
+        return n_fe_nodes + (distributed ? particle_index[particle] : particle);
+      }
+      unsigned int
+      n_locally_owned_particles() const override
+      {
+        return distributed ? n_own_particles : cloud.size();
+      }
+      /// On a distributed mesh: this rank's FE nodes (one range of the
+      /// compact numbering) and its own particles (one range after all FE
+      /// nodes).
+      dealii::IndexSet
+      locally_owned_dofs() const override
+      {
+        return owned;
       }
       const Meshfree::ParticleCloud<dim> &
       particles() const
@@ -187,7 +211,8 @@ namespace meshblend
         return cloud;
       }
       /// Where global DoF @p i sits: the support point of an FE node or the
-      /// position of a particle (for reproduction checks and output).
+      /// position of a particle (for reproduction checks and output; not
+      /// on a distributed mesh, where no rank knows every DoF).
       dealii::Point<dim>
       dof_position(dealii::types::global_dof_index i) const
       {
@@ -204,6 +229,11 @@ namespace meshblend
       /// returns which vertices belong to FE cells.
       std::vector<bool>
       mark_zones(const dealii::Triangulation<dim> &triangulation);
+      /// On a distributed mesh: every ghost cell gets the zone its owner
+      /// gave it (a rank's own cells see all their neighbours; its ghost
+      /// cells do not).
+      void
+      exchange_zones(const dealii::Triangulation<dim> &triangulation);
       /// Whether the particle functions live on @p cell (all cells for
       /// the bridging coupling, non-FE cells for the blended one).
       bool
@@ -215,11 +245,29 @@ namespace meshblend
       /// The FE nodes: the DoFs of FE cells, numbered compactly in cell order.
       void
       number_fe_nodes();
+      /// On a distributed mesh: each rank numbers the FE nodes among its
+      /// own FE DoFs after those of the ranks before it, and learns the
+      /// numbers of its ghost FE nodes from their owners.
+      void
+      number_fe_nodes_across_ranks();
       /// Particles at every vertex (of the mesh or of a refined copy) that
       /// is not an FE node.
       void
       place_particles(const dealii::Triangulation<dim> &triangulation,
                       const std::vector<bool>          &in_band);
+      /// On a distributed mesh: own and ghost vertex particles
+      /// (distributed_vertex_particles()), and the DoFs this rank owns.
+      void
+      place_distributed_particles(
+        const dealii::Triangulation<dim> &triangulation,
+        const std::vector<bool>          &in_band);
+      /// The index of FE DoF @p dof (deal.II's numbering) among the FE DoFs
+      /// this rank knows: @p dof itself but on a distributed mesh.
+      std::size_t
+      known_fe_index(const dealii::types::global_dof_index dof) const
+      {
+        return distributed ? relevant_fe.index_within_set(dof) : dof;
+      }
 
       /// The DoFHandler's view of a triangulation cell.
       typename dealii::DoFHandler<dim>::active_cell_iterator
@@ -245,8 +293,7 @@ namespace meshblend
         MeshfreeScratch<dim>                               &thread,
         std::vector<unsigned int>                          &ids) const;
       /// The compact FE indices of @p cell's kept local DoFs (the FE
-      /// nodes), their local numbers, and their indices in the full FE_Q
-      /// numbering.
+      /// nodes), their local numbers, and their known_fe_index().
       void
       kept_fe_dofs(const cell_iterator                          &cell,
                    std::vector<dealii::types::global_dof_index> &compact,
@@ -259,15 +306,30 @@ namespace meshblend
       dealii::MappingQ<dim>                mapping_q;
       dealii::DoFHandler<dim>              dof_handler;
       std::vector<Zone>                    zones;
-      /// Full FE DoF -> compact FE-node index (invalid for non-FE-nodes).
+      /// On a distributed mesh: FE DoFs of the rank's own and ghost cells.
+      bool             distributed = false;
+      dealii::IndexSet relevant_fe;
+      /// Known FE DoF (known_fe_index()) -> compact FE-node index (invalid
+      /// for non-FE-nodes).
       std::vector<dealii::types::global_dof_index> compact_index;
-      dealii::types::global_dof_index              n_fe_nodes = 0;
-      /// Real-space support points of all FE DoFs, and of the FE nodes by
-      /// compact index.
+      /// All FE nodes, over all ranks.
+      dealii::types::global_dof_index n_fe_nodes = 0;
+      /// Real-space support points of the known FE DoFs, and (serial only)
+      /// of the FE nodes by compact index.
       std::vector<dealii::Point<dim>> support_points;
       std::vector<dealii::Point<dim>> fe_node_positions;
-      /// Whether an FE DoF (full numbering) lies on the essential boundary.
-      std::vector<bool>                               on_essential_boundary;
+      /// Whether a known FE DoF lies on the essential boundary.
+      std::vector<bool> on_essential_boundary;
+      /// Distributed mesh: the global index of each particle of the cloud,
+      /// how many of them are this rank's, all particles, this rank's DoFs.
+      std::vector<dealii::types::global_dof_index> particle_index;
+      unsigned int                                 n_own_particles = 0;
+      dealii::types::global_dof_index              n_particles     = 0;
+      /// Distributed mesh: this rank's FE nodes, [first, last).
+      std::pair<dealii::types::global_dof_index,
+                dealii::types::global_dof_index>
+                                                      own_fe_nodes;
+      dealii::IndexSet                                owned;
       Meshfree::ParticleCloud<dim>                    cloud;
       Meshfree::Kernel<dim>                           kernel;
       std::unique_ptr<Meshfree::NeighbourSearch<dim>> search;

@@ -1,0 +1,159 @@
+#include <deal.II/base/mpi.h>
+
+#include <deal.II/lac/la_parallel_vector.h>
+
+#include <deal.II/grid/grid_tools.h>
+
+#include <deal.II/dofs/dof_tools.h>
+
+#include <meshblend/spaces/distributed_particles.h>
+#include <meshblend/spaces/hybrid_space.h>
+
+// The hybrid on a parallel::distributed mesh: zones shared with the ghost
+// cells, FE nodes numbered across the ranks, own and ghost particles.
+
+namespace meshblend
+{
+  namespace Spaces
+  {
+    template <int dim>
+    void
+    HybridSpace<dim>::exchange_zones(
+      const dealii::Triangulation<dim> &triangulation)
+    {
+      if (!distributed)
+        return;
+      dealii::GridTools::
+        exchange_cell_data_to_ghosts<unsigned char, dealii::Triangulation<dim>>(
+          triangulation,
+          [this](const auto &cell) -> std::optional<unsigned char> {
+            return static_cast<unsigned char>(zones[cell->active_cell_index()]);
+          },
+          [this](const auto &cell, const unsigned char zone) {
+            zones[cell->active_cell_index()] = static_cast<Zone>(zone);
+          });
+    }
+
+
+
+    template <int dim>
+    void
+    HybridSpace<dim>::number_fe_nodes_across_ranks()
+    {
+      // A DoF of a rank's own cell lies only on cells of its ghost layer,
+      // so every rank that knows the DoF agrees on whether it is an FE
+      // node. Its owner numbers it, in the order of the cells it knows.
+      constexpr auto    invalid  = dealii::numbers::invalid_dof_index;
+      const MPI_Comm    comm     = dof_handler.get_communicator();
+      const auto       &owned_fe = dof_handler.locally_owned_dofs();
+      std::vector<bool> node(relevant_fe.n_elements(), false);
+      std::vector<dealii::types::global_dof_index> dofs(fe.n_dofs_per_cell());
+      dealii::types::global_dof_index              n_own = 0;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (!cell->is_artificial() &&
+            zones[cell->active_cell_index()] == Zone::fe)
+          {
+            cell->get_dof_indices(dofs);
+            for (const auto dof : dofs)
+              {
+                const auto known = known_fe_index(dof);
+                node[known]      = true;
+                if (owned_fe.is_element(dof) && compact_index[known] == invalid)
+                  compact_index[known] = n_own++;
+              }
+          }
+      const auto counts       = dealii::Utilities::MPI::all_gather(comm, n_own);
+      const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(comm);
+      dealii::types::global_dof_index first = 0;
+      n_fe_nodes                            = 0;
+      for (unsigned int r = 0; r < counts.size(); ++r)
+        {
+          if (r < rank)
+            first += counts[r];
+          n_fe_nodes += counts[r];
+        }
+      // The owners' numbers reach the ghost FE nodes through a ghosted
+      // vector (number + 1; 0 marks a DoF that is no FE node).
+      dealii::LinearAlgebra::distributed::Vector<double> numbers(owned_fe,
+                                                                 relevant_fe,
+                                                                 comm);
+      for (const auto dof : owned_fe)
+        {
+          auto &c = compact_index[known_fe_index(dof)];
+          if (c != invalid)
+            {
+              c += first;
+              numbers(dof) = static_cast<double>(c + 1);
+            }
+        }
+      numbers.update_ghost_values();
+      for (const auto dof : relevant_fe)
+        if (node[known_fe_index(dof)] && !owned_fe.is_element(dof))
+          {
+            const double number = numbers(dof);
+            Assert(number > 0, dealii::ExcInternalError());
+            compact_index[known_fe_index(dof)] =
+              static_cast<dealii::types::global_dof_index>(number) - 1;
+          }
+      own_fe_nodes = {first, first + n_own};
+
+      std::map<dealii::types::global_dof_index, dealii::Point<dim>> points;
+      dealii::DoFTools::map_dofs_to_support_points(mapping_q,
+                                                   dof_handler,
+                                                   points);
+      support_points.resize(relevant_fe.n_elements());
+      for (const auto &[dof, point] : points)
+        if (relevant_fe.is_element(dof))
+          support_points[known_fe_index(dof)] = point;
+    }
+
+
+
+    template <int dim>
+    void
+    HybridSpace<dim>::place_distributed_particles(
+      const dealii::Triangulation<dim> &triangulation,
+      const std::vector<bool>          &in_band)
+    {
+      AssertThrow(settings.particle_refinement == 0 &&
+                    settings.perturbation == 0,
+                  dealii::ExcMessage(
+                    "The hybrid on a distributed mesh places its particles "
+                    "at the mesh vertices, unperturbed: Particles/Refinement "
+                    "or Particles/Perturbation need the shared mesh "
+                    "(Mesh/Parallel mesh = shared)."));
+      auto particles =
+        distributed_vertex_particles(triangulation,
+                                     settings.dilation,
+                                     settings.shape ==
+                                       Meshfree::SupportShape::box,
+                                     triangulation.get_communicator(),
+                                     settings.coupling == Coupling::bridging
+                                       ? std::vector<bool>()
+                                       : in_band);
+      cloud           = std::move(particles.cloud);
+      particle_index  = std::move(particles.global_index);
+      n_own_particles = particles.n_owned;
+      n_particles     = particles.n_global;
+      owned.set_size(n_dofs());
+      owned.add_range(own_fe_nodes.first, own_fe_nodes.second);
+      if (n_own_particles > 0)
+        owned.add_range(n_fe_nodes + particle_index[0],
+                        n_fe_nodes + particle_index[0] + n_own_particles);
+      owned.compress();
+    }
+
+
+
+#define MESHBLEND_INSTANTIATE(dim)                                \
+  template void HybridSpace<dim>::exchange_zones(                 \
+    const dealii::Triangulation<dim> &);                          \
+  template void HybridSpace<dim>::number_fe_nodes_across_ranks(); \
+  template void HybridSpace<dim>::place_distributed_particles(    \
+    const dealii::Triangulation<dim> &, const std::vector<bool> &);
+    MESHBLEND_INSTANTIATE(1)
+    MESHBLEND_INSTANTIATE(2)
+    MESHBLEND_INSTANTIATE(3)
+#undef MESHBLEND_INSTANTIATE
+  } // namespace Spaces
+} // namespace meshblend
