@@ -273,9 +273,6 @@ namespace meshblend
       if (scene.dimension < 2)
         return "Mesh/Parallel mesh = distributed needs p4est, which meshes "
                "two and three dimensions; this scene is 1D.";
-      if (scene.equation == "wave")
-        return "Mesh/Parallel mesh = distributed runs the steady equations; "
-               "the wave equation still needs a shared mesh.";
       if (!method.runs_on_distributed_mesh())
         return "Mesh/Parallel mesh = distributed runs FEM, the hybrids and "
                "EFG with penalty or Nitsche terms; " +

@@ -79,11 +79,17 @@ namespace meshblend
                   const std::string            &filename,
                   unsigned int                  subdivisions) const;
 
-        /// Serial, or parallel::shared on several ranks (the Galerkin
-        /// matrices are then distributed; collocation runs on every rank).
-        std::unique_ptr<dealii::Triangulation<dim>> mesh =
-          LinearAlgebra::make_triangulation<dim>();
-        dealii::Triangulation<dim>                      &tria = *mesh;
+        /// On several ranks the mesh @p kind: parallel::shared (the
+        /// Galerkin matrices are then distributed; collocation runs on
+        /// every rank) or parallel::distributed.
+        explicit WaveDiscretization(const LinearAlgebra::ParallelMesh kind =
+                                      LinearAlgebra::ParallelMesh::shared)
+            : mesh(LinearAlgebra::make_triangulation<dim>(MPI_COMM_WORLD, kind))
+            , tria(*mesh)
+        {}
+
+        std::unique_ptr<dealii::Triangulation<dim>>      mesh;
+        dealii::Triangulation<dim>                      &tria;
         std::unique_ptr<Spaces::ApproximationSpace<dim>> space;
         std::unique_ptr<Physics::WaveProblem<dim>>       galerkin;
         Meshfree::ParticleCloud<1>                       cloud;

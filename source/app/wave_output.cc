@@ -309,8 +309,10 @@ namespace meshblend
               const auto &r = m.levels[l];
               j << (l ? "," : "") << "\n      {\"level\": " << r.level
                 << ", \"max_cell_diameter\": " << json_number(r.h)
-                << ", \"dofs\": {\"total\": " << r.dofs << "}"
-                << ",\n       \"errors\": {\"L2\": " << json_number(r.l2)
+                << ", \"dofs\": {\"total\": " << r.dofs << "}";
+              if (!r.mesh.empty())
+                j << ", \"ranks\": {\"mesh\": " << json_string(r.mesh) << "}";
+              j << ",\n       \"errors\": {\"L2\": " << json_number(r.l2)
                 << ", \"energy_drift\": " << json_number(r.drift) << "}"
                 << ",\n       \"time_step\": {\"critical\": "
                 << json_number(r.dt_critical)

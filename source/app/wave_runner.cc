@@ -8,6 +8,7 @@
 #include <meshblend/app/space_factory.h>
 #include <meshblend/app/wave_results.h>
 #include <meshblend/app/wave_runner.h>
+#include <meshblend/base/distributed_mesh.h>
 #include <meshblend/io/atomic_file.h>
 #include <meshblend/io/gnuplot.h>
 #include <meshblend/io/json.h>
@@ -391,7 +392,10 @@ namespace meshblend
       {
         IO::Progress::message(runs.choice.name + ", level " +
                               std::to_string(level));
-        auto       d = std::make_unique<Discretization<dim>>();
+        auto d = std::make_unique<Discretization<dim>>(
+          parallel_mesh(scene.mesh.parallel_mesh,
+                        find_method(runs.choice.name),
+                        scene.distributed_conditions()));
         WaveRecord record;
         record.level     = level;
         const auto start = Clock::now();
@@ -400,8 +404,14 @@ namespace meshblend
         runs.label = system.name() + find_method(runs.choice.name).label_suffix;
         record.setup_seconds = seconds_since(start);
         record.dofs          = system.size();
+        // A distributed mesh knows its own and its ghost cells only.
         for (const auto &cell : d->tria.active_cell_iterators())
-          record.h = std::max(record.h, cell->diameter());
+          if (!cell->is_artificial())
+            record.h = std::max(record.h, cell->diameter());
+        record.h = dealii::Utilities::MPI::max(record.h, MPI_COMM_WORLD);
+        if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1)
+          record.mesh =
+            Base::is_distributed(d->tria) ? "distributed" : "shared";
 
         const auto critical_start = Clock::now();
         const auto critical =

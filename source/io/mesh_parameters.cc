@@ -103,7 +103,7 @@ namespace meshblend
               "parallel::distributed on p4est: each rank holds its own cells "
               "and a ghost layer, so the memory per rank falls with the "
               "ranks; FEM, the hybrids and EFG with penalty or Nitsche "
-              "terms, for steady equations in 2D and 3D, with Gauss points, "
+              "terms, for every equation in 2D and 3D, with Gauss points, "
               "no VCI and particles at the mesh vertices), shared "
               "(parallel::shared: every rank holds the whole mesh, which "
               "every method runs on), or auto (distributed for the methods "

@@ -291,18 +291,45 @@ namespace meshblend
 
 
     template <int dim>
+    template <typename Term>
+    double
+    WaveProblem<dim>::sum_over_dofs(const Term &f) const
+    {
+      double sum = 0;
+      if (!distributed_mesh())
+        {
+          for (unsigned int i = 0; i < size(); ++i)
+            sum += f(i);
+          return sum;
+        }
+      for (const auto i : dof_distribution.owned())
+        sum += f(i);
+      return dealii::Utilities::MPI::sum(sum, partition.comm());
+    }
+
+
+
+    template <int dim>
+    double
+    WaveProblem<dim>::norm(const dealii::Vector<double> &x) const
+    {
+      if (!distributed_mesh())
+        return x.l2_norm();
+      return std::sqrt(
+        sum_over_dofs([&](const unsigned int i) { return x[i] * x[i]; }));
+    }
+
+
+
+    template <int dim>
     double
     WaveProblem<dim>::mass_product(const dealii::Vector<double> &v,
                                    const dealii::Vector<double> &w) const
     {
       if (settings.mass == MassMatrix::lumped)
-        {
-          double sum = 0;
-          for (unsigned int i = 0; i < v.size(); ++i)
-            if (!fixed_dofs[i])
-              sum += v[i] * w[i] / lumped_inverse[i];
-          return sum;
-        }
+        return sum_over_dofs([&](const unsigned int i) {
+          return fixed_dofs[i] ? 0. : v[i] * w[i] / lumped_inverse[i];
+        });
       if (distributed())
         {
           scatter(w, x_owned);

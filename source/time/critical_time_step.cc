@@ -22,11 +22,11 @@ namespace meshblend
       const auto                            &fixed = system.fixed();
       for (unsigned int i = 0; i < n; ++i)
         x[i] = fixed[i] ? 0. : uniform(generator);
-      AssertThrow(x.l2_norm() > 0,
+      AssertThrow(system.norm(x) > 0,
                   dealii::ExcMessage(
                     "Every DoF of " + system.name() +
                     " is fixed: there is no wave to step in time."));
-      x /= x.l2_norm();
+      x /= system.norm(x);
 
       CriticalTimeStep   result;
       std::deque<double> history;
@@ -39,7 +39,7 @@ namespace meshblend
           const double lambda =
             system.is_symmetric()
               ? system.stiffness_product(x, x) / system.mass_product(x, x)
-              : y.l2_norm() / x.l2_norm();
+              : system.norm(y) / system.norm(x);
           AssertThrow(std::isfinite(lambda),
                       dealii::ExcMessage("The power iteration for the "
                                          "critical time step of " +
@@ -56,7 +56,7 @@ namespace meshblend
               if (result.change < tolerance)
                 break;
             }
-          const double norm = y.l2_norm();
+          const double norm = system.norm(y);
           AssertThrow(norm > 0,
                       dealii::ExcMessage("The operator of " + system.name() +
                                          " is zero: no wave can propagate."));

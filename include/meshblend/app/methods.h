@@ -77,6 +77,7 @@ namespace meshblend
        * owned by the rank of their cells, ghost particles from the others;
        * the hybrid's FE nodes numbered by the DoFHandler's owners); the
        * multipliers and collocation still need every cell on every rank.
+       * The equation does not matter: the wave equation runs on it too.
        */
       bool
       runs_on_distributed_mesh() const

@@ -27,6 +27,9 @@ namespace meshblend
       /// step observers' output); apart: the L2 error and the output.
       double setup_seconds = 0, critical_seconds = 0, stepping_seconds = 0;
       double error_seconds = 0, output_seconds = 0;
+      /// On several ranks the mesh the level ran on ("distributed" or
+      /// "shared"); empty on one.
+      std::string mesh;
 
       double
       seconds_to_solution() const

@@ -15,6 +15,7 @@
 
 #include <deal.II/grid/tria.h>
 
+#include <meshblend/base/distributed_mesh.h>
 #include <meshblend/linear_algebra/cell_partition.h>
 #include <meshblend/linear_algebra/dof_distribution.h>
 #include <meshblend/physics/cell_integration.h>
@@ -98,6 +99,8 @@ namespace meshblend
       double
       stiffness_product(const dealii::Vector<double> &u,
                         const dealii::Vector<double> &w) const override;
+      double
+      norm(const dealii::Vector<double> &x) const override;
       bool
       is_symmetric() const override
       {
@@ -144,6 +147,19 @@ namespace meshblend
       {
         return partition.size() > 1;
       }
+      /// Whether the mesh is distributed: then a rank's vectors hold the
+      /// entries of the DoFs on its own cells only, and sums over DoFs run
+      /// over the owned ones and over the ranks.
+      bool
+      distributed_mesh() const
+      {
+        return Base::is_distributed(triangulation);
+      }
+      /// sum_i f(i) over the DoFs (on a distributed mesh: the owned ones of
+      /// every rank).
+      template <typename Term>
+      double
+      sum_over_dofs(const Term &f) const;
       /// This rank's entries of @p x into @p y.
       void
       scatter(const dealii::Vector<double>          &x,

@@ -45,6 +45,13 @@ namespace meshblend
       virtual double
       stiffness_product(const dealii::Vector<double> &u,
                         const dealii::Vector<double> &w) const = 0;
+      /// The Euclidean norm of @p x over every DoF (on a distributed mesh
+      /// a rank's vector holds only the entries near its cells).
+      virtual double
+      norm(const dealii::Vector<double> &x) const
+      {
+        return x.l2_norm();
+      }
       /// Whether M and K are symmetric (then leap-frog has an invariant).
       virtual bool
       is_symmetric() const = 0;
