@@ -280,12 +280,12 @@ namespace meshblend
                " still needs every cell on every rank (a "
                "shared mesh).";
       if (method.is_meshfree() &&
-          (scene.vci || scene.scheme != Physics::IntegrationScheme::gauss))
+          scene.scheme != Physics::IntegrationScheme::gauss)
         return "Mesh/Parallel mesh = distributed runs meshfree methods with "
-               "Gauss points and without VCI; " +
+               "Gauss points; " +
                method.name +
-               " with Method/VCI or Method/Integration other "
-               "than gauss still needs the shared mesh.";
+               " with Method/Integration other than gauss still needs the "
+               "shared mesh.";
       if (method.is_meshfree() && !scene.vertex_particles)
         return "Mesh/Parallel mesh = distributed places the particles at the "
                "mesh vertices, unperturbed; a particle file, "

@@ -87,7 +87,6 @@ namespace meshblend
       DistributedConditions conditions;
       conditions.equation         = equation;
       conditions.dimension        = dimension;
-      conditions.vci              = method.vci;
       conditions.scheme           = method.integration.scheme;
       conditions.vertex_particles = particles.particle_file.empty() &&
                                     particles.particle_refinement == 0 &&

@@ -3,11 +3,13 @@
 
 #include <deal.II/lac/full_matrix.h>
 
+#include <meshblend/base/distributed_mesh.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/physics/variationally_consistent_integration.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace meshblend
 {
@@ -119,6 +121,37 @@ namespace meshblend
 
     template <int dim>
     void
+    VariationallyConsistentIntegration<dim>::agree_on_centres(
+      const MPI_Comm comm)
+    {
+      const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(comm);
+      std::vector<unsigned int> proposer(scale.size(),
+                                         std::numeric_limits<unsigned>::max());
+      for (unsigned int dof = 0; dof < scale.size(); ++dof)
+        if (scale[dof] > 0.)
+          proposer[dof] = rank;
+      dealii::Utilities::MPI::min(proposer, comm, proposer);
+      std::vector<double> flat(scale.size() * (dim + 1), 0.);
+      for (unsigned int dof = 0; dof < scale.size(); ++dof)
+        if (proposer[dof] == rank)
+          {
+            for (unsigned int d = 0; d < dim; ++d)
+              flat[dof * (dim + 1) + d] = centre[dof][d];
+            flat[dof * (dim + 1) + dim] = scale[dof];
+          }
+      dealii::Utilities::MPI::sum(flat, comm, flat);
+      for (unsigned int dof = 0; dof < scale.size(); ++dof)
+        {
+          for (unsigned int d = 0; d < dim; ++d)
+            centre[dof][d] = flat[dof * (dim + 1) + d];
+          scale[dof] = flat[dof * (dim + 1) + dim];
+        }
+    }
+
+
+
+    template <int dim>
+    void
     VariationallyConsistentIntegration<dim>::sum_over_ranks(
       const MPI_Comm                       comm,
       std::vector<double>                 &moments,
@@ -168,15 +201,21 @@ namespace meshblend
       if (partition && partition->size() > 1)
         {
           // The monomials of a DoF must be the same on every rank: centre
-          // them at the first cell that lists the DoF, in global cell order.
-          // (The correction field itself does not depend on this choice.)
+          // them at the first cell that lists the DoF, in global cell order
+          // (on a distributed mesh: the first own cell of the lowest rank
+          // that has one). The correction field itself does not depend on
+          // this choice.
+          const bool distributed = Base::is_distributed(triangulation);
           std::vector<dealii::types::global_dof_index> dofs;
           for (const auto &cell : triangulation.active_cell_iterators())
-            {
-              space.get_dof_indices(cell, dofs);
-              for (const auto dof : dofs)
-                touch(dof, cell);
-            }
+            if (!distributed || cell->is_locally_owned())
+              {
+                space.get_dof_indices(cell, dofs);
+                for (const auto dof : dofs)
+                  touch(dof, cell);
+              }
+          if (distributed)
+            agree_on_centres(partition->comm());
         }
 
       Spaces::CellShapeData<dim> cd;

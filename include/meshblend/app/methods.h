@@ -121,7 +121,6 @@ namespace meshblend
     {
       std::string                equation;
       unsigned int               dimension = 2;
-      bool                       vci       = false;
       Physics::IntegrationScheme scheme    = Physics::IntegrationScheme::gauss;
       /// Particles at the mesh vertices, unperturbed (no particle file, no
       /// particle refinement or perturbation).

@@ -125,6 +125,12 @@ namespace meshblend
       add_face_integrals(const cell_iterator                 &cell,
                          const Spaces::CellShapeData<dim>    &cd,
                          std::vector<dealii::Tensor<1, dim>> &defect);
+      /// On a distributed mesh, where a rank knows only the cells near its
+      /// own: every DoF takes the centre and scale that the lowest rank
+      /// touching it gave it, so that all ranks' integrals of it use the
+      /// same monomials.
+      void
+      agree_on_centres(MPI_Comm comm);
       /// The integrals of all ranks, summed.
       static void
       sum_over_ranks(MPI_Comm                             comm,
