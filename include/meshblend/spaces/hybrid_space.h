@@ -169,7 +169,8 @@ namespace meshblend
       {
         return zones[cell->active_cell_index()];
       }
-      /// Number of cells per zone, indexed by Zone.
+      /// Number of cells per zone, indexed by Zone (on a distributed mesh:
+      /// over all ranks, so every rank must call it).
       std::array<unsigned int, 3>
       zone_counts() const;
       dealii::types::global_dof_index
