@@ -235,15 +235,23 @@ namespace meshblend
             this->mesh.refine(level, tria);
             const double mesh_seconds = seconds_since(start);
             start                     = Clock::now();
-            space                     = App::make_space(scene,
-                                    record.choice,
-                                    tria,
-                                    equation->essential_ids());
-            LinearAlgebra::partition_by_cost(tria, *space);
+            const auto build_space    = [&]() {
+              return App::make_space(scene,
+                                     record.choice,
+                                     tria,
+                                     equation->essential_ids());
+            };
+            space = build_space();
+            LinearAlgebra::partition_by_cost<dim>(tria,
+                                                  space,
+                                                  build_space,
+                                                  scene.mesh.partition_by_cost);
             const double space_seconds = seconds_since(start);
             problem =
               equation->make_problem(tria, *space, settings_for(record.choice));
             lr.results = problem->run();
+            lr.results.cost_per_rank =
+              LinearAlgebra::cost_per_rank(tria, *space);
             auto &s    = lr.results.seconds;
             s["mesh"]  = mesh_seconds;
             s["space"] = space_seconds;

@@ -55,6 +55,11 @@ namespace meshblend
         list(r.owned_dofs_per_rank);
         j << ", \"ghost_dofs\": ";
         list(r.ghost_dofs_per_rank);
+        if (!r.cost_per_rank.empty())
+          {
+            j << ", \"cell_cost\": ";
+            list(r.cost_per_rank);
+          }
         j << '}';
         return j.str();
       }

@@ -32,8 +32,14 @@ namespace meshblend
         const std::set<dealii::types::boundary_id> fixed(
           scene.diffusion.dirichlet_ids.begin(),
           scene.diffusion.dirichlet_ids.end());
-        space = make_space(scene, choice, tria, fixed);
-        LinearAlgebra::partition_by_cost(tria, *space);
+        const auto build_space = [&]() {
+          return make_space(scene, choice, tria, fixed);
+        };
+        space = build_space();
+        LinearAlgebra::partition_by_cost<dim>(tria,
+                                              space,
+                                              build_space,
+                                              scene.mesh.partition_by_cost);
         Physics::WaveData<dim>                   data;
         dealii::Functions::ConstantFunction<dim> speed(scene.wave.wave_speed);
         data.speed = &speed;

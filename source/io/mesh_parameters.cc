@@ -11,6 +11,45 @@ namespace meshblend
 {
   namespace IO
   {
+    namespace
+    {
+      /// The entries of Mesh that matter on several MPI ranks only.
+      void
+      declare_parallel_parameters(dealii::ParameterHandler &prm,
+                                  const MeshParameters     &defaults)
+      {
+        using namespace dealii::Patterns;
+        using IO::declare;
+        declare(prm,
+                "Parallel mesh",
+                defaults.parallel_mesh,
+                Selection("auto|shared|distributed"),
+                "The mesh on several MPI ranks: distributed (deal.II's "
+                "parallel::distributed on p4est: each rank holds its own cells "
+                "and a ghost layer, so the memory per rank falls with the "
+                "ranks; FEM, the hybrids and EFG with penalty or Nitsche "
+                "terms, for every equation in 2D and 3D, with Gauss points "
+                "and particles at the mesh vertices), shared "
+                "(parallel::shared: every rank holds the whole mesh, which "
+                "every method runs on), or auto (distributed for the methods "
+                "that run on it, shared for the others). One rank: the serial "
+                "mesh.");
+        declare(prm,
+                "Partition by cost",
+                IO::parameter_text(defaults.partition_by_cost),
+                Bool(),
+                "On several MPI ranks: balance the ranks' cells by what each "
+                "costs in the method's space (n^2 + 8 n for its n shape "
+                "functions: a meshfree cell of the hybrid costs some 50 times "
+                "an FE band cell), with METIS on the shared mesh and p4est's "
+                "weighted repartition on the distributed one, where the space "
+                "is then built a second time. false: by cell count (METIS "
+                "with equal weights; p4est's space-filling curve as refined).");
+      }
+    } // namespace
+
+
+
     void
     MeshParameters::declare_parameters(dealii::ParameterHandler &prm)
     {
@@ -95,20 +134,7 @@ namespace meshblend
               "t^(1 + grading), so that cells and vertex particles cluster "
               "there (the far cells grow to 1 + grading times the uniform "
               "size). 0: off.");
-      declare(prm,
-              "Parallel mesh",
-              defaults.parallel_mesh,
-              Selection("auto|shared|distributed"),
-              "The mesh on several MPI ranks: distributed (deal.II's "
-              "parallel::distributed on p4est: each rank holds its own cells "
-              "and a ghost layer, so the memory per rank falls with the "
-              "ranks; FEM, the hybrids and EFG with penalty or Nitsche "
-              "terms, for every equation in 2D and 3D, with Gauss points "
-              "and particles at the mesh vertices), shared "
-              "(parallel::shared: every rank holds the whole mesh, which "
-              "every method runs on), or auto (distributed for the methods "
-              "that run on it, shared for the others). One rank: the serial "
-              "mesh.");
+      declare_parallel_parameters(prm, defaults);
       prm.leave_subsection();
     }
 
@@ -144,8 +170,9 @@ namespace meshblend
       for (const auto &c : dealii::Utilities::split_string_list(
              prm.get("Spherical boundary center")))
         spherical_center.push_back(dealii::Utilities::string_to_double(c));
-      grading       = prm.get_double("Grading");
-      parallel_mesh = prm.get("Parallel mesh");
+      grading           = prm.get_double("Grading");
+      parallel_mesh     = prm.get("Parallel mesh");
+      partition_by_cost = prm.get_bool("Partition by cost");
       prm.leave_subsection();
     }
 

@@ -45,6 +45,15 @@ meshblend_test(NAME mpi.distributed.hybrid_space LABEL mpi TIMEOUT 120
     $<TARGET_FILE:meshblend_unit_tests>
     --gtest_filter=DistributedHybrid.*)
 
+# The partition by cost on three ranks: p4est's weighted repartition
+# balances the hybrid's cost where one by cell count does not (the unit
+# test, run by one rank too).
+meshblend_test(NAME mpi.distributed.partition_by_cost LABEL mpi TIMEOUT 120
+  PROCESSORS 2
+  COMMAND mpirun --allow-run-as-root --oversubscribe -np 3
+    $<TARGET_FILE:meshblend_unit_tests>
+    --gtest_filter=PartitionByCost.*)
+
 # What is not distributed yet says so and stops, on every rank.
 meshblend_test(NAME mpi.wave_smoothing_is_refused LABEL mpi TIMEOUT 120
   PROCESSORS 2

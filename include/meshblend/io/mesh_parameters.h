@@ -34,6 +34,9 @@ namespace meshblend
       std::vector<double>       spherical_center = {0, 0, 0};
       /// auto, shared or distributed (App::parallel_mesh).
       std::string parallel_mesh = "auto";
+      /// Whether the ranks' cells are balanced by their cost in the space
+      /// (LinearAlgebra::partition_by_cost) rather than by their count.
+      bool partition_by_cost = true;
 
       /// Declares the entries of this struct (with defaults, patterns and
       /// documentation) in their subsections of @p prm.

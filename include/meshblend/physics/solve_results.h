@@ -48,6 +48,9 @@ namespace meshblend
       /// holds besides (LinearAlgebra::DofDistribution); empty on one.
       std::vector<dealii::types::global_dof_index> owned_dofs_per_rank,
         ghost_dofs_per_rank;
+      /// On several ranks: the summed cost of each rank's own cells
+      /// (LinearAlgebra::cost_per_rank), which the partition balances.
+      std::vector<unsigned long long> cost_per_rank;
       /// Whether the mesh of these ranks was distributed (p4est) rather
       /// than shared.
       bool distributed_mesh = false;
