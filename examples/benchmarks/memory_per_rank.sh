@@ -9,6 +9,9 @@
 #          output/memory_per_rank.csv "1 2 4" --set "Mesh/Initial refinement=8" \
 #          --set Mesh/Refinements=1
 # Needs GNU time (/usr/bin/time). On a cluster set MPIRUN (e.g. MPIRUN="srun").
+# The runs' outputs are removed unless MEMORY_RUNS names a directory to keep
+# them in (MEMORY_RUNS/run_N: convergence.csv with the phase times,
+# summary.json).
 set -u
 meshblend=$1
 scene=$2
@@ -23,7 +26,7 @@ trap 'rm -rf "$work"' EXIT
 echo "ranks,rank,dofs,peak_rss_mib,largest_rank_over_single_rank" > "$work/table.csv"
 single=""
 for n in $ranks; do
-  out="$work/run_$n"
+  out="${MEMORY_RUNS:-$work}/run_$n"
   # Each rank measures itself; OMPI_COMM_WORLD_RANK (Open MPI) or
   # PMI_RANK (MPICH, srun) names its file.
   if ! $launcher -np "$n" sh -c '/usr/bin/time -f %M -o "$0.${OMPI_COMM_WORLD_RANK:-${PMI_RANK:-0}}" "$@"' \
