@@ -4,6 +4,7 @@
 #include <deal.II/grid/grid_tools.h>
 
 #include <meshblend/app/scene_mesh.h>
+#include <meshblend/base/distributed_mesh.h>
 #include <meshblend/io/mesh_reader.h>
 
 #include <algorithm>
@@ -126,6 +127,17 @@ namespace meshblend
                          "Equation/Dirichlet boundary ids");
       check_boundary_ids(scene.diffusion.neumann_ids,
                          "Equation/Neumann boundary ids");
+    }
+
+
+
+    template <int dim>
+    bool
+    SceneMesh<dim>::partition_by_cost(
+      const dealii::Triangulation<dim> &tria) const
+    {
+      return scene->mesh.partition_by_cost &&
+             !(scene->mesh.grading > 0 && Base::is_distributed(tria));
     }
 
 

@@ -242,10 +242,8 @@ namespace meshblend
                                      equation->essential_ids());
             };
             space = build_space();
-            LinearAlgebra::partition_by_cost<dim>(tria,
-                                                  space,
-                                                  build_space,
-                                                  scene.mesh.partition_by_cost);
+            LinearAlgebra::partition_by_cost<dim>(
+              tria, space, build_space, this->mesh.partition_by_cost(tria));
             const double space_seconds = seconds_since(start);
             problem =
               equation->make_problem(tria, *space, settings_for(record.choice));

@@ -36,10 +36,8 @@ namespace meshblend
           return make_space(scene, choice, tria, fixed);
         };
         space = build_space();
-        LinearAlgebra::partition_by_cost<dim>(tria,
-                                              space,
-                                              build_space,
-                                              scene.mesh.partition_by_cost);
+        LinearAlgebra::partition_by_cost<dim>(
+          tria, space, build_space, scene_mesh.partition_by_cost(tria));
         Physics::WaveData<dim>                   data;
         dealii::Functions::ConstantFunction<dim> speed(scene.wave.wave_speed);
         data.speed = &speed;

@@ -34,17 +34,19 @@ namespace meshblend
                 "every method runs on), or auto (distributed for the methods "
                 "that run on it, shared for the others). One rank: the serial "
                 "mesh.");
-        declare(prm,
-                "Partition by cost",
-                IO::parameter_text(defaults.partition_by_cost),
-                Bool(),
-                "On several MPI ranks: balance the ranks' cells by what each "
-                "costs in the method's space (n^2 + 8 n for its n shape "
-                "functions: a meshfree cell of the hybrid costs some 50 times "
-                "an FE band cell), with METIS on the shared mesh and p4est's "
-                "weighted repartition on the distributed one, where the space "
-                "is then built a second time. false: by cell count (METIS "
-                "with equal weights; p4est's space-filling curve as refined).");
+        declare(
+          prm,
+          "Partition by cost",
+          IO::parameter_text(defaults.partition_by_cost),
+          Bool(),
+          "On several MPI ranks: balance the ranks' cells by what each "
+          "costs in the method's space (n^2 + 8 n for its n shape "
+          "functions: a meshfree cell of the hybrid costs some 50 times "
+          "an FE band cell), with METIS on the shared mesh and p4est's "
+          "weighted repartition on the distributed one, where the space "
+          "is then built a second time. false: by cell count (METIS "
+          "with equal weights; p4est's space-filling curve as refined), as "
+          "a graded distributed mesh always is.");
       }
     } // namespace
 

@@ -89,19 +89,21 @@ namespace meshblend
           return;
         // The space holds the old partition's cells, ghosts and numbering.
         space.reset();
-        const auto connection = mesh.signals.weight.connect(
-          [&weights](
-            const typename dealii::Triangulation<dim>::cell_iterator &cell,
-            const typename dealii::Triangulation<dim>::CellStatus     status)
-            -> unsigned int {
-            Assert(status == dealii::Triangulation<dim>::CELL_PERSIST &&
-                     cell->is_active(),
-                   dealii::ExcInternalError());
-            (void)status;
-            return weights[cell->active_cell_index()];
-          });
+        // Scoped: a repartition() that throws leaves no slot behind that
+        // refers to these weights.
+        const boost::signals2::scoped_connection connection =
+          mesh.signals.weight.connect(
+            [&weights](
+              const typename dealii::Triangulation<dim>::cell_iterator &cell,
+              const typename dealii::Triangulation<dim>::CellStatus     status)
+              -> unsigned int {
+              Assert(status == dealii::Triangulation<dim>::CELL_PERSIST &&
+                       cell->is_active(),
+                     dealii::ExcInternalError());
+              (void)status;
+              return weights[cell->active_cell_index()];
+            });
         mesh.repartition();
-        connection.disconnect();
         space = make_space();
       }
     } // namespace

@@ -34,10 +34,12 @@ namespace
 // it checks that a serial mesh and its space are left alone): a hybrid whose FE
 // band runs along one side of a rectangle, so that p4est's partition by cell
 // count gives the ranks on that side the cheap cells. After partition_by_cost()
-// every rank's cost is within two cells' cost of the mean (p4est cuts its
-// space-filling curve at the weighted quantiles, each cut at most one cell
-// off), the space built again has the serial hybrid's zones and DoFs, and
-// the partition by cell count was measurably worse, so the check can fail.
+// the largest rank's cost is within two cell families' cost of the mean
+// (p4est cuts its space-filling curve at the weighted quantiles, each cut
+// moved to a boundary between families of sibling cells, which deal.II
+// keeps together: 4 cells in 2D), the space built again has the serial
+// hybrid's zones and DoFs, and the partition by cell count was above that
+// bound, so the check can fail.
 TEST(PartitionByCost, P4estBalancesTheHybridsCostOverTheRanks)
 {
   const MPI_Comm     comm    = MPI_COMM_WORLD;
@@ -85,8 +87,9 @@ TEST(PartitionByCost, P4estBalancesTheHybridsCostOverTheRanks)
   unsigned int most = 0;
   for (const auto &cell : serial.active_cell_iterators())
     most = std::max(most, LinearAlgebra::cell_cost(reference, cell));
-  const double mean  = double(total(by_cost)) / n_ranks;
-  const double bound = mean + 2. * most;
+  const double mean = double(total(by_cost)) / n_ranks;
+  const double bound =
+    mean + 2. * dealii::GeometryInfo<2>::max_children_per_cell * most;
   EXPECT_LE(largest(by_cost), bound)
     << "largest rank cost " << largest(by_cost) << ", mean " << mean;
   EXPECT_GT(largest(by_cell_count), bound)

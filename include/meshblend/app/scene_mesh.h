@@ -43,6 +43,17 @@ namespace meshblend
       void
       refine(unsigned int level, dealii::Triangulation<dim> &tria) const;
 
+      /**
+       * Whether the cells of @p tria (a level made by refine()) may be
+       * partitioned by their cost (`Mesh/Partition by cost`). Not on a
+       * distributed mesh that refine() graded: p4est's repartition rebuilds
+       * the cells a rank receives from their coarse cells, at the ungraded
+       * midpoints, so the ranks would disagree on the vertices; such a mesh
+       * keeps p4est's partition by cell count.
+       */
+      bool
+      partition_by_cost(const dealii::Triangulation<dim> &tria) const;
+
       /// Throws, naming @p entry and the mesh's ids, unless every id of
       /// @p ids is a boundary id of the mesh.
       void
