@@ -248,8 +248,6 @@ namespace meshblend
             problem =
               equation->make_problem(tria, *space, settings_for(record.choice));
             lr.results = problem->run();
-            lr.results.cost_per_rank =
-              LinearAlgebra::cost_per_rank(tria, *space);
             auto &s    = lr.results.seconds;
             s["mesh"]  = mesh_seconds;
             s["space"] = space_seconds;
@@ -263,6 +261,8 @@ namespace meshblend
           }
         for (const auto &[phase, values] : samples)
           lr.seconds[phase] = median(values);
+        // Once, for the partition the kept solve ran on.
+        lr.results.cost_per_rank = LinearAlgebra::cost_per_rank(tria, *space);
         return solution;
       }
 
