@@ -53,6 +53,10 @@ namespace
     Physics::IntegrationScheme integration = Physics::IntegrationScheme::gauss;
   };
 
+  /// The kernel of the benchmark's figures (the default until the Wendland
+  /// C2 kernel replaced it); the cost per point hardly depends on it.
+  constexpr Meshfree::KernelType kernel = Meshfree::KernelType::cubic_spline;
+
   /// The space of @p m as the method table describes it.
   std::unique_ptr<Spaces::ApproximationSpace<2>>
   make_space(const Method &m, const dealii::Triangulation<2> &tria)
@@ -65,12 +69,14 @@ namespace
         Spaces::HybridSettings s;
         s.degree     = m.degree;
         s.correction = row.correction;
+        s.kernel     = kernel;
         return std::make_unique<Spaces::HybridSpace<2>>(
           tria, std::set<dealii::types::boundary_id>{0}, s);
       }
     Spaces::EFGSettings s;
     s.degree     = m.degree;
     s.correction = row.correction;
+    s.kernel     = kernel;
     return std::make_unique<Spaces::EFGSpace<2>>(tria, s);
   }
 

@@ -201,6 +201,9 @@ main(int argc, char **argv)
                 Spaces::EFGSettings s;
                 s.perturbation = perturbation;
                 s.dilation     = dilation;
+                // The kernel of the figures in examples/integration (the
+                // default until the Wendland C2 kernel replaced it).
+                s.kernel = Meshfree::KernelType::cubic_spline;
                 const Spaces::EFGSpace<2> space(tria, s);
                 const std::string         layout =
                   perturbation == 0 ? "lattice" : "perturbed 0.3";

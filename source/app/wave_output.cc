@@ -95,16 +95,17 @@ namespace meshblend
     write_wave_tables(const WaveStudyResults &study)
     {
       std::ostringstream csv;
-      csv << "method,level,dofs,h,dt_critical,power_iterations,dt,steps,"
-             "l2,energy_drift,setup_seconds,critical_seconds,"
-             "stepping_seconds,seconds_to_solution,seconds_errors,"
-             "seconds_output\n"
-          << std::setprecision(10);
+      csv
+        << "method,level,dofs,h,dt_critical,critical_step_iterations,dt,steps,"
+           "l2,energy_drift,setup_seconds,critical_seconds,"
+           "stepping_seconds,seconds_to_solution,seconds_errors,"
+           "seconds_output\n"
+        << std::setprecision(10);
       for (const auto &m : study.methods)
         for (const auto &r : m.levels)
           csv << m.label << ',' << r.level << ',' << r.dofs << ',' << r.h << ','
-              << r.dt_critical << ',' << r.power_iterations << ',' << r.dt
-              << ',' << r.steps << ',' << r.l2 << ',' << r.drift << ','
+              << r.dt_critical << ',' << r.critical_step_iterations << ','
+              << r.dt << ',' << r.steps << ',' << r.l2 << ',' << r.drift << ','
               << r.setup_seconds << ',' << r.critical_seconds << ','
               << r.stepping_seconds << ',' << r.seconds_to_solution() << ','
               << r.error_seconds << ',' << r.output_seconds << '\n';
@@ -316,7 +317,8 @@ namespace meshblend
                 << ", \"energy_drift\": " << json_number(r.drift) << "}"
                 << ",\n       \"time_step\": {\"critical\": "
                 << json_number(r.dt_critical)
-                << ", \"power_iterations\": " << r.power_iterations
+                << ", \"critical_step_iterations\": "
+                << r.critical_step_iterations
                 << ", \"used\": " << json_number(r.dt)
                 << ", \"steps\": " << r.steps << "}"
                 << ",\n       \"seconds\": {\"setup\": "

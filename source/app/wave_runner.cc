@@ -358,8 +358,8 @@ namespace meshblend
                                        const Time::CriticalTimeStep &critical,
                                        WaveRecord &record) const
       {
-        record.dt_critical      = critical.dt;
-        record.power_iterations = critical.iterations;
+        record.dt_critical              = critical.dt;
+        record.critical_step_iterations = critical.iterations;
         record.dt      = scene.wave.time_step > 0 ? scene.wave.time_step
                                                   : scene.wave.cfl * critical.dt;
         record.base_dt = record.dt;
@@ -370,7 +370,7 @@ namespace meshblend
              << " of " << runs.label << " on level " << record.level
              << " is above its critical step " << critical.dt
              << " (2/sqrt(lambda_max), lambda_max = " << critical.lambda_max
-             << " after " << critical.iterations << " power iterations)";
+             << " after " << critical.iterations << " iterations)";
         AssertThrow(record.dt <= critical.dt || scene.wave.allow_unstable,
                     dealii::ExcMessage(
                       "Unstable time step: " + step.str() +
@@ -415,7 +415,9 @@ namespace meshblend
 
         const auto critical_start = Clock::now();
         const auto critical =
-          Time::critical_time_step(system, 1e-6, scene.wave.power_iterations);
+          Time::critical_time_step(system,
+                                   1e-10,
+                                   scene.wave.critical_step_iterations);
         record.critical_seconds = seconds_since(critical_start);
         check_time_step(runs, critical, record);
 

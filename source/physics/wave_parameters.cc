@@ -58,9 +58,10 @@ namespace meshblend
                 "profiles.csv, the plot and the oscillation table (1D).");
         declare(prm,
                 "Critical step iterations",
-                IO::parameter_text(defaults.power_iterations),
+                IO::parameter_text(defaults.critical_step_iterations),
                 Integer(10),
-                "Most power iterations for the critical step.");
+                "Most iterations of the critical step's eigenvalue estimate "
+                "(Lanczos; the power iteration for collocation).");
       }
     } // namespace
 
@@ -161,7 +162,7 @@ namespace meshblend
       for (const auto &v :
            dealii::Utilities::split_string_list(prm.get("Profile times")))
         profile_times.push_back(dealii::Utilities::string_to_double(v));
-      power_iterations = prm.get_integer("Critical step iterations");
+      critical_step_iterations = prm.get_integer("Critical step iterations");
       prm.leave_subsection();
     }
 

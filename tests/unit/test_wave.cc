@@ -51,8 +51,8 @@ namespace
 
 // Linear elements on a fixed string of N cells have the eigenvalues
 // (4/h^2) sin^2(k pi / 2N) (lumped) and (6/h^2)(1 - cos t)/(2 + cos t),
-// t = k pi / N (consistent), k < N; the power iteration must find the
-// largest one (k = N - 1).
+// t = k pi / N (consistent), k < N; Lanczos must find the largest one
+// (k = N - 1) to 1e-9, and from below.
 TEST(CriticalTimeStep, MatchesLinearElementSpectrum)
 {
   const unsigned int N = 32;
@@ -62,15 +62,15 @@ TEST(CriticalTimeStep, MatchesLinearElementSpectrum)
     const auto   r = Time::critical_time_step(*s.wave);
     const double exact =
       4 / (h * h) * std::pow(std::sin((N - 1) * M_PI / (2 * N)), 2);
-    EXPECT_NEAR(r.lambda_max / exact, 1, 1e-3) << r.iterations << " iterations";
-    EXPECT_LE(r.lambda_max, exact * (1 + 1e-12)); // a Rayleigh quotient
+    EXPECT_NEAR(r.lambda_max / exact, 1, 1e-9) << r.iterations << " iterations";
+    EXPECT_LE(r.lambda_max, exact * (1 + 1e-12)); // a Ritz value
   }
   {
     String       s(N, Physics::MassMatrix::consistent);
     const auto   r     = Time::critical_time_step(*s.wave);
     const double t     = (N - 1) * M_PI / N;
     const double exact = 6 / (h * h) * (1 - std::cos(t)) / (2 + std::cos(t));
-    EXPECT_NEAR(r.lambda_max / exact, 1, 1e-3) << r.iterations << " iterations";
+    EXPECT_NEAR(r.lambda_max / exact, 1, 1e-9) << r.iterations << " iterations";
   }
 }
 

@@ -34,7 +34,7 @@ namespace meshblend
       /// text of its declaration.
       std::vector<MethodChoice> methods;
       double                    dilation      = 0; ///< 0: the space's default
-      std::string               kernel        = "cubic spline";
+      std::string               kernel        = "wendland c2";
       std::string               support_shape = "ball";
       unsigned int              fe_layers     = 1;
       double                    fe_band_width = 0; ///< 0: layers only

@@ -20,8 +20,8 @@ namespace meshblend
       unsigned long dofs  = 0;
       double        h = 0, dt_critical = 0, dt = 0;
       /// The level's own step (before halvings in the temporal study).
-      double       base_dt          = 0;
-      unsigned int power_iterations = 0, steps = 0;
+      double       base_dt                  = 0;
+      unsigned int critical_step_iterations = 0, steps = 0;
       double       l2 = std::numeric_limits<double>::quiet_NaN(), drift = 0;
       /// To the solution: setup, critical step and stepping (without the
       /// step observers' output); apart: the L2 error and the output.

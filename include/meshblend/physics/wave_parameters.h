@@ -31,7 +31,7 @@ namespace meshblend
       unsigned int        output_every = 0, energy_every = 1;
       double              smoothing = 0.1;
       std::vector<double> profile_times;
-      unsigned int        power_iterations = 20000;
+      unsigned int        critical_step_iterations = 20000;
 
       /// Declares the entries of this struct (with defaults, patterns and
       /// documentation) in their subsections of @p prm.

@@ -23,7 +23,7 @@ namespace meshblend
       /// degree 1, 3.5 for degree 2 (below these the transition cells'
       /// moment matrices are singular on a lattice, DESIGN §2).
       double                 dilation = 0;
-      Meshfree::KernelType   kernel   = Meshfree::KernelType::cubic_spline;
+      Meshfree::KernelType   kernel   = Meshfree::KernelType::wendland_c2;
       Meshfree::SupportShape shape    = Meshfree::SupportShape::ball;
       /// Particles at the vertices of the mesh refined this many more times
       /// (the background cells stay those of the mesh).

@@ -20,16 +20,24 @@ namespace meshblend
 
     /**
      * The critical leap-frog step of u'' = -L u, 2 / sqrt(lambda_max(L)),
-     * by power iteration from a fixed pseudo-random start (so that runs
-     * repeat). The estimate approaches lambda_max from below, so the step
-     * it gives is an upper bound that tightens with the iterations; the
-     * iteration stops when the estimate changes by less than
-     * @p tolerance (relative) over 20 iterations, or after
-     * @p max_iterations. A scene's CFL number is the safety margin on top.
+     * from a fixed pseudo-random start (so that runs repeat): by Lanczos
+     * in the mass inner product when M and K are symmetric (L is then
+     * self-adjoint in it), by power iteration otherwise. Either estimate
+     * approaches lambda_max from below, so the step it gives is an upper
+     * bound that tightens with the iterations; the iteration stops when
+     * the estimate changes by less than @p tolerance (relative) over 10
+     * (Lanczos) or 20 (power) iterations, or after @p max_iterations. A
+     * scene's CFL number is the safety margin on top.
+     *
+     * Lanczos because the power iteration's Rayleigh quotient stalls in a
+     * cluster at the top of the spectrum: on the membrane's Q2 + 2 hybrid
+     * with the Wendland kernel it stopped 9e-4 below lambda_max, at a
+     * point that depended on the start vector (and so on the DoF
+     * numbering of a distributed mesh).
      */
     CriticalTimeStep
     critical_time_step(const SemiDiscreteWave &system,
-                       double                  tolerance      = 1e-6,
+                       double                  tolerance      = 1e-10,
                        unsigned int            max_iterations = 20000);
   } // namespace Time
 } // namespace meshblend
