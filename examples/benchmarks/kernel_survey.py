@@ -16,6 +16,7 @@ Options after "--" go to every run.
 import csv
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -30,12 +31,15 @@ def finest_levels(summary):
 
 def run(meshblend, scene, kernel, options, work):
     out = os.path.join(work, "run")
+    shutil.rmtree(out, ignore_errors=True)  # no earlier run's summary
     result = subprocess.run(
         [meshblend, scene, "--quiet", "--output", out,
          "--set", "Method/Kernel=" + kernel, "--set", "Output/VTU=false"]
         + options,
         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    if result.returncode == 2:
+    # 0: expectations held, 1: one failed; anything else (2: an error, a
+    # signal) leaves no result of this run.
+    if result.returncode not in (0, 1):
         return None, result.stdout
     with open(os.path.join(out, "summary.json")) as f:
         return json.load(f), result.stdout
@@ -48,6 +52,8 @@ def main(argv):
     rest = argv[4:]
     scenes = rest[:rest.index("--")] if "--" in rest else rest
     options = rest[rest.index("--") + 1:] if "--" in rest else []
+    if not scenes:
+        sys.exit(__doc__)
     rows = []
     with tempfile.TemporaryDirectory() as work:
         for scene in scenes:
@@ -69,10 +75,14 @@ def main(argv):
                 for label, level in finest_levels(summary):
                     errors = level["errors"]
                     solver = level.get("solver") or {}
-                    first.setdefault(label, errors)
+                    # Ratios only against the first kernel's own run.
+                    if kernel == kernels[0]:
+                        first[label] = errors
+                    base = first.get(label, {})
                     ratio = {
-                        norm: (errors[norm] / first[label][norm]
-                               if first[label][norm] else float("nan"))
+                        norm: (errors[norm] / base[norm]
+                               if base.get(norm) and errors.get(norm) is not None
+                               else float("nan"))
                         for norm in ("L2", "H1")
                     }
                     rows.append([

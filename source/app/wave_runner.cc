@@ -416,7 +416,7 @@ namespace meshblend
         const auto critical_start = Clock::now();
         const auto critical =
           Time::critical_time_step(system,
-                                   1e-10,
+                                   0,
                                    scene.wave.critical_step_iterations);
         record.critical_seconds = seconds_since(critical_start);
         check_time_step(runs, critical, record);

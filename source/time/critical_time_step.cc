@@ -117,6 +117,10 @@ namespace meshblend
             if (!beta.empty())
               w.add(-beta.back(), previous);
             const double norm = std::sqrt(system.mass_product(w, w));
+            // A NaN would pass the bisection unnoticed (every comparison
+            // with it is false): check the recurrence's own numbers.
+            check_finite(system, alpha.back());
+            check_finite(system, norm);
             theta = largest_tridiagonal_eigenvalue(alpha, beta, theta);
             check_finite(system, theta);
             result.lambda_max = theta;
@@ -133,7 +137,10 @@ namespace meshblend
             // An invariant subspace: theta is an eigenvalue of L, and
             // the largest one the start vector reaches.
             if (norm <= 1e-14 * std::abs(theta))
-              break;
+              {
+                result.change = 0;
+                break;
+              }
             beta.push_back(norm);
             previous = q;
             q        = w;
@@ -191,10 +198,13 @@ namespace meshblend
                        const double            tolerance,
                        const unsigned int      max_iterations)
     {
-      auto result = system.is_symmetric()
-                      ? lanczos(system, tolerance, max_iterations)
-                      : power_iteration(system, tolerance, max_iterations);
-      result.dt   = 2. / std::sqrt(std::abs(result.lambda_max));
+      auto result =
+        system.is_symmetric()
+          ? lanczos(system, tolerance > 0 ? tolerance : 1e-10, max_iterations)
+          : power_iteration(system,
+                            tolerance > 0 ? tolerance : 1e-6,
+                            max_iterations);
+      result.dt = 2. / std::sqrt(std::abs(result.lambda_max));
       return result;
     }
   } // namespace Time

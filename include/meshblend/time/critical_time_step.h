@@ -22,12 +22,14 @@ namespace meshblend
      * The critical leap-frog step of u'' = -L u, 2 / sqrt(lambda_max(L)),
      * from a fixed pseudo-random start (so that runs repeat): by Lanczos
      * in the mass inner product when M and K are symmetric (L is then
-     * self-adjoint in it), by power iteration otherwise. Either estimate
-     * approaches lambda_max from below, so the step it gives is an upper
-     * bound that tightens with the iterations; the iteration stops when
-     * the estimate changes by less than @p tolerance (relative) over 10
-     * (Lanczos) or 20 (power) iterations, or after @p max_iterations. A
-     * scene's CFL number is the safety margin on top.
+     * self-adjoint in it, and the largest Ritz value approaches
+     * lambda_max from below, so the step it gives is an upper bound that
+     * tightens with the iterations), by power iteration on the norm ratio
+     * otherwise (collocation). The iteration stops when the estimate
+     * changes by less than @p tolerance (relative; 0: 1e-10 for Lanczos,
+     * 1e-6 for the power iteration) over 10 (Lanczos) or 20 (power)
+     * iterations, or after @p max_iterations. A scene's CFL number is the
+     * safety margin on top.
      *
      * Lanczos because the power iteration's Rayleigh quotient stalls in a
      * cluster at the top of the spectrum: on the membrane's Q2 + 2 hybrid
@@ -37,7 +39,7 @@ namespace meshblend
      */
     CriticalTimeStep
     critical_time_step(const SemiDiscreteWave &system,
-                       double                  tolerance      = 1e-10,
+                       double                  tolerance      = 0,
                        unsigned int            max_iterations = 20000);
   } // namespace Time
 } // namespace meshblend
