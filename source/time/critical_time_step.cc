@@ -47,6 +47,30 @@ namespace meshblend
 
 
       /**
+       * Records @p estimate in @p result and @p history; true once it has
+       * changed by less than @p tolerance (relative, result.change) over the
+       * last @p window iterations.
+       */
+      bool
+      record(const double        estimate,
+             const unsigned int  window,
+             const double        tolerance,
+             std::deque<double> &history,
+             CriticalTimeStep   &result)
+      {
+        result.lambda_max = estimate;
+        history.push_back(estimate);
+        if (history.size() <= window)
+          return false;
+        history.pop_front();
+        result.change = std::abs(history.back() - history.front()) /
+                        std::max(std::abs(history.back()), 1e-300);
+        return result.change < tolerance;
+      }
+
+
+
+      /**
        * The largest eigenvalue of the symmetric tridiagonal matrix with
        * diagonal @p a and off-diagonal @p b, by bisection on the Sturm
        * count (the number of eigenvalues below x), from @p lower (known to
@@ -123,17 +147,9 @@ namespace meshblend
             check_finite(system, norm);
             theta = largest_tridiagonal_eigenvalue(alpha, beta, theta);
             check_finite(system, theta);
-            result.lambda_max = theta;
             result.iterations = k;
-            history.push_back(theta);
-            if (history.size() > 10)
-              {
-                history.pop_front();
-                result.change = std::abs(history.back() - history.front()) /
-                                std::max(std::abs(history.back()), 1e-300);
-                if (result.change < tolerance)
-                  break;
-              }
+            if (record(theta, 10, tolerance, history, result))
+              break;
             // An invariant subspace: theta is an eigenvalue of L, and
             // the largest one the start vector reaches.
             if (norm <= 1e-14 * std::abs(theta))
@@ -169,17 +185,9 @@ namespace meshblend
             system.apply(x, y);
             const double lambda = system.norm(y) / system.norm(x);
             check_finite(system, lambda);
-            result.lambda_max = lambda;
             result.iterations = k;
-            history.push_back(lambda);
-            if (history.size() > 20)
-              {
-                history.pop_front();
-                result.change = std::abs(history.back() - history.front()) /
-                                std::max(std::abs(history.back()), 1e-300);
-                if (result.change < tolerance)
-                  break;
-              }
+            if (record(lambda, 20, tolerance, history, result))
+              break;
             const double norm = system.norm(y);
             AssertThrow(norm > 0,
                         dealii::ExcMessage("The operator of " + system.name() +
