@@ -5,7 +5,9 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <meshblend/meshfree/kernel.h>
 #include <meshblend/physics/cell_integration.h>
+#include <meshblend/spaces/particle_settings.h>
 
 #include <map>
 #include <set>
@@ -33,13 +35,15 @@ namespace meshblend
       /// default is MethodChoice's). No initialiser: Compare's default is the
       /// text of its declaration.
       std::vector<MethodChoice> methods;
-      double                    dilation      = 0; ///< 0: the space's default
-      std::string               kernel        = "wendland c2";
-      std::string               support_shape = "ball";
-      unsigned int              fe_layers     = 1;
-      double                    fe_band_width = 0; ///< 0: layers only
-      bool         fe_band_at_interfaces = false;  ///< FE band at interfaces
-      unsigned int fe_band_degree        = 0;      ///< 0: the method's degree
+      double                    dilation = 0; ///< 0: the space's default
+      /// The library's default (Spaces::ParticleSettings), by name.
+      std::string kernel =
+        Meshfree::to_string(Spaces::ParticleSettings().kernel);
+      std::string  support_shape         = "ball";
+      unsigned int fe_layers             = 1;
+      double       fe_band_width         = 0;     ///< 0: layers only
+      bool         fe_band_at_interfaces = false; ///< FE band at interfaces
+      unsigned int fe_band_degree        = 0;     ///< 0: the method's degree
       bool         vci                   = false;
       unsigned int quadrature_points     = 0; ///< 0: default
       /// Method/Integration and Method/Least squares factor.
