@@ -92,6 +92,7 @@ set(MESHBLEND_SOURCES
   source/physics/elasticity_problem.cc
   source/physics/error_integrator.cc
   source/physics/solve_results.cc
+  source/physics/point_couplings.cc
   source/physics/steady_problem.cc
   source/physics/steady_settings.cc
   source/physics/variationally_consistent_integration.cc

@@ -5,6 +5,7 @@
 #include <meshblend/meshfree/neighbour_search.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace meshblend
 {
@@ -114,6 +115,45 @@ namespace meshblend
         }
       std::sort(result.begin(), result.end());
       return result;
+    }
+
+
+
+    template <int dim>
+    void
+    NeighbourSearch<dim>::mark_covered_points(
+      const std::vector<unsigned int>       &ids,
+      const std::vector<dealii::Point<dim>> &points,
+      const unsigned int                     first_row,
+      std::vector<std::uint64_t>            &bits) const
+    {
+      const std::size_t words = (points.size() + 63) / 64;
+      Assert(bits.size() >= (first_row + ids.size()) * words,
+             dealii::ExcInternalError());
+      constexpr double margin = 1 + 1e-9;
+      for (unsigned int k = 0; k < ids.size(); ++k)
+        {
+          const auto    &x    = cloud.position(ids[k]);
+          const auto    &r    = cloud.radii(ids[k]);
+          std::uint64_t *word = bits.data() + (first_row + k) * words;
+          for (unsigned int q = 0; q < points.size(); ++q)
+            {
+              bool covered = true;
+              if (shape == SupportShape::ball)
+                {
+                  double r2 = 0;
+                  for (unsigned int d = 0; d < dim; ++d)
+                    r2 += ((points[q][d] - x[d]) / r[d]) *
+                          ((points[q][d] - x[d]) / r[d]);
+                  covered = r2 < margin * margin;
+                }
+              else
+                for (unsigned int d = 0; d < dim && covered; ++d)
+                  covered = std::abs(points[q][d] - x[d]) < margin * r[d];
+              if (covered)
+                word[q / 64] |= std::uint64_t(1) << (q % 64);
+            }
+        }
     }
 
 

@@ -118,10 +118,14 @@ namespace meshblend
 
       // The local systems of a cell: its own, and with multipliers one per
       // Dirichlet face with that face's multiplier.
-      const auto cell_systems =
+      dealii::Table<2, bool> mask;
+      auto                  &couplings = this->point_couplings();
+      const auto             cell_systems =
         [&](const cell_iterator &cell, auto &dofs, const auto &add) {
-          space.get_dof_indices(cell, dofs);
-          add(dofs);
+          if (couplings(cell, dofs, mask))
+            add(dofs, mask);
+          else
+            add(dofs);
           if (n_multipliers == 0)
             return;
           auto multiplier = multipliers.first_of(cell);

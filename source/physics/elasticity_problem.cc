@@ -186,14 +186,21 @@ namespace meshblend
       constraints.close();
 
       std::vector<dealii::types::global_dof_index> vector_dofs;
-      const auto                                   cell_system =
+      dealii::Table<2, bool>                       mask;
+      // B-bar projects div u over a whole cell: every pair couples.
+      this->couplings_by_points = !data.projected_dilatation;
+      auto      &couplings      = this->point_couplings();
+      const auto cell_system =
         [&](const cell_iterator &cell, auto &scalar_dofs, const auto &add) {
-          space.get_dof_indices(cell, scalar_dofs);
+          const bool by_points = couplings(cell, scalar_dofs, mask);
           vector_dofs.resize(dim * scalar_dofs.size());
           for (unsigned int i = 0; i < scalar_dofs.size(); ++i)
             for (unsigned int c = 0; c < dim; ++c)
               vector_dofs[dim * i + c] = dim * scalar_dofs[i] + c;
-          add(vector_dofs);
+          if (by_points)
+            add(vector_dofs, mask);
+          else
+            add(vector_dofs);
         };
       this->distribute_dofs(n, {}, cell_system);
       results.method = space.name();

@@ -82,6 +82,21 @@ namespace meshblend
 
 
     template <int dim>
+    PointCouplings<dim> &
+    SteadyProblem<dim>::point_couplings()
+    {
+      if (!couplings)
+        couplings = std::make_unique<PointCouplings<dim>>(space,
+                                                          integration,
+                                                          n_components,
+                                                          couplings_by_points &&
+                                                            !settings.vci);
+      return *couplings;
+    }
+
+
+
+    template <int dim>
     ErrorNorms
     SteadyProblem<dim>::integrate_errors(const ErrorIntegrand<dim> &integrand)
     {

@@ -9,6 +9,7 @@
 #include <meshblend/io/progress.h>
 #include <meshblend/physics/error_integrator.h>
 #include <meshblend/physics/local_systems.h>
+#include <meshblend/physics/point_couplings.h>
 #include <meshblend/physics/wave_problem.h>
 
 #include <algorithm>
@@ -95,9 +96,13 @@ namespace meshblend
       for (unsigned int i = 0; i < n; ++i)
         fixed_dofs[i] = constraints.is_constrained(i);
 
+      PointCouplings<dim>    couplings(space, integration, 1, true);
+      dealii::Table<2, bool> mask;
       const auto cell_system = [&](const auto &cell, auto &d, const auto &add) {
-        space.get_dof_indices(cell, d);
-        add(d);
+        if (couplings(cell, d, mask))
+          add(d, mask);
+        else
+          add(d);
       };
       dof_distribution.reinit(triangulation, space, partition);
       const dealii::IndexSet &owned = dof_distribution.owned();

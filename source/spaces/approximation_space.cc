@@ -24,6 +24,20 @@ namespace meshblend
 
     template <int dim>
     void
+    ApproximationSpace<dim>::point_supports(
+      const cell_iterator                          &cell,
+      const std::vector<dealii::Point<dim>>        &points,
+      std::vector<dealii::types::global_dof_index> &dofs,
+      std::vector<std::uint64_t>                   &bits) const
+    {
+      get_dof_indices(cell, dofs);
+      bits.assign(dofs.size() * ((points.size() + 63) / 64), ~std::uint64_t(0));
+    }
+
+
+
+    template <int dim>
+    void
     ApproximationSpace<dim>::reinit_with_hessians(
       const cell_iterator &,
       const dealii::Quadrature<dim> &,

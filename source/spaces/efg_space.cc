@@ -241,10 +241,37 @@ namespace meshblend
       const cell_iterator                          &cell,
       std::vector<dealii::types::global_dof_index> &dofs) const
     {
-      const auto ids = search->particles_meeting(particle_query_box<dim>(cell));
+      particle_dofs(search->particles_meeting(particle_query_box<dim>(cell)),
+                    dofs);
+    }
+
+
+
+    template <int dim>
+    void
+    EFGSpace<dim>::particle_dofs(
+      const std::vector<unsigned int>              &ids,
+      std::vector<dealii::types::global_dof_index> &dofs) const
+    {
       dofs.resize(ids.size());
       for (unsigned int i = 0; i < ids.size(); ++i)
         dofs[i] = distributed ? global_index[ids[i]] : ids[i];
+    }
+
+
+
+    template <int dim>
+    void
+    EFGSpace<dim>::point_supports(
+      const cell_iterator                          &cell,
+      const std::vector<dealii::Point<dim>>        &points,
+      std::vector<dealii::types::global_dof_index> &dofs,
+      std::vector<std::uint64_t>                   &bits) const
+    {
+      const auto ids = search->particles_meeting(particle_query_box<dim>(cell));
+      particle_dofs(ids, dofs);
+      bits.assign(ids.size() * ((points.size() + 63) / 64), 0);
+      search->mark_covered_points(ids, points, 0, bits);
     }
 
 

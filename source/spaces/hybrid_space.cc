@@ -286,6 +286,37 @@ namespace meshblend
 
     template <int dim>
     void
+    HybridSpace<dim>::point_supports(
+      const cell_iterator                          &cell,
+      const std::vector<dealii::Point<dim>>        &points,
+      std::vector<dealii::types::global_dof_index> &dofs,
+      std::vector<std::uint64_t>                   &bits) const
+    {
+      if (settings.coupling == Coupling::bridging)
+        {
+          ApproximationSpace<dim>::point_supports(cell, points, dofs, bits);
+          return;
+        }
+      std::vector<unsigned int>                    local;
+      std::vector<dealii::types::global_dof_index> full;
+      kept_fe_dofs(cell, dofs, local, full);
+      const std::size_t         words = (points.size() + 63) / 64;
+      const std::size_t         n_fe  = dofs.size();
+      std::vector<unsigned int> ids;
+      if (has_particles(cell))
+        ids = search->particles_meeting(particle_query_box<dim>(cell));
+      for (const unsigned int j : ids)
+        dofs.push_back(global_dof_index(j));
+      bits.assign(dofs.size() * words, 0);
+      std::fill(bits.begin(), bits.begin() + n_fe * words, ~std::uint64_t(0));
+      if (!ids.empty())
+        search->mark_covered_points(ids, points, n_fe, bits);
+    }
+
+
+
+    template <int dim>
+    void
     HybridSpace<dim>::evaluate_particles(
       const cell_iterator                                &cell,
       const dealii::FEValuesBase<dim>                    &values,

@@ -68,3 +68,54 @@ TYPED_TEST(NeighbourSearchTest, AgreesWithBruteForce)
   for (unsigned int i = 0; i < 5; ++i)
     EXPECT_EQ(nearest[i], by_distance[i].second);
 }
+
+
+
+// The bits mark_covered_points sets (for the sparsity pattern) are the
+// points where a particle's weight is nonzero, plus points within a
+// relative 1e-9 of a support's edge: a superset, whichever mapping put
+// the points there.
+TYPED_TEST(NeighbourSearchTest, MarksThePointsEachSupportCovers)
+{
+  constexpr int                          dim = TypeParam::value;
+  std::mt19937                           g(5);
+  std::uniform_real_distribution<double> radius(0.1, 0.4);
+  ParticleCloud<dim>                     cloud;
+  for (unsigned int j = 0; j < 30; ++j)
+    {
+      dealii::Tensor<1, dim> r;
+      for (unsigned int k = 0; k < dim; ++k)
+        r[k] = radius(g);
+      cloud.add(test_support::random_point<dim>(g, 0, 1), r);
+    }
+  std::vector<dealii::Point<dim>> points;
+  for (unsigned int q = 0; q < 70; ++q) // two words per particle
+    points.push_back(test_support::random_point<dim>(g, 0, 1));
+  // On the edge of particle 0's support (first direction), and just
+  // outside it.
+  points[3] = cloud.position(0);
+  points[3][0] += cloud.radii(0)[0];
+  points[4] = cloud.position(0);
+  points[4][0] += 1.001 * cloud.radii(0)[0];
+  std::vector<unsigned int> ids(cloud.size());
+  for (unsigned int j = 0; j < ids.size(); ++j)
+    ids[j] = j;
+  for (const auto shape : {SupportShape::ball, SupportShape::box})
+    {
+      const NeighbourSearch<dim> search(cloud, shape);
+      const Kernel<dim>          kernel(KernelType::wendland_c2, shape);
+      std::vector<std::uint64_t> bits((ids.size() + 1) * 2, 0);
+      search.mark_covered_points(ids, points, 1, bits);
+      for (unsigned int q = 0; q < 2 * 64; ++q)
+        EXPECT_EQ(bits[q / 64] >> (q % 64) & 1, 0u) << "row 0 is not asked for";
+      for (unsigned int j = 0; j < ids.size(); ++j)
+        for (unsigned int q = 0; q < points.size(); ++q)
+          {
+            const bool marked = (bits[(j + 1) * 2 + q / 64] >> (q % 64)) & 1;
+            const bool expected =
+              (j == 0 && q == 3) ||
+              kernel.value(points[q] - cloud.position(j), cloud.radii(j)) > 0;
+            EXPECT_EQ(marked, expected) << "particle " << j << ", point " << q;
+          }
+    }
+}

@@ -4,6 +4,7 @@
 #include <deal.II/base/config.h>
 
 #include <deal.II/base/index_set.h>
+#include <deal.II/base/table.h>
 
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
@@ -84,10 +85,11 @@ namespace meshblend
 
       /**
        * Sets up @p matrix over the owned rows from the couplings of this
-       * rank's cells: @p cell_dofs(cell, dofs) gives the system DoFs of
-       * a cell's local system (called for every owned cell, and must add
-       * any multipliers of that cell's local systems itself through
-       * @p add).
+       * rank's cells: @p cell_dofs(cell, dofs, add) gives the system DoFs
+       * of a cell's local systems through add(dofs) (every pair coupled)
+       * or add(dofs, mask) (the pairs of a dealii::Table<2, bool>); it is
+       * called for every owned cell, and must add any multipliers of that
+       * cell's local systems itself.
        */
       template <int dim, typename CellDofs>
       void
@@ -140,10 +142,26 @@ namespace meshblend
     {
       dealii::DynamicSparsityPattern dsp(n_dofs, n_dofs, relevant_dofs);
       std::vector<dealii::types::global_dof_index> dofs;
-      const auto                                   add =
-        [&](const std::vector<dealii::types::global_dof_index> &local) {
+      /// add(local) couples every pair of @p local; add(local, mask) the
+      /// pairs (i, j) with mask(i, j) only.
+      struct Add
+      {
+        void
+        operator()(
+          const std::vector<dealii::types::global_dof_index> &local) const
+        {
           constraints.add_entries_local_to_global(local, dsp, false);
-        };
+        }
+        void
+        operator()(const std::vector<dealii::types::global_dof_index> &local,
+                   const dealii::Table<2, bool> &mask) const
+        {
+          constraints.add_entries_local_to_global(local, dsp, false, mask);
+        }
+        const dealii::AffineConstraints<double> &constraints;
+        dealii::DynamicSparsityPattern          &dsp;
+      };
+      const Add add{constraints, dsp};
       for (const auto &cell : triangulation.active_cell_iterators())
         if (partition->is_mine(cell->active_cell_index()))
           cell_dofs(cell, dofs, add);

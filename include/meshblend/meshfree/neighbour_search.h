@@ -9,6 +9,7 @@
 #include <meshblend/meshfree/kernel.h>
 #include <meshblend/meshfree/particle_cloud.h>
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -42,6 +43,21 @@ namespace meshblend
       /// Particles whose support meets the box @p box (sorted, no duplicates).
       std::vector<unsigned int>
       particles_meeting(const dealii::BoundingBox<dim> &box) const;
+
+      /**
+       * Which of @p points each particle of @p ids covers, as bits: bit
+       * q % 64 of word (first_row + k) * words + q / 64 of @p bits for
+       * particle ids[k] and point q, words = (points.size() + 63) / 64
+       * (the words must exist; bits are only set). A point within a
+       * relative 1e-9 of a support's edge counts as covered, so that the
+       * answer contains every point where the particle's weight is
+       * nonzero, whichever mapping computed the point.
+       */
+      void
+      mark_covered_points(const std::vector<unsigned int>       &ids,
+                          const std::vector<dealii::Point<dim>> &points,
+                          unsigned int                           first_row,
+                          std::vector<std::uint64_t>            &bits) const;
 
       /// The @p k particles nearest to @p x by centre distance, nearest first.
       std::vector<unsigned int>

@@ -21,6 +21,7 @@
 #include <meshblend/physics/cell_integration.h>
 #include <meshblend/physics/error_integrator.h>
 #include <meshblend/physics/local_systems.h>
+#include <meshblend/physics/point_couplings.h>
 #include <meshblend/physics/solve_results.h>
 #include <meshblend/physics/steady_settings.h>
 #include <meshblend/physics/variationally_consistent_integration.h>
@@ -28,6 +29,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace meshblend
@@ -117,6 +119,16 @@ namespace meshblend
                       const CellSystems               &cell_systems);
 
       /**
+       * The sparsity of the cell systems from the assembly rule's points
+       * (PointCouplings): not with VCI, whose gradient corrections live on
+       * the whole cell, nor where a problem couples whole cells
+       * (couplings_by_points false). Made on first use, after the
+       * integration scheme is set up.
+       */
+      PointCouplings<dim> &
+      point_couplings();
+
+      /**
        * The assembly loop of every steady problem: @p worker(cell, scratch,
        * systems) fills the local systems of one of this rank's cells; they
        * are added to the matrix and right side, with the constraints, in
@@ -163,6 +175,13 @@ namespace meshblend
       LinearAlgebra::DofDistribution dof_distribution;
       dealii::IndexSet               owned_dofs;
       SolveResults                   results;
+      /// Whether the local systems couple only functions that share a
+      /// point (see point_couplings()); a term that couples a whole cell
+      /// (a projection) sets it false.
+      bool couplings_by_points = true;
+
+    private:
+      std::unique_ptr<PointCouplings<dim>> couplings;
     };
 
 

@@ -17,6 +17,7 @@
 #include <meshblend/meshfree/particle_cloud.h>
 #include <meshblend/spaces/cell_shape_data.h>
 
+#include <cstdint>
 #include <map>
 #include <set>
 #include <string>
@@ -73,6 +74,25 @@ namespace meshblend
       get_dof_indices(
         const cell_iterator                          &cell,
         std::vector<dealii::types::global_dof_index> &dofs) const = 0;
+
+      /**
+       * Which of the functions of get_dof_indices(@p cell), in that order,
+       * can be nonzero at each of @p points (real coordinates): bit q % 64
+       * of word i * words + q / 64 of @p bits for function i and point q,
+       * words = (points.size() + 63) / 64. The sparsity pattern takes a
+       * pair of a cell's functions only where they share a point: the
+       * supports of two particles can both meet a cell and still share
+       * none of its quadrature points, and the entry would be a stored
+       * zero (36 % of the meshfree entries of the 2D degree-1 hybrid).
+       * The answer may mark more than is nonzero, never less. The default
+       * marks every function at every point (FE functions, and any space
+       * that cannot tell), which couples every pair of the cell.
+       */
+      virtual void
+      point_supports(const cell_iterator                          &cell,
+                     const std::vector<dealii::Point<dim>>        &points,
+                     std::vector<dealii::types::global_dof_index> &dofs,
+                     std::vector<std::uint64_t>                   &bits) const;
 
       /// Shape data of @p cell at the mapped points of @p quadrature.
       virtual void

@@ -91,6 +91,12 @@ namespace meshblend
       get_dof_indices(
         const cell_iterator                          &cell,
         std::vector<dealii::types::global_dof_index> &dofs) const override;
+      /// Every particle function at the points its support covers.
+      void
+      point_supports(const cell_iterator                          &cell,
+                     const std::vector<dealii::Point<dim>>        &points,
+                     std::vector<dealii::types::global_dof_index> &dofs,
+                     std::vector<std::uint64_t> &bits) const override;
       void
       reinit(const cell_iterator           &cell,
              const dealii::Quadrature<dim> &quadrature,
@@ -168,6 +174,11 @@ namespace meshblend
       default_dilation(unsigned int degree);
 
     private:
+      /// The DoFs of the particles @p ids (their global numbers on a
+      /// distributed mesh).
+      void
+      particle_dofs(const std::vector<unsigned int>              &ids,
+                    std::vector<dealii::types::global_dof_index> &dofs) const;
       /// Particles read from settings.particle_file, each inside @p mesh.
       void
       add_file_particles(const dealii::Triangulation<dim> &mesh);

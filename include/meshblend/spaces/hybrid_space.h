@@ -120,6 +120,14 @@ namespace meshblend
       get_dof_indices(
         const cell_iterator                          &cell,
         std::vector<dealii::types::global_dof_index> &dofs) const override;
+      /// Every particle function at the points its support covers (the
+      /// hybrid: FE functions at every point; the bridging coupling's
+      /// enrichment, nonzero wherever its FE interpolant is, everywhere).
+      void
+      point_supports(const cell_iterator                          &cell,
+                     const std::vector<dealii::Point<dim>>        &points,
+                     std::vector<dealii::types::global_dof_index> &dofs,
+                     std::vector<std::uint64_t> &bits) const override;
       void
       reinit(const cell_iterator           &cell,
              const dealii::Quadrature<dim> &quadrature,

@@ -1,0 +1,72 @@
+#include <meshblend/physics/point_couplings.h>
+
+namespace meshblend
+{
+  namespace Physics
+  {
+    template <int dim>
+    PointCouplings<dim>::PointCouplings(
+      const Spaces::ApproximationSpace<dim> &space,
+      const CellIntegration<dim>            &integration,
+      const unsigned int                     n_components,
+      const bool                             applies)
+        : space(space)
+        , n_components(n_components)
+        , applies(applies && integration.scheme() == IntegrationScheme::gauss)
+        , fe(1)
+    {
+      if (this->applies)
+        points = std::make_unique<dealii::FEValues<dim>>(
+          space.mapping(),
+          fe,
+          integration.gauss_rule(),
+          dealii::update_quadrature_points);
+    }
+
+
+
+    template <int dim>
+    bool
+    PointCouplings<dim>::operator()(
+      const cell_iterator                          &cell,
+      std::vector<dealii::types::global_dof_index> &dofs,
+      dealii::Table<2, bool>                       &mask)
+    {
+      if (!applies || cell->at_boundary())
+        {
+          space.get_dof_indices(cell, dofs);
+          mask.reinit(0, 0);
+          return false;
+        }
+      points->reinit(cell);
+      const auto &x = points->get_quadrature_points();
+      space.point_supports(cell, x, dofs, bits);
+      const std::size_t  n     = dofs.size();
+      const std::size_t  words = (x.size() + 63) / 64;
+      const unsigned int c     = n_components;
+      Assert(bits.size() == n * words, dealii::ExcInternalError());
+      mask.reinit(c * n, c * n);
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i; j < n; ++j)
+          {
+            bool shared = false;
+            for (std::size_t w = 0; w < words && !shared; ++w)
+              shared = (bits[i * words + w] & bits[j * words + w]) != 0;
+            if (shared)
+              for (unsigned int a = 0; a < c; ++a)
+                for (unsigned int b = 0; b < c; ++b)
+                  {
+                    mask(c * i + a, c * j + b) = true;
+                    mask(c * j + b, c * i + a) = true;
+                  }
+          }
+      return true;
+    }
+
+
+
+    template class PointCouplings<1>;
+    template class PointCouplings<2>;
+    template class PointCouplings<3>;
+  } // namespace Physics
+} // namespace meshblend

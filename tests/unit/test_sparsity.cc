@@ -1,0 +1,125 @@
+#include <deal.II/base/function.h>
+
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
+
+#include <meshblend/physics/diffusion_problem.h>
+#include <meshblend/physics/elasticity_problem.h>
+#include <meshblend/spaces/efg_space.h>
+#include <meshblend/spaces/hybrid_space.h>
+
+#include <memory>
+#include <set>
+#include <string>
+
+#include "test_helpers.h"
+
+using namespace meshblend;
+
+namespace
+{
+  /// The rows of the DoFs of cells at the boundary, where the pattern
+  /// still couples every pair (face terms), @p components per DoF.
+  std::set<dealii::types::global_dof_index>
+  boundary_cell_rows(const dealii::Triangulation<2>      &tria,
+                     const Spaces::ApproximationSpace<2> &space,
+                     const unsigned int                   components)
+  {
+    std::set<dealii::types::global_dof_index>    rows;
+    std::vector<dealii::types::global_dof_index> dofs;
+    for (const auto &cell : tria.active_cell_iterators())
+      if (cell->at_boundary())
+        {
+          space.get_dof_indices(cell, dofs);
+          for (const auto dof : dofs)
+            for (unsigned int c = 0; c < components; ++c)
+              rows.insert(components * dof + c);
+        }
+    return rows;
+  }
+
+  /// The stored entries of @p matrix, and those that are exactly zero
+  /// with a row or a column away from the boundary cells.
+  std::pair<std::size_t, std::size_t>
+  interior_stored_zeros(
+    const dealii::TrilinosWrappers::SparseMatrix    &matrix,
+    const std::set<dealii::types::global_dof_index> &boundary_rows)
+  {
+    std::size_t stored = 0, zeros = 0;
+    for (auto entry = matrix.begin(); entry != matrix.end(); ++entry)
+      {
+        ++stored;
+        if (entry->value() == 0. && (boundary_rows.count(entry->row()) == 0 ||
+                                     boundary_rows.count(entry->column()) == 0))
+          ++zeros;
+      }
+    return {stored, zeros};
+  }
+} // namespace
+
+
+
+// The sparsity pattern couples two of a cell's functions only where they
+// share a point of the assembly rule (SteadyProblem::point_couplings):
+// with the cell clique, a third of the meshfree entries were stored
+// zeros. Away from the boundary cells (which keep the clique for their
+// face terms) no stored entry may be zero, for EFG and the hybrid, degree
+// 1 and 2, particles off the lattice, diffusion and elasticity; that the
+// pattern misses no nonzero entry is checked by the assembly itself
+// (Trilinos refuses an entry outside the pattern).
+TEST(Sparsity, StoresNoEntryThatNoAssemblyPointFills)
+{
+  dealii::Triangulation<2> tria;
+  dealii::GridGenerator::subdivided_hyper_cube(tria, 12);
+  dealii::GridTools::distort_random(0.2, tria, false, 3);
+  const dealii::Functions::ConstantFunction<2>                source(1.);
+  const dealii::Functions::ZeroFunction<2>                    zero(1);
+  std::vector<std::unique_ptr<Spaces::ApproximationSpace<2>>> spaces;
+  for (const unsigned int degree : {1u, 2u})
+    {
+      Spaces::EFGSettings es;
+      es.degree       = degree;
+      es.perturbation = 0.3;
+      spaces.push_back(std::make_unique<Spaces::EFGSpace<2>>(tria, es));
+      Spaces::HybridSettings hs;
+      hs.degree       = degree;
+      hs.perturbation = 0.3;
+      spaces.push_back(std::make_unique<Spaces::HybridSpace<2>>(
+        tria, std::set<dealii::types::boundary_id>{0}, hs));
+    }
+  for (const auto &space : spaces)
+    {
+      Physics::DiffusionData<2> data;
+      data.source        = &source;
+      data.dirichlet     = &zero;
+      data.dirichlet_ids = {0};
+      Physics::DiffusionSettings settings;
+      settings.method = space->has_boundary_dofs()
+                          ? Physics::DirichletMethod::constraints
+                          : Physics::DirichletMethod::nitsche;
+      Physics::DiffusionProblem<2> problem(tria, *space, data, settings);
+      problem.assemble_only();
+      const auto [stored, zeros] =
+        interior_stored_zeros(problem.matrix(),
+                              boundary_cell_rows(tria, *space, 1));
+      EXPECT_GT(stored, space->n_dofs()) << space->name();
+      EXPECT_EQ(zeros, 0u) << space->name() << ": " << zeros << " of " << stored
+                           << " stored entries are zero";
+    }
+
+  const dealii::Functions::ConstantFunction<2> force(1., 2);
+  const dealii::Functions::ZeroFunction<2>     fixed(2);
+  Physics::ElasticityData<2>                   data;
+  data.body_force         = &force;
+  data.dirichlet          = &fixed;
+  data.dirichlet_parts[0] = {true, true};
+  Physics::ElasticitySettings   settings;
+  Physics::ElasticityProblem<2> problem(tria, *spaces[1], data, settings);
+  problem.assemble_only();
+  const auto [stored, zeros] =
+    interior_stored_zeros(problem.matrix(),
+                          boundary_cell_rows(tria, *spaces[1], 2));
+  EXPECT_GT(stored, 2 * spaces[1]->n_dofs());
+  EXPECT_EQ(zeros, 0u) << "elasticity: " << zeros << " of " << stored
+                       << " stored entries are zero";
+}
