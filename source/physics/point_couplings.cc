@@ -12,7 +12,8 @@ namespace meshblend
       const bool                             applies)
         : space(space)
         , n_components(n_components)
-        , applies(applies && integration.scheme() == IntegrationScheme::gauss)
+        , applies(applies && integration.scheme() == IntegrationScheme::gauss &&
+                  space.particle_cloud() != nullptr)
         , fe(1)
     {
       if (this->applies)

@@ -85,12 +85,13 @@ namespace meshblend
     PointCouplings<dim> &
     SteadyProblem<dim>::point_couplings()
     {
-      if (!couplings)
+      const bool applies = couplings_by_points && !settings.vci;
+      if (!couplings || couplings_apply != applies)
         couplings = std::make_unique<PointCouplings<dim>>(space,
                                                           integration,
                                                           n_components,
-                                                          couplings_by_points &&
-                                                            !settings.vci);
+                                                          applies);
+      couplings_apply = applies;
       return *couplings;
     }
 

@@ -73,8 +73,8 @@ TYPED_TEST(NeighbourSearchTest, AgreesWithBruteForce)
 
 // The bits mark_covered_points sets (for the sparsity pattern) are the
 // points where a particle's weight is nonzero, plus points within a
-// relative 1e-9 of a support's edge: a superset, whichever mapping put
-// the points there.
+// relative 1e-9 of a support's edge: a superset, whatever the rounding
+// of the points.
 TYPED_TEST(NeighbourSearchTest, MarksThePointsEachSupportCovers)
 {
   constexpr int                          dim = TypeParam::value;

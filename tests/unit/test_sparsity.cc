@@ -61,10 +61,11 @@ namespace
 
 // The sparsity pattern couples two of a cell's functions only where they
 // share a point of the assembly rule (SteadyProblem::point_couplings):
-// with the cell clique, a third of the meshfree entries were stored
-// zeros. Away from the boundary cells (which keep the clique for their
+// with the cell clique, 36 % of the 2D degree-1 hybrid's entries were
+// stored zeros. Away from the boundary cells (which keep the clique for their
 // face terms) no stored entry may be zero, for EFG and the hybrid, degree
-// 1 and 2, particles off the lattice, diffusion and elasticity; that the
+// 1 and 2, particles off the lattice, ball and box supports, MLS and
+// RKPM, diffusion and elasticity; that the
 // pattern misses no nonzero entry is checked by the assembly itself
 // (Trilinos refuses an entry outside the pattern).
 TEST(Sparsity, StoresNoEntryThatNoAssemblyPointFills)
@@ -87,6 +88,17 @@ TEST(Sparsity, StoresNoEntryThatNoAssemblyPointFills)
       spaces.push_back(std::make_unique<Spaces::HybridSpace<2>>(
         tria, std::set<dealii::types::boundary_id>{0}, hs));
     }
+  // Box supports with the (truncated) Gaussian, and RKPM.
+  Spaces::EFGSettings box;
+  box.perturbation = 0.3;
+  box.shape        = Meshfree::SupportShape::box;
+  box.kernel       = Meshfree::KernelType::gaussian;
+  spaces.push_back(std::make_unique<Spaces::EFGSpace<2>>(tria, box));
+  Spaces::HybridSettings rkpm;
+  rkpm.perturbation = 0.3;
+  rkpm.correction   = Meshfree::Correction::rkpm;
+  spaces.push_back(std::make_unique<Spaces::HybridSpace<2>>(
+    tria, std::set<dealii::types::boundary_id>{0}, rkpm));
   for (const auto &space : spaces)
     {
       Physics::DiffusionData<2> data;

@@ -51,7 +51,9 @@ namespace meshblend
        * (the words must exist; bits are only set). A point within a
        * relative 1e-9 of a support's edge counts as covered, so that the
        * answer contains every point where the particle's weight is
-       * nonzero, whichever mapping computed the point.
+       * nonzero even when the points were computed with another rounding
+       * than the assembly's (the same mapping and rule, another order of
+       * operations).
        */
       void
       mark_covered_points(const std::vector<unsigned int>       &ids,

@@ -26,12 +26,15 @@ namespace meshblend
      * they share a point (Spaces::ApproximationSpace::point_supports).
      * The supports of two particles can both meet a cell and share none
      * of its quadrature points; with the cell clique those entries were
-     * stored zeros, 36 % of the 2D degree-1 hybrid's (64 instead of 100
-     * entries a row at 1.05e6 DoFs), and every matrix-vector product, the
+     * stored zeros, 36 % of all entries of the 2D degree-1 hybrid on the
+     * unit square (64 instead of 100 a row), and every matrix-vector
+     * product, the
      * AMG set-up and the memory paid for them.
      *
-     * It applies to Gauss points only, and not on cells at the boundary
-     * (their face terms integrate elsewhere); a caller whose terms couple
+     * It applies to Gauss points only, to spaces with particles (FE
+     * functions are nonzero at every point of their cells), and not on
+     * cells at the boundary (their face terms integrate elsewhere); a
+     * caller whose terms couple
      * a whole cell (VCI's gradient corrections, a B-bar projection) asks
      * for the clique with @p applies false.
      */

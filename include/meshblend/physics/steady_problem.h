@@ -122,8 +122,8 @@ namespace meshblend
        * The sparsity of the cell systems from the assembly rule's points
        * (PointCouplings): not with VCI, whose gradient corrections live on
        * the whole cell, nor where a problem couples whole cells
-       * (couplings_by_points false). Made on first use, after the
-       * integration scheme is set up.
+       * (couplings_by_points false, read at each call). Call it after
+       * the integration scheme is set up.
        */
       PointCouplings<dim> &
       point_couplings();
@@ -182,6 +182,8 @@ namespace meshblend
 
     private:
       std::unique_ptr<PointCouplings<dim>> couplings;
+      /// Whether @p couplings was made to apply (rebuilt when that changes).
+      bool couplings_apply = false;
     };
 
 

@@ -83,7 +83,7 @@ namespace meshblend
        * pair of a cell's functions only where they share a point: the
        * supports of two particles can both meet a cell and still share
        * none of its quadrature points, and the entry would be a stored
-       * zero (36 % of the meshfree entries of the 2D degree-1 hybrid).
+       * zero (36 % of all entries of the 2D degree-1 hybrid's matrix).
        * The answer may mark more than is nonzero, never less. The default
        * marks every function at every point (FE functions, and any space
        * that cannot tell), which couples every pair of the cell.
