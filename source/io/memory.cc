@@ -1,6 +1,9 @@
 #include <meshblend/io/memory.h>
 
 #include <fstream>
+#if defined(__GLIBC__)
+#  include <malloc.h>
+#endif
 #include <sstream>
 #include <string>
 
@@ -21,6 +24,16 @@ namespace meshblend
             return kib / 1024.;
           }
       return 0;
+    }
+
+
+
+    void
+    release_freed_memory()
+    {
+#if defined(__GLIBC__)
+      malloc_trim(0);
+#endif
     }
   } // namespace IO
 } // namespace meshblend

@@ -5,6 +5,7 @@
 #include <deal.II/lac/full_matrix.h>
 
 #include <meshblend/base/cell_loop.h>
+#include <meshblend/io/memory.h>
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/physics/error_integrator.h>
@@ -111,6 +112,7 @@ namespace meshblend
                                      constraints,
                                      cell_system,
                                      *matrix);
+      IO::release_freed_memory(); // the patterns' rows, before the factors
 
       dealii::Vector<double> row_sums(n);
       assemble_matrices(row_sums);

@@ -15,6 +15,7 @@
 
 #include <meshblend/base/cell_loop.h>
 #include <meshblend/base/distributed_mesh.h>
+#include <meshblend/io/memory.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/linear_algebra/cell_partition.h>
 #include <meshblend/linear_algebra/dof_distribution.h>
@@ -211,6 +212,7 @@ namespace meshblend
                                    constraints,
                                    cell_systems,
                                    system_matrix);
+      IO::release_freed_memory(); // the pattern's rows, before the solver
       system_rhs.reinit(owned_dofs, partition.comm());
       solution_vector.reinit(n_rows);
       results.n_dofs  = n_rows;
