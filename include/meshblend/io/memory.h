@@ -19,7 +19,7 @@ namespace meshblend
      * rows, small blocks, once the matrix is made, and glibc keeps them
      * resident; the AMG then allocates large blocks beside them. Trimming
      * between the two took the 2D degree-1 hybrid's peak at 1.05e6 DoFs
-     * from 2410 to 2184 MiB (466 MiB returned after the set-up).
+     * from 2380 to 2179 bytes per DoF (examples/benchmarks, AMG scaling).
      */
     void
     release_freed_memory();
