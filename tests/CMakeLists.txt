@@ -25,6 +25,7 @@ add_executable(meshblend_unit_tests
   unit/test_distributed_hybrid.cc
   unit/test_partition_by_cost.cc
   unit/test_sparsity.cc
+  unit/test_distributed_solution.cc
   )
 target_link_libraries(meshblend_unit_tests meshblend GTest::gtest)
 set_source_files_properties(unit/test_scene_parameters.cc PROPERTIES

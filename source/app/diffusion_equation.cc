@@ -71,18 +71,18 @@ namespace meshblend
 
         ProbeValues
         evaluate_probes(
-          const dealii::Triangulation<dim>      &triangulation,
-          const Spaces::ApproximationSpace<dim> &space,
-          const dealii::Vector<double>          &solution,
-          const std::vector<dealii::Point<dim>> &points) const override;
+          const dealii::Triangulation<dim>            &triangulation,
+          const Spaces::ApproximationSpace<dim>       &space,
+          const dealii::TrilinosWrappers::MPI::Vector &solution,
+          const std::vector<dealii::Point<dim>>       &points) const override;
 
         void
         write_vtu(
-          const dealii::Triangulation<dim>      &triangulation,
-          const Spaces::ApproximationSpace<dim> &space,
-          const dealii::Vector<double>          &solution,
-          const std::string                     &filename,
-          unsigned int                           subdivisions,
+          const dealii::Triangulation<dim>            &triangulation,
+          const Spaces::ApproximationSpace<dim>       &space,
+          const dealii::TrilinosWrappers::MPI::Vector &solution,
+          const std::string                           &filename,
+          unsigned int                                 subdivisions,
           const std::vector<std::pair<std::string, dealii::Vector<float>>>
             &cell_fields) const override
         {
@@ -196,10 +196,10 @@ namespace meshblend
       template <int dim>
       ProbeValues
       DiffusionEquation<dim>::evaluate_probes(
-        const dealii::Triangulation<dim>      &triangulation,
-        const Spaces::ApproximationSpace<dim> &space,
-        const dealii::Vector<double>          &solution,
-        const std::vector<dealii::Point<dim>> &points) const
+        const dealii::Triangulation<dim>            &triangulation,
+        const Spaces::ApproximationSpace<dim>       &space,
+        const dealii::TrilinosWrappers::MPI::Vector &solution,
+        const std::vector<dealii::Point<dim>>       &points) const
       {
         const double nan = std::numeric_limits<double>::quiet_NaN();
         ProbeValues  probes;

@@ -82,18 +82,18 @@ namespace meshblend
 
         ProbeValues
         evaluate_probes(
-          const dealii::Triangulation<dim>      &triangulation,
-          const Spaces::ApproximationSpace<dim> &space,
-          const dealii::Vector<double>          &solution,
-          const std::vector<dealii::Point<dim>> &points) const override;
+          const dealii::Triangulation<dim>            &triangulation,
+          const Spaces::ApproximationSpace<dim>       &space,
+          const dealii::TrilinosWrappers::MPI::Vector &solution,
+          const std::vector<dealii::Point<dim>>       &points) const override;
 
         void
         write_vtu(
-          const dealii::Triangulation<dim>      &triangulation,
-          const Spaces::ApproximationSpace<dim> &space,
-          const dealii::Vector<double>          &solution,
-          const std::string                     &filename,
-          unsigned int                           subdivisions,
+          const dealii::Triangulation<dim>            &triangulation,
+          const Spaces::ApproximationSpace<dim>       &space,
+          const dealii::TrilinosWrappers::MPI::Vector &solution,
+          const std::string                           &filename,
+          unsigned int                                 subdivisions,
           const std::vector<std::pair<std::string, dealii::Vector<float>>>
             &cell_fields) const override;
 
@@ -238,24 +238,19 @@ namespace meshblend
       template <int dim>
       ProbeValues
       ElasticityEquation<dim>::evaluate_probes(
-        const dealii::Triangulation<dim>      &triangulation,
-        const Spaces::ApproximationSpace<dim> &space,
-        const dealii::Vector<double>          &solution,
-        const std::vector<dealii::Point<dim>> &points) const
+        const dealii::Triangulation<dim>            &triangulation,
+        const Spaces::ApproximationSpace<dim>       &space,
+        const dealii::TrilinosWrappers::MPI::Vector &solution,
+        const std::vector<dealii::Point<dim>>       &points) const
       {
         const double nan = std::numeric_limits<double>::quiet_NaN();
         ProbeValues  probes;
         // One scalar evaluation per component of the interleaved solution.
-        double                 worst_stress = 0;
-        dealii::Vector<double> component(space.n_dofs());
+        double                                                 worst_stress = 0;
         std::vector<std::vector<Postprocess::PointValue<dim>>> values;
         for (unsigned int c = 0; c < dim; ++c)
-          {
-            for (unsigned int i = 0; i < space.n_dofs(); ++i)
-              component[i] = solution[dim * i + c];
-            values.push_back(Postprocess::evaluate_at_points(
-              triangulation, space, component, points));
-          }
+          values.push_back(Postprocess::evaluate_at_points(
+            triangulation, space, solution, points, dim, c));
         for (unsigned int k = 0; k < points.size(); ++k)
           {
             const auto            &x = points[k];
@@ -323,11 +318,11 @@ namespace meshblend
       template <int dim>
       void
       ElasticityEquation<dim>::write_vtu(
-        const dealii::Triangulation<dim>      &triangulation,
-        const Spaces::ApproximationSpace<dim> &space,
-        const dealii::Vector<double>          &solution,
-        const std::string                     &filename,
-        const unsigned int                     subdivisions,
+        const dealii::Triangulation<dim>            &triangulation,
+        const Spaces::ApproximationSpace<dim>       &space,
+        const dealii::TrilinosWrappers::MPI::Vector &solution,
+        const std::string                           &filename,
+        const unsigned int                           subdivisions,
         const std::vector<std::pair<std::string, dealii::Vector<float>>>
           &cell_fields) const
       {

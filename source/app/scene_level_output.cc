@@ -25,10 +25,11 @@ namespace meshblend
         /// their parameters in @p parameters (zeros unless @p scalar).
         template <int dim>
         Meshfree::ParticleCloud<dim>
-        gather_own_particles(const Spaces::ApproximationSpace<dim> &space,
-                             const dealii::Vector<double>          &solution,
-                             const bool                             scalar,
-                             dealii::Vector<double>                &parameters)
+        gather_own_particles(
+          const Spaces::ApproximationSpace<dim>       &space,
+          const dealii::TrilinosWrappers::MPI::Vector &solution,
+          const bool                                   scalar,
+          dealii::Vector<double>                      &parameters)
         {
           const auto         &held  = *space.particle_cloud();
           const unsigned int  n_own = space.n_locally_owned_particles();
@@ -75,11 +76,11 @@ namespace meshblend
         if (scene.output.vtu)
           outputs.push_back(
             {"VTU",
-             [this](MethodRecord                          &record,
-                    LevelRecord                           &lr,
-                    const dealii::Triangulation<dim>      &tria,
-                    const Spaces::ApproximationSpace<dim> &space,
-                    const dealii::Vector<double>          &solution) {
+             [this](MethodRecord                                &record,
+                    LevelRecord                                 &lr,
+                    const dealii::Triangulation<dim>            &tria,
+                    const Spaces::ApproximationSpace<dim>       &space,
+                    const dealii::TrilinosWrappers::MPI::Vector &solution) {
                write_level_output(record, lr.level, tria, space, solution);
              },
              [this](const MethodRecord               &record,
@@ -89,11 +90,11 @@ namespace meshblend
         if (!probe_points.empty())
           outputs.push_back(
             {"probes",
-             [this](MethodRecord                          &record,
-                    LevelRecord                           &lr,
-                    const dealii::Triangulation<dim>      &tria,
-                    const Spaces::ApproximationSpace<dim> &space,
-                    const dealii::Vector<double>          &solution) {
+             [this](MethodRecord                                &record,
+                    LevelRecord                                 &lr,
+                    const dealii::Triangulation<dim>            &tria,
+                    const Spaces::ApproximationSpace<dim>       &space,
+                    const dealii::TrilinosWrappers::MPI::Vector &solution) {
                lr.probe_stress_error =
                  evaluate_probes(record, tria, space, solution);
              },
@@ -106,10 +107,10 @@ namespace meshblend
       template <int dim>
       double
       SceneRunner<dim>::evaluate_probes(
-        MethodRecord                          &record,
-        const dealii::Triangulation<dim>      &tria,
-        const Spaces::ApproximationSpace<dim> &space,
-        const dealii::Vector<double>          &solution) const
+        MethodRecord                                &record,
+        const dealii::Triangulation<dim>            &tria,
+        const Spaces::ApproximationSpace<dim>       &space,
+        const dealii::TrilinosWrappers::MPI::Vector &solution) const
       {
         auto probes =
           Base::is_distributed(tria)
@@ -125,9 +126,9 @@ namespace meshblend
       template <int dim>
       ProbeValues
       SceneRunner<dim>::evaluate_owned_probes(
-        const dealii::Triangulation<dim>      &tria,
-        const Spaces::ApproximationSpace<dim> &space,
-        const dealii::Vector<double>          &solution) const
+        const dealii::Triangulation<dim>            &tria,
+        const Spaces::ApproximationSpace<dim>       &space,
+        const dealii::TrilinosWrappers::MPI::Vector &solution) const
       {
         // On a distributed mesh a rank knows the solution on its own cells
         // only: each probe is evaluated by the lowest rank that owns a cell
@@ -196,11 +197,11 @@ namespace meshblend
       template <int dim>
       void
       SceneRunner<dim>::write_level_output(
-        const MethodRecord                    &record,
-        const unsigned int                     level,
-        const dealii::Triangulation<dim>      &tria,
-        const Spaces::ApproximationSpace<dim> &space,
-        const dealii::Vector<double>          &solution)
+        const MethodRecord                          &record,
+        const unsigned int                           level,
+        const dealii::Triangulation<dim>            &tria,
+        const Spaces::ApproximationSpace<dim>       &space,
+        const dealii::TrilinosWrappers::MPI::Vector &solution)
       {
         // The zone of every cell: 0 FE, 1 transition, 2 meshfree.
         dealii::Vector<float> zone(tria.n_active_cells());

@@ -38,7 +38,7 @@ namespace meshblend
         std::unique_ptr<Spaces::ApproximationSpace<dim>> space;
         std::unique_ptr<Physics::SteadyProblem<dim>>     problem;
 
-        const dealii::Vector<double> &
+        const dealii::TrilinosWrappers::MPI::Vector &
         solution() const
         {
           return problem->solution();
@@ -58,7 +58,7 @@ namespace meshblend
                            LevelRecord &,
                            const dealii::Triangulation<dim> &,
                            const Spaces::ApproximationSpace<dim> &,
-                           const dealii::Vector<double> &)>
+                           const dealii::TrilinosWrappers::MPI::Vector &)>
           write;
         std::function<void(const MethodRecord &,
                            const dealii::Triangulation<dim> &)>
@@ -131,16 +131,18 @@ namespace meshblend
         /// the coarser one); returns the largest stress error at the probes
         /// (NaN without stresses or an exact solution).
         double
-        evaluate_probes(MethodRecord                          &record,
-                        const dealii::Triangulation<dim>      &tria,
-                        const Spaces::ApproximationSpace<dim> &space,
-                        const dealii::Vector<double>          &solution) const;
+        evaluate_probes(
+          MethodRecord                                &record,
+          const dealii::Triangulation<dim>            &tria,
+          const Spaces::ApproximationSpace<dim>       &space,
+          const dealii::TrilinosWrappers::MPI::Vector &solution) const;
         /// The probes of a distributed mesh, each evaluated by a rank that
         /// owns its cell, gathered on every rank.
         ProbeValues
-        evaluate_owned_probes(const dealii::Triangulation<dim>      &tria,
-                              const Spaces::ApproximationSpace<dim> &space,
-                              const dealii::Vector<double> &solution) const;
+        evaluate_owned_probes(
+          const dealii::Triangulation<dim>            &tria,
+          const Spaces::ApproximationSpace<dim>       &space,
+          const dealii::TrilinosWrappers::MPI::Vector &solution) const;
         /// Whether probe stresses are compared with an exact solution.
         bool
         has_probe_stress() const
@@ -154,11 +156,12 @@ namespace meshblend
           return equation->probe_header();
         }
         void
-        write_level_output(const MethodRecord                    &record,
-                           unsigned int                           level,
-                           const dealii::Triangulation<dim>      &tria,
-                           const Spaces::ApproximationSpace<dim> &space,
-                           const dealii::Vector<double>          &solution);
+        write_level_output(
+          const MethodRecord                          &record,
+          unsigned int                                 level,
+          const dealii::Triangulation<dim>            &tria,
+          const Spaces::ApproximationSpace<dim>       &space,
+          const dealii::TrilinosWrappers::MPI::Vector &solution);
 
         const Scene                    &scene;
         const std::string               output_directory;

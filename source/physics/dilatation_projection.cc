@@ -1,6 +1,7 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/quadrature_lib.h>
 
+#include <meshblend/linear_algebra/cell_coefficients.h>
 #include <meshblend/physics/dilatation_projection.h>
 
 #include <cmath>
@@ -169,8 +170,8 @@ namespace meshblend
 
     template <int dim>
     ProjectedDivergence<dim>::ProjectedDivergence(
-      const Spaces::ApproximationSpace<dim> &space,
-      const dealii::Vector<double>          &solution)
+      const Spaces::ApproximationSpace<dim>       &space,
+      const dealii::TrilinosWrappers::MPI::Vector &solution)
         : space(space)
         , solution(solution)
     {}
@@ -192,13 +193,17 @@ namespace meshblend
                             cell->diameter(),
                             cd,
                             cd.gradients);
+          LinearAlgebra::cell_coefficients(solution,
+                                           cd.dofs,
+                                           dim,
+                                           coefficients);
           current     = cell;
           has_current = true;
         }
       double divergence = 0;
       for (unsigned int j = 0; j < cd.n_dofs(); ++j)
         for (unsigned int d = 0; d < dim; ++d)
-          divergence += solution[dim * cd.dofs[j] + d] *
+          divergence += coefficients[dim * j + d] *
                         projection.projected_divergence(x, j, d);
       return divergence;
     }

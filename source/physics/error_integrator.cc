@@ -1,6 +1,9 @@
 #include <deal.II/base/mpi.h>
 
+#include <deal.II/lac/trilinos_vector.h>
+
 #include <meshblend/base/cell_loop.h>
+#include <meshblend/linear_algebra/cell_coefficients.h>
 #include <meshblend/physics/error_integrator.h>
 
 #include <algorithm>
@@ -46,7 +49,7 @@ namespace meshblend
       {
         Spaces::CellShapeData<dim>          cd;
         dealii::Vector<double>              exact, g;
-        std::vector<double>                 u, e;
+        std::vector<double>                 u, e, a;
         std::vector<dealii::Tensor<1, dim>> grad, grad_e;
       };
     } // namespace
@@ -56,7 +59,7 @@ namespace meshblend
     namespace
     {
       /// The integrals of one cell, for integrate_errors().
-      template <int dim>
+      template <int dim, typename VectorType>
       class CellErrors
       {
       public:
@@ -64,7 +67,7 @@ namespace meshblend
 
         CellErrors(const Spaces::ApproximationSpace<dim> &space,
                    const unsigned int                     n_components,
-                   const dealii::Vector<double>          &coefficients,
+                   const VectorType                      &coefficients,
                    const dealii::Quadrature<dim>         &quadrature,
                    const dealii::Quadrature<dim - 1>     &face_quadrature,
                    const ErrorIntegrand<dim>             &integrand)
@@ -103,7 +106,7 @@ namespace meshblend
 
         const Spaces::ApproximationSpace<dim> &space;
         const unsigned int                     nc;
-        const dealii::Vector<double>          &coefficients;
+        const VectorType                      &coefficients;
         const dealii::Quadrature<dim>         &quadrature;
         const dealii::Quadrature<dim - 1>     &face_quadrature;
         const ErrorIntegrand<dim>             &integrand;
@@ -111,14 +114,15 @@ namespace meshblend
 
 
 
-      template <int dim>
+      template <int dim, typename VectorType>
       void
-      CellErrors<dim>::cell_integrals(const cell_iterator &cell,
-                                      Scratch<dim>        &s,
-                                      ErrorNorms          &sums) const
+      CellErrors<dim, VectorType>::cell_integrals(const cell_iterator &cell,
+                                                  Scratch<dim>        &s,
+                                                  ErrorNorms &sums) const
       {
         auto &cd = s.cd;
         space.reinit(cell, quadrature, cd);
+        LinearAlgebra::cell_coefficients(coefficients, cd.dofs, nc, s.a);
         for (unsigned int q = 0; q < cd.n_points(); ++q)
           {
             std::fill(s.u.begin(), s.u.end(), 0.);
@@ -126,7 +130,7 @@ namespace meshblend
             for (unsigned int i = 0; i < cd.n_dofs(); ++i)
               for (unsigned int c = 0; c < nc; ++c)
                 {
-                  const double coefficient = coefficients[nc * cd.dofs[i] + c];
+                  const double coefficient = s.a[nc * i + c];
                   s.u[c] += coefficient * cd.value(i, q);
                   s.grad[c] += coefficient * cd.gradient(i, q);
                 }
@@ -165,11 +169,11 @@ namespace meshblend
 
 
 
-      template <int dim>
+      template <int dim, typename VectorType>
       void
-      CellErrors<dim>::boundary_error(const cell_iterator &cell,
-                                      Scratch<dim>        &s,
-                                      ErrorNorms          &sums) const
+      CellErrors<dim, VectorType>::boundary_error(const cell_iterator &cell,
+                                                  Scratch<dim>        &s,
+                                                  ErrorNorms &sums) const
       {
         auto &cd = s.cd;
         for (const unsigned int f : cell->face_indices())
@@ -181,6 +185,7 @@ namespace meshblend
             if (part == integrand.dirichlet_parts.end())
               continue;
             space.reinit_face(cell, f, face_quadrature, cd);
+            LinearAlgebra::cell_coefficients(coefficients, cd.dofs, nc, s.a);
             for (unsigned int q = 0; q < cd.n_points(); ++q)
               {
                 evaluate(*integrand.dirichlet, cd.points[q], s.g);
@@ -189,7 +194,7 @@ namespace meshblend
                     {
                       double u = 0;
                       for (unsigned int i = 0; i < cd.n_dofs(); ++i)
-                        u += coefficients[nc * cd.dofs[i] + c] * cd.value(i, q);
+                        u += s.a[nc * i + c] * cd.value(i, q);
                       sums.boundary_max =
                         std::max(sums.boundary_max, std::abs(u - s.g[c]));
                       // The range of u includes its boundary values: a
@@ -262,19 +267,19 @@ namespace meshblend
 
 
 
-    template <int dim>
+    template <int dim, typename VectorType>
     ErrorNorms
     integrate_errors(const dealii::Triangulation<dim>      &triangulation,
                      const Spaces::ApproximationSpace<dim> &space,
                      const LinearAlgebra::CellPartition    &partition,
                      const unsigned int                     threads,
                      const unsigned int                     nc,
-                     const dealii::Vector<double>          &coefficients,
+                     const VectorType                      &coefficients,
                      const dealii::Quadrature<dim>         &quadrature,
                      const dealii::Quadrature<dim - 1>     &face_quadrature,
                      const ErrorIntegrand<dim>             &integrand)
     {
-      const CellErrors<dim> errors(
+      const CellErrors<dim, VectorType> errors(
         space, nc, coefficients, quadrature, face_quadrature, integrand);
       const auto worker = [&](const auto &cell, Scratch<dim> &s, Share &share) {
         share = Share();
@@ -307,21 +312,24 @@ namespace meshblend
 
 
 
-#define MESHBLEND_INSTANTIATE(dim)           \
-  template ErrorNorms integrate_errors<dim>( \
-    const dealii::Triangulation<dim> &,      \
-    const Spaces::ApproximationSpace<dim> &, \
-    const LinearAlgebra::CellPartition &,    \
-    unsigned int,                            \
-    unsigned int,                            \
-    const dealii::Vector<double> &,          \
-    const dealii::Quadrature<dim> &,         \
-    const dealii::Quadrature<dim - 1> &,     \
+#define MESHBLEND_INSTANTIATE(dim, VectorType)           \
+  template ErrorNorms integrate_errors<dim, VectorType>( \
+    const dealii::Triangulation<dim> &,                  \
+    const Spaces::ApproximationSpace<dim> &,             \
+    const LinearAlgebra::CellPartition &,                \
+    unsigned int,                                        \
+    unsigned int,                                        \
+    const VectorType &,                                  \
+    const dealii::Quadrature<dim> &,                     \
+    const dealii::Quadrature<dim - 1> &,                 \
     const ErrorIntegrand<dim> &);
 
-    MESHBLEND_INSTANTIATE(1)
-    MESHBLEND_INSTANTIATE(2)
-    MESHBLEND_INSTANTIATE(3)
+    MESHBLEND_INSTANTIATE(1, dealii::Vector<double>)
+    MESHBLEND_INSTANTIATE(2, dealii::Vector<double>)
+    MESHBLEND_INSTANTIATE(3, dealii::Vector<double>)
+    MESHBLEND_INSTANTIATE(1, dealii::TrilinosWrappers::MPI::Vector)
+    MESHBLEND_INSTANTIATE(2, dealii::TrilinosWrappers::MPI::Vector)
+    MESHBLEND_INSTANTIATE(3, dealii::TrilinosWrappers::MPI::Vector)
 #undef MESHBLEND_INSTANTIATE
   } // namespace Physics
 } // namespace meshblend

@@ -68,15 +68,20 @@ namespace meshblend
       solver.components = n_components;
       results.solver =
         LinearAlgebra::solve(system_matrix, x, system_rhs, solver);
-      if (partition.size() == 1)
-        for (dealii::types::global_dof_index i = 0; i < solution_vector.size();
-             ++i)
-          solution_vector[i] = x[i];
-      else
-        // Every rank gets the whole coefficient vector, for rank 0's
-        // output of all particles and probes anywhere.
-        dof_distribution.gather(x, solution_vector);
-      constraints.distribute(solution_vector);
+      constraints.distribute(x);
+      solution_vector.reinit(owned_dofs, read_dofs(), partition.comm());
+      solution_vector = x;
+    }
+
+
+
+    template <int dim>
+    dealii::IndexSet
+    SteadyProblem<dim>::read_dofs() const
+    {
+      if (Base::is_distributed(triangulation))
+        return dof_distribution.relevant();
+      return dealii::complete_index_set(dof_distribution.owned().size());
     }
 
 

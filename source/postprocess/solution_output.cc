@@ -1,6 +1,8 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/quadrature.h>
 
+#include <deal.II/lac/trilinos_vector.h>
+
 #include <deal.II/grid/grid_tools.h>
 
 #include <deal.II/dofs/dof_handler.h>
@@ -13,6 +15,7 @@
 #include <deal.II/distributed/tria_base.h>
 
 #include <meshblend/io/atomic_file.h>
+#include <meshblend/linear_algebra/cell_coefficients.h>
 #include <meshblend/postprocess/solution_output.h>
 
 #include <algorithm>
@@ -77,6 +80,23 @@ namespace meshblend
         data_out.write_pvtu_record(pvtu, pieces);
         IO::write_file_atomically(stem.string() + ".pvtu", pvtu.str());
       }
+
+      /**
+       * A vector of the DG samples on @p dof_handler's own DoFs, those of
+       * this rank's cells (all that DataOut reads), so that no rank holds
+       * the samples of every cell. Fill it, then compress it.
+       */
+      template <int dim>
+      dealii::TrilinosWrappers::MPI::Vector
+      own_samples(const dealii::DoFHandler<dim> &dof_handler)
+      {
+        const auto *parallel =
+          dynamic_cast<const dealii::parallel::TriangulationBase<dim> *>(
+            &dof_handler.get_triangulation());
+        return dealii::TrilinosWrappers::MPI::Vector(
+          dof_handler.locally_owned_dofs(),
+          parallel ? parallel->get_communicator() : MPI_COMM_SELF);
+      }
     } // namespace
 
 
@@ -91,11 +111,11 @@ namespace meshblend
 
 
 
-    template <int dim>
+    template <int dim, typename VectorType>
     void
     write_vtu(const dealii::Triangulation<dim>      &triangulation,
               const Spaces::ApproximationSpace<dim> &space,
-              const dealii::Vector<double>          &coefficients,
+              const VectorType                      &coefficients,
               const dealii::Function<dim>           *exact,
               const std::string                     &filename,
               const unsigned int                     subdivisions,
@@ -108,13 +128,12 @@ namespace meshblend
       // FE_DGQ's DoF i sits at unit support point i: sampling u_h there
       // interpolates it into the DG space cell by cell.
       const dealii::Quadrature<dim> points(fe.get_unit_support_points());
-      dealii::Vector<double>        u(dof_handler.n_dofs()), error;
-      if (exact)
-        error.reinit(dof_handler.n_dofs());
-      dealii::Vector<float>      material(triangulation.n_active_cells());
-      Spaces::CellShapeData<dim> data;
+      auto                          u = own_samples(dof_handler), error = u;
+      dealii::Vector<float>         material(triangulation.n_active_cells());
+      Spaces::CellShapeData<dim>    data;
       std::vector<dealii::types::global_dof_index> dg_dofs(
         fe.n_dofs_per_cell());
+      std::vector<double> a;
       for (const auto &cell : dof_handler.active_cell_iterators())
         {
           // Other ranks write the cells they own.
@@ -123,18 +142,21 @@ namespace meshblend
           const typename dealii::Triangulation<dim>::active_cell_iterator
             tria_cell(&triangulation, cell->level(), cell->index());
           space.reinit(tria_cell, points, data);
+          LinearAlgebra::cell_coefficients(coefficients, data.dofs, 1, a);
           cell->get_dof_indices(dg_dofs);
           for (unsigned int q = 0; q < data.n_points(); ++q)
             {
               double value = 0;
               for (unsigned int i = 0; i < data.n_dofs(); ++i)
-                value += coefficients[data.dofs[i]] * data.value(i, q);
+                value += a[i] * data.value(i, q);
               u[dg_dofs[q]] = value;
               if (exact)
                 error[dg_dofs[q]] = value - exact->value(data.points[q]);
             }
           material[cell->active_cell_index()] = cell->material_id();
         }
+      u.compress(dealii::VectorOperation::insert);
+      error.compress(dealii::VectorOperation::insert);
       dealii::DataOut<dim> data_out;
       data_out.attach_dof_handler(dof_handler);
       data_out.add_data_vector(u, "u_h");
@@ -153,12 +175,12 @@ namespace meshblend
 
 
 
-    template <int dim>
+    template <int dim, typename VectorType>
     void
     write_fields_vtu(
       const dealii::Triangulation<dim>      &triangulation,
       const Spaces::ApproximationSpace<dim> &space,
-      const dealii::Vector<double>          &coefficients,
+      const VectorType                      &coefficients,
       const unsigned int                     n_components,
       const std::vector<std::string>        &names,
       const PointFields<dim>                &evaluate,
@@ -173,11 +195,11 @@ namespace meshblend
       dealii::DoFHandler<dim>     dof_handler(triangulation);
       dof_handler.distribute_dofs(fe);
       const dealii::Quadrature<dim> points(scalar_fe.get_unit_support_points());
-      dealii::Vector<double>        fields(dof_handler.n_dofs());
+      auto                          fields = own_samples(dof_handler);
       dealii::Vector<float>         material(triangulation.n_active_cells());
       Spaces::CellShapeData<dim>    data;
       std::vector<dealii::types::global_dof_index> dofs(fe.n_dofs_per_cell());
-      std::vector<double>                          u(n_components), values;
+      std::vector<double>                          u(n_components), values, a;
       std::vector<dealii::Tensor<1, dim>>          grad(n_components);
       // values[q * n_fields + k], then scattered to the DG DoFs.
       std::vector<double> per_point;
@@ -189,6 +211,10 @@ namespace meshblend
           const typename dealii::Triangulation<dim>::active_cell_iterator
             tria_cell(&triangulation, cell->level(), cell->index());
           space.reinit(tria_cell, points, data);
+          LinearAlgebra::cell_coefficients(coefficients,
+                                           data.dofs,
+                                           n_components,
+                                           a);
           per_point.assign(data.n_points() * n_fields, 0.);
           for (unsigned int q = 0; q < data.n_points(); ++q)
             {
@@ -197,10 +223,9 @@ namespace meshblend
               for (unsigned int i = 0; i < data.n_dofs(); ++i)
                 for (unsigned int c = 0; c < n_components; ++c)
                   {
-                    const double a =
-                      coefficients[n_components * data.dofs[i] + c];
-                    u[c] += a * data.value(i, q);
-                    grad[c] += a * data.gradient(i, q);
+                    const double a_ic = a[n_components * i + c];
+                    u[c] += a_ic * data.value(i, q);
+                    grad[c] += a_ic * data.gradient(i, q);
                   }
               values.assign(n_fields, 0.);
               evaluate(data.points[q], tria_cell, u, grad, values);
@@ -215,6 +240,7 @@ namespace meshblend
             }
           material[cell->active_cell_index()] = cell->material_id();
         }
+      fields.compress(dealii::VectorOperation::insert);
       std::vector<
         dealii::DataComponentInterpretation::DataComponentInterpretation>
         interpretation(
@@ -248,15 +274,20 @@ namespace meshblend
 
 
 
-    template <int dim>
+    template <int dim, typename VectorType>
     std::vector<PointValue<dim>>
     evaluate_at_points(const dealii::Triangulation<dim>      &triangulation,
                        const Spaces::ApproximationSpace<dim> &space,
-                       const dealii::Vector<double>          &coefficients,
-                       const std::vector<dealii::Point<dim>> &points)
+                       const VectorType                      &coefficients,
+                       const std::vector<dealii::Point<dim>> &points,
+                       const unsigned int                     n_components,
+                       const unsigned int                     component)
     {
+      AssertThrow(component < n_components,
+                  dealii::ExcIndexRange(component, 0, n_components));
       std::vector<PointValue<dim>> result;
       Spaces::CellShapeData<dim>   data;
+      std::vector<double>          a;
       for (const auto &p : points)
         {
           std::pair<typename dealii::Triangulation<dim>::active_cell_iterator,
@@ -284,12 +315,17 @@ namespace meshblend
             std::vector<dealii::Point<dim>>{found.second},
             std::vector<double>{1.});
           space.reinit(found.first, one_point, data);
+          LinearAlgebra::cell_coefficients(coefficients,
+                                           data.dofs,
+                                           n_components,
+                                           a);
           PointValue<dim> v;
           v.point = p;
           for (unsigned int i = 0; i < data.n_dofs(); ++i)
             {
-              v.value += coefficients[data.dofs[i]] * data.value(i, 0);
-              v.gradient += coefficients[data.dofs[i]] * data.gradient(i, 0);
+              const double a_i = a[n_components * i + component];
+              v.value += a_i * data.value(i, 0);
+              v.gradient += a_i * data.gradient(i, 0);
             }
           result.push_back(v);
         }
@@ -304,80 +340,40 @@ namespace meshblend
     vtu_file_name(const dealii::Triangulation<2> &, const std::string &);
     template std::string
     vtu_file_name(const dealii::Triangulation<3> &, const std::string &);
-    template void
-    write_vtu(
-      const dealii::Triangulation<1> &,
-      const Spaces::ApproximationSpace<1> &,
-      const dealii::Vector<double> &,
-      const dealii::Function<1> *,
-      const std::string &,
-      unsigned int,
-      const std::vector<std::pair<std::string, dealii::Vector<float>>> &);
-    template void
-    write_vtu(
-      const dealii::Triangulation<2> &,
-      const Spaces::ApproximationSpace<2> &,
-      const dealii::Vector<double> &,
-      const dealii::Function<2> *,
-      const std::string &,
-      unsigned int,
-      const std::vector<std::pair<std::string, dealii::Vector<float>>> &);
-    template void
-    write_vtu(
-      const dealii::Triangulation<3> &,
-      const Spaces::ApproximationSpace<3> &,
-      const dealii::Vector<double> &,
-      const dealii::Function<3> *,
-      const std::string &,
-      unsigned int,
-      const std::vector<std::pair<std::string, dealii::Vector<float>>> &);
-    template std::vector<PointValue<1>>
-    evaluate_at_points(const dealii::Triangulation<1> &,
-                       const Spaces::ApproximationSpace<1> &,
-                       const dealii::Vector<double> &,
-                       const std::vector<dealii::Point<1>> &);
-    template std::vector<PointValue<2>>
-    evaluate_at_points(const dealii::Triangulation<2> &,
-                       const Spaces::ApproximationSpace<2> &,
-                       const dealii::Vector<double> &,
-                       const std::vector<dealii::Point<2>> &);
-    template std::vector<PointValue<3>>
-    evaluate_at_points(const dealii::Triangulation<3> &,
-                       const Spaces::ApproximationSpace<3> &,
-                       const dealii::Vector<double> &,
-                       const std::vector<dealii::Point<3>> &);
-    template void
-    write_fields_vtu(
-      const dealii::Triangulation<1> &,
-      const Spaces::ApproximationSpace<1> &,
-      const dealii::Vector<double> &,
-      unsigned int,
-      const std::vector<std::string> &,
-      const PointFields<1> &,
-      const std::string &,
-      unsigned int,
-      const std::vector<std::pair<std::string, dealii::Vector<float>>> &);
-    template void
-    write_fields_vtu(
-      const dealii::Triangulation<2> &,
-      const Spaces::ApproximationSpace<2> &,
-      const dealii::Vector<double> &,
-      unsigned int,
-      const std::vector<std::string> &,
-      const PointFields<2> &,
-      const std::string &,
-      unsigned int,
-      const std::vector<std::pair<std::string, dealii::Vector<float>>> &);
-    template void
-    write_fields_vtu(
-      const dealii::Triangulation<3> &,
-      const Spaces::ApproximationSpace<3> &,
-      const dealii::Vector<double> &,
-      unsigned int,
-      const std::vector<std::string> &,
-      const PointFields<3> &,
-      const std::string &,
-      unsigned int,
-      const std::vector<std::pair<std::string, dealii::Vector<float>>> &);
+
+#define MESHBLEND_INSTANTIATE(dim, VectorType)                           \
+  template void write_vtu(                                               \
+    const dealii::Triangulation<dim> &,                                  \
+    const Spaces::ApproximationSpace<dim> &,                             \
+    const VectorType &,                                                  \
+    const dealii::Function<dim> *,                                       \
+    const std::string &,                                                 \
+    unsigned int,                                                        \
+    const std::vector<std::pair<std::string, dealii::Vector<float>>> &); \
+  template std::vector<PointValue<dim>> evaluate_at_points(              \
+    const dealii::Triangulation<dim> &,                                  \
+    const Spaces::ApproximationSpace<dim> &,                             \
+    const VectorType &,                                                  \
+    const std::vector<dealii::Point<dim>> &,                             \
+    unsigned int,                                                        \
+    unsigned int);                                                       \
+  template void write_fields_vtu(                                        \
+    const dealii::Triangulation<dim> &,                                  \
+    const Spaces::ApproximationSpace<dim> &,                             \
+    const VectorType &,                                                  \
+    unsigned int,                                                        \
+    const std::vector<std::string> &,                                    \
+    const PointFields<dim> &,                                            \
+    const std::string &,                                                 \
+    unsigned int,                                                        \
+    const std::vector<std::pair<std::string, dealii::Vector<float>>> &);
+
+    MESHBLEND_INSTANTIATE(1, dealii::Vector<double>)
+    MESHBLEND_INSTANTIATE(2, dealii::Vector<double>)
+    MESHBLEND_INSTANTIATE(3, dealii::Vector<double>)
+    MESHBLEND_INSTANTIATE(1, dealii::TrilinosWrappers::MPI::Vector)
+    MESHBLEND_INSTANTIATE(2, dealii::TrilinosWrappers::MPI::Vector)
+    MESHBLEND_INSTANTIATE(3, dealii::TrilinosWrappers::MPI::Vector)
+#undef MESHBLEND_INSTANTIATE
   } // namespace Postprocess
 } // namespace meshblend

@@ -9,7 +9,10 @@
 # probes, and checks that the parallel run wrote a summary.json.
 # With MESH (shared or distributed) the parallel run must report that mesh
 # for every level in summary.json (ranks.mesh).
-# usage: mpi_compare.sh MESHBLEND SCENE DIR NP TOL [--mesh MESH] [meshblend options...]
+# With --vtu both runs write VTU, and the fields of every serial file (each
+# level's u_h, error and stresses, and the particles) must agree with the
+# parallel run's pieces (vtu_fields.py, to 1e-6: deal.II writes Float32).
+# usage: mpi_compare.sh MESHBLEND SCENE DIR NP TOL [--mesh MESH] [meshblend options, and --vtu anywhere among them...]
 set -u
 meshblend=$1
 scene=$2
@@ -22,6 +25,17 @@ if [ "${1:-}" = --mesh ]; then
   mesh=$2
   shift 2
 fi
+vtu=
+options=()
+for option in "$@"; do
+  if [ "$option" = --vtu ]; then
+    vtu=yes
+    options+=(--set Output/VTU=true)
+  else
+    options+=("$option")
+  fi
+done
+set -- "${options[@]}"
 rm -rf "$directory/serial" "$directory/parallel"
 mkdir -p "$directory"
 if ! "$meshblend" "$scene" --quiet --output "$directory/serial" "$@" \
@@ -71,4 +85,24 @@ awk -F, -v tol="$tolerance" -v np="$np" '
     if (rows == 0 || compared == 0) { print "FAIL: no rows compared"; exit 1 }
     printf "mpi_compare: %d rows, largest relative difference %.2e (tolerance %s); %d values at round-off in both\n", rows, worst, tol, roundoff
     exit bad
-  }' "$directory/serial/convergence.csv" "$directory/parallel/convergence.csv"
+  }' "$directory/serial/convergence.csv" "$directory/parallel/convergence.csv" || exit 1
+if [ -n "$vtu" ]; then
+  files=0
+  for serial in "$directory"/serial/*.vtu; do
+    [ -e "$serial" ] || break
+    stem=$(basename "$serial" .vtu)
+    parallel="$directory/parallel/$stem.pvtu"
+    [ -e "$parallel" ] || parallel="$directory/parallel/$stem.vtu"
+    if [ ! -e "$parallel" ]; then
+      echo "mpi_compare: the run on $np ranks wrote no $stem.pvtu or $stem.vtu" >&2
+      exit 1
+    fi
+    echo -n "$stem: "
+    python3 "$(dirname "$0")/vtu_fields.py" "$serial" "$parallel" 1e-6 || exit 1
+    files=$((files + 1))
+  done
+  if [ "$files" = 0 ]; then
+    echo "mpi_compare: the serial run wrote no VTU file" >&2
+    exit 1
+  fi
+fi

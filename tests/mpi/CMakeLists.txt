@@ -54,6 +54,15 @@ meshblend_test(NAME mpi.distributed.partition_by_cost LABEL mpi TIMEOUT 120
     $<TARGET_FILE:meshblend_unit_tests>
     --gtest_filter=PartitionByCost.*)
 
+# The solution on three ranks: each holds the coefficients of its own
+# cells only, and its errors are the serial ones (the unit test, run by
+# one rank too).
+meshblend_test(NAME mpi.distributed.solution_per_rank LABEL mpi TIMEOUT 120
+  PROCESSORS 2
+  COMMAND mpirun --allow-run-as-root --oversubscribe -np 3
+    $<TARGET_FILE:meshblend_unit_tests>
+    --gtest_filter=DistributedSolution.*)
+
 # What is not distributed yet says so and stops, on every rank.
 meshblend_test(NAME mpi.wave_smoothing_is_refused LABEL mpi TIMEOUT 120
   PROCESSORS 2

@@ -16,17 +16,19 @@ namespace
   /// The interleaved coefficients (dim per DoF) of u at the DoF positions:
   /// the interpolant for FE, the reproducing coefficients for MLS.
   template <typename F>
-  dealii::Vector<double>
+  dealii::TrilinosWrappers::MPI::Vector
   coefficients_of(const Spaces::ApproximationSpace<2> &space, const F &u)
   {
-    const auto             positions = space.dof_positions();
-    dealii::Vector<double> c(2 * positions.size());
+    const auto                            positions = space.dof_positions();
+    dealii::TrilinosWrappers::MPI::Vector c(
+      dealii::complete_index_set(2 * positions.size()), MPI_COMM_SELF);
     for (unsigned int i = 0; i < positions.size(); ++i)
       {
         const auto v = u(positions[i]);
         c[2 * i]     = v[0];
         c[2 * i + 1] = v[1];
       }
+    c.compress(dealii::VectorOperation::insert);
     return c;
   }
 
@@ -35,10 +37,10 @@ namespace
   /// The largest |Pi div u_h - expected(x)| over every cell's Gauss points.
   template <typename F>
   double
-  largest_defect(const dealii::Triangulation<2>      &tria,
-                 const Spaces::ApproximationSpace<2> &space,
-                 const dealii::Vector<double>        &coefficients,
-                 const F                             &expected)
+  largest_defect(const dealii::Triangulation<2>              &tria,
+                 const Spaces::ApproximationSpace<2>         &space,
+                 const dealii::TrilinosWrappers::MPI::Vector &coefficients,
+                 const F                                     &expected)
   {
     double                          worst = 0;
     Physics::ProjectedDivergence<2> divergence(space, coefficients);

@@ -163,11 +163,8 @@ TEST(ElasticityFESystem, InterleavedFeQEqualsFESystem)
       double largest = 0, difference = 0;
       for (unsigned int c = 0; c < 2; ++c)
         {
-          dealii::Vector<double> component(space.n_dofs());
-          for (unsigned int i = 0; i < space.n_dofs(); ++i)
-            component[i] = interleaved[2 * i + c];
-          const auto ours =
-            Postprocess::evaluate_at_points(tria, space, component, points);
+          const auto ours = Postprocess::evaluate_at_points(
+            tria, space, interleaved, points, 2, c);
           for (unsigned int k = 0; k < points.size(); ++k)
             {
               dealii::Vector<double> value(2);

@@ -4,6 +4,7 @@
 #include <deal.II/base/function.h>
 #include <deal.II/base/point.h>
 
+#include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
 
 #include <deal.II/grid/tria.h>
@@ -95,17 +96,17 @@ namespace meshblend
       virtual ProbeValues
       evaluate_probes(const dealii::Triangulation<dim>      &triangulation,
                       const Spaces::ApproximationSpace<dim> &space,
-                      const dealii::Vector<double>          &solution,
+                      const dealii::TrilinosWrappers::MPI::Vector &solution,
                       const std::vector<dealii::Point<dim>> &points) const = 0;
 
       /// The level's VTU file: the solution, its error, the equation's
       /// derived fields, and @p cell_fields.
       virtual void
-      write_vtu(const dealii::Triangulation<dim>      &triangulation,
-                const Spaces::ApproximationSpace<dim> &space,
-                const dealii::Vector<double>          &solution,
-                const std::string                     &filename,
-                unsigned int                           subdivisions,
+      write_vtu(const dealii::Triangulation<dim>            &triangulation,
+                const Spaces::ApproximationSpace<dim>       &space,
+                const dealii::TrilinosWrappers::MPI::Vector &solution,
+                const std::string                           &filename,
+                unsigned int                                 subdivisions,
                 const std::vector<std::pair<std::string, dealii::Vector<float>>>
                   &cell_fields) const = 0;
 

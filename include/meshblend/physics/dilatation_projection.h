@@ -7,6 +7,7 @@
 #include <deal.II/base/tensor.h>
 
 #include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
 
 #include <meshblend/spaces/approximation_space.h>
@@ -110,11 +111,11 @@ namespace meshblend
 
     /**
      * Pi div u_h of the interleaved vector @p solution (dim entries per
-     * scalar DoF), projected over each cell's Gauss points as the assembly
-     * does: the pressure -lambda Pi div u_h that B-bar solutions carry,
-     * where lambda div u_h itself is meaningless. The projection of the
-     * last cell asked is kept, so that many points of one cell (VTU
-     * output) cost one projection.
+     * scalar DoF; ghosted, with the DoFs of the cells asked), projected over
+     * each cell's Gauss points as the assembly does: the pressure -lambda Pi
+     * div u_h that B-bar solutions carry, where lambda div u_h itself is
+     * meaningless. The projection of the last cell asked is kept, so that many
+     * points of one cell (VTU output) cost one projection.
      */
     template <int dim>
     class ProjectedDivergence
@@ -123,20 +124,23 @@ namespace meshblend
       using cell_iterator =
         typename dealii::Triangulation<dim>::active_cell_iterator;
 
-      ProjectedDivergence(const Spaces::ApproximationSpace<dim> &space,
-                          const dealii::Vector<double>          &solution);
+      ProjectedDivergence(
+        const Spaces::ApproximationSpace<dim>       &space,
+        const dealii::TrilinosWrappers::MPI::Vector &solution);
 
       /// Pi div u_h at @p x, a point of @p cell.
       double
       value(const cell_iterator &cell, const dealii::Point<dim> &x);
 
     private:
-      const Spaces::ApproximationSpace<dim> &space;
-      const dealii::Vector<double>          &solution;
-      cell_iterator                          current;
-      bool                                   has_current = false;
-      Spaces::CellShapeData<dim>             cd;
-      DilatationProjection<dim>              projection;
+      const Spaces::ApproximationSpace<dim>       &space;
+      const dealii::TrilinosWrappers::MPI::Vector &solution;
+      /// The coefficients of the current cell's DoFs.
+      std::vector<double>        coefficients;
+      cell_iterator              current;
+      bool                       has_current = false;
+      Spaces::CellShapeData<dim> cd;
+      DilatationProjection<dim>  projection;
     };
 
   } // namespace Physics

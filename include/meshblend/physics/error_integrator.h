@@ -84,16 +84,19 @@ namespace meshblend
      * @p face_quadrature, for a solution with @p n_components unknowns per
      * scalar DoF (interleaved, [n_components * i + c]). Each cell's share
      * is added in cell order, so the result does not depend on
-     * @p threads; the ranks of @p partition are summed.
+     * @p threads; the ranks of @p partition are summed. @p VectorType is
+     * dealii::Vector<double> (every entry) or a ghosted
+     * dealii::TrilinosWrappers::MPI::Vector holding the DoFs of this
+     * rank's cells.
      */
-    template <int dim>
+    template <int dim, typename VectorType>
     ErrorNorms
     integrate_errors(const dealii::Triangulation<dim>      &triangulation,
                      const Spaces::ApproximationSpace<dim> &space,
                      const LinearAlgebra::CellPartition    &partition,
                      unsigned int                           threads,
                      unsigned int                           n_components,
-                     const dealii::Vector<double>          &coefficients,
+                     const VectorType                      &coefficients,
                      const dealii::Quadrature<dim>         &quadrature,
                      const dealii::Quadrature<dim - 1>     &face_quadrature,
                      const ErrorIntegrand<dim>             &integrand);

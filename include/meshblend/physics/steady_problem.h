@@ -74,9 +74,15 @@ namespace meshblend
         return system_matrix;
       }
 
-      /// The coefficient vector (FE DoF values or particle parameters;
-      /// vector problems interleave the components, [n_components * i + c]).
-      const dealii::Vector<double> &
+      /**
+       * The coefficient vector (FE DoF values or particle parameters;
+       * vector problems interleave the components, [n_components * i + c]),
+       * ghosted: a rank reads the DoFs of its own cells (all of them in
+       * serial and on a shared mesh, where rank 0 writes every particle
+       * and a probe may lie anywhere; on a distributed mesh only those, so
+       * that no rank holds the whole vector).
+       */
+      const dealii::TrilinosWrappers::MPI::Vector &
       solution() const
       {
         return solution_vector;
@@ -152,11 +158,15 @@ namespace meshblend
       ErrorNorms
       integrate_errors(const ErrorIntegrand<dim> &integrand);
 
-      /// Solves with the solver the settings choose for this matrix, gives
-      /// every rank the whole coefficient vector and distributes the
-      /// constraints.
+      /// Solves with the solver the settings choose for this matrix,
+      /// distributes the constraints and gives every rank the coefficients
+      /// it reads (see solution()).
       void
       solve();
+
+      /// The DoFs whose coefficients this rank reads (see solution()).
+      dealii::IndexSet
+      read_dofs() const;
 
       const dealii::Triangulation<dim>       &triangulation;
       const Spaces::ApproximationSpace<dim>  &space;
@@ -166,7 +176,7 @@ namespace meshblend
       dealii::AffineConstraints<double>       constraints;
       dealii::TrilinosWrappers::SparseMatrix  system_matrix;
       dealii::TrilinosWrappers::MPI::Vector   system_rhs;
-      dealii::Vector<double>                  solution_vector;
+      dealii::TrilinosWrappers::MPI::Vector   solution_vector;
       VariationallyConsistentIntegration<dim> vci;
       /// The points of each cell in assembly (Gauss, nodal, stress points
       /// or smoothed domains), set up with the system.
@@ -214,7 +224,7 @@ namespace meshblend
                                    system_matrix);
       IO::release_freed_memory(); // the pattern's rows, before the solver
       system_rhs.reinit(owned_dofs, partition.comm());
-      solution_vector.reinit(n_rows);
+      solution_vector.reinit(owned_dofs, read_dofs(), partition.comm());
       results.n_dofs  = n_rows;
       results.n_cells = triangulation.n_global_active_cells();
       results.h       = 0;

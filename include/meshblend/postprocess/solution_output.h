@@ -42,11 +42,11 @@ namespace meshblend
      * triangulation every rank writes its own cells into a piece and rank
      * 0 the PVTU record (see vtu_file_name()).
      */
-    template <int dim>
+    template <int dim, typename VectorType>
     void
     write_vtu(const dealii::Triangulation<dim>      &triangulation,
               const Spaces::ApproximationSpace<dim> &space,
-              const dealii::Vector<double>          &coefficients,
+              const VectorType                      &coefficients,
               const dealii::Function<dim>           *exact,
               const std::string                     &filename,
               unsigned int                           subdivisions = 2,
@@ -73,12 +73,12 @@ namespace meshblend
      * by @p names (a name repeated dim times in a row is written as a
      * vector, e.g. the displacement for ParaView's Warp By Vector).
      */
-    template <int dim>
+    template <int dim, typename VectorType>
     void
     write_fields_vtu(
       const dealii::Triangulation<dim>      &triangulation,
       const Spaces::ApproximationSpace<dim> &space,
-      const dealii::Vector<double>          &coefficients,
+      const VectorType                      &coefficients,
       unsigned int                           n_components,
       const std::vector<std::string>        &names,
       const PointFields<dim>                &evaluate,
@@ -97,15 +97,19 @@ namespace meshblend
     };
 
     /**
-     * u_h and grad u_h of any space at @p points (probes). A point outside
-     * the mesh is an error that names it.
+     * Component @p component of u_h and its gradient, of any space, at
+     * @p points (probes), for coefficients interleaved over
+     * @p n_components ([n_components * i + c]). A point outside the mesh
+     * is an error that names it.
      */
-    template <int dim>
+    template <int dim, typename VectorType>
     std::vector<PointValue<dim>>
     evaluate_at_points(const dealii::Triangulation<dim>      &triangulation,
                        const Spaces::ApproximationSpace<dim> &space,
-                       const dealii::Vector<double>          &coefficients,
-                       const std::vector<dealii::Point<dim>> &points);
+                       const VectorType                      &coefficients,
+                       const std::vector<dealii::Point<dim>> &points,
+                       unsigned int                           n_components = 1,
+                       unsigned int                           component    = 0);
   } // namespace Postprocess
 } // namespace meshblend
 

@@ -1,0 +1,124 @@
+#include <deal.II/base/function.h>
+#include <deal.II/base/mpi.h>
+
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
+
+#include <deal.II/distributed/tria.h>
+
+#include <meshblend/physics/diffusion_problem.h>
+#include <meshblend/spaces/hybrid_space.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <vector>
+
+using namespace meshblend;
+
+namespace
+{
+  /// u = sin(pi x) cos(pi y) + x y.
+  class Exact : public dealii::Function<2>
+  {
+  public:
+    double
+    value(const dealii::Point<2> &p, const unsigned int = 0) const override
+    {
+      return std::sin(M_PI * p[0]) * std::cos(M_PI * p[1]) + p[0] * p[1];
+    }
+    dealii::Tensor<1, 2>
+    gradient(const dealii::Point<2> &p, const unsigned int = 0) const override
+    {
+      dealii::Tensor<1, 2> g;
+      g[0] = M_PI * std::cos(M_PI * p[0]) * std::cos(M_PI * p[1]) + p[1];
+      g[1] = -M_PI * std::sin(M_PI * p[0]) * std::sin(M_PI * p[1]) + p[0];
+      return g;
+    }
+  };
+
+  class Source : public dealii::Function<2>
+  {
+  public:
+    double
+    value(const dealii::Point<2> &p, const unsigned int = 0) const override
+    {
+      return 2 * M_PI * M_PI * std::sin(M_PI * p[0]) * std::cos(M_PI * p[1]);
+    }
+  };
+
+  /// The hybrid's errors on @p tria, and in @p held the number of
+  /// coefficients this rank holds, in @p relevant those of its own cells.
+  Physics::SolveResults
+  solve(const dealii::Triangulation<2> &tria,
+        const MPI_Comm                  comm,
+        const bool                      vci,
+        unsigned int                   &held,
+        unsigned int                   &relevant)
+  {
+    const Exact                  exact;
+    const Source                 source;
+    const Spaces::HybridSpace<2> space(tria, {0}, Spaces::HybridSettings());
+    Physics::DiffusionData<2>    data;
+    data.source        = &source;
+    data.dirichlet     = &exact;
+    data.exact         = &exact;
+    data.dirichlet_ids = {0};
+    Physics::DiffusionSettings settings;
+    settings.solver.type      = "direct";
+    settings.vci              = vci;
+    settings.mpi_communicator = comm;
+    Physics::DiffusionProblem<2> problem(tria, space, data, settings);
+    const auto                   results = problem.run();
+    held = problem.solution().trilinos_vector().MyLength();
+    std::set<dealii::types::global_dof_index>    dofs;
+    std::vector<dealii::types::global_dof_index> cell_dofs;
+    for (const auto &cell : tria.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          space.get_dof_indices(cell, cell_dofs);
+          dofs.insert(cell_dofs.begin(), cell_dofs.end());
+        }
+    relevant = dofs.size();
+    EXPECT_EQ(problem.solution().size(), space.n_dofs());
+    return results;
+  }
+} // namespace
+
+// On any number of ranks (ctest runs this on one, and mpi.distributed.
+// solution_per_rank on three): on a distributed mesh a rank holds the
+// coefficients of the DoFs of its own cells and no others (owned and
+// ghost), which is all that the error integral, the VTU output and the
+// probes read, and its errors are the serial run's. With and without VCI.
+TEST(DistributedSolution, EachRankHoldsTheCoefficientsOfItsOwnCells)
+{
+  const MPI_Comm           comm = MPI_COMM_WORLD;
+  dealii::Triangulation<2> coarse;
+  dealii::GridGenerator::subdivided_hyper_cube(coarse, 3);
+  dealii::GridTools::distort_random(0.2, coarse, true, 7);
+  dealii::Triangulation<2> serial;
+  serial.copy_triangulation(coarse);
+  serial.refine_global(3);
+  dealii::parallel::distributed::Triangulation<2> mesh(comm);
+  mesh.copy_triangulation(coarse);
+  mesh.refine_global(3);
+  const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
+
+  for (const bool vci : {false, true})
+    {
+      unsigned int held = 0, relevant = 0, serial_held = 0, serial_relevant = 0;
+      const auto   reference =
+        solve(serial, MPI_COMM_SELF, vci, serial_held, serial_relevant);
+      const auto results = solve(mesh, comm, vci, held, relevant);
+      EXPECT_EQ(serial_held, reference.n_dofs);
+      EXPECT_EQ(held, relevant) << "VCI " << vci;
+      if (n_ranks > 1)
+        EXPECT_LT(held, results.n_dofs) << "VCI " << vci;
+      EXPECT_NEAR(results.l2, reference.l2, 1e-10 * reference.l2);
+      EXPECT_NEAR(results.h1, reference.h1, 1e-10 * reference.h1);
+      EXPECT_NEAR(results.boundary_max,
+                  reference.boundary_max,
+                  1e-10 * reference.boundary_max + 1e-14);
+    }
+}
