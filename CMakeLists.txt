@@ -71,9 +71,11 @@ set(MESHBLEND_SOURCES
   source/io/mesh_reader.cc
   source/io/parameters.cc
   source/io/progress.cc
+  source/linear_algebra/compensated_residual.cc
   source/linear_algebra/dof_distribution.cc
   source/linear_algebra/linear_solver.cc
   source/linear_algebra/partition_by_cost.cc
+  source/linear_algebra/sum_over_holders.cc
   source/meshfree/exceptions.cc
   source/meshfree/kernel.cc
   source/meshfree/neighbour_search.cc

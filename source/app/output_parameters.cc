@@ -65,6 +65,15 @@ namespace meshblend
               "The L2 error of time_to_accuracy.csv: per method, the first "
               "level at or below it and its seconds to the solution (with "
               "Error vs runtime plot).");
+      declare(prm,
+              "CSV digits",
+              IO::parameter_text(defaults.csv_digits),
+              Integer(0, 17),
+              "Significant digits of the numbers in convergence.csv: 0 for "
+              "the table's own (8 for steady scenes, 10 for waves, as the "
+              "stored references have them), 17 to write every double "
+              "exactly (the MPI comparisons, where a value next to a "
+              "rounding boundary would flip its last printed digit).");
       prm.leave_subsection();
     }
 
@@ -92,6 +101,7 @@ namespace meshblend
       timing_repeats   = prm.get_integer("Timing repeats");
       error_vs_runtime = prm.get_bool("Error vs runtime plot");
       accuracy_target  = prm.get_double("Accuracy target");
+      csv_digits       = prm.get_integer("CSV digits");
       prm.leave_subsection();
     }
   } // namespace App

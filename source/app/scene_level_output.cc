@@ -21,48 +21,24 @@ namespace meshblend
     {
       namespace
       {
-        /// The own particles of every rank of a distributed mesh, with
-        /// their parameters in @p parameters (zeros unless @p scalar).
+        /// This rank's own particles on a distributed mesh, with their
+        /// parameters in @p parameters (zeros unless @p scalar).
         template <int dim>
         Meshfree::ParticleCloud<dim>
-        gather_own_particles(
-          const Spaces::ApproximationSpace<dim>       &space,
-          const dealii::TrilinosWrappers::MPI::Vector &solution,
-          const bool                                   scalar,
-          dealii::Vector<double>                      &parameters)
+        own_particles(const Spaces::ApproximationSpace<dim>       &space,
+                      const dealii::TrilinosWrappers::MPI::Vector &solution,
+                      const bool                                   scalar,
+                      dealii::Vector<double>                      &parameters)
         {
-          const auto         &held  = *space.particle_cloud();
-          const unsigned int  n_own = space.n_locally_owned_particles();
-          std::vector<double> records; // position, radii, volume, parameter
+          const auto        &held  = *space.particle_cloud();
+          const unsigned int n_own = space.n_locally_owned_particles();
+          Meshfree::ParticleCloud<dim> cloud;
+          parameters.reinit(n_own);
           for (unsigned int j = 0; j < n_own; ++j)
             {
-              for (unsigned int d = 0; d < dim; ++d)
-                records.push_back(held.position(j)[d]);
-              for (unsigned int d = 0; d < dim; ++d)
-                records.push_back(held.radii(j)[d]);
-              records.push_back(held.volume(j));
-              records.push_back(scalar ? solution[space.global_dof_index(j)]
-                                       : 0.);
+              cloud.add(held.position(j), held.radii(j), held.volume(j));
+              parameters[j] = scalar ? solution[space.global_dof_index(j)] : 0.;
             }
-          Meshfree::ParticleCloud<dim> cloud;
-          std::vector<double>          values;
-          for (const auto &part :
-               dealii::Utilities::MPI::all_gather(MPI_COMM_WORLD, records))
-            for (unsigned int k = 0; k + 2 * dim + 2 <= part.size();
-                 k += 2 * dim + 2)
-              {
-                dealii::Point<dim>     x;
-                dealii::Tensor<1, dim> radii;
-                for (unsigned int d = 0; d < dim; ++d)
-                  {
-                    x[d]     = part[k + d];
-                    radii[d] = part[k + dim + d];
-                  }
-                cloud.add(x, radii, part[k + 2 * dim]);
-                values.push_back(part[k + 2 * dim + 1]);
-              }
-          parameters.reinit(values.size());
-          std::copy(values.begin(), values.end(), parameters.begin());
           return cloud;
         }
       } // namespace
@@ -226,13 +202,14 @@ namespace meshblend
         dealii::Vector<double> parameters;
         if (Base::is_distributed(tria))
           {
-            // A rank holds its own particles and ghosts: rank 0 writes
-            // everyone's own particles.
+            // A rank holds its own particles and ghosts: each writes its
+            // own into a piece, rank 0 the record.
             const auto cloud =
-              gather_own_particles(space, solution, scalar, parameters);
-            Postprocess::write_particles_vtu(cloud,
-                                             file,
-                                             scalar ? &parameters : nullptr);
+              own_particles(space, solution, scalar, parameters);
+            Postprocess::write_particle_pieces(cloud,
+                                               file,
+                                               scalar ? &parameters : nullptr,
+                                               MPI_COMM_WORLD);
             return;
           }
         parameters.reinit(particles->size());

@@ -183,14 +183,14 @@ namespace meshblend
       std::ostringstream csv;
       csv << "method,base,degree,level,cells,dofs,fe_dofs,particles,h,l2,h1,"
              "energy,boundary_max,solver,iterations,residual,peak_memory_mb,"
-             "bytes_per_dof,probe_stress_error";
+             "bytes_per_dof,probe_stress_error,solution_l2,solution_h1";
       for (const auto &phase : phase_columns)
         {
           std::string name = phase;
           std::replace(name.begin(), name.end(), ' ', '_');
           csv << ",seconds_" << name;
         }
-      csv << '\n' << std::setprecision(8);
+      csv << '\n' << std::setprecision(study.scene.output.digits(8));
       for (const auto &record : study.records)
         for (const auto &lr : record.levels)
           {
@@ -203,7 +203,8 @@ namespace meshblend
                 << r.solver.solver << ',' << r.solver.iterations << ','
                 << r.solver.residual << ',' << lr.peak_memory_mb << ','
                 << lr.peak_memory_mb * 1048576. / std::max<double>(1, r.n_dofs)
-                << ',' << lr.probe_stress_error;
+                << ',' << lr.probe_stress_error << ',' << r.solution_l2 << ','
+                << r.solution_h1;
             for (const auto &phase : phase_columns)
               csv << ',' << phase_seconds(lr, phase);
             csv << '\n';

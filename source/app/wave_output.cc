@@ -100,7 +100,7 @@ namespace meshblend
            "l2,energy_drift,setup_seconds,critical_seconds,"
            "stepping_seconds,seconds_to_solution,seconds_errors,"
            "seconds_output\n"
-        << std::setprecision(10);
+        << std::setprecision(study.scene.output.digits(10));
       for (const auto &m : study.methods)
         for (const auto &r : m.levels)
           csv << m.label << ',' << r.level << ',' << r.dofs << ',' << r.h << ','

@@ -7,6 +7,7 @@
 #include <deal.II/lac/trilinos_precondition.h>
 
 #include <meshblend/io/parameters.h>
+#include <meshblend/linear_algebra/compensated_residual.h>
 #include <meshblend/linear_algebra/linear_solver.h>
 
 #include <Amesos.h>
@@ -45,6 +46,16 @@ namespace meshblend
               "The Amesos direct solver: MUMPS (multifrontal; faster than KLU "
               "on meshfree matrices) or KLU.");
       declare(prm,
+              "Refinement steps",
+              IO::parameter_text(defaults.refinement_steps),
+              Integer(0, 20),
+              "At most this many steps of iterative refinement after a "
+              "direct solve, with residuals as accurate as in twice double "
+              "precision, until a correction falls to the round-off of the "
+              "solution: its digits then no longer depend on the pivot "
+              "order (the number of ranks). 0 keeps the factorisation's "
+              "solution.");
+      declare(prm,
               "AMG smoother sweeps",
               IO::parameter_text(defaults.amg_sweeps),
               Integer(1, 20),
@@ -82,6 +93,7 @@ namespace meshblend
       prm.enter_subsection("Solver");
       type                      = prm.get("Type");
       direct                    = prm.get("Direct solver");
+      refinement_steps          = prm.get_integer("Refinement steps");
       amg_sweeps                = prm.get_integer("AMG smoother sweeps");
       amg_aggregation_threshold = prm.get_double("AMG aggregation threshold");
       amg_details               = prm.get_bool("AMG details");
@@ -188,8 +200,31 @@ namespace meshblend
         report.setup_seconds = seconds_since(t0);
         t0                   = Clock::now();
         check(solver->Solve(), "solve");
+        report.iterations = 1;
+
+        // Iterative refinement: x += A^-1 (b - A x) with the factors, the
+        // residual compensated (compensated_residual), while the
+        // corrections shrink and are above x's own round-off.
+        dealii::TrilinosWrappers::MPI::Vector r(b), d(x);
+        double previous = std::numeric_limits<double>::infinity();
+        for (unsigned int step = 0; step < settings.refinement_steps; ++step)
+          {
+            compensated_residual(A, x, b, r);
+            d = 0;
+            problem.SetLHS(&d.trilinos_vector());
+            problem.SetRHS(&r.trilinos_vector());
+            check(solver->Solve(), "refinement solve");
+            const double size = d.linfty_norm();
+            if (!(size < 0.5 * previous))
+              break; // not contracting (singular to working precision)
+            x += d;
+            ++report.refinement_steps;
+            previous = size;
+            if (size <=
+                std::numeric_limits<double>::epsilon() * x.linfty_norm())
+              break;
+          }
         report.solve_seconds = seconds_since(t0);
-        report.iterations    = 1;
       }
 
 

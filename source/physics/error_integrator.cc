@@ -30,6 +30,8 @@ namespace meshblend
       results.l2_by_zone   = l2_by_zone;
       results.h1_by_zone   = h1_by_zone;
       results.boundary_max = boundary_max;
+      results.solution_l2  = solution_l2;
+      results.solution_h1  = solution_h1;
     }
 
 
@@ -136,9 +138,11 @@ namespace meshblend
                 }
             const auto &x = cd.points[q];
             evaluate(*integrand.exact, x, s.exact);
-            double l2 = 0, h1 = 0;
+            double l2 = 0, h1 = 0, u2 = 0, grad_u2 = 0;
             for (unsigned int c = 0; c < nc; ++c)
               {
+                u2 += s.u[c] * s.u[c];
+                grad_u2 += s.grad[c].norm_square();
                 s.e[c] = s.u[c] - s.exact[c];
                 l2 += s.e[c] * s.e[c];
                 if (integrand.with_gradients)
@@ -156,6 +160,8 @@ namespace meshblend
               }
             sums.l2 += l2 * cd.JxW[q];
             sums.h1 += h1 * cd.JxW[q];
+            sums.solution_l2 += u2 * cd.JxW[q];
+            sums.solution_h1 += grad_u2 * cd.JxW[q];
             if (integrand.energy_density)
               sums.energy +=
                 integrand.energy_density(
@@ -219,6 +225,8 @@ namespace meshblend
         const auto &s = share.sums;
         total.l2 += s.l2;
         total.h1 += s.h1;
+        total.solution_l2 += s.solution_l2;
+        total.solution_h1 += s.solution_h1;
         total.l2_by_zone[share.zone] += s.l2;
         total.h1_by_zone[share.zone] += s.h1;
         total.energy += s.energy;
@@ -243,6 +251,8 @@ namespace meshblend
             total.l2            = MPI::sum(total.l2, comm);
             total.h1            = MPI::sum(total.h1, comm);
             total.energy        = MPI::sum(total.energy, comm);
+            total.solution_l2   = MPI::sum(total.solution_l2, comm);
+            total.solution_h1   = MPI::sum(total.solution_h1, comm);
             for (unsigned int z = 0; z < 3; ++z)
               {
                 total.l2_by_zone[z] = MPI::sum(total.l2_by_zone[z], comm);
@@ -254,9 +264,11 @@ namespace meshblend
             total.exact_min    = MPI::min(total.exact_min, comm);
             total.solution_min = MPI::min(total.solution_min, comm);
           }
-        total.l2     = std::sqrt(total.l2);
-        total.h1     = std::sqrt(total.h1);
-        total.energy = std::sqrt(total.energy);
+        total.l2          = std::sqrt(total.l2);
+        total.h1          = std::sqrt(total.h1);
+        total.energy      = std::sqrt(total.energy);
+        total.solution_l2 = std::sqrt(total.solution_l2);
+        total.solution_h1 = std::sqrt(total.solution_h1);
         for (unsigned int z = 0; z < 3; ++z)
           {
             total.l2_by_zone[z] = std::sqrt(total.l2_by_zone[z]);

@@ -3,8 +3,8 @@
 
 #include <deal.II/lac/full_matrix.h>
 
-#include <meshblend/base/distributed_mesh.h>
 #include <meshblend/io/progress.h>
+#include <meshblend/linear_algebra/sum_over_holders.h>
 #include <meshblend/physics/variationally_consistent_integration.h>
 
 #include <algorithm>
@@ -30,25 +30,25 @@ namespace meshblend
     template <int dim>
     void
     VariationallyConsistentIntegration<dim>::monomials(
-      const unsigned int dof, const dealii::Point<dim> &x, double *q) const
+      const unsigned int k, const dealii::Point<dim> &x, double *q) const
     {
       q[0] = 1.;
       if (order >= 2)
         for (unsigned int d = 0; d < dim; ++d)
-          q[1 + d] = (x[d] - centre[dof][d]) / scale[dof];
+          q[1 + d] = (x[d] - centre[k][d]) / scale[k];
     }
 
 
 
     template <int dim>
     void
-    VariationallyConsistentIntegration<dim>::touch(
-      const dealii::types::global_dof_index dof, const cell_iterator &cell)
+    VariationallyConsistentIntegration<dim>::touch(const unsigned int   k,
+                                                   const cell_iterator &cell)
     {
-      if (scale[dof] == 0.)
+      if (scale[k] == 0.)
         {
-          centre[dof] = cell->center();
-          scale[dof]  = cell->diameter();
+          centre[k] = cell->center();
+          scale[k]  = cell->diameter();
         }
     }
 
@@ -68,13 +68,13 @@ namespace meshblend
         {
           if (!is_present(cd, i))
             continue;
-          const auto dof = cd.dofs[i];
-          touch(dof, cell);
-          double                 *m = &moments[dof * n * n];
-          dealii::Tensor<1, dim> *r = &defect[dof * n];
+          const unsigned int k = slot(cd.dofs[i]);
+          touch(k, cell);
+          double                 *m = &moments[k * n * n];
+          dealii::Tensor<1, dim> *r = &defect[k * n];
           for (unsigned int p = 0; p < cd.n_points(); ++p)
             {
-              monomials(dof, cd.points[p], q);
+              monomials(k, cd.points[p], q);
               const double w   = cd.JxW[p];
               const double psi = cd.value(i, p);
               const auto  &g   = cd.gradient(i, p);
@@ -85,7 +85,7 @@ namespace meshblend
                   // - int d_i psi q_a - int psi d_i q_a
                   r[a] -= g * (q[a] * w);
                   if (a > 0)
-                    r[a][a - 1] -= psi * w / scale[dof];
+                    r[a][a - 1] -= psi * w / scale[k];
                 }
             }
         }
@@ -104,12 +104,12 @@ namespace meshblend
       double             q[dim + 1];
       for (unsigned int i = 0; i < cd.n_dofs(); ++i)
         {
-          const auto dof = cd.dofs[i];
-          touch(dof, cell);
-          dealii::Tensor<1, dim> *r = &defect[dof * n];
+          const unsigned int k = slot(cd.dofs[i]);
+          touch(k, cell);
+          dealii::Tensor<1, dim> *r = &defect[k * n];
           for (unsigned int p = 0; p < cd.n_points(); ++p)
             {
-              monomials(dof, cd.points[p], q);
+              monomials(k, cd.points[p], q);
               const double psi_w = cd.value(i, p) * cd.JxW[p];
               for (unsigned int a = 0; a < n; ++a)
                 r[a] += cd.normals[p] * (psi_w * q[a]);
@@ -122,29 +122,30 @@ namespace meshblend
     template <int dim>
     void
     VariationallyConsistentIntegration<dim>::agree_on_centres(
-      const MPI_Comm comm)
+      const dealii::IndexSet &owned, const MPI_Comm comm)
     {
-      const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(comm);
-      std::vector<unsigned int> proposer(scale.size(),
-                                         std::numeric_limits<unsigned>::max());
-      for (unsigned int dof = 0; dof < scale.size(); ++dof)
-        if (scale[dof] > 0.)
-          proposer[dof] = rank;
-      dealii::Utilities::MPI::min(proposer, comm, proposer);
-      std::vector<double> flat(scale.size() * (dim + 1), 0.);
-      for (unsigned int dof = 0; dof < scale.size(); ++dof)
-        if (proposer[dof] == rank)
+      // Each rank that touched a DoF proposes the centre and scale of its
+      // first own cell; all take the mean of the proposals. (The
+      // correction field does not depend on the centre, only its
+      // round-off does.)
+      std::vector<double> flat(scale.size() * (dim + 2), 0.);
+      for (unsigned int k = 0; k < scale.size(); ++k)
+        if (scale[k] > 0.)
           {
             for (unsigned int d = 0; d < dim; ++d)
-              flat[dof * (dim + 1) + d] = centre[dof][d];
-            flat[dof * (dim + 1) + dim] = scale[dof];
+              flat[k * (dim + 2) + d] = centre[k][d];
+            flat[k * (dim + 2) + dim]     = scale[k];
+            flat[k * (dim + 2) + dim + 1] = 1.;
           }
-      dealii::Utilities::MPI::sum(flat, comm, flat);
-      for (unsigned int dof = 0; dof < scale.size(); ++dof)
+      LinearAlgebra::sum_over_holders(owned, held, dim + 2, comm, flat);
+      for (unsigned int k = 0; k < scale.size(); ++k)
         {
+          const double proposals = flat[k * (dim + 2) + dim + 1];
+          if (proposals == 0.)
+            continue; // on no rank's own cells: never present
           for (unsigned int d = 0; d < dim; ++d)
-            centre[dof][d] = flat[dof * (dim + 1) + d];
-          scale[dof] = flat[dof * (dim + 1) + dim];
+            centre[k][d] = flat[k * (dim + 2) + d] / proposals;
+          scale[k] = flat[k * (dim + 2) + dim] / proposals;
         }
     }
 
@@ -153,19 +154,53 @@ namespace meshblend
     template <int dim>
     void
     VariationallyConsistentIntegration<dim>::sum_over_ranks(
+      const dealii::IndexSet              &owned,
       const MPI_Comm                       comm,
       std::vector<double>                 &moments,
-      std::vector<dealii::Tensor<1, dim>> &defect)
+      std::vector<dealii::Tensor<1, dim>> &defect) const
     {
-      dealii::Utilities::MPI::sum(moments, comm, moments);
+      const unsigned int  n = n_monomials();
       std::vector<double> flat(defect.size() * dim);
       for (unsigned int k = 0; k < defect.size(); ++k)
         for (unsigned int d = 0; d < dim; ++d)
           flat[k * dim + d] = defect[k][d];
-      dealii::Utilities::MPI::sum(flat, comm, flat);
+      if (owned.size() > 0)
+        {
+          LinearAlgebra::sum_over_holders(owned, held, n * n, comm, moments);
+          LinearAlgebra::sum_over_holders(owned, held, n * dim, comm, flat);
+        }
+      else
+        {
+          dealii::Utilities::MPI::sum(moments, comm, moments);
+          dealii::Utilities::MPI::sum(flat, comm, flat);
+        }
       for (unsigned int k = 0; k < defect.size(); ++k)
         for (unsigned int d = 0; d < dim; ++d)
           defect[k][d] = flat[k * dim + d];
+    }
+
+
+
+    template <int dim>
+    void
+    VariationallyConsistentIntegration<dim>::hold_dofs(
+      const dealii::Triangulation<dim>      &triangulation,
+      const Spaces::ApproximationSpace<dim> &space,
+      const dealii::IndexSet                &owned)
+    {
+      held = dealii::complete_index_set(space.n_dofs());
+      if (owned.size() == 0)
+        return;
+      held = owned;
+      std::vector<dealii::types::global_dof_index> dofs;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            space.get_dof_indices(cell, dofs);
+            std::sort(dofs.begin(), dofs.end());
+            held.add_indices(dofs.begin(), dofs.end());
+          }
+      held.compress();
     }
 
 
@@ -185,37 +220,43 @@ namespace meshblend
                     "Variationally consistent integration is built for "
                     "exactness degree 1 or 2; got " +
                     std::to_string(exactness) + "."));
-      order                                = exactness;
-      const unsigned int            n_dofs = space.n_dofs();
-      const unsigned int            n      = n_monomials();
+      order                            = exactness;
+      const unsigned int            n  = n_monomials();
+      const bool                    mp = partition && partition->size() > 1;
       const dealii::QGauss<dim>     quadrature(n_points);
       const dealii::QGauss<dim - 1> face_quadrature(n_points);
+      // On a distributed mesh a rank holds the DoFs of its own cells (all
+      // its assembly reads) and the space's owned ones (whose sums it
+      // collects); elsewhere every DoF.
+      const dealii::IndexSet owned =
+        mp ? space.locally_owned_dofs() : dealii::IndexSet();
+      hold_dofs(triangulation, space, owned);
+      const unsigned int n_held = held.n_elements();
 
-      centre.assign(n_dofs, dealii::Point<dim>());
-      scale.assign(n_dofs, 0.);
+      centre.assign(n_held, dealii::Point<dim>());
+      scale.assign(n_held, 0.);
       // Per DoF: the moment matrix of the q_a over its cells, and the
       // defect (boundary term minus domain terms) of every identity.
-      std::vector<double>                 moments(n_dofs * n * n, 0.);
-      std::vector<dealii::Tensor<1, dim>> defect(n_dofs * n);
+      std::vector<double>                 moments(n_held * n * n, 0.);
+      std::vector<dealii::Tensor<1, dim>> defect(n_held * n);
 
-      if (partition && partition->size() > 1)
+      if (mp)
         {
           // The monomials of a DoF must be the same on every rank: centre
           // them at the first cell that lists the DoF, in global cell order
-          // (on a distributed mesh: the first own cell of the lowest rank
-          // that has one). The correction field itself does not depend on
-          // this choice.
-          const bool distributed = Base::is_distributed(triangulation);
+          // (on a distributed mesh: the mean of the first own cells of the
+          // ranks that have one). The correction field itself does not
+          // depend on this choice.
           std::vector<dealii::types::global_dof_index> dofs;
           for (const auto &cell : triangulation.active_cell_iterators())
-            if (!distributed || cell->is_locally_owned())
+            if (owned.size() == 0 || cell->is_locally_owned())
               {
                 space.get_dof_indices(cell, dofs);
                 for (const auto dof : dofs)
-                  touch(dof, cell);
+                  touch(slot(dof), cell);
               }
-          if (distributed)
-            agree_on_centres(partition->comm());
+          if (owned.size() > 0)
+            agree_on_centres(owned, partition->comm());
         }
 
       Spaces::CellShapeData<dim> cd;
@@ -246,13 +287,13 @@ namespace meshblend
                 add_face_integrals(cell, cd, defect);
               }
         }
-      if (partition && partition->size() > 1)
-        sum_over_ranks(partition->comm(), moments, defect);
-      xi.assign(n_dofs * n, dealii::Tensor<1, dim>());
+      if (mp)
+        sum_over_ranks(owned, partition->comm(), moments, defect);
+      xi.assign(n_held * n, dealii::Tensor<1, dim>());
       dealii::FullMatrix<double> M(n, n);
-      for (unsigned int dof = 0; dof < n_dofs; ++dof)
+      for (unsigned int k = 0; k < n_held; ++k)
         {
-          const double *m = &moments[dof * n * n];
+          const double *m = &moments[k * n * n];
           if (m[0] <= 0.)
             continue; // never present: nothing to correct
           for (unsigned int a = 0; a < n; ++a)
@@ -263,7 +304,7 @@ namespace meshblend
           M.gauss_jordan();
           for (unsigned int a = 0; a < n; ++a)
             for (unsigned int b = 0; b < n; ++b)
-              xi[dof * n + a] += M(a, b) * defect[dof * n + b];
+              xi[k * n + a] += M(a, b) * defect[k * n + b];
         }
     }
 
@@ -283,15 +324,15 @@ namespace meshblend
       double             q[dim + 1];
       for (unsigned int i = 0; i < nd; ++i)
         {
-          const auto dof = data.dofs[i];
-          Assert(dof < scale.size(), dealii::ExcInternalError());
-          if (scale[dof] == 0. || !is_present(data, i))
+          Assert(held.is_element(data.dofs[i]), dealii::ExcInternalError());
+          const unsigned int k = slot(data.dofs[i]);
+          if (scale[k] == 0. || !is_present(data, i))
             continue;
           for (unsigned int p = 0; p < data.n_points(); ++p)
             {
-              monomials(dof, data.points[p], q);
+              monomials(k, data.points[p], q);
               for (unsigned int a = 0; a < n; ++a)
-                gradients[p * nd + i] += q[a] * xi[dof * n + a];
+                gradients[p * nd + i] += q[a] * xi[k * n + a];
             }
         }
     }

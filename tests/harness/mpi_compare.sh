@@ -3,9 +3,16 @@
 # method and level from convergence.csv (the columns l2, h1, boundary_max,
 # energy_drift and dt_critical that the table has: steady scenes have the
 # first three, wave scenes the last three): they must agree to the relative
-# tolerance TOL. Errors that are at round-off in
-# both runs (below 1e-10: the exactness cases) agree by definition; their
-# digits are noise. Also compares probe_stress_error where the scene has
+# tolerance TOL. A steady scene's errors are compared on the scale of the
+# solution: |e_serial - e_parallel| <= TOL max(|e_serial|, |u_h|) in the
+# norm of the column (solution_l2 for l2 and boundary_max, solution_h1 for
+# h1). Two runs whose systems differ by round-off (the summation order of
+# each rank's rows) have solutions that differ by about cond(A) 1e-16 of
+# |u_h|, and an error 1e-4 of |u_h| then differs by cond(A) 1e-12 of
+# itself: measured up to 7.5e-9 with the direct solver on the contrast
+# band's FEM Q1, on the shared mesh as on the distributed one. Other
+# values that are at round-off in both runs (below 1e-10: the exactness
+# cases) agree by definition; their digits are noise. Also compares probe_stress_error where the scene has
 # probes, and checks that the parallel run wrote a summary.json.
 # With MESH (shared or distributed) the parallel run must report that mesh
 # for every level in summary.json (ranks.mesh).
@@ -35,6 +42,10 @@ for option in "$@"; do
     options+=("$option")
   fi
 done
+# Every double exactly: at the tables' 8 digits a value next to a rounding
+# boundary flips its last digit (2.8e-8 relative) between two runs that
+# differ by round-off.
+options+=(--set "Output/CSV digits=17")
 set -- "${options[@]}"
 rm -rf "$directory/serial" "$directory/parallel"
 mkdir -p "$directory"
@@ -66,7 +77,12 @@ fi
 awk -F, -v tol="$tolerance" -v np="$np" '
   function abs(x) { return x < 0 ? -x : x }
   FNR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
-  NR == FNR { key = $1 "," $2 "," $4; for (c in wanted) if (c in col) serial[key, c] = $col[c]; next }
+  NR == FNR {
+    key = $1 "," $2 "," $4
+    for (c in wanted) if (c in col) serial[key, c] = $col[c]
+    for (c in scale_of) if (scale_of[c] in col) scale[key, c] = $col[scale_of[c]]
+    next
+  }
   {
     key = $1 "," $2 "," $4; ++rows
     for (c in wanted) {
@@ -74,13 +90,17 @@ awk -F, -v tol="$tolerance" -v np="$np" '
       ++compared
       s = serial[key, c]; p = $col[c]
       if (s == "") { print "FAIL " key ": no serial row"; bad = 1; continue }
-      if (abs(s) < 1e-10 && abs(p) < 1e-10) { ++roundoff; continue }
-      d = abs(s - p) / abs(s)
+      u = ((key, c) in scale) ? abs(scale[key, c]) : 0
+      if (u == 0 && abs(s) < 1e-10 && abs(p) < 1e-10) { ++roundoff; continue }
+      d = abs(s - p) / (abs(s) > u ? abs(s) : u)
       if (d > worst) worst = d
       if (d > tol) { printf "FAIL %s %s: serial %s, %d ranks %s (relative %.2e)\n", key, c, s, np, p, d; bad = 1 }
     }
   }
-  BEGIN { wanted["l2"]; wanted["h1"]; wanted["boundary_max"]; wanted["energy_drift"]; wanted["dt_critical"]; wanted["probe_stress_error"] }
+  BEGIN {
+    wanted["l2"]; wanted["h1"]; wanted["boundary_max"]; wanted["energy_drift"]; wanted["dt_critical"]; wanted["probe_stress_error"]
+    scale_of["l2"] = "solution_l2"; scale_of["boundary_max"] = "solution_l2"; scale_of["h1"] = "solution_h1"
+  }
   END {
     if (rows == 0 || compared == 0) { print "FAIL: no rows compared"; exit 1 }
     printf "mpi_compare: %d rows, largest relative difference %.2e (tolerance %s); %d values at round-off in both\n", rows, worst, tol, roundoff

@@ -4,7 +4,8 @@ set(_scenes ${MESHBLEND_SCENES})
 set(_out ${MESHBLEND_SCENE_OUT})
 set(_mpirun mpirun --allow-run-as-root --oversubscribe -np 2)
 
-# Serial against parallel: the cases of cases.txt.
+# Serial against parallel: the cases of cases.txt, on two and on three
+# ranks.
 meshblend_read_cases(${CMAKE_CURRENT_SOURCE_DIR}/cases.txt _cases)
 foreach(_line ${_cases})
   meshblend_case_fields("${_line}" 4 _field)
@@ -13,6 +14,10 @@ foreach(_line ${_cases})
   meshblend_test(NAME mpi.${_field0} LABEL mpi TIMEOUT 300 PROCESSORS 2
     COMMAND ${MESHBLEND_HARNESS}/mpi_compare.sh ${MESHBLEND_PROGRAM}
       ${_scene} ${_out}/mpi_${_field0} 2 ${_field2} ${_arguments})
+  meshblend_test(NAME mpi.${_field0}.3_ranks LABEL mpi TIMEOUT 300
+    PROCESSORS 2
+    COMMAND ${MESHBLEND_HARNESS}/mpi_compare.sh ${MESHBLEND_PROGRAM}
+      ${_scene} ${_out}/mpi_${_field0}_3_ranks 3 ${_field2} ${_arguments})
 endforeach()
 
 # Serial against parallel on a distributed mesh: distributed_cases.txt.
@@ -26,6 +31,18 @@ foreach(_line ${_cases})
     COMMAND ${MESHBLEND_HARNESS}/mpi_compare.sh ${MESHBLEND_PROGRAM}
       ${_scene} ${_out}/mpi_distributed_${_field0} ${_field2} ${_field3}
       --mesh distributed --set "Mesh/Parallel mesh=distributed"
+      ${_arguments})
+  # ... and on the other of two and three ranks.
+  if(_field2 EQUAL 2)
+    set(_other 3)
+  else()
+    set(_other 2)
+  endif()
+  meshblend_test(NAME mpi.distributed.${_field0}.${_other}_ranks LABEL mpi
+    TIMEOUT 300 PROCESSORS 2
+    COMMAND ${MESHBLEND_HARNESS}/mpi_compare.sh ${MESHBLEND_PROGRAM}
+      ${_scene} ${_out}/mpi_distributed_${_field0}_${_other}_ranks ${_other}
+      ${_field3} --mesh distributed --set "Mesh/Parallel mesh=distributed"
       ${_arguments})
 endforeach()
 

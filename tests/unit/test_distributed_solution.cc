@@ -114,7 +114,9 @@ TEST(DistributedSolution, EachRankHoldsTheCoefficientsOfItsOwnCells)
       EXPECT_EQ(serial_held, reference.n_dofs);
       EXPECT_EQ(held, relevant) << "VCI " << vci;
       if (n_ranks > 1)
-        EXPECT_LT(held, results.n_dofs) << "VCI " << vci;
+        {
+          EXPECT_LT(held, results.n_dofs) << "VCI " << vci;
+        }
       EXPECT_NEAR(results.l2, reference.l2, 1e-10 * reference.l2);
       EXPECT_NEAR(results.h1, reference.h1, 1e-10 * reference.h1);
       EXPECT_NEAR(results.boundary_max,

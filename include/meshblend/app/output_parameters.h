@@ -28,6 +28,15 @@ namespace meshblend
       bool                             error_vs_runtime = false;
       /// The L2 error at which the time-to-accuracy table compares methods.
       double accuracy_target = 1e-6;
+      /// Significant digits in convergence.csv; 0: the table's own.
+      unsigned int csv_digits = 0;
+
+      /// The digits of a table whose own are @p own.
+      unsigned int
+      digits(const unsigned int own) const
+      {
+        return csv_digits > 0 ? csv_digits : own;
+      }
 
       /// Declares the entries of this struct (with defaults, patterns and
       /// documentation) in their subsections of @p prm.

@@ -24,10 +24,17 @@ namespace meshblend
       /// The Amesos direct solver: "mumps" (multifrontal, the default: the
       /// meshfree matrices, with their wide stencils, factorise faster than
       /// with KLU, examples/results/direct_solvers_kirsch.csv) or "klu".
-      std::string  direct          = "mumps";
-      double       tolerance       = 1e-12; ///< relative to |b|
-      unsigned int max_iterations  = 5000;
-      unsigned int max_direct_size = 40000;
+      std::string direct = "mumps";
+      /// Iterative refinement of a direct solve, with compensated
+      /// residuals (compensated_residual): at most this many steps, ended
+      /// when a correction reaches the round-off of x. Then x is the
+      /// solution to about its last digit, whatever the pivot order, so a
+      /// run on several ranks repeats the serial one's digits even on a
+      /// matrix of condition 1e8; measured cost in the solver benchmark.
+      unsigned int refinement_steps = 5;
+      double       tolerance        = 1e-12; ///< relative to |b|
+      unsigned int max_iterations   = 5000;
+      unsigned int max_direct_size  = 40000;
 
       /// ML AMG smoother sweeps (the Chebyshev degree). More sweeps cut the
       /// hybrid's CG iterations but not its run time
@@ -58,7 +65,9 @@ namespace meshblend
     {
       std::string  solver;
       unsigned int iterations = 0;
-      double       residual   = 0; ///< final |b - A x| / |b|
+      /// The refinement steps after a direct solve that improved x.
+      unsigned int refinement_steps = 0;
+      double       residual         = 0; ///< final |b - A x| / |b|
       /**
        * The condition number of the preconditioned matrix as the Krylov
        * solver estimates it when it stops (CG: the extreme eigenvalues of

@@ -30,7 +30,10 @@ namespace meshblend
     /// then rooted).
     struct ErrorNorms
     {
-      double                l2 = 0, h1 = 0, energy = 0, boundary_max = 0;
+      double l2 = 0, h1 = 0, energy = 0, boundary_max = 0;
+      /// The L2 norm and H1 seminorm of u_h itself, over the same points:
+      /// the scale on which two runs' errors are compared.
+      double                solution_l2 = 0, solution_h1 = 0;
       std::array<double, 3> l2_by_zone{{0, 0, 0}}, h1_by_zone{{0, 0, 0}};
       /// Of a scalar problem: the range of the exact solution at the cell
       /// points and of the Dirichlet data at the face points, and that of

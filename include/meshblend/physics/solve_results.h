@@ -29,6 +29,12 @@ namespace meshblend
       double                          h = 0; ///< largest cell diameter
       /// Against the exact solution: L2 norm, H1 seminorm, energy norm.
       double l2 = 0, h1 = 0, energy = 0;
+      /// The L2 norm and H1 seminorm of u_h (where there is an exact
+      /// solution): the scale of the errors. Two runs whose discrete
+      /// systems differ by round-off (another summation order, another
+      /// number of ranks) have errors that differ by about cond(A) 1e-16
+      /// of these, however small the errors themselves are.
+      double solution_l2 = 0, solution_h1 = 0;
       /// The L2 and H1 errors restricted to the cells of each zone (FE,
       /// transition, meshfree; Spaces::Zone order): where the error lives.
       std::array<double, 3> l2_by_zone{{0, 0, 0}}, h1_by_zone{{0, 0, 0}};

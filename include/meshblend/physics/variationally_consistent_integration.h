@@ -3,6 +3,7 @@
 
 #include <deal.II/base/config.h>
 
+#include <deal.II/base/index_set.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 
@@ -61,7 +62,10 @@ namespace meshblend
        * @p n_points per direction on cells and faces (the assembly's rules),
        * so that polynomials up to degree @p order (1 or 2) are integrated
        * consistently. With a @p partition, each rank integrates its own
-       * cells and the sums are shared, so every rank gets all corrections.
+       * cells and the sums are shared: on a distributed mesh a rank gets
+       * the corrections of the DoFs of its own cells (the ranks that hold
+       * a DoF exchange its sums, LinearAlgebra::sum_over_holders), on any
+       * other mesh every rank gets all of them.
        */
       void
       initialize(const dealii::Triangulation<dim>      &triangulation,
@@ -94,7 +98,8 @@ namespace meshblend
       corrected_gradients(const Spaces::CellShapeData<dim>    &data,
                           std::vector<dealii::Tensor<1, dim>> &gradients) const;
 
-      /// The largest |xi| over all DoFs, scaled to gradient units.
+      /// The largest |xi| over the DoFs this rank holds, scaled to gradient
+      /// units.
       double
       max_correction() const;
 
@@ -109,10 +114,22 @@ namespace meshblend
       using cell_iterator =
         typename dealii::Triangulation<dim>::active_cell_iterator;
 
-      /// Centres and scales the monomials of @p dof at @p cell if it has
-      /// none yet.
+      /// Sets @p held: every DoF, or with @p owned (the space's own DoFs on
+      /// a distributed mesh) those and the DoFs of this rank's own cells.
       void
-      touch(dealii::types::global_dof_index dof, const cell_iterator &cell);
+      hold_dofs(const dealii::Triangulation<dim>      &triangulation,
+                const Spaces::ApproximationSpace<dim> &space,
+                const dealii::IndexSet                &owned);
+      /// Where the DoF @p dof's values are kept (its index within @p held).
+      unsigned int
+      slot(const dealii::types::global_dof_index dof) const
+      {
+        return held.index_within_set(dof);
+      }
+      /// Centres and scales the monomials of the DoF in slot @p k at
+      /// @p cell if it has none yet.
+      void
+      touch(unsigned int k, const cell_iterator &cell);
       /// A cell's share of every present DoF's moment matrix and of the
       /// domain terms of its defect.
       void
@@ -125,25 +142,32 @@ namespace meshblend
       add_face_integrals(const cell_iterator                 &cell,
                          const Spaces::CellShapeData<dim>    &cd,
                          std::vector<dealii::Tensor<1, dim>> &defect);
-      /// On a distributed mesh, where a rank knows only the cells near its
-      /// own: every DoF takes the centre and scale that the lowest rank
-      /// touching it gave it, so that all ranks' integrals of it use the
-      /// same monomials.
+      /// On a distributed mesh (@p owned: the space's own DoFs), where a
+      /// rank knows only the cells near its own: every DoF takes the mean
+      /// of the centres and scales the ranks touching it gave it, so that
+      /// all ranks' integrals of it use the same monomials.
       void
-      agree_on_centres(MPI_Comm comm);
-      /// The integrals of all ranks, summed.
-      static void
-      sum_over_ranks(MPI_Comm                             comm,
+      agree_on_centres(const dealii::IndexSet &owned, MPI_Comm comm);
+      /// The integrals of all ranks, summed: between the ranks holding
+      /// each DoF on a distributed mesh (@p owned not empty), else by an
+      /// all-reduce.
+      void
+      sum_over_ranks(const dealii::IndexSet              &owned,
+                     MPI_Comm                             comm,
                      std::vector<double>                 &moments,
-                     std::vector<dealii::Tensor<1, dim>> &defect);
-      /// Values of the monomials q_a of DoF @p dof at @p x.
+                     std::vector<dealii::Tensor<1, dim>> &defect) const;
+      /// Values of the monomials q_a of the DoF in slot @p k at @p x.
       void
-      monomials(unsigned int dof, const dealii::Point<dim> &x, double *q) const;
+      monomials(unsigned int k, const dealii::Point<dim> &x, double *q) const;
 
-      unsigned int                    order = 0;
+      unsigned int order = 0;
+      /// The DoFs whose corrections this rank keeps, in slots 0, 1, ...:
+      /// every DoF, or on a distributed mesh those of its own cells and
+      /// its owned ones.
+      dealii::IndexSet                held;
       std::vector<dealii::Point<dim>> centre;
       std::vector<double>             scale;
-      /// [dof * n_monomials() + a]: the correction of every direction.
+      /// [slot * n_monomials() + a]: the correction of every direction.
       std::vector<dealii::Tensor<1, dim>> xi;
     };
 
