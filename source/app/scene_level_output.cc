@@ -3,6 +3,8 @@
 
 #include <deal.II/grid/grid_tools.h>
 
+#include <deal.II/distributed/tria_base.h>
+
 #include <meshblend/base/distributed_mesh.h>
 #include <meshblend/io/atomic_file.h>
 #include <meshblend/postprocess/particle_output.h>
@@ -206,10 +208,13 @@ namespace meshblend
             // own into a piece, rank 0 the record.
             const auto cloud =
               own_particles(space, solution, scalar, parameters);
-            Postprocess::write_particle_pieces(cloud,
-                                               file,
-                                               scalar ? &parameters : nullptr,
-                                               MPI_COMM_WORLD);
+            Postprocess::write_particle_pieces(
+              cloud,
+              file,
+              scalar ? &parameters : nullptr,
+              dynamic_cast<const dealii::parallel::TriangulationBase<dim> &>(
+                tria)
+                .get_communicator());
             return;
           }
         parameters.reinit(particles->size());

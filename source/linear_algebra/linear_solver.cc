@@ -53,8 +53,7 @@ namespace meshblend
               "direct solve, with residuals as accurate as in twice double "
               "precision, until a correction falls to the round-off of the "
               "solution: its digits then no longer depend on the pivot "
-              "order (the number of ranks). 0 keeps the factorisation's "
-              "solution.");
+              "order. 0 keeps the factorisation's solution.");
       declare(prm,
               "AMG smoother sweeps",
               IO::parameter_text(defaults.amg_sweeps),
@@ -204,9 +203,11 @@ namespace meshblend
 
         // Iterative refinement: x += A^-1 (b - A x) with the factors, the
         // residual compensated (compensated_residual), while the
-        // corrections shrink and are above x's own round-off.
+        // corrections shrink (the first to below half of x: where cond(A)
+        // 1e-16 nears 1 a correction is as large as x and no better) and
+        // are above x's own round-off.
         dealii::TrilinosWrappers::MPI::Vector r(b), d(x);
-        double previous = std::numeric_limits<double>::infinity();
+        double                                previous = x.linfty_norm();
         for (unsigned int step = 0; step < settings.refinement_steps; ++step)
           {
             compensated_residual(A, x, b, r);

@@ -4,6 +4,9 @@
 
 #include <meshblend/linear_algebra/sum_over_holders.h>
 
+#include <limits>
+#include <string>
+
 namespace meshblend
 {
   namespace LinearAlgebra
@@ -14,6 +17,13 @@ namespace meshblend
       dealii::IndexSet
       blocks_of(const dealii::IndexSet &dofs, const unsigned int block)
       {
+        // Epetra's global indices are ints.
+        AssertThrow(dofs.size() <= static_cast<dealii::types::global_dof_index>(
+                                     std::numeric_limits<int>::max() / block),
+                    dealii::ExcMessage(
+                      "sum_over_holders: " + std::to_string(dofs.size()) +
+                      " DoFs times " + std::to_string(block) +
+                      " values each exceed Epetra's 32-bit indices."));
         dealii::IndexSet result(dofs.size() * block);
         for (auto range = dofs.begin_intervals(); range != dofs.end_intervals();
              ++range)

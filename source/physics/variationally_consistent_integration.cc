@@ -3,6 +3,7 @@
 
 #include <deal.II/lac/full_matrix.h>
 
+#include <meshblend/base/distributed_mesh.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/linear_algebra/sum_over_holders.h>
 #include <meshblend/physics/variationally_consistent_integration.h>
@@ -230,6 +231,11 @@ namespace meshblend
       // collects); elsewhere every DoF.
       const dealii::IndexSet owned =
         mp ? space.locally_owned_dofs() : dealii::IndexSet();
+      AssertThrow(!mp || !Base::is_distributed(triangulation) ||
+                    owned.size() > 0,
+                  dealii::ExcMessage(
+                    "VCI on a distributed mesh needs a space that numbers "
+                    "its DoFs across the ranks (locally_owned_dofs)."));
       hold_dofs(triangulation, space, owned);
       const unsigned int n_held = held.n_elements();
 

@@ -3,16 +3,20 @@
 # method and level from convergence.csv (the columns l2, h1, boundary_max,
 # energy_drift and dt_critical that the table has: steady scenes have the
 # first three, wave scenes the last three): they must agree to the relative
-# tolerance TOL. A steady scene's errors are compared on the scale of the
-# solution: |e_serial - e_parallel| <= TOL max(|e_serial|, |u_h|) in the
-# norm of the column (solution_l2 for l2 and boundary_max, solution_h1 for
-# h1). Two runs whose systems differ by round-off (the summation order of
-# each rank's rows) have solutions that differ by about cond(A) 1e-16 of
-# |u_h|, and an error 1e-4 of |u_h| then differs by cond(A) 1e-12 of
-# itself: measured up to 7.5e-9 with the direct solver on the contrast
-# band's FEM Q1, on the shared mesh as on the distributed one. Other
-# values that are at round-off in both runs (below 1e-10: the exactness
-# cases) agree by definition; their digits are noise. Also compares probe_stress_error where the scene has
+# tolerance TOL. A steady scene's errors may also differ by a tenth of TOL
+# on the scale of the solution: |e_serial - e_parallel| <= TOL |e_serial| +
+# TOL/10 |u_h|, with |u_h| in the norm of the column (solution_l2 for l2
+# and boundary_max, solution_h1 for h1). Two runs whose systems differ by
+# round-off (the summation order of each rank's rows) have solutions that
+# differ by about cond(A) 1e-16 of |u_h|, so an error 1e-4 of |u_h| differs
+# by cond(A) 1e-12 of itself: measured up to 7.5e-9 of the error with the
+# direct solver (FEM Q1 on the contrast band, on the shared mesh as on the
+# distributed one) and at most 2.5e-12 of |u_h| in any case. TOL/10 is
+# 1e-11 with the direct solver (cond(A) 1e-16 for condition numbers to
+# 1e5) and 1e-7 with CG + AMG at TOL = 1e-6 (its relative residual 1e-12
+# times the same condition). Other values that are at round-off in both
+# runs (below 1e-10: the exactness cases) agree by definition; their
+# digits are noise. A NaN in either run fails. Also compares probe_stress_error where the scene has
 # probes, and checks that the parallel run wrote a summary.json.
 # With MESH (shared or distributed) the parallel run must report that mesh
 # for every level in summary.json (ranks.mesh).
@@ -90,11 +94,16 @@ awk -F, -v tol="$tolerance" -v np="$np" '
       ++compared
       s = serial[key, c]; p = $col[c]
       if (s == "") { print "FAIL " key ": no serial row"; bad = 1; continue }
+      if (s "" == "nan" && p "" == "nan") continue
+      if (s != s || p != p || s "" ~ /nan/ || p "" ~ /nan/) { printf "FAIL %s %s: serial %s, %d ranks %s\n", key, c, s, np, p; bad = 1; continue }
       u = ((key, c) in scale) ? abs(scale[key, c]) : 0
       if (u == 0 && abs(s) < 1e-10 && abs(p) < 1e-10) { ++roundoff; continue }
-      d = abs(s - p) / (abs(s) > u ? abs(s) : u)
+      allowed = tol * abs(s) + tol / 10 * u
+      if (allowed == 0) allowed = 1e-300
+      # d: the difference over the reference the tolerance scales
+      d = abs(s - p) / (allowed / tol)
       if (d > worst) worst = d
-      if (d > tol) { printf "FAIL %s %s: serial %s, %d ranks %s (relative %.2e)\n", key, c, s, np, p, d; bad = 1 }
+      if (!(d <= tol)) { printf "FAIL %s %s: serial %s, %d ranks %s (%.2e of |e| + |u_h|/10)\n", key, c, s, np, p, d; bad = 1 }
     }
   }
   BEGIN {
@@ -103,7 +112,7 @@ awk -F, -v tol="$tolerance" -v np="$np" '
   }
   END {
     if (rows == 0 || compared == 0) { print "FAIL: no rows compared"; exit 1 }
-    printf "mpi_compare: %d rows, largest relative difference %.2e (tolerance %s); %d values at round-off in both\n", rows, worst, tol, roundoff
+    printf "mpi_compare: %d rows, largest difference %.2e of |e| + |u_h|/10 (tolerance %s); %d values at round-off in both\n", rows, worst, tol, roundoff
     exit bad
   }' "$directory/serial/convergence.csv" "$directory/parallel/convergence.csv" || exit 1
 if [ -n "$vtu" ]; then

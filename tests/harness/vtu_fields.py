@@ -5,12 +5,14 @@ usage: vtu_fields.py A B TOL
 
 A and B are .vtu files or .pvtu records (whose pieces are read and
 joined). For every point field of A (u_h, error, displacement, ...) the
-number of values, their sum, their sum of squares, their minimum and their
-maximum must agree with B's to the relative tolerance TOL (relative to the
+number of values must equal B's, the sorted values must agree one by one
+(to TOL of the largest magnitude), and their sum, their sum of squares,
+their minimum and their maximum must agree with B's to the relative tolerance TOL (relative to the
 sum of magnitudes, the sum of squares and the largest magnitude; figures
 below 1e-12 in both agree by definition). A serial run and a
 parallel one write the same cells, in pieces, so these agree whatever the
-partition. Reads deal.II's inline base64 data (zlib-compressed) and
+partition (the points are not paired with their coordinates: a value
+moved to another point of the same field is not seen). Reads deal.II's inline base64 data (zlib-compressed) and
 ASCII data (the particle files). deal.II writes Float32 values: compare
 those to 1e-6, not to round-off.
 """
@@ -28,8 +30,10 @@ TYPES = {"Float32": "f", "Float64": "d", "Int32": "i", "UInt8": "B",
 
 def decode(array, compressed):
     if array.get("format") == "ascii":
-        return [float(v) for v in array.text.split()]
-    text = "".join(array.text.split())
+        return [float(v) for v in (array.text or "").split()]
+    text = "".join((array.text or "").split())
+    if not text:
+        return []
     kind = TYPES[array.get("type")]
     size = struct.calcsize(kind)
     if not compressed:
@@ -75,11 +79,12 @@ def fields(path):
 
 def summary(values):
     """The compared figures, each with the magnitude it is relative to."""
+    if not values:
+        return [(0, 0)] * 5
     total = sum(abs(v) for v in values)
     squares = sum(v * v for v in values)
     extreme = max(abs(v) for v in values)
-    return [(len(values), len(values)), (sum(values), total),
-            (squares, squares), (min(values), extreme),
+    return [(sum(values), total), (squares, squares), (min(values), extreme),
             (max(values), extreme)]
 
 
@@ -96,8 +101,21 @@ def main():
             print("vtu_fields: %s lacks the field %s" % (sys.argv[2], name))
             failed = True
             continue
+        if len(a[name]) != len(b[name]):
+            print("vtu_fields: %s has %d values against %d" %
+                  (name, len(a[name]), len(b[name])))
+            failed = True
+            continue
+        # The values sorted: the same multiset, whatever the pieces' order.
+        x_sorted, y_sorted = sorted(a[name]), sorted(b[name])
+        extreme = max([abs(v) for v in x_sorted + y_sorted] + [0.])
+        worst = max([abs(x - y) for x, y in zip(x_sorted, y_sorted)] + [0.])
+        if extreme > 1e-12 and worst > tolerance * extreme:
+            print("vtu_fields: %s sorted values differ by %.3g (largest %.3g)"
+                  % (name, worst, extreme))
+            failed = True
         for what, (x, sx), (y, sy) in zip(
-                ["count", "sum", "sum of squares", "min", "max"],
+                ["sum", "sum of squares", "min", "max"],
                 summary(a[name]), summary(b[name])):
             scale = max(sx, sy)
             if scale > 1e-12 and abs(x - y) > tolerance * scale:

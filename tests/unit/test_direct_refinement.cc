@@ -156,6 +156,29 @@ TEST(CompensatedResidual, SeesTheRoundingOfTheRightHandSide)
       nonzero += exact != 0. ? 1 : 0;
     }
   EXPECT_GT(nonzero, 0u);
+
+  // A sum that a plain (or fma-only) residual loses: b = 1, the row
+  // [1e-17, 1] and x = (1, 1) leave -1e-17, which only the TwoSum error
+  // of 1 - 1e-17 carries.
+  dealii::DynamicSparsityPattern full(2, 2);
+  for (unsigned int i = 0; i < 2; ++i)
+    for (unsigned int j = 0; j < 2; ++j)
+      full.add(i, j);
+  dealii::TrilinosWrappers::SparseMatrix B;
+  B.reinit(full);
+  B.set(0, 0, 1e-17);
+  B.set(0, 1, 1.);
+  B.set(1, 0, 1.);
+  B.set(1, 1, 1e-17);
+  B.compress(dealii::VectorOperation::insert);
+  dealii::TrilinosWrappers::MPI::Vector y(dealii::complete_index_set(2),
+                                          MPI_COMM_SELF),
+    c(y), s(y);
+  y = 1.;
+  c = 1.;
+  LinearAlgebra::compensated_residual(B, y, c, s);
+  EXPECT_EQ(s[0], -1e-17);
+  EXPECT_EQ(s[1], -1e-17);
 }
 
 // A direct solve's digits depend on the pivot order: the same system in

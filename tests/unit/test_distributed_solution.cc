@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <set>
+#include <utility>
 #include <vector>
 
 using namespace meshblend;
@@ -54,12 +55,15 @@ namespace
   solve(const dealii::Triangulation<2> &tria,
         const MPI_Comm                  comm,
         const bool                      vci,
+        const unsigned int              degree,
         unsigned int                   &held,
         unsigned int                   &relevant)
   {
-    const Exact                  exact;
-    const Source                 source;
-    const Spaces::HybridSpace<2> space(tria, {0}, Spaces::HybridSettings());
+    const Exact            exact;
+    const Source           source;
+    Spaces::HybridSettings hybrid;
+    hybrid.degree = degree;
+    const Spaces::HybridSpace<2> space(tria, {0}, hybrid);
     Physics::DiffusionData<2>    data;
     data.source        = &source;
     data.dirichlet     = &exact;
@@ -90,7 +94,9 @@ namespace
 // solution_per_rank on three): on a distributed mesh a rank holds the
 // coefficients of the DoFs of its own cells and no others (owned and
 // ghost), which is all that the error integral, the VTU output and the
-// probes read, and its errors are the serial run's. With and without VCI.
+// probes read, and its errors are the serial run's. Without VCI, with
+// linear VCI, and with the quadratic VCI of degree 2, whose monomials the
+// ranks must centre alike.
 TEST(DistributedSolution, EachRankHoldsTheCoefficientsOfItsOwnCells)
 {
   const MPI_Comm           comm = MPI_COMM_WORLD;
@@ -105,12 +111,13 @@ TEST(DistributedSolution, EachRankHoldsTheCoefficientsOfItsOwnCells)
   mesh.refine_global(3);
   const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
 
-  for (const bool vci : {false, true})
+  for (const auto &[vci, degree] : std::vector<std::pair<bool, unsigned int>>{
+         {false, 1}, {true, 1}, {true, 2}})
     {
       unsigned int held = 0, relevant = 0, serial_held = 0, serial_relevant = 0;
       const auto   reference =
-        solve(serial, MPI_COMM_SELF, vci, serial_held, serial_relevant);
-      const auto results = solve(mesh, comm, vci, held, relevant);
+        solve(serial, MPI_COMM_SELF, vci, degree, serial_held, serial_relevant);
+      const auto results = solve(mesh, comm, vci, degree, held, relevant);
       EXPECT_EQ(serial_held, reference.n_dofs);
       EXPECT_EQ(held, relevant) << "VCI " << vci;
       if (n_ranks > 1)

@@ -28,9 +28,10 @@ namespace meshblend
       /// Iterative refinement of a direct solve, with compensated
       /// residuals (compensated_residual): at most this many steps, ended
       /// when a correction reaches the round-off of x. Then x is the
-      /// solution to about its last digit, whatever the pivot order, so a
-      /// run on several ranks repeats the serial one's digits even on a
-      /// matrix of condition 1e8; measured cost in the solver benchmark.
+      /// solution of the assembled system to about its last digit,
+      /// whatever the pivot order (the number of ranks); the assembled
+      /// systems of different rank counts still differ by round-off.
+      /// Cost: examples/results/direct_refinement_kirsch.csv.
       unsigned int refinement_steps = 5;
       double       tolerance        = 1e-12; ///< relative to |b|
       unsigned int max_iterations   = 5000;
