@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "test_helpers.h"
+
 using namespace meshblend;
 
 namespace
@@ -36,16 +38,10 @@ namespace
 // layers and one of fixed width cross the ranks' borders; both couplings.
 TEST(DistributedHybrid, ZonesFunctionsAndOwnedDofsAreTheSerialOnes)
 {
-  const MPI_Comm           comm = MPI_COMM_WORLD;
-  dealii::Triangulation<2> coarse;
-  dealii::GridGenerator::subdivided_hyper_cube(coarse, 3);
-  dealii::GridTools::distort_random(0.2, coarse, true, 7);
-  dealii::Triangulation<2> serial;
-  serial.copy_triangulation(coarse);
-  serial.refine_global(4);
+  const MPI_Comm                                  comm = MPI_COMM_WORLD;
+  dealii::Triangulation<2>                        serial;
   dealii::parallel::distributed::Triangulation<2> mesh(comm);
-  mesh.copy_triangulation(coarse);
-  mesh.refine_global(4);
+  test_support::distorted_square_twins(3, 4, serial, mesh);
 
   for (const auto coupling :
        {Spaces::Coupling::blended, Spaces::Coupling::bridging})

@@ -15,6 +15,8 @@
 #include <map>
 #include <vector>
 
+#include "test_helpers.h"
+
 using namespace meshblend;
 
 namespace
@@ -37,17 +39,10 @@ namespace
 // one of its own cells, so its cells' shape functions are the serial ones.
 TEST(DistributedParticles, OwnParticlesAreTheSerialOnesAndGhostsCoverEveryCell)
 {
-  const MPI_Comm           comm = MPI_COMM_WORLD;
-  dealii::Triangulation<2> coarse;
-  dealii::GridGenerator::subdivided_hyper_cube(coarse, 4);
-  // Distorted, so that spacings and volumes differ from vertex to vertex.
-  dealii::GridTools::distort_random(0.2, coarse, true, 7);
-  dealii::Triangulation<2> serial;
-  serial.copy_triangulation(coarse);
-  serial.refine_global(3);
+  const MPI_Comm                                  comm = MPI_COMM_WORLD;
+  dealii::Triangulation<2>                        serial;
   dealii::parallel::distributed::Triangulation<2> mesh(comm);
-  mesh.copy_triangulation(coarse);
-  mesh.refine_global(3);
+  test_support::distorted_square_twins(4, 3, serial, mesh);
 
   const double dilation = 2.5;
   const auto   reference =

@@ -16,39 +16,12 @@
 #include <utility>
 #include <vector>
 
+#include "test_helpers.h"
+
 using namespace meshblend;
 
 namespace
 {
-  /// u = sin(pi x) cos(pi y) + x y.
-  class Exact : public dealii::Function<2>
-  {
-  public:
-    double
-    value(const dealii::Point<2> &p, const unsigned int = 0) const override
-    {
-      return std::sin(M_PI * p[0]) * std::cos(M_PI * p[1]) + p[0] * p[1];
-    }
-    dealii::Tensor<1, 2>
-    gradient(const dealii::Point<2> &p, const unsigned int = 0) const override
-    {
-      dealii::Tensor<1, 2> g;
-      g[0] = M_PI * std::cos(M_PI * p[0]) * std::cos(M_PI * p[1]) + p[1];
-      g[1] = -M_PI * std::sin(M_PI * p[0]) * std::sin(M_PI * p[1]) + p[0];
-      return g;
-    }
-  };
-
-  class Source : public dealii::Function<2>
-  {
-  public:
-    double
-    value(const dealii::Point<2> &p, const unsigned int = 0) const override
-    {
-      return 2 * M_PI * M_PI * std::sin(M_PI * p[0]) * std::cos(M_PI * p[1]);
-    }
-  };
-
   /// The hybrid's errors on @p tria, and in @p held the number of
   /// coefficients this rank holds, in @p relevant those of its own cells.
   Physics::SolveResults
@@ -59,9 +32,9 @@ namespace
         unsigned int                   &held,
         unsigned int                   &relevant)
   {
-    const Exact            exact;
-    const Source           source;
-    Spaces::HybridSettings hybrid;
+    const test_support::SinCosPlusXY       exact;
+    const test_support::SinCosPlusXYSource source;
+    Spaces::HybridSettings                 hybrid;
     hybrid.degree = degree;
     const Spaces::HybridSpace<2> space(tria, {0}, hybrid);
     Physics::DiffusionData<2>    data;
@@ -99,16 +72,10 @@ namespace
 // ranks must centre alike.
 TEST(DistributedSolution, EachRankHoldsTheCoefficientsOfItsOwnCells)
 {
-  const MPI_Comm           comm = MPI_COMM_WORLD;
-  dealii::Triangulation<2> coarse;
-  dealii::GridGenerator::subdivided_hyper_cube(coarse, 3);
-  dealii::GridTools::distort_random(0.2, coarse, true, 7);
-  dealii::Triangulation<2> serial;
-  serial.copy_triangulation(coarse);
-  serial.refine_global(3);
+  const MPI_Comm                                  comm = MPI_COMM_WORLD;
+  dealii::Triangulation<2>                        serial;
   dealii::parallel::distributed::Triangulation<2> mesh(comm);
-  mesh.copy_triangulation(coarse);
-  mesh.refine_global(3);
+  test_support::distorted_square_twins(3, 3, serial, mesh);
   const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
 
   for (const auto &[vci, degree] : std::vector<std::pair<bool, unsigned int>>{

@@ -18,37 +18,6 @@
 
 using namespace meshblend;
 
-namespace
-{
-  /// u = sin(pi x) cos(pi y) + x y, with its gradient.
-  class Exact : public dealii::Function<2>
-  {
-  public:
-    double
-    value(const dealii::Point<2> &p, const unsigned int = 0) const override
-    {
-      return std::sin(M_PI * p[0]) * std::cos(M_PI * p[1]) + p[0] * p[1];
-    }
-    dealii::Tensor<1, 2>
-    gradient(const dealii::Point<2> &p, const unsigned int = 0) const override
-    {
-      dealii::Tensor<1, 2> g;
-      g[0] = M_PI * std::cos(M_PI * p[0]) * std::cos(M_PI * p[1]) + p[1];
-      g[1] = -M_PI * std::sin(M_PI * p[0]) * std::sin(M_PI * p[1]) + p[0];
-      return g;
-    }
-  };
-
-  class Source : public dealii::Function<2>
-  {
-  public:
-    double
-    value(const dealii::Point<2> &p, const unsigned int = 0) const override
-    {
-      return 2 * M_PI * M_PI * std::sin(M_PI * p[0]) * std::cos(M_PI * p[1]);
-    }
-  };
-} // namespace
 
 // The error integral's rule (SteadyProblem::integrate_errors: the
 // assembly's Gauss points per direction plus two) is a deliberate choice:
@@ -63,8 +32,8 @@ TEST(ErrorQuadrature, AssemblyRulePlusTwoMatchesAFinerRule)
   dealii::Triangulation<2> tria;
   dealii::GridGenerator::subdivided_hyper_cube(tria, 12);
   dealii::GridTools::distort_random(0.2, tria, false, 3);
-  const Exact                                                 exact;
-  const Source                                                source;
+  const test_support::SinCosPlusXY                            exact;
+  const test_support::SinCosPlusXYSource                      source;
   std::vector<std::unique_ptr<Spaces::ApproximationSpace<2>>> spaces;
   for (const unsigned int degree : {1u, 2u})
     {
