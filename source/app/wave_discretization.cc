@@ -103,8 +103,8 @@ namespace meshblend
       void
       WaveDiscretization<dim>::initial_state(const dealii::Function<dim> &u0,
                                              const dealii::Function<dim> &v0,
-                                             dealii::Vector<double>      &u,
-                                             dealii::Vector<double> &v) const
+                                             Time::StateVector           &u,
+                                             Time::StateVector &v) const
       {
         if (galerkin)
           {
@@ -123,9 +123,9 @@ namespace meshblend
 
       template <int dim>
       std::vector<double>
-      WaveDiscretization<dim>::sample(const double                  x_left,
-                                      const double                  x_right,
-                                      const dealii::Vector<double> &u) const
+      WaveDiscretization<dim>::sample(const double             x_left,
+                                      const double             x_right,
+                                      const Time::StateVector &u) const
       {
         const unsigned int  N = tria.n_active_cells();
         std::vector<double> values(N + 1);
@@ -139,8 +139,8 @@ namespace meshblend
                 values[k] = collocation->value(u, points[k][0]);
             else
               {
-                const auto pv =
-                  Postprocess::evaluate_at_points(tria, *space, u, points);
+                const auto pv = Postprocess::evaluate_at_points(
+                  tria, *space, galerkin->ghosted(u), points);
                 for (unsigned int k = 0; k <= N; ++k)
                   values[k] = pv[k].value;
               }
@@ -156,8 +156,7 @@ namespace meshblend
       template <int dim>
       double
       WaveDiscretization<dim>::l2_error(
-        const dealii::Vector<double> &u,
-        const dealii::Function<dim>  &exact) const
+        const Time::StateVector &u, const dealii::Function<dim> &exact) const
       {
         if (galerkin)
           return galerkin->l2_error(u, exact);
@@ -184,15 +183,19 @@ namespace meshblend
 
       template <int dim>
       void
-      WaveDiscretization<dim>::write_vtu(const dealii::Vector<double> &u,
-                                         const dealii::Function<dim>  *exact,
-                                         const std::string            &filename,
+      WaveDiscretization<dim>::write_vtu(const Time::StateVector     &u,
+                                         const dealii::Function<dim> *exact,
+                                         const std::string           &filename,
                                          const unsigned int subdivisions) const
       {
         if (galerkin)
           {
-            Postprocess::write_vtu(
-              tria, *space, u, exact, filename, subdivisions);
+            Postprocess::write_vtu(tria,
+                                   *space,
+                                   galerkin->ghosted(u),
+                                   exact,
+                                   filename,
+                                   subdivisions);
             return;
           }
         if constexpr (dim == 1)

@@ -57,27 +57,25 @@ namespace meshblend
         void
         initial_state(const dealii::Function<dim> &u0,
                       const dealii::Function<dim> &v0,
-                      dealii::Vector<double>      &u,
-                      dealii::Vector<double>      &v) const;
+                      Time::StateVector           &u,
+                      Time::StateVector           &v) const;
 
         /// u_h at N + 1 equidistant points of the (1D) domain [left, right],
         /// N the number of cells.
         std::vector<double>
-        sample(double                        left,
-               double                        right,
-               const dealii::Vector<double> &u) const;
+        sample(double left, double right, const Time::StateVector &u) const;
 
         /// ||u_h - u||_L2 with @p exact at its current time.
         double
-        l2_error(const dealii::Vector<double> &u,
-                 const dealii::Function<dim>  &exact) const;
+        l2_error(const Time::StateVector     &u,
+                 const dealii::Function<dim> &exact) const;
 
         /// u_h (and @p exact, when given, at its current time) as VTU.
         void
-        write_vtu(const dealii::Vector<double> &u,
-                  const dealii::Function<dim>  *exact,
-                  const std::string            &filename,
-                  unsigned int                  subdivisions) const;
+        write_vtu(const Time::StateVector     &u,
+                  const dealii::Function<dim> *exact,
+                  const std::string           &filename,
+                  unsigned int                 subdivisions) const;
 
         /// On several ranks the mesh @p kind: parallel::shared (the
         /// Galerkin matrices are then distributed; collocation runs on

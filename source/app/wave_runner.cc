@@ -64,7 +64,7 @@ namespace meshblend
       /// An output of a wave run, called at every step with its energies
       /// and state.
       using StepObserver = std::function<void(const Time::EnergyRecord &,
-                                              const dealii::Vector<double> &)>;
+                                              const Time::StateVector &)>;
 
       template <int dim>
       class WaveRunner
@@ -89,7 +89,7 @@ namespace meshblend
         run_method(const MethodChoice &choice);
         /// One level: build, critical step, leap-frog run, L2 error; returns
         /// the final state (the finest level's discretization is kept).
-        dealii::Vector<double>
+        Time::StateVector
         run_level(MethodRuns &runs, unsigned int level, bool is_finest);
         /// The step of @p record from the critical one; refuses a step
         /// above it unless Wave/Allow unstable.
@@ -99,20 +99,19 @@ namespace meshblend
                         WaveRecord                   &record) const;
         /// The finest level with the step halved Wave/Time refinements times.
         void
-        temporal_study(MethodRuns                   &runs,
-                       const dealii::Vector<double> &finest_state);
+        temporal_study(MethodRuns &runs, const Time::StateVector &finest_state);
         /// Tables, expectations, summary.json and the report; the exit code.
         int
         finish();
         double
-        l2_error(const Discretization<dim>    &d,
-                 const dealii::Vector<double> &u,
-                 double                        time) const;
+        l2_error(const Discretization<dim> &d,
+                 const Time::StateVector   &u,
+                 double                     time) const;
         void
-        write_vtu(const Discretization<dim>    &d,
-                  const dealii::Vector<double> &u,
-                  double                        time,
-                  const std::string            &filename) const;
+        write_vtu(const Discretization<dim> &d,
+                  const Time::StateVector   &u,
+                  double                     time,
+                  const std::string         &filename) const;
         /// The outputs of the finest level's run, each called at every
         /// step, built only when the scene names them: the energy history
         /// (always), the VTU series (Output/VTU) and the profiles (1D with
@@ -123,7 +122,7 @@ namespace meshblend
                             const WaveRecord          &record);
         /// One leap-frog run; the finest level writes its energy history,
         /// VTU series and profiles (make_step_observers).
-        dealii::Vector<double>
+        Time::StateVector
         simulate(const Discretization<dim> &d,
                  MethodRuns                &runs,
                  WaveRecord                &record,
@@ -159,9 +158,9 @@ namespace meshblend
 
       template <int dim>
       double
-      WaveRunner<dim>::l2_error(const Discretization<dim>    &d,
-                                const dealii::Vector<double> &u,
-                                const double                  time) const
+      WaveRunner<dim>::l2_error(const Discretization<dim> &d,
+                                const Time::StateVector   &u,
+                                const double               time) const
       {
         if (!exact)
           return nan;
@@ -173,10 +172,10 @@ namespace meshblend
 
       template <int dim>
       void
-      WaveRunner<dim>::write_vtu(const Discretization<dim>    &d,
-                                 const dealii::Vector<double> &u,
-                                 const double                  time,
-                                 const std::string            &filename) const
+      WaveRunner<dim>::write_vtu(const Discretization<dim> &d,
+                                 const Time::StateVector   &u,
+                                 const double               time,
+                                 const std::string         &filename) const
       {
         if (exact)
           exact->set_time(time);
@@ -206,7 +205,7 @@ namespace meshblend
                     << std::setprecision(12);
             observers.push_back(
               [this, energy, last](const Time::EnergyRecord &r,
-                                   const dealii::Vector<double> &) {
+                                   const Time::StateVector &) {
                 if (r.step % scene.wave.energy_every == 0 || r.step == last)
                   *energy << r.step << ',' << r.time << ',' << r.kinetic << ','
                           << r.strain << ',' << r.total() << ',' << r.invariant
@@ -217,27 +216,28 @@ namespace meshblend
           {
             auto pvd =
               std::make_shared<std::vector<std::pair<double, std::string>>>();
-            observers.push_back([this, &d, &runs, pvd, last](
-                                  const Time::EnergyRecord     &r,
-                                  const dealii::Vector<double> &state) {
-              const unsigned int every = scene.wave.output_every;
-              if (!(r.step == 0 || r.step == last ||
-                    (every > 0 && r.step % every == 0)))
-                return;
-              std::ostringstream name;
-              name << runs.label << "-" << std::setw(6) << std::setfill('0')
-                   << r.step;
-              write_vtu(d,
-                        state,
-                        r.time,
-                        directory + "/" + name.str() + ".vtu");
-              pvd->emplace_back(r.time,
-                                Postprocess::vtu_file_name(d.tria, name.str()));
-              std::ostringstream series;
-              dealii::DataOutBase::write_pvd_record(series, *pvd);
-              IO::write_file_atomically(directory + "/" + runs.label + ".pvd",
-                                        series.str());
-            });
+            observers.push_back(
+              [this, &d, &runs, pvd, last](const Time::EnergyRecord &r,
+                                           const Time::StateVector  &state) {
+                const unsigned int every = scene.wave.output_every;
+                if (!(r.step == 0 || r.step == last ||
+                      (every > 0 && r.step % every == 0)))
+                  return;
+                std::ostringstream name;
+                name << runs.label << "-" << std::setw(6) << std::setfill('0')
+                     << r.step;
+                write_vtu(d,
+                          state,
+                          r.time,
+                          directory + "/" + name.str() + ".vtu");
+                pvd->emplace_back(r.time,
+                                  Postprocess::vtu_file_name(d.tria,
+                                                             name.str()));
+                std::ostringstream series;
+                dealii::DataOutBase::write_pvd_record(series, *pvd);
+                IO::write_file_atomically(directory + "/" + runs.label + ".pvd",
+                                          series.str());
+              });
           }
         if (dim == 1 && !scene.wave.profile_times.empty())
           {
@@ -246,22 +246,22 @@ namespace meshblend
               std::make_shared<std::vector<double>>(scene.wave.profile_times);
             std::sort(times->begin(), times->end());
             auto next = std::make_shared<unsigned int>(0);
-            observers.push_back([this, &d, &runs, &record, times, next](
-                                  const Time::EnergyRecord     &r,
-                                  const dealii::Vector<double> &state) {
-              while (*next < times->size() &&
-                     r.time >= (*times)[*next] - 0.5 * record.dt)
-                {
-                  Profile p;
-                  p.time   = r.time;
-                  p.values = d.sample(x_left, x_right, state);
-                  p.high_frequency =
-                    Postprocess::high_frequency_fraction(p.values);
-                  p.total_variation = Postprocess::total_variation(p.values);
-                  runs.profiles.push_back(p);
-                  ++*next;
-                }
-            });
+            observers.push_back(
+              [this, &d, &runs, &record, times, next](
+                const Time::EnergyRecord &r, const Time::StateVector &state) {
+                while (*next < times->size() &&
+                       r.time >= (*times)[*next] - 0.5 * record.dt)
+                  {
+                    Profile p;
+                    p.time   = r.time;
+                    p.values = d.sample(x_left, x_right, state);
+                    p.high_frequency =
+                      Postprocess::high_frequency_fraction(p.values);
+                    p.total_variation = Postprocess::total_variation(p.values);
+                    runs.profiles.push_back(p);
+                    ++*next;
+                  }
+              });
           }
         return observers;
       }
@@ -269,14 +269,14 @@ namespace meshblend
 
 
       template <int dim>
-      dealii::Vector<double>
+      Time::StateVector
       WaveRunner<dim>::simulate(const Discretization<dim> &d,
                                 MethodRuns                &runs,
                                 WaveRecord                &record,
                                 const bool                 finest)
       {
-        const auto            &system = d.system();
-        dealii::Vector<double> u(system.size()), v(system.size());
+        const auto       &system = d.system();
+        Time::StateVector u, v;
         d.initial_state(*u0, *v0, u, v);
 
         Time::LeapFrogSettings settings;
@@ -302,9 +302,9 @@ namespace meshblend
         record.output_seconds  = 0;
         leap_frog.run(u,
                       v,
-                      [&](const Time::EnergyRecord     &r,
-                          const dealii::Vector<double> &state,
-                          const dealii::Vector<double> &) {
+                      [&](const Time::EnergyRecord &r,
+                          const Time::StateVector  &state,
+                          const Time::StateVector &) {
                         progress.update(r.step);
                         const double e = symmetric ? r.invariant : r.total();
                         if (r.step == 0)
@@ -385,7 +385,7 @@ namespace meshblend
 
 
       template <int dim>
-      dealii::Vector<double>
+      Time::StateVector
       WaveRunner<dim>::run_level(MethodRuns        &runs,
                                  const unsigned int level,
                                  const bool         is_finest)
@@ -440,21 +440,21 @@ namespace meshblend
 
       template <int dim>
       void
-      WaveRunner<dim>::temporal_study(
-        MethodRuns &runs, const dealii::Vector<double> &finest_state)
+      WaveRunner<dim>::temporal_study(MethodRuns              &runs,
+                                      const Time::StateVector &finest_state)
       {
         // On the finest level: the same space with the step halved,
         // |u_dt - u_dt/2| in the energy's mass norm.
-        const auto            &d        = *finest_levels.back();
-        const auto            &system   = d.system();
-        WaveRecord             record   = runs.levels.back();
-        dealii::Vector<double> previous = finest_state;
+        const auto       &d        = *finest_levels.back();
+        const auto       &system   = d.system();
+        WaveRecord        record   = runs.levels.back();
+        Time::StateVector previous = finest_state;
         runs.time_steps.push_back(record.dt);
         for (unsigned int k = 1; k <= scene.wave.time_refinements; ++k)
           {
             record.dt *= 0.5;
-            const auto             next = simulate(d, runs, record, false);
-            dealii::Vector<double> difference = previous;
+            const auto        next       = simulate(d, runs, record, false);
+            Time::StateVector difference = previous;
             difference -= next;
             runs.time_steps.push_back(record.dt);
             runs.time_differences.push_back(
@@ -477,7 +477,7 @@ namespace meshblend
         MethodRuns runs;
         runs.choice   = choice;
         runs.smoothed = find_method(choice.name).smoothed;
-        dealii::Vector<double> finest_state;
+        Time::StateVector finest_state;
         for (unsigned int level = 0; level < scene.mesh.refinements; ++level)
           {
             const bool is_finest = level + 1 == scene.mesh.refinements;

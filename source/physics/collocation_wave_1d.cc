@@ -4,6 +4,7 @@
 
 #include <meshblend/physics/collocation_wave_1d.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace meshblend
@@ -95,9 +96,10 @@ namespace meshblend
               graph.weights[i].push_back(1.);
             }
 
+      // Every rank runs the whole string: its vectors live on the rank.
       const auto all = dealii::complete_index_set(n);
-      rhs.reinit(all, MPI_COMM_WORLD);
-      result.reinit(all, MPI_COMM_WORLD);
+      rhs.reinit(all, MPI_COMM_SELF);
+      result.reinit(all, MPI_COMM_SELF);
       solver =
         std::make_unique<dealii::TrilinosWrappers::SolverDirect>(control);
       solver->initialize(collocated);
@@ -114,8 +116,16 @@ namespace meshblend
 
 
     void
-    CollocationWave1D::parameters(const dealii::Vector<double> &d,
-                                  dealii::Vector<double>       &c) const
+    CollocationWave1D::initialize_vector(Time::StateVector &x) const
+    {
+      x.reinit(dealii::complete_index_set(n), MPI_COMM_SELF);
+    }
+
+
+
+    void
+    CollocationWave1D::parameters(const Time::StateVector &d,
+                                  dealii::Vector<double>  &c) const
     {
       rhs = d;
       solver->solve(result, rhs);
@@ -126,21 +136,24 @@ namespace meshblend
 
 
     void
-    CollocationWave1D::apply(const dealii::Vector<double> &x,
-                             dealii::Vector<double>       &y) const
+    CollocationWave1D::apply(const Time::StateVector &x,
+                             Time::StateVector       &y) const
     {
-      dealii::Vector<double> c;
+      dealii::Vector<double> c, Bc(n);
       parameters(x, c);
-      y.reinit(n);
-      curvatures.vmult(y, c);
-      y *= -1.;
+      curvatures.vmult(Bc, c);
+      if (y.size() != n)
+        initialize_vector(y);
+      std::transform(Bc.begin(), Bc.end(), y.begin(), [](const double b) {
+        return -b;
+      });
     }
 
 
 
     double
-    CollocationWave1D::mass_product(const dealii::Vector<double> &v,
-                                    const dealii::Vector<double> &w) const
+    CollocationWave1D::mass_product(const Time::StateVector &v,
+                                    const Time::StateVector &w) const
     {
       dealii::Vector<double> cv, cw, av(n), aw(n);
       parameters(v, cv);
@@ -156,8 +169,8 @@ namespace meshblend
 
 
     double
-    CollocationWave1D::stiffness_product(const dealii::Vector<double> &u,
-                                         const dealii::Vector<double> &w) const
+    CollocationWave1D::stiffness_product(const Time::StateVector &u,
+                                         const Time::StateVector &w) const
     {
       dealii::Vector<double> cu, cw, gu(n), gw(n);
       parameters(u, cu);
@@ -174,18 +187,19 @@ namespace meshblend
 
     void
     CollocationWave1D::interpolate(const dealii::Function<1> &f,
-                                   dealii::Vector<double>    &state) const
+                                   Time::StateVector         &state) const
     {
-      state.reinit(n);
+      initialize_vector(state);
+      double *entries = state.begin();
       for (unsigned int i = 1; i + 1 < n; ++i)
-        state[i] = f.value(cloud.position(i));
+        entries[i] = f.value(cloud.position(i));
     }
 
 
 
     double
-    CollocationWave1D::value(const dealii::Vector<double> &state,
-                             const double                  x) const
+    CollocationWave1D::value(const Time::StateVector &state,
+                             const double             x) const
     {
       dealii::Vector<double> c;
       parameters(state, c);
@@ -201,7 +215,7 @@ namespace meshblend
 
 
     dealii::Vector<double>
-    CollocationWave1D::nodal_values(const dealii::Vector<double> &state) const
+    CollocationWave1D::nodal_values(const Time::StateVector &state) const
     {
       dealii::Vector<double> c, u(n);
       parameters(state, c);

@@ -86,16 +86,12 @@ namespace meshblend
     void
     WaveProblem<dim>::assemble()
     {
-      const unsigned int n = space.n_dofs();
       constraints.clear();
       if (!data.fixed_ids.empty())
         space.make_dirichlet_constraints(data.fixed_ids,
                                          dealii::Functions::ZeroFunction<dim>(),
                                          constraints);
       constraints.close();
-      fixed_dofs.assign(n, false);
-      for (unsigned int i = 0; i < n; ++i)
-        fixed_dofs[i] = constraints.is_constrained(i);
 
       PointCouplings<dim>    couplings(space, integration, 1, true);
       dealii::Table<2, bool> mask;
@@ -114,16 +110,21 @@ namespace meshblend
                                      *matrix);
       IO::release_freed_memory(); // the patterns' rows, before the factors
 
-      dealii::Vector<double> row_sums(n);
+      fixed_positions.clear();
+      unsigned int position = 0;
+      for (const auto i : owned)
+        {
+          if (constraints.is_constrained(i))
+            fixed_positions.push_back(position);
+          ++position;
+        }
+      dealii::TrilinosWrappers::MPI::Vector row_sums(owned, partition.comm());
       assemble_matrices(row_sums);
-      if (distributed())
-        dealii::Utilities::MPI::sum(row_sums, partition.comm(), row_sums);
       rhs.reinit(owned, partition.comm());
       result.reinit(owned, partition.comm());
-      x_owned.reinit(owned, partition.comm());
-      y_owned.reinit(owned, partition.comm());
+      product.reinit(owned, partition.comm());
       if (settings.mass == MassMatrix::lumped)
-        make_lumped_inverse(row_sums);
+        make_lumped_mass(row_sums);
       // The consistent mass is needed for projections in any case. It is
       // factored once (Amesos KLU) and reused in every step, which beats an
       // iterative solve per step at the sizes a wave scene runs.
@@ -136,7 +137,8 @@ namespace meshblend
 
     template <int dim>
     void
-    WaveProblem<dim>::assemble_matrices(dealii::Vector<double> &row_sums)
+    WaveProblem<dim>::assemble_matrices(
+      dealii::TrilinosWrappers::MPI::Vector &row_sums)
     {
       IO::Progress progress("  assembly", triangulation.n_active_cells());
       // Part 0 of a cell's local systems is its mass matrix, part 1 its
@@ -172,8 +174,9 @@ namespace meshblend
           add_least_squares(cd, Kc);
         systems.parts[0].dofs = cd.dofs;
       };
-      unsigned int done   = 0;
-      const auto   copier = [&](const LocalSystems &systems) {
+      unsigned int           done = 0;
+      dealii::Vector<double> sums;
+      const auto             copier = [&](const LocalSystems &systems) {
         progress.update(++done);
         if (systems.n_parts == 0)
           return;
@@ -181,10 +184,13 @@ namespace meshblend
         const auto &Kc   = systems.parts[1].A;
         const auto &dofs = systems.parts[0].dofs;
         constraints.distribute_local_to_global(Mc, dofs, mass);
-        // Row sums before the fixed DoFs are eliminated: int phi_i.
+        // Row sums before the fixed DoFs are eliminated: int phi_i. The
+        // rows of ghost DoFs travel to their owners in compress().
+        sums.reinit(dofs.size());
         for (unsigned int i = 0; i < dofs.size(); ++i)
           for (unsigned int j = 0; j < dofs.size(); ++j)
-            row_sums[dofs[i]] += Mc(i, j);
+            sums[i] += Mc(i, j);
+        row_sums.add(dofs, sums);
         constraints.distribute_local_to_global(Kc, dofs, stiffness);
       };
       // One thread: the products of the time loop dominate a wave run.
@@ -196,6 +202,7 @@ namespace meshblend
                           LocalSystems());
       mass.compress(dealii::VectorOperation::add);
       stiffness.compress(dealii::VectorOperation::add);
+      row_sums.compress(dealii::VectorOperation::add);
     }
 
 
@@ -231,153 +238,110 @@ namespace meshblend
 
     template <int dim>
     void
-    WaveProblem<dim>::make_lumped_inverse(
-      const dealii::Vector<double> &row_sums)
+    WaveProblem<dim>::make_lumped_mass(
+      const dealii::TrilinosWrappers::MPI::Vector &row_sums)
     {
-      const unsigned int n = size();
-      lumped_inverse.reinit(n);
-      for (unsigned int i = 0; i < n; ++i)
+      lumped_mass    = row_sums;
+      lumped_inverse = row_sums;
+      zero_fixed(lumped_mass);
+      // The first DoF whose row sum is not positive, over the ranks, so
+      // that every rank refuses it together.
+      const auto   none  = dealii::numbers::invalid_dof_index;
+      auto         first = none;
+      double      *m     = lumped_mass.begin();
+      double      *m_inv = lumped_inverse.begin();
+      unsigned int k     = 0;
+      for (const auto i : dof_distribution.owned())
         {
-          if (fixed_dofs[i])
-            {
-              lumped_inverse[i] = 0;
-              continue;
-            }
-          const double       row_sum = row_sums[i];
-          std::ostringstream message;
-          message << "The lumped mass of DoF " << i << " of the space '"
-                  << space.name() << "' is " << row_sum
-                  << ": row-sum lumping needs positive row sums (shape "
-                     "functions with a positive integral). Use Wave/Mass "
-                     "= consistent, or a degree-1 space.";
-          AssertThrow(row_sum > 0 && std::isfinite(row_sum),
-                      dealii::ExcMessage(message.str()));
-          lumped_inverse[i] = 1. / row_sum;
+          if (!constraints.is_constrained(i) &&
+              !(m[k] > 0 && std::isfinite(m[k])) && first == none)
+            first = i;
+          m_inv[k] = m[k] != 0 ? 1. / m[k] : 0.;
+          ++k;
         }
+      first = dealii::Utilities::MPI::min(first, partition.comm());
+      if (first == none)
+        return;
+      const double row_sum =
+        dealii::Utilities::MPI::sum(dof_distribution.owned().is_element(first)
+                                      ? double(row_sums[first])
+                                      : 0.,
+                                    partition.comm());
+      std::ostringstream message;
+      message << "The lumped mass of DoF " << first << " of the space '"
+              << space.name() << "' is " << row_sum
+              << ": row-sum lumping needs positive row sums (shape "
+                 "functions with a positive integral). Use Wave/Mass "
+                 "= consistent, or a degree-1 space.";
+      AssertThrow(false, dealii::ExcMessage(message.str()));
     }
 
 
 
     template <int dim>
     void
-    WaveProblem<dim>::apply(const dealii::Vector<double> &x,
-                            dealii::Vector<double>       &y) const
+    WaveProblem<dim>::zero_fixed(Time::StateVector &y) const
     {
-      y.reinit(x.size());
-      if (distributed())
+      double *entries = y.begin();
+      for (const unsigned int k : fixed_positions)
+        entries[k] = 0;
+    }
+
+
+
+    template <int dim>
+    void
+    WaveProblem<dim>::initialize_vector(Time::StateVector &x) const
+    {
+      x.reinit(dof_distribution.owned(), partition.comm());
+    }
+
+
+
+    template <int dim>
+    void
+    WaveProblem<dim>::apply(const Time::StateVector &x,
+                            Time::StateVector       &y) const
+    {
+      if (y.size() != x.size())
+        y.reinit(x, true);
+      if (settings.mass == MassMatrix::lumped)
         {
-          scatter(x, x_owned);
-          stiffness.vmult(rhs, x_owned);
-          if (settings.mass == MassMatrix::lumped)
-            {
-              for (const auto i : rhs.locally_owned_elements())
-                rhs[i] *= lumped_inverse[i];
-              result = rhs;
-            }
-          else
-            mass_solver->solve(result, rhs);
-          dof_distribution.gather(result, y);
+          stiffness.vmult(y, x);
+          y.scale(lumped_inverse);
         }
       else
         {
-          stiffness.vmult(y, x);
-          if (settings.mass == MassMatrix::lumped)
-            y.scale(lumped_inverse);
-          else
-            {
-              rhs = y;
-              mass_solver->solve(result, rhs);
-              y = result;
-            }
+          stiffness.vmult(rhs, x);
+          mass_solver->solve(y, rhs);
         }
-      for (unsigned int i = 0; i < y.size(); ++i)
-        if (fixed_dofs[i])
-          y[i] = 0;
-    }
-
-
-
-    template <int dim>
-    template <typename Term>
-    double
-    WaveProblem<dim>::sum_over_dofs(const Term &f) const
-    {
-      double sum = 0;
-      if (!distributed_mesh())
-        {
-          for (unsigned int i = 0; i < size(); ++i)
-            sum += f(i);
-          return sum;
-        }
-      for (const auto i : dof_distribution.owned())
-        sum += f(i);
-      return dealii::Utilities::MPI::sum(sum, partition.comm());
+      zero_fixed(y);
     }
 
 
 
     template <int dim>
     double
-    WaveProblem<dim>::norm(const dealii::Vector<double> &x) const
+    WaveProblem<dim>::mass_product(const Time::StateVector &v,
+                                   const Time::StateVector &w) const
     {
-      if (!distributed_mesh())
-        return x.l2_norm();
-      return std::sqrt(
-        sum_over_dofs([&](const unsigned int i) { return x[i] * x[i]; }));
-    }
-
-
-
-    template <int dim>
-    double
-    WaveProblem<dim>::mass_product(const dealii::Vector<double> &v,
-                                   const dealii::Vector<double> &w) const
-    {
+      product = w;
       if (settings.mass == MassMatrix::lumped)
-        return sum_over_dofs([&](const unsigned int i) {
-          return fixed_dofs[i] ? 0. : v[i] * w[i] / lumped_inverse[i];
-        });
-      if (distributed())
-        {
-          scatter(w, x_owned);
-          mass.vmult(y_owned, x_owned);
-          scatter(v, x_owned);
-          return x_owned * y_owned;
-        }
-      dealii::Vector<double> Mw(w.size());
-      mass.vmult(Mw, w);
-      return v * Mw;
+        product.scale(lumped_mass);
+      else
+        mass.vmult(product, w);
+      return v * product;
     }
 
 
 
     template <int dim>
     double
-    WaveProblem<dim>::stiffness_product(const dealii::Vector<double> &u,
-                                        const dealii::Vector<double> &w) const
+    WaveProblem<dim>::stiffness_product(const Time::StateVector &u,
+                                        const Time::StateVector &w) const
     {
-      if (distributed())
-        {
-          scatter(w, x_owned);
-          stiffness.vmult(y_owned, x_owned);
-          scatter(u, x_owned);
-          return x_owned * y_owned;
-        }
-      dealii::Vector<double> Kw(w.size());
-      stiffness.vmult(Kw, w);
-      return u * Kw;
-    }
-
-
-
-    template <int dim>
-    void
-    WaveProblem<dim>::scatter(const dealii::Vector<double>          &x,
-                              dealii::TrilinosWrappers::MPI::Vector &y) const
-    {
-      for (const auto i : y.locally_owned_elements())
-        y[i] = x[i];
-      y.compress(dealii::VectorOperation::insert);
+      stiffness.vmult(product, w);
+      return u * product;
     }
 
 
@@ -398,7 +362,8 @@ namespace meshblend
           graph->weights.resize(n);
           for (unsigned int i = 0; i < n; ++i)
             for (auto entry = mass.begin(i); entry != mass.end(i); ++entry)
-              if (entry->column() != i && !fixed_dofs[entry->column()] &&
+              if (entry->column() != i &&
+                  !constraints.is_constrained(entry->column()) &&
                   entry->value() != 0)
                 {
                   graph->indices[i].push_back(entry->column());
@@ -413,12 +378,14 @@ namespace meshblend
     template <int dim>
     void
     WaveProblem<dim>::project(const dealii::Function<dim> &f,
-                              dealii::Vector<double>      &coefficients) const
+                              Time::StateVector           &coefficients) const
     {
       // The points of the mass matrix, so that the projection is the
-      // L2 projection of the discrete mass.
+      // L2 projection of the discrete mass. The ghost DoFs' shares of the
+      // right-hand side travel to their owners in compress().
       Spaces::CellShapeData<dim> cd;
-      dealii::Vector<double>     b(size()), local;
+      dealii::Vector<double>     local;
+      rhs = 0;
       for (const auto &cell : triangulation.active_cell_iterators())
         {
           if (!partition.is_mine(cell->active_cell_index()))
@@ -431,33 +398,36 @@ namespace meshblend
               for (unsigned int i = 0; i < cd.n_dofs(); ++i)
                 local[i] += fx * cd.value(i, q);
             }
-          constraints.distribute_local_to_global(local, cd.dofs, b);
+          constraints.distribute_local_to_global(local, cd.dofs, rhs);
         }
-      if (distributed())
-        {
-          // The ranks' shares of b, summed, then this rank's rows.
-          dealii::Utilities::MPI::sum(b, partition.comm(), b);
-          scatter(b, rhs);
-          mass_solver->solve(result, rhs);
-          dof_distribution.gather(result, coefficients);
-        }
-      else
-        {
-          rhs = b;
-          mass_solver->solve(result, rhs);
-          coefficients = result;
-        }
-      for (unsigned int i = 0; i < coefficients.size(); ++i)
-        if (fixed_dofs[i])
-          coefficients[i] = 0;
+      rhs.compress(dealii::VectorOperation::add);
+      initialize_vector(coefficients);
+      mass_solver->solve(coefficients, rhs);
+      zero_fixed(coefficients);
+    }
+
+
+
+    template <int dim>
+    Time::StateVector
+    WaveProblem<dim>::ghosted(const Time::StateVector &x) const
+    {
+      const dealii::IndexSet &owned = dof_distribution.owned();
+      Time::StateVector       y(owned,
+                          Base::is_distributed(triangulation)
+                                  ? dof_distribution.relevant()
+                                  : dealii::complete_index_set(owned.size()),
+                          partition.comm());
+      y = x;
+      return y;
     }
 
 
 
     template <int dim>
     double
-    WaveProblem<dim>::l2_error(const dealii::Vector<double> &coefficients,
-                               const dealii::Function<dim>  &exact) const
+    WaveProblem<dim>::l2_error(const Time::StateVector     &coefficients,
+                               const dealii::Function<dim> &exact) const
     {
       ErrorIntegrand<dim> integrand;
       integrand.exact          = &exact;
@@ -467,7 +437,7 @@ namespace meshblend
                               partition,
                               1,
                               1,
-                              coefficients,
+                              ghosted(coefficients),
                               dealii::QGauss<dim>(n_q + 1),
                               dealii::QGauss<dim - 1>(1),
                               integrand)

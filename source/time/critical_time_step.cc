@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <deque>
-#include <random>
 
 namespace meshblend
 {
@@ -13,22 +13,40 @@ namespace meshblend
   {
     namespace
     {
+      /**
+       * A pseudo-random number in [-1, 1) that depends on @p i only
+       * (SplitMix64 of i), so that each rank draws its own entries of the
+       * start vector without the sequence of the others.
+       */
+      double
+      uniform_of_index(const dealii::types::global_dof_index i)
+      {
+        std::uint64_t z =
+          (static_cast<std::uint64_t>(i) + 12345) * 0x9e3779b97f4a7c15ULL;
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+        z ^= z >> 31;
+        return 2. * static_cast<double>(z >> 11) * 0x1.0p-53 - 1.;
+      }
+
+
+
       /// The fixed pseudo-random start (zero on fixed DoFs), of unit norm.
-      dealii::Vector<double>
+      StateVector
       start_vector(const SemiDiscreteWave &system)
       {
-        const unsigned int                     n = system.size();
-        dealii::Vector<double>                 x(n);
-        std::mt19937                           generator(12345);
-        std::uniform_real_distribution<double> uniform(-1., 1.);
-        const auto                            &fixed = system.fixed();
-        for (unsigned int i = 0; i < n; ++i)
-          x[i] = fixed[i] ? 0. : uniform(generator);
-        AssertThrow(system.norm(x) > 0,
+        StateVector x;
+        system.initialize_vector(x);
+        double      *entries = x.begin();
+        unsigned int k       = 0;
+        for (const auto i : x.locally_owned_elements())
+          entries[k++] = system.is_fixed(i) ? 0. : uniform_of_index(i);
+        const double norm = x.l2_norm();
+        AssertThrow(norm > 0,
                     dealii::ExcMessage(
                       "Every DoF of " + system.name() +
                       " is fixed: there is no wave to step in time."));
-        x /= system.norm(x);
+        x /= norm;
         return x;
       }
 
@@ -126,13 +144,13 @@ namespace meshblend
               const double            tolerance,
               const unsigned int      max_iterations)
       {
-        dealii::Vector<double> q = start_vector(system);
+        StateVector q = start_vector(system);
         q /= std::sqrt(system.mass_product(q, q));
-        dealii::Vector<double> previous(q.size()), w(q.size());
-        std::vector<double>    alpha, beta;
-        std::deque<double>     history;
-        CriticalTimeStep       result;
-        double                 theta = -1e300;
+        StateVector         previous(q), w(q);
+        std::vector<double> alpha, beta;
+        std::deque<double>  history;
+        CriticalTimeStep    result;
+        double              theta = -1e300;
         for (unsigned int k = 1; k <= max_iterations; ++k)
           {
             system.apply(q, w);
@@ -177,18 +195,18 @@ namespace meshblend
                       const double            tolerance,
                       const unsigned int      max_iterations)
       {
-        dealii::Vector<double> x = start_vector(system), y(x.size());
-        CriticalTimeStep       result;
-        std::deque<double>     history;
+        StateVector        x = start_vector(system), y(x);
+        CriticalTimeStep   result;
+        std::deque<double> history;
         for (unsigned int k = 1; k <= max_iterations; ++k)
           {
             system.apply(x, y);
-            const double lambda = system.norm(y) / system.norm(x);
+            const double lambda = y.l2_norm() / x.l2_norm();
             check_finite(system, lambda);
             result.iterations = k;
             if (record(lambda, 20, tolerance, history, result))
               break;
-            const double norm = system.norm(y);
+            const double norm = y.l2_norm();
             AssertThrow(norm > 0,
                         dealii::ExcMessage("The operator of " + system.name() +
                                            " is zero: no wave can propagate."));

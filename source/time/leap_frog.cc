@@ -45,24 +45,24 @@ namespace meshblend
 
 
     void
-    LeapFrog::run(
-      dealii::Vector<double>                                    &u,
-      dealii::Vector<double>                                    &v,
-      const std::function<bool(const EnergyRecord &,
-                               const dealii::Vector<double> &,
-                               const dealii::Vector<double> &)> &observer)
+    LeapFrog::run(StateVector                                    &u,
+                  StateVector                                    &v,
+                  const std::function<bool(const EnergyRecord &,
+                                           const StateVector &,
+                                           const StateVector &)> &observer)
     {
       const double       dt        = settings.time_step;
       const unsigned int N         = n_steps();
       const bool         symmetric = system.is_symmetric();
 
-      dealii::Vector<double> a(u.size()), v_half(v), v_next(u.size()),
-        v_mean(u.size());
+      StateVector a, v_half(v), v_next, v_mean;
+      for (auto *w : {&a, &v_next, &v_mean})
+        w->reinit(u);
       system.apply(u, a);
       v_half.add(-0.5 * dt, a);
 
-      const auto record = [&](const unsigned int            step,
-                              const dealii::Vector<double> &velocity) {
+      const auto record = [&](const unsigned int step,
+                              const StateVector &velocity) {
         EnergyRecord r;
         r.step    = step;
         r.time    = step * dt;

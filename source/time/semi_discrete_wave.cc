@@ -1,4 +1,8 @@
+#include <deal.II/base/exceptions.h>
+
 #include <meshblend/time/semi_discrete_wave.h>
+
+#include <vector>
 
 namespace meshblend
 {
@@ -7,16 +11,21 @@ namespace meshblend
     void
     conservative_smoothing(const SemiDiscreteWave &system,
                            const double            alpha,
-                           dealii::Vector<double> &velocity)
+                           StateVector            &velocity)
     {
       if (alpha == 0)
         return;
-      const auto                  &graph = system.neighbours();
-      const auto                  &fixed = system.fixed();
-      const dealii::Vector<double> old   = velocity;
+      const auto &graph = system.neighbours();
+      AssertThrow(velocity.locally_owned_size() == velocity.size(),
+                  dealii::ExcMessage(
+                    "Conservative smoothing runs on one process: it reads "
+                    "every DoF's neighbours (" +
+                    system.name() + "). Run it without mpirun."));
+      double                   *v = velocity.begin();
+      const std::vector<double> old(velocity.begin(), velocity.end());
       for (unsigned int i = 0; i < graph.indices.size(); ++i)
         {
-          if (fixed[i])
+          if (system.is_fixed(i))
             continue;
           double sum = 0, weights = 0;
           for (unsigned int k = 0; k < graph.indices[i].size(); ++k)
@@ -28,7 +37,7 @@ namespace meshblend
               weights += graph.weights[i][k];
             }
           if (weights > 0)
-            velocity[i] += alpha * sum / weights;
+            v[i] += alpha * sum / weights;
         }
     }
   } // namespace Time

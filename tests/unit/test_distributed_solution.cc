@@ -7,7 +7,10 @@
 #include <deal.II/distributed/tria.h>
 
 #include <meshblend/physics/diffusion_problem.h>
+#include <meshblend/physics/wave_problem.h>
 #include <meshblend/spaces/hybrid_space.h>
+#include <meshblend/time/critical_time_step.h>
+#include <meshblend/time/leap_frog.h>
 
 #include <gtest/gtest.h>
 
@@ -61,6 +64,82 @@ namespace
     EXPECT_EQ(problem.solution().size(), space.n_dofs());
     return results;
   }
+
+
+
+  /// The DoFs of this rank's own cells.
+  template <int dim>
+  unsigned int
+  n_dofs_of_own_cells(const dealii::Triangulation<dim>      &tria,
+                      const Spaces::ApproximationSpace<dim> &space)
+  {
+    std::set<dealii::types::global_dof_index>    dofs;
+    std::vector<dealii::types::global_dof_index> cell_dofs;
+    for (const auto &cell : tria.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          space.get_dof_indices(cell, cell_dofs);
+          dofs.insert(cell_dofs.begin(), cell_dofs.end());
+        }
+    return dofs.size();
+  }
+
+
+
+  /// What a wave run on @p tria gives: the projection's error, the
+  /// critical step, and after 100 steps of @p dt the energy and the
+  /// distance to the initial displacement.
+  struct WaveOutcome
+  {
+    double projection_error = 0, lambda_max = 0, energy = 0, distance = 0;
+  };
+
+  WaveOutcome
+  run_wave(const dealii::Triangulation<2> &tria,
+           const MPI_Comm                  comm,
+           const Physics::MassMatrix       mass,
+           const double                    dt)
+  {
+    const test_support::SinCosPlusXY exact;
+    Spaces::HybridSettings           hybrid;
+    const Spaces::HybridSpace<2>     space(tria, {0}, hybrid);
+    Physics::WaveData<2>             data;
+    data.fixed_ids = {0};
+    Physics::WaveSettings settings;
+    settings.mass             = mass;
+    settings.mpi_communicator = comm;
+    const Physics::WaveProblem<2> wave(tria, space, data, settings);
+
+    WaveOutcome       outcome;
+    Time::StateVector u, v;
+    wave.initialize_vector(v);
+    wave.project(exact, u);
+    const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
+    // A rank's states hold its own DoFs, every DoF once over the ranks;
+    // the readers' copy adds the ghosts of its own cells and no others.
+    EXPECT_EQ(dealii::Utilities::MPI::sum(u.locally_owned_size(), comm),
+              u.size());
+    if (n_ranks > 1)
+      {
+        EXPECT_LT(u.locally_owned_size(), u.size());
+      }
+    EXPECT_EQ(wave.ghosted(u).trilinos_vector().MyLength(),
+              static_cast<int>(n_ranks > 1 ? n_dofs_of_own_cells(tria, space)
+                                           : space.n_dofs()));
+    outcome.projection_error = wave.l2_error(u, exact);
+    outcome.lambda_max       = Time::critical_time_step(wave).lambda_max;
+
+    Time::LeapFrogSettings steps;
+    steps.time_step = dt;
+    steps.end_time  = 100 * dt;
+    Time::LeapFrog(wave, steps)
+      .run(u, v, [&](const Time::EnergyRecord &r, const auto &, const auto &) {
+        outcome.energy = r.total();
+        return true;
+      });
+    outcome.distance = wave.l2_error(u, exact);
+    return outcome;
+  }
 } // namespace
 
 // On any number of ranks (ctest runs this on one, and mpi.distributed.
@@ -96,5 +175,43 @@ TEST(DistributedSolution, EachRankHoldsTheCoefficientsOfItsOwnCells)
       EXPECT_NEAR(results.boundary_max,
                   reference.boundary_max,
                   1e-10 * reference.boundary_max + 1e-14);
+    }
+}
+
+
+
+// The wave equation on a distributed mesh: each rank's states hold its own
+// DoFs (the time loop and the critical step's Lanczos vectors never hold a
+// vector of global length), and the projection, the critical step and 100
+// leap-frog steps give what one process gives, with the consistent and
+// the lumped mass. The DoF numberings differ, so the sums' round-off does:
+// 1e-10 relative is far above it (these systems are small). The critical
+// step's Lanczos starts from a vector indexed by DoF, so the two runs stop
+// at different iterates; 1e-6 is well inside the 1e-10 stopping rule's
+// room on this size, and the steps use the serial run's dt on both.
+TEST(DistributedSolution, WaveStatesHoldTheRanksOwnDoFs)
+{
+  const MPI_Comm                                  comm = MPI_COMM_WORLD;
+  dealii::Triangulation<2>                        serial;
+  dealii::parallel::distributed::Triangulation<2> mesh(comm);
+  test_support::distorted_square_twins(3, 3, serial, mesh);
+  for (const auto mass :
+       {Physics::MassMatrix::consistent, Physics::MassMatrix::lumped})
+    {
+      const auto   probe     = run_wave(serial, MPI_COMM_SELF, mass, 1e-3);
+      const double dt        = 0.5 * 2 / std::sqrt(probe.lambda_max);
+      const auto   reference = run_wave(serial, MPI_COMM_SELF, mass, dt);
+      const auto   results   = run_wave(mesh, comm, mass, dt);
+      EXPECT_NEAR(results.projection_error,
+                  reference.projection_error,
+                  1e-10 * reference.projection_error);
+      EXPECT_NEAR(results.lambda_max,
+                  reference.lambda_max,
+                  1e-6 * reference.lambda_max);
+      EXPECT_NEAR(results.energy, reference.energy, 1e-10 * reference.energy);
+      EXPECT_NEAR(results.distance,
+                  reference.distance,
+                  1e-10 * reference.distance);
+      EXPECT_GT(reference.distance, 1e-3 * reference.projection_error);
     }
 }

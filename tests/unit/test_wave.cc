@@ -85,7 +85,8 @@ TEST(LeapFrog, ConservesEnergyBelowAndStopsAboveCriticalStep)
   Time::LeapFrogSettings settings;
   settings.time_step = 0.9 * critical.dt;
   settings.end_time  = 1e4 * settings.time_step;
-  dealii::Vector<double> u, v(s.wave->size());
+  Time::StateVector u, v;
+  s.wave->initialize_vector(v);
   s.wave->project(mode, u);
   double       first = 0, worst = 0;
   unsigned int steps = 0;
@@ -128,7 +129,8 @@ TEST(LeapFrog, StandingWaveAfterOnePeriod)
     Time::LeapFrogSettings settings;
     settings.time_step = 0.5 * critical.dt;
     settings.end_time  = 2;
-    dealii::Vector<double> u, v(s.wave->size());
+    Time::StateVector u, v;
+    s.wave->initialize_vector(v);
     s.wave->project(mode, u);
     Time::LeapFrog(*s.wave, settings)
       .run(u, v, [](const auto &, const auto &, const auto &) { return true; });
@@ -148,7 +150,8 @@ TEST(LeapFrog, StandingWaveAfterOnePeriod)
     Time::LeapFrogSettings settings;
     settings.time_step = 0.5 * critical.dt;
     settings.end_time  = 2;
-    dealii::Vector<double> u, v(wave.size());
+    Time::StateVector u, v;
+    wave.initialize_vector(v);
     wave.interpolate(mode, u);
     Time::LeapFrog(wave, settings)
       .run(u, v, [](const auto &, const auto &, const auto &) { return true; });

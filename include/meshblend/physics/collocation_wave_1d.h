@@ -52,15 +52,17 @@ namespace meshblend
       {
         return n;
       }
+      /// Every DoF, on this rank alone (each rank runs the whole string).
       void
-      apply(const dealii::Vector<double> &x,
-            dealii::Vector<double>       &y) const override;
+      initialize_vector(Time::StateVector &x) const override;
+      void
+      apply(const Time::StateVector &x, Time::StateVector &y) const override;
       double
-      mass_product(const dealii::Vector<double> &v,
-                   const dealii::Vector<double> &w) const override;
+      mass_product(const Time::StateVector &v,
+                   const Time::StateVector &w) const override;
       double
-      stiffness_product(const dealii::Vector<double> &u,
-                        const dealii::Vector<double> &w) const override;
+      stiffness_product(const Time::StateVector &u,
+                        const Time::StateVector &w) const override;
       bool
       is_symmetric() const override
       {
@@ -71,22 +73,21 @@ namespace meshblend
       {
         return graph;
       }
-      const std::vector<bool> &
-      fixed() const override
+      bool
+      is_fixed(const dealii::types::global_dof_index i) const override
       {
-        return end_rows;
+        return end_rows[i];
       }
 
       /// The state of the field @p f (its nodal values; zero end rows).
       void
-      interpolate(const dealii::Function<1> &f,
-                  dealii::Vector<double>    &state) const;
+      interpolate(const dealii::Function<1> &f, Time::StateVector &state) const;
       /// u_h(x) of a state.
       double
-      value(const dealii::Vector<double> &state, double x) const;
+      value(const Time::StateVector &state, double x) const;
       /// u_h at every particle (the ends included) of a state.
       dealii::Vector<double>
-      nodal_values(const dealii::Vector<double> &state) const;
+      nodal_values(const Time::StateVector &state) const;
       const Meshfree::ParticleCloud<1> &
       particles() const
       {
@@ -96,8 +97,7 @@ namespace meshblend
     private:
       /// c = A~^{-1} d.
       void
-      parameters(const dealii::Vector<double> &d,
-                 dealii::Vector<double>       &c) const;
+      parameters(const Time::StateVector &d, dealii::Vector<double> &c) const;
 
       const Meshfree::ParticleCloud<1>           &cloud;
       const unsigned int                          n;

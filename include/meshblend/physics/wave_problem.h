@@ -71,11 +71,13 @@ namespace meshblend
      * one product with K and one solve with the factored M (or a diagonal
      * scaling for the lumped mass).
      *
-     * On a parallel triangulation shared by several ranks the matrices
-     * are distributed like the steady problems'
-     * (LinearAlgebra::DofDistribution): each rank assembles its own cells, and
-     * every product runs on the distributed matrices. The state vectors stay
-     * whole on every rank, so the time loop runs unchanged on all of them.
+     * On several ranks the matrices are distributed like the steady
+     * problems' (LinearAlgebra::DofDistribution): each rank assembles its
+     * own cells, and every product runs on the distributed matrices. So do
+     * the states, the lumped mass and the projections' right-hand sides: a
+     * rank holds the entries of its own DoFs, and the readers (error
+     * integral, VTU, probes) a ghosted copy, ghosted(), that holds the
+     * DoFs of the rank's cells on a distributed mesh (every DoF otherwise).
      */
     template <int dim>
     class WaveProblem : public Time::SemiDiscreteWave
@@ -91,16 +93,15 @@ namespace meshblend
       unsigned int
       size() const override;
       void
-      apply(const dealii::Vector<double> &x,
-            dealii::Vector<double>       &y) const override;
+      initialize_vector(Time::StateVector &x) const override;
+      void
+      apply(const Time::StateVector &x, Time::StateVector &y) const override;
       double
-      mass_product(const dealii::Vector<double> &v,
-                   const dealii::Vector<double> &w) const override;
+      mass_product(const Time::StateVector &v,
+                   const Time::StateVector &w) const override;
       double
-      stiffness_product(const dealii::Vector<double> &u,
-                        const dealii::Vector<double> &w) const override;
-      double
-      norm(const dealii::Vector<double> &x) const override;
+      stiffness_product(const Time::StateVector &u,
+                        const Time::StateVector &w) const override;
       bool
       is_symmetric() const override
       {
@@ -108,20 +109,25 @@ namespace meshblend
       }
       const Neighbours &
       neighbours() const override;
-      const std::vector<bool> &
-      fixed() const override
+      bool
+      is_fixed(const dealii::types::global_dof_index i) const override
       {
-        return fixed_dofs;
+        return constraints.is_constrained(i);
       }
 
       /// The L2 projection of @p f (consistent mass), zero on fixed parts.
       void
       project(const dealii::Function<dim> &f,
-              dealii::Vector<double>      &coefficients) const;
+              Time::StateVector           &coefficients) const;
+      /// @p x with the ghost entries the readers need: the DoFs of the
+      /// rank's cells on a distributed mesh, every DoF otherwise (a rank of
+      /// a shared mesh writes every particle; a probe may lie anywhere).
+      Time::StateVector
+      ghosted(const Time::StateVector &x) const;
       /// ||u_h - u||_L2 with @p exact at its current time.
       double
-      l2_error(const dealii::Vector<double> &coefficients,
-               const dealii::Function<dim>  &exact) const;
+      l2_error(const Time::StateVector     &coefficients,
+               const dealii::Function<dim> &exact) const;
 
     private:
       /// Constraints on the fixed parts, the two matrices' sparsity, their
@@ -129,41 +135,27 @@ namespace meshblend
       void
       assemble();
       /// M and K cell by cell (the shared cell loop, in cell order), and the
-      /// row sums of M before the fixed DoFs are eliminated.
+      /// row sums of M before the fixed DoFs are eliminated (the owned rows).
       void
-      assemble_matrices(dealii::Vector<double> &row_sums);
+      assemble_matrices(dealii::TrilinosWrappers::MPI::Vector &row_sums);
       /// The least-squares stiffness of nodal integration at the particle
       /// points of @p cd (which hold second derivatives) into @p K.
       void
       add_least_squares(const Spaces::CellShapeData<dim> &cd,
                         dealii::FullMatrix<double>       &K) const;
-      /// The inverse of the row-sum lumped mass; refuses a row sum that is
-      /// not positive.
+      /// The row-sum lumped mass and its inverse (zero on fixed DoFs);
+      /// refuses a row sum that is not positive, on every rank.
       void
-      make_lumped_inverse(const dealii::Vector<double> &row_sums);
+      make_lumped_mass(const dealii::TrilinosWrappers::MPI::Vector &row_sums);
       /// Whether the ranks share the matrices.
       bool
       distributed() const
       {
         return partition.size() > 1;
       }
-      /// Whether the mesh is distributed: then a rank's vectors hold the
-      /// entries of the DoFs on its own cells only, and sums over DoFs run
-      /// over the owned ones and over the ranks.
-      bool
-      distributed_mesh() const
-      {
-        return Base::is_distributed(triangulation);
-      }
-      /// sum_i f(i) over the DoFs (on a distributed mesh: the owned ones of
-      /// every rank).
-      template <typename Term>
-      double
-      sum_over_dofs(const Term &f) const;
-      /// This rank's entries of @p x into @p y.
+      /// Sets the fixed entries of @p y, a state of this system, to zero.
       void
-      scatter(const dealii::Vector<double>          &x,
-              dealii::TrilinosWrappers::MPI::Vector &y) const;
+      zero_fixed(Time::StateVector &y) const;
 
       const dealii::Triangulation<dim>      &triangulation;
       const Spaces::ApproximationSpace<dim> &space;
@@ -174,17 +166,19 @@ namespace meshblend
       /// projections.
       CellIntegration<dim> integration;
 
-      dealii::AffineConstraints<double>                       constraints;
-      dealii::TrilinosWrappers::SparseMatrix                  mass, stiffness;
-      dealii::Vector<double>                                  lumped_inverse;
-      std::vector<bool>                                       fixed_dofs;
+      dealii::AffineConstraints<double>      constraints;
+      dealii::TrilinosWrappers::SparseMatrix mass, stiffness;
+      /// The lumped mass and its inverse on the owned DoFs (zero on fixed).
+      dealii::TrilinosWrappers::MPI::Vector lumped_mass, lumped_inverse;
+      /// The positions, among the owned entries, of the fixed DoFs.
+      std::vector<unsigned int>                               fixed_positions;
       dealii::SolverControl                                   direct_control;
       std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> mass_solver;
       mutable dealii::TrilinosWrappers::MPI::Vector           rhs, result;
       mutable std::unique_ptr<Neighbours>                     graph;
       LinearAlgebra::CellPartition                            partition;
       LinearAlgebra::DofDistribution                          dof_distribution;
-      mutable dealii::TrilinosWrappers::MPI::Vector           x_owned, y_owned;
+      mutable Time::StateVector                               product;
     };
   } // namespace Physics
 } // namespace meshblend

@@ -76,11 +76,11 @@ namespace meshblend
        * energies; it may stop the run early by returning false.
        */
       void
-      run(dealii::Vector<double>                                    &u,
-          dealii::Vector<double>                                    &v,
+      run(StateVector                                    &u,
+          StateVector                                    &v,
           const std::function<bool(const EnergyRecord &,
-                                   const dealii::Vector<double> &,
-                                   const dealii::Vector<double> &)> &observer);
+                                   const StateVector &,
+                                   const StateVector &)> &observer);
 
       unsigned int
       n_steps() const;

@@ -3,7 +3,9 @@
 
 #include <deal.II/base/config.h>
 
-#include <deal.II/lac/vector.h>
+#include <deal.II/base/types.h>
+
+#include <deal.II/lac/trilinos_vector.h>
 
 #include <string>
 #include <vector>
@@ -12,6 +14,15 @@ namespace meshblend
 {
   namespace Time
   {
+    /**
+     * The state of a semi-discrete wave: displacement or velocity
+     * coefficients. A rank holds the entries of the DoFs it owns only (the
+     * system lays it out, SemiDiscreteWave::initialize_vector), so that
+     * the time loop and the critical step's Lanczos vectors never hold a
+     * vector of global length; readers take a ghosted copy.
+     */
+    using StateVector = dealii::TrilinosWrappers::MPI::Vector;
+
     /**
      * A wave equation after discretization in space, u'' = -L u, seen only
      * through what an explicit integrator needs. Galerkin methods have
@@ -33,25 +44,18 @@ namespace meshblend
       name() const = 0;
       virtual unsigned int
       size() const = 0;
-      /// y = L x.
+      /// @p x laid out as the system's states (the rank's own DoFs), zero.
       virtual void
-      apply(const dealii::Vector<double> &x,
-            dealii::Vector<double>       &y) const = 0;
+      initialize_vector(StateVector &x) const = 0;
+      /// y = L x (@p y is laid out like @p x when it is not already).
+      virtual void
+      apply(const StateVector &x, StateVector &y) const = 0;
       /// v.(M w): the kinetic-energy product.
       virtual double
-      mass_product(const dealii::Vector<double> &v,
-                   const dealii::Vector<double> &w) const = 0;
+      mass_product(const StateVector &v, const StateVector &w) const = 0;
       /// u.(K w): the strain-energy product.
       virtual double
-      stiffness_product(const dealii::Vector<double> &u,
-                        const dealii::Vector<double> &w) const = 0;
-      /// The Euclidean norm of @p x over every DoF (on a distributed mesh
-      /// a rank's vector holds only the entries near its cells).
-      virtual double
-      norm(const dealii::Vector<double> &x) const
-      {
-        return x.l2_norm();
-      }
+      stiffness_product(const StateVector &u, const StateVector &w) const = 0;
       /// Whether M and K are symmetric (then leap-frog has an invariant).
       virtual bool
       is_symmetric() const = 0;
@@ -67,9 +71,10 @@ namespace meshblend
       };
       virtual const Neighbours &
       neighbours() const = 0;
-      /// Fixed DoFs (velocity stays zero; smoothing leaves them alone).
-      virtual const std::vector<bool> &
-      fixed() const = 0;
+      /// Whether DoF @p i is fixed (velocity stays zero; smoothing leaves it
+      /// alone). Asked for the DoFs a rank owns only.
+      virtual bool
+      is_fixed(dealii::types::global_dof_index i) const = 0;
     };
 
     /**
@@ -78,12 +83,13 @@ namespace meshblend
      * symmetric weights sum_i s_i v_i, s_i = sum_j w_ij, is unchanged, so
      * the smoothing damps node-to-node modes without a net force. alpha in
      * [0, 1/2]: 0 is off, and 1/2 removes a pure +-1 mode in one step on a
-     * uniform 1D chain.
+     * uniform 1D chain. It reads every DoF's neighbours, so it runs where
+     * a rank owns every DoF (one process).
      */
     void
     conservative_smoothing(const SemiDiscreteWave &system,
                            double                  alpha,
-                           dealii::Vector<double> &velocity);
+                           StateVector            &velocity);
   } // namespace Time
 } // namespace meshblend
 
