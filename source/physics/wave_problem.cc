@@ -8,6 +8,7 @@
 #include <meshblend/io/memory.h>
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
+#include <meshblend/linear_algebra/local_constraints.h>
 #include <meshblend/physics/error_integrator.h>
 #include <meshblend/physics/local_systems.h>
 #include <meshblend/physics/point_couplings.h>
@@ -102,6 +103,9 @@ namespace meshblend
           add(d);
       };
       dof_distribution.reinit(triangulation, space, partition);
+      if (Base::is_distributed(triangulation))
+        LinearAlgebra::localize_constraints(dof_distribution.relevant(),
+                                            constraints);
       const dealii::IndexSet &owned = dof_distribution.owned();
       for (auto *matrix : {&mass, &stiffness})
         dof_distribution.make_matrix(triangulation,
@@ -126,10 +130,20 @@ namespace meshblend
       if (settings.mass == MassMatrix::lumped)
         make_lumped_mass(row_sums);
       // The consistent mass is needed for projections in any case. It is
-      // factored once (Amesos KLU) and reused in every step, which beats an
-      // iterative solve per step at the sizes a wave scene runs.
+      // factored once and reused in every step, which beats an iterative
+      // solve per step at the sizes a wave scene runs. KLU gathers the
+      // matrix and factors it on one rank: on a distributed mesh, whose
+      // ranks hold their own part of the problem only, MUMPS factors it
+      // over the ranks instead (mpi.distributed.wave_membrane, 3 ranks:
+      // 13.8 s against KLU's 5.5 s, the solves' fixed cost per step on a
+      // small membrane). On a shared mesh every rank holds the whole mesh
+      // anyway, and KLU's shorter steps win.
       mass_solver = std::make_unique<dealii::TrilinosWrappers::SolverDirect>(
-        direct_control);
+        direct_control,
+        dealii::TrilinosWrappers::SolverDirect::AdditionalData(
+          false,
+          distributed() && Base::is_distributed(triangulation) ? "Amesos_Mumps"
+                                                               : "Amesos_Klu"));
       mass_solver->initialize(mass);
     }
 
