@@ -27,7 +27,6 @@ add_executable(meshblend_unit_tests
   unit/test_sparsity.cc
   unit/test_distributed_solution.cc
   unit/test_direct_refinement.cc
-  unit/test_local_constraints.cc
   )
 target_link_libraries(meshblend_unit_tests meshblend GTest::gtest)
 set_source_files_properties(unit/test_scene_parameters.cc PROPERTIES

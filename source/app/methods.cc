@@ -279,13 +279,17 @@ namespace meshblend
                method.name +
                " still needs every cell on every rank (a "
                "shared mesh).";
+      // SCNI smooths over each cell's own subcells; nodal volumes and
+      // stress points come from the particles nearest to every cell's
+      // Gauss points, which a rank does not see beyond its ghost layer.
       if (method.is_meshfree() &&
-          scene.scheme != Physics::IntegrationScheme::gauss)
+          scene.scheme != Physics::IntegrationScheme::gauss &&
+          scene.scheme != Physics::IntegrationScheme::scni)
         return "Mesh/Parallel mesh = distributed runs meshfree methods with "
-               "Gauss points; " +
-               method.name +
-               " with Method/Integration other than gauss still needs the "
-               "shared mesh.";
+               "Gauss points or SCNI; " +
+               method.name + " with Method/Integration = " +
+               Physics::to_string(scene.scheme) +
+               " still needs the shared mesh.";
       if (method.is_meshfree() && !scene.vertex_particles)
         return "Mesh/Parallel mesh = distributed places the particles at the "
                "mesh vertices, unperturbed; a particle file, "

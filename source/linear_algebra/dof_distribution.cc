@@ -125,9 +125,24 @@ namespace meshblend
       for (const auto i : space_owned)
         owned_dofs.add_range(components * i, components * (i + 1));
       owned_dofs.compress();
+      relevant_dofs =
+        dofs_of_own_cells(triangulation, space, *partition, components);
+      relevant_dofs.add_indices(owned_dofs);
+      relevant_dofs.compress();
+    }
+
+
+
+    template <int dim>
+    dealii::IndexSet
+    dofs_of_own_cells(const dealii::Triangulation<dim>      &triangulation,
+                      const Spaces::ApproximationSpace<dim> &space,
+                      const CellPartition                   &partition,
+                      const unsigned int                     components)
+    {
       std::vector<dealii::types::global_dof_index> dofs, mine;
       for (const auto &cell : triangulation.active_cell_iterators())
-        if (partition->is_mine(cell->active_cell_index()))
+        if (partition.is_mine(cell->active_cell_index()))
           {
             space.get_dof_indices(cell, dofs);
             for (const auto i : dofs)
@@ -136,11 +151,10 @@ namespace meshblend
           }
       std::sort(mine.begin(), mine.end());
       mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
-      relevant_dofs.clear();
-      relevant_dofs.set_size(n_dofs);
-      relevant_dofs.add_indices(mine.begin(), mine.end());
-      relevant_dofs.add_indices(owned_dofs);
-      relevant_dofs.compress();
+      dealii::IndexSet result(components * space.n_dofs());
+      result.add_indices(mine.begin(), mine.end());
+      result.compress();
+      return result;
     }
 
 
@@ -155,32 +169,6 @@ namespace meshblend
                                            owned_dofs.n_elements());
       ghosts_per_rank =
         dealii::Utilities::MPI::all_gather(communicator, n_ghosts());
-    }
-
-
-
-    void
-    DofDistribution::gather(const dealii::TrilinosWrappers::MPI::Vector &x,
-                            dealii::Vector<double> &full) const
-    {
-      full.reinit(n_dofs);
-      if (distributed)
-        {
-          // The owners send what this rank's cells need; the rest of
-          // @p full stays zero, since no rank holds every value.
-          dealii::TrilinosWrappers::MPI::Vector ghosted(owned_dofs,
-                                                        relevant_dofs,
-                                                        communicator);
-          ghosted = x;
-          for (const auto i : relevant_dofs)
-            full[i] = ghosted[i];
-          return;
-        }
-      std::vector<double> values(n_dofs, 0.);
-      for (const auto i : owned_dofs)
-        values[i] = x[i];
-      dealii::Utilities::MPI::sum(values, communicator, values);
-      std::copy(values.begin(), values.end(), full.begin());
     }
 
 
@@ -203,5 +191,20 @@ namespace meshblend
                             const CellPartition &,
                             unsigned int,
                             const std::vector<unsigned int> &);
+    template dealii::IndexSet
+    dofs_of_own_cells(const dealii::Triangulation<1> &,
+                      const Spaces::ApproximationSpace<1> &,
+                      const CellPartition &,
+                      unsigned int);
+    template dealii::IndexSet
+    dofs_of_own_cells(const dealii::Triangulation<2> &,
+                      const Spaces::ApproximationSpace<2> &,
+                      const CellPartition &,
+                      unsigned int);
+    template dealii::IndexSet
+    dofs_of_own_cells(const dealii::Triangulation<3> &,
+                      const Spaces::ApproximationSpace<3> &,
+                      const CellPartition &,
+                      unsigned int);
   } // namespace LinearAlgebra
 } // namespace meshblend

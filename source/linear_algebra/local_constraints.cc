@@ -1,33 +1,39 @@
+#include <meshblend/base/distributed_mesh.h>
+#include <meshblend/linear_algebra/dof_distribution.h>
 #include <meshblend/linear_algebra/local_constraints.h>
 
 namespace meshblend
 {
   namespace LinearAlgebra
   {
+    template <int dim>
     void
-    localize_constraints(const dealii::IndexSet            &relevant,
-                         dealii::AffineConstraints<double> &constraints)
+    prepare_constraints(const dealii::Triangulation<dim>      &triangulation,
+                        const Spaces::ApproximationSpace<dim> &space,
+                        const CellPartition                   &partition,
+                        const unsigned int                     components,
+                        dealii::AffineConstraints<double>     &constraints)
     {
-      dealii::IndexSet lines = relevant;
-      for (const auto &line : constraints.get_lines())
-        {
-          lines.add_index(line.index);
-          for (const auto &entry : line.entries)
-            lines.add_index(entry.first);
-        }
-      lines.compress();
-      dealii::AffineConstraints<double> local(lines);
-      for (const auto &line : constraints.get_lines())
-        {
-          local.add_line(line.index);
-          local.add_entries(line.index, line.entries);
-          local.set_inhomogeneity(line.index, line.inhomogeneity);
-        }
-      local.close();
-      // clear() gives the global-length array back (copy_from alone
-      // would keep its capacity).
-      constraints.clear();
-      constraints.copy_from(local);
+      // reinit() rather than clear(): clear() keeps the local lines of an
+      // earlier set-up.
+      if (Base::is_distributed(triangulation))
+        constraints.reinit(
+          dofs_of_own_cells(triangulation, space, partition, components));
+      else
+        constraints.reinit();
     }
+
+
+
+#define MESHBLEND_INSTANTIATE(dim)                                           \
+  template void prepare_constraints(const dealii::Triangulation<dim> &,      \
+                                    const Spaces::ApproximationSpace<dim> &, \
+                                    const CellPartition &,                   \
+                                    unsigned int,                            \
+                                    dealii::AffineConstraints<double> &);
+    MESHBLEND_INSTANTIATE(1)
+    MESHBLEND_INSTANTIATE(2)
+    MESHBLEND_INSTANTIATE(3)
+#undef MESHBLEND_INSTANTIATE
   } // namespace LinearAlgebra
 } // namespace meshblend

@@ -118,7 +118,7 @@ namespace meshblend
     void
     CollocationWave1D::initialize_vector(Time::StateVector &x) const
     {
-      x.reinit(dealii::complete_index_set(n), MPI_COMM_SELF);
+      x.reinit(rhs);
     }
 
 

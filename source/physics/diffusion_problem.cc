@@ -9,6 +9,7 @@
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/linear_algebra/dof_distribution.h>
+#include <meshblend/linear_algebra/local_constraints.h>
 #include <meshblend/physics/diffusion_problem.h>
 
 #include <algorithm>
@@ -108,7 +109,8 @@ namespace meshblend
       if (settings.method == DirichletMethod::lagrange)
         multipliers.reinit(triangulation, data.dirichlet_ids, space.n_dofs());
       const auto n_multipliers = multipliers.size();
-      constraints.clear();
+      LinearAlgebra::prepare_constraints(
+        triangulation, space, this->partition, 1, constraints);
       if (settings.method == DirichletMethod::constraints &&
           !data.dirichlet_ids.empty())
         space.make_dirichlet_constraints(data.dirichlet_ids,

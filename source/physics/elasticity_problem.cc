@@ -7,6 +7,7 @@
 #include <meshblend/boundary/face_terms.h>
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
+#include <meshblend/linear_algebra/local_constraints.h>
 #include <meshblend/physics/elasticity_problem.h>
 #include <meshblend/physics/incompatible_modes.h>
 
@@ -160,7 +161,8 @@ namespace meshblend
     ElasticityProblem<dim>::setup_system()
     {
       const auto n = dim * space.n_dofs();
-      constraints.clear();
+      LinearAlgebra::prepare_constraints(
+        triangulation, space, this->partition, dim, constraints);
       if (settings.method == DirichletMethod::constraints)
         for (unsigned int c = 0; c < dim; ++c)
           {
@@ -172,11 +174,15 @@ namespace meshblend
               continue;
             // The scalar space's boundary constraints, lifted to component c.
             dealii::AffineConstraints<double> scalar;
+            LinearAlgebra::prepare_constraints(
+              triangulation, space, this->partition, 1, scalar);
             space.make_dirichlet_constraints(
               ids, ComponentOf<dim>(*data.dirichlet, c), scalar);
             for (const auto &line : scalar.get_lines())
               {
                 const auto row = dim * line.index + c;
+                if (!constraints.can_store_line(row))
+                  continue;
                 constraints.add_line(row);
                 for (const auto &[column, weight] : line.entries)
                   constraints.add_entry(row, dim * column + c, weight);

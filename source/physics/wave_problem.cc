@@ -87,7 +87,8 @@ namespace meshblend
     void
     WaveProblem<dim>::assemble()
     {
-      constraints.clear();
+      LinearAlgebra::prepare_constraints(
+        triangulation, space, partition, 1, constraints);
       if (!data.fixed_ids.empty())
         space.make_dirichlet_constraints(data.fixed_ids,
                                          dealii::Functions::ZeroFunction<dim>(),
@@ -103,9 +104,6 @@ namespace meshblend
           add(d);
       };
       dof_distribution.reinit(triangulation, space, partition);
-      if (Base::is_distributed(triangulation))
-        LinearAlgebra::localize_constraints(dof_distribution.relevant(),
-                                            constraints);
       const dealii::IndexSet &owned = dof_distribution.owned();
       for (auto *matrix : {&mass, &stiffness})
         dof_distribution.make_matrix(triangulation,
@@ -122,11 +120,14 @@ namespace meshblend
             fixed_positions.push_back(position);
           ++position;
         }
-      dealii::TrilinosWrappers::MPI::Vector row_sums(owned, partition.comm());
+      // Every state and work vector copies the layout of one: vectors of
+      // one map copy into each other locally, where vectors of equal but
+      // separately made maps go through a (collective) import.
+      layout.reinit(owned, partition.comm());
+      rhs.reinit(layout);
+      product.reinit(layout);
+      Time::StateVector row_sums(layout);
       assemble_matrices(row_sums);
-      rhs.reinit(owned, partition.comm());
-      result.reinit(owned, partition.comm());
-      product.reinit(owned, partition.comm());
       if (settings.mass == MassMatrix::lumped)
         make_lumped_mass(row_sums);
       // The consistent mass is needed for projections in any case. It is
@@ -307,7 +308,7 @@ namespace meshblend
     void
     WaveProblem<dim>::initialize_vector(Time::StateVector &x) const
     {
-      x.reinit(dof_distribution.owned(), partition.comm());
+      x.reinit(layout);
     }
 
 
@@ -317,7 +318,10 @@ namespace meshblend
     WaveProblem<dim>::apply(const Time::StateVector &x,
                             Time::StateVector       &y) const
     {
-      if (y.size() != x.size())
+      // zero_fixed() writes the owned entries by position.
+      if (y.size() != x.size() ||
+          y.locally_owned_size() != x.locally_owned_size() ||
+          y.has_ghost_elements())
         y.reinit(x, true);
       if (settings.mass == MassMatrix::lumped)
         {
@@ -339,9 +343,11 @@ namespace meshblend
     WaveProblem<dim>::mass_product(const Time::StateVector &v,
                                    const Time::StateVector &w) const
     {
-      product = w;
       if (settings.mass == MassMatrix::lumped)
-        product.scale(lumped_mass);
+        {
+          product = w;
+          product.scale(lumped_mass);
+        }
       else
         mass.vmult(product, w);
       return v * product;

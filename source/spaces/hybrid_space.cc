@@ -539,6 +539,10 @@ namespace meshblend
         {
           const auto c = compact_index[known_fe_index(dof)];
           Assert(c != invalid, dealii::ExcInternalError());
+          // On a distributed mesh: the DoFs of the rank's own cells only
+          // (LinearAlgebra::prepare_constraints).
+          if (!constraints.can_store_line(c))
+            continue;
           constraints.add_line(c);
           constraints.set_inhomogeneity(c, value);
         }

@@ -6,8 +6,10 @@
 
 #include <deal.II/distributed/tria.h>
 
+#include <meshblend/linear_algebra/local_constraints.h>
 #include <meshblend/physics/diffusion_problem.h>
 #include <meshblend/physics/wave_problem.h>
+#include <meshblend/spaces/fe_space.h>
 #include <meshblend/spaces/hybrid_space.h>
 #include <meshblend/time/critical_time_step.h>
 #include <meshblend/time/leap_frog.h>
@@ -87,11 +89,13 @@ namespace
 
 
   /// What a wave run on @p tria gives: the projection's error, the
-  /// critical step, and after 100 steps of @p dt the energy and the
-  /// distance to the initial displacement.
+  /// critical step, and after 100 steps of @p dt (none for dt = 0) the
+  /// energy, the L2 error against the initial displacement and the
+  /// distance moved from the initial state (in the mass norm).
   struct WaveOutcome
   {
-    double projection_error = 0, lambda_max = 0, energy = 0, distance = 0;
+    double projection_error = 0, lambda_max = 0, energy = 0, distance = 0,
+           moved = 0;
   };
 
   WaveOutcome
@@ -129,7 +133,10 @@ namespace
     outcome.projection_error = wave.l2_error(u, exact);
     outcome.lambda_max       = Time::critical_time_step(wave).lambda_max;
 
-    Time::LeapFrogSettings steps;
+    if (dt == 0)
+      return outcome;
+    const Time::StateVector u0 = u;
+    Time::LeapFrogSettings  steps;
     steps.time_step = dt;
     steps.end_time  = 100 * dt;
     Time::LeapFrog(wave, steps)
@@ -137,7 +144,10 @@ namespace
         outcome.energy = r.total();
         return true;
       });
-    outcome.distance = wave.l2_error(u, exact);
+    outcome.distance        = wave.l2_error(u, exact);
+    Time::StateVector moved = u;
+    moved -= u0;
+    outcome.moved = std::sqrt(wave.mass_product(moved, moved));
     return outcome;
   }
 } // namespace
@@ -198,7 +208,7 @@ TEST(DistributedSolution, WaveStatesHoldTheRanksOwnDoFs)
   for (const auto mass :
        {Physics::MassMatrix::consistent, Physics::MassMatrix::lumped})
     {
-      const auto   probe     = run_wave(serial, MPI_COMM_SELF, mass, 1e-3);
+      const auto   probe     = run_wave(serial, MPI_COMM_SELF, mass, 0);
       const double dt        = 0.5 * 2 / std::sqrt(probe.lambda_max);
       const auto   reference = run_wave(serial, MPI_COMM_SELF, mass, dt);
       const auto   results   = run_wave(mesh, comm, mass, dt);
@@ -212,6 +222,61 @@ TEST(DistributedSolution, WaveStatesHoldTheRanksOwnDoFs)
       EXPECT_NEAR(results.distance,
                   reference.distance,
                   1e-10 * reference.distance);
-      EXPECT_GT(reference.distance, 1e-3 * reference.projection_error);
+      EXPECT_NEAR(results.moved, reference.moved, 1e-10 * reference.moved);
+      // The state has moved: the comparison after the steps is not the
+      // projection's again.
+      EXPECT_GT(reference.moved, 1e-2 * reference.distance);
+    }
+}
+
+
+
+// On a distributed mesh the constraints store the lines of the DoFs of the
+// rank's own cells only (not an array as long as the largest boundary DoF
+// number), and they hold every boundary line of those DoFs that
+// constraints without local lines get on the same mesh, with the same
+// values: FEM (deal.II's interpolation skips the lines it cannot store)
+// and the hybrid (which adds its own).
+TEST(DistributedSolution, ConstraintsStoreTheLinesOfTheRanksOwnCells)
+{
+  const MPI_Comm                                  comm = MPI_COMM_WORLD;
+  dealii::Triangulation<2>                        serial;
+  dealii::parallel::distributed::Triangulation<2> mesh(comm);
+  test_support::distorted_square_twins(3, 3, serial, mesh);
+  const test_support::SinCosPlusXY g;
+  const Spaces::FESpace<2>         fem(mesh, 1);
+  const Spaces::HybridSpace<2>     hybrid(mesh, {0}, Spaces::HybridSettings());
+  const LinearAlgebra::CellPartition partition(mesh, comm);
+  for (const Spaces::ApproximationSpace<2> *space :
+       {static_cast<const Spaces::ApproximationSpace<2> *>(&fem),
+        static_cast<const Spaces::ApproximationSpace<2> *>(&hybrid)})
+    {
+      dealii::AffineConstraints<double> every_line, local;
+      space->make_dirichlet_constraints({0}, g, every_line);
+      every_line.close();
+      LinearAlgebra::prepare_constraints(mesh, *space, partition, 1, local);
+      space->make_dirichlet_constraints({0}, g, local);
+      local.close();
+
+      const auto own = n_dofs_of_own_cells(mesh, *space);
+      EXPECT_EQ(local.get_local_lines().n_elements(), own) << space->name();
+      std::set<dealii::types::global_dof_index>    expected;
+      std::vector<dealii::types::global_dof_index> dofs;
+      for (const auto &cell : mesh.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            space->get_dof_indices(cell, dofs);
+            for (const auto i : dofs)
+              if (every_line.is_constrained(i))
+                expected.insert(i);
+          }
+      EXPECT_GT(expected.size(), 0u) << space->name();
+      EXPECT_EQ(local.n_constraints(), expected.size()) << space->name();
+      for (const auto i : expected)
+        {
+          ASSERT_TRUE(local.is_constrained(i)) << space->name() << " " << i;
+          EXPECT_EQ(local.get_inhomogeneity(i),
+                    every_line.get_inhomogeneity(i));
+        }
     }
 }

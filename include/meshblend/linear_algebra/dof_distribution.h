@@ -25,6 +25,19 @@ namespace meshblend
   namespace LinearAlgebra
   {
     /**
+     * The DoFs of the cells that are @p partition's on this rank, times
+     * @p components (DoF components * i + c is component c of the space's
+     * DoF i): on a distributed mesh, every DoF that the rank's assembly,
+     * errors and output touch.
+     */
+    template <int dim>
+    dealii::IndexSet
+    dofs_of_own_cells(const dealii::Triangulation<dim>      &triangulation,
+                      const Spaces::ApproximationSpace<dim> &space,
+                      const CellPartition                   &partition,
+                      unsigned int                           components);
+
+    /**
      * The rows of a global [FE | particle] system over the ranks of a
      * CellPartition.
      *
@@ -44,7 +57,7 @@ namespace meshblend
      * taken as it is, and the relevant DoFs are those of the rank's cells.
      *
      * Usage: reinit(), then make_matrix(); assemble on the cells where
-     * CellPartition::is_mine(); solve; gather(). On one rank every DoF is
+     * CellPartition::is_mine(); solve. On one rank every DoF is
      * owned and there are no ghosts.
      */
     class DofDistribution
@@ -103,16 +116,6 @@ namespace meshblend
       counts_per_rank(
         std::vector<dealii::types::global_dof_index> &owned_per_rank,
         std::vector<dealii::types::global_dof_index> &ghosts_per_rank) const;
-
-      /**
-       * The entries of the distributed @p x in @p full: every entry on
-       * every rank, except for a space numbered across the ranks of a
-       * distributed mesh (Spaces::ApproximationSpace::locally_owned_dofs),
-       * where a rank gets the relevant ones (those of its cells) and zeros.
-       */
-      void
-      gather(const dealii::TrilinosWrappers::MPI::Vector &x,
-             dealii::Vector<double>                      &full) const;
 
     private:
       /// The rows of a space that numbers its own DoFs across the ranks.

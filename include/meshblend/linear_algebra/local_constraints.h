@@ -3,30 +3,39 @@
 
 #include <deal.II/base/config.h>
 
-#include <deal.II/base/index_set.h>
-
 #include <deal.II/lac/affine_constraints.h>
+
+#include <deal.II/grid/tria.h>
+
+#include <meshblend/linear_algebra/cell_partition.h>
+#include <meshblend/spaces/approximation_space.h>
 
 namespace meshblend
 {
   namespace LinearAlgebra
   {
     /**
-     * Makes @p constraints store its lines over @p relevant and its own
-     * constrained DoFs only (AffineConstraints' local lines), the lines and
-     * their entries unchanged; closes it.
+     * Empties @p constraints for a new set-up. On a distributed mesh it lets
+     * them store the lines of the DoFs of the rank's own cells only
+     * (dofs_of_own_cells() with @p components, AffineConstraints' local
+     * lines); elsewhere every line, as before.
      *
      * An AffineConstraints without local lines looks its lines up in an
-     * array indexed by the global DoF number, as long as the largest
-     * constrained DoF: on a distributed mesh, where a rank's boundary DoFs
-     * may carry any number up to the global count, an array of global
-     * length on every rank. With local lines the array is as long as the
-     * rank's own set. Every DoF the rank asks about (is_constrained, the
-     * local-to-global distribution of its cells) must lie in @p relevant.
+     * array indexed by the global DoF number, as long as the largest line
+     * added: on a distributed mesh, where a rank's boundary DoFs may carry
+     * any number up to the global count, an array of global length on every
+     * rank, from the first boundary line on. With local lines it is as long
+     * as the rank's own set. A line outside it is not stored: the spaces
+     * ask can_store_line() (deal.II's interpolate_boundary_values does too),
+     * which drops the boundary DoFs of ghost cells that no own cell uses.
      */
+    template <int dim>
     void
-    localize_constraints(const dealii::IndexSet            &relevant,
-                         dealii::AffineConstraints<double> &constraints);
+    prepare_constraints(const dealii::Triangulation<dim>      &triangulation,
+                        const Spaces::ApproximationSpace<dim> &space,
+                        const CellPartition                   &partition,
+                        unsigned int                           components,
+                        dealii::AffineConstraints<double>     &constraints);
   } // namespace LinearAlgebra
 } // namespace meshblend
 

@@ -19,7 +19,6 @@
 #include <meshblend/io/progress.h>
 #include <meshblend/linear_algebra/cell_partition.h>
 #include <meshblend/linear_algebra/dof_distribution.h>
-#include <meshblend/linear_algebra/local_constraints.h>
 #include <meshblend/physics/cell_integration.h>
 #include <meshblend/physics/error_integrator.h>
 #include <meshblend/physics/local_systems.h>
@@ -212,9 +211,6 @@ namespace meshblend
       // from this rank's cells (LinearAlgebra::DofDistribution).
       dof_distribution.reinit(
         triangulation, space, partition, n_components, extra_homes);
-      if (Base::is_distributed(triangulation))
-        LinearAlgebra::localize_constraints(dof_distribution.relevant(),
-                                            constraints);
       owned_dofs = dof_distribution.owned();
       if (partition.size() > 1)
         {

@@ -174,11 +174,13 @@ namespace meshblend
       std::vector<unsigned int>                               fixed_positions;
       dealii::SolverControl                                   direct_control;
       std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> mass_solver;
-      mutable dealii::TrilinosWrappers::MPI::Vector           rhs, result;
-      mutable std::unique_ptr<Neighbours>                     graph;
-      LinearAlgebra::CellPartition                            partition;
-      LinearAlgebra::DofDistribution                          dof_distribution;
-      mutable Time::StateVector                               product;
+      /// A zero state: the layout (and map) of every state and work vector.
+      Time::StateVector                             layout;
+      mutable dealii::TrilinosWrappers::MPI::Vector rhs;
+      mutable std::unique_ptr<Neighbours>           graph;
+      LinearAlgebra::CellPartition                  partition;
+      LinearAlgebra::DofDistribution                dof_distribution;
+      mutable Time::StateVector                     product;
     };
   } // namespace Physics
 } // namespace meshblend
