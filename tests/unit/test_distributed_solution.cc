@@ -27,6 +27,25 @@ using namespace meshblend;
 
 namespace
 {
+  /// The DoFs of this rank's own cells.
+  template <int dim>
+  unsigned int
+  n_dofs_of_own_cells(const dealii::Triangulation<dim>      &tria,
+                      const Spaces::ApproximationSpace<dim> &space)
+  {
+    std::set<dealii::types::global_dof_index>    dofs;
+    std::vector<dealii::types::global_dof_index> cell_dofs;
+    for (const auto &cell : tria.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          space.get_dof_indices(cell, cell_dofs);
+          dofs.insert(cell_dofs.begin(), cell_dofs.end());
+        }
+    return dofs.size();
+  }
+
+
+
   /// The hybrid's errors on @p tria, and in @p held the number of
   /// coefficients this rank holds, in @p relevant those of its own cells.
   Physics::SolveResults
@@ -53,37 +72,10 @@ namespace
     settings.mpi_communicator = comm;
     Physics::DiffusionProblem<2> problem(tria, space, data, settings);
     const auto                   results = problem.run();
-    held = problem.solution().trilinos_vector().MyLength();
-    std::set<dealii::types::global_dof_index>    dofs;
-    std::vector<dealii::types::global_dof_index> cell_dofs;
-    for (const auto &cell : tria.active_cell_iterators())
-      if (cell->is_locally_owned())
-        {
-          space.get_dof_indices(cell, cell_dofs);
-          dofs.insert(cell_dofs.begin(), cell_dofs.end());
-        }
-    relevant = dofs.size();
+    held     = problem.solution().trilinos_vector().MyLength();
+    relevant = n_dofs_of_own_cells(tria, space);
     EXPECT_EQ(problem.solution().size(), space.n_dofs());
     return results;
-  }
-
-
-
-  /// The DoFs of this rank's own cells.
-  template <int dim>
-  unsigned int
-  n_dofs_of_own_cells(const dealii::Triangulation<dim>      &tria,
-                      const Spaces::ApproximationSpace<dim> &space)
-  {
-    std::set<dealii::types::global_dof_index>    dofs;
-    std::vector<dealii::types::global_dof_index> cell_dofs;
-    for (const auto &cell : tria.active_cell_iterators())
-      if (cell->is_locally_owned())
-        {
-          space.get_dof_indices(cell, cell_dofs);
-          dofs.insert(cell_dofs.begin(), cell_dofs.end());
-        }
-    return dofs.size();
   }
 
 
