@@ -163,6 +163,13 @@ namespace meshblend
       const auto n = dim * space.n_dofs();
       LinearAlgebra::prepare_constraints(
         triangulation, space, this->partition, dim, constraints);
+      // The scalar space's boundary constraints of each component, lifted
+      // to it; their lines (the own cells' DoFs) are found once.
+      dealii::AffineConstraints<double> scalar;
+      if (settings.method == DirichletMethod::constraints)
+        LinearAlgebra::prepare_constraints(
+          triangulation, space, this->partition, 1, scalar);
+      const dealii::IndexSet scalar_lines = scalar.get_local_lines();
       if (settings.method == DirichletMethod::constraints)
         for (unsigned int c = 0; c < dim; ++c)
           {
@@ -172,10 +179,7 @@ namespace meshblend
                 ids.insert(id);
             if (ids.empty())
               continue;
-            // The scalar space's boundary constraints, lifted to component c.
-            dealii::AffineConstraints<double> scalar;
-            LinearAlgebra::prepare_constraints(
-              triangulation, space, this->partition, 1, scalar);
+            scalar.reinit(scalar_lines);
             space.make_dirichlet_constraints(
               ids, ComponentOf<dim>(*data.dirichlet, c), scalar);
             for (const auto &line : scalar.get_lines())
