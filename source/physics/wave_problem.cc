@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 namespace meshblend
@@ -309,6 +310,33 @@ namespace meshblend
     WaveProblem<dim>::initialize_vector(Time::StateVector &x) const
     {
       x.reinit(layout);
+    }
+
+
+
+    template <int dim>
+    std::vector<std::uint64_t>
+    WaveProblem<dim>::dof_names() const
+    {
+      const auto                &owned     = layout.locally_owned_elements();
+      const auto                 positions = space.positions_of(owned);
+      std::vector<std::uint64_t> names;
+      names.reserve(positions.size());
+      unsigned int k = 0;
+      for (const auto i : owned)
+        {
+          std::uint64_t name = i < space.n_fe_dofs() ? 1 : 2;
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              const float   x = static_cast<float>(positions[k][d]);
+              std::uint32_t bits;
+              std::memcpy(&bits, &x, sizeof bits);
+              name = (name ^ bits) * 0x100000001b3ULL;
+            }
+          names.push_back(name);
+          ++k;
+        }
+      return names;
     }
 
 

@@ -53,6 +53,20 @@ namespace meshblend
 
 
 
+    template <int dim>
+    std::vector<dealii::Point<dim>>
+    ApproximationSpace<dim>::positions_of(const dealii::IndexSet &dofs) const
+    {
+      const auto                      all = dof_positions();
+      std::vector<dealii::Point<dim>> points;
+      points.reserve(dofs.n_elements());
+      for (const auto dof : dofs)
+        points.push_back(all[dof]);
+      return points;
+    }
+
+
+
     template class ApproximationSpace<1>;
     template class ApproximationSpace<2>;
     template class ApproximationSpace<3>;

@@ -10,6 +10,7 @@
 #include <meshblend/spaces/efg_space.h>
 #include <meshblend/spaces/vertex_particles.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -350,6 +351,28 @@ namespace meshblend
       std::vector<dealii::Point<dim>> points(cloud.size());
       for (unsigned int j = 0; j < cloud.size(); ++j)
         points[j] = cloud.position(j);
+      return points;
+    }
+
+
+
+    template <int dim>
+    std::vector<dealii::Point<dim>>
+    EFGSpace<dim>::positions_of(const dealii::IndexSet &dofs) const
+    {
+      if (!distributed)
+        return ApproximationSpace<dim>::positions_of(dofs);
+      std::vector<dealii::Point<dim>> points(dofs.n_elements());
+      std::vector<bool>               found(dofs.n_elements(), false);
+      for (unsigned int j = 0; j < cloud.size(); ++j)
+        if (dofs.is_element(global_index[j]))
+          {
+            const auto k = dofs.index_within_set(global_index[j]);
+            points[k]    = cloud.position(j);
+            found[k]     = true;
+          }
+      Assert(std::find(found.begin(), found.end(), false) == found.end(),
+             dealii::ExcInternalError());
       return points;
     }
 

@@ -149,6 +149,30 @@ namespace meshblend
 
 
     template <int dim>
+    std::vector<dealii::Point<dim>>
+    FESpace<dim>::positions_of(const dealii::IndexSet &dofs) const
+    {
+      if (!Base::is_distributed(dof_handler.get_triangulation()))
+        return ApproximationSpace<dim>::positions_of(dofs);
+      // The support points of the DoFs of the rank's own and ghost cells.
+      std::map<dealii::types::global_dof_index, dealii::Point<dim>> known;
+      dealii::DoFTools::map_dofs_to_support_points(mapping_q,
+                                                   dof_handler,
+                                                   known);
+      std::vector<dealii::Point<dim>> points;
+      points.reserve(dofs.n_elements());
+      for (const auto dof : dofs)
+        {
+          const auto it = known.find(dof);
+          Assert(it != known.end(), dealii::ExcInternalError());
+          points.push_back(it->second);
+        }
+      return points;
+    }
+
+
+
+    template <int dim>
     dealii::IndexSet
     FESpace<dim>::locally_owned_dofs() const
     {

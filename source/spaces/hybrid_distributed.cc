@@ -9,6 +9,8 @@
 #include <meshblend/spaces/distributed_particles.h>
 #include <meshblend/spaces/hybrid_space.h>
 
+#include <algorithm>
+
 // The hybrid on a parallel::distributed mesh: zones shared with the ghost
 // cells, FE nodes numbered across the ranks, own and ghost particles.
 
@@ -145,12 +147,44 @@ namespace meshblend
 
 
 
-#define MESHBLEND_INSTANTIATE(dim)                                \
-  template void HybridSpace<dim>::exchange_zones(                 \
-    const dealii::Triangulation<dim> &);                          \
-  template void HybridSpace<dim>::number_fe_nodes_across_ranks(); \
-  template void HybridSpace<dim>::place_distributed_particles(    \
-    const dealii::Triangulation<dim> &, const std::vector<bool> &);
+    template <int dim>
+    std::vector<dealii::Point<dim>>
+    HybridSpace<dim>::positions_of(const dealii::IndexSet &dofs) const
+    {
+      if (!distributed)
+        return ApproximationSpace<dim>::positions_of(dofs);
+      std::vector<dealii::Point<dim>> points(dofs.n_elements());
+      std::vector<bool>               found(dofs.n_elements(), false);
+      const auto put = [&](const dealii::types::global_dof_index dof,
+                           const dealii::Point<dim>             &x) {
+        if (dofs.is_element(dof))
+          {
+            const auto k = dofs.index_within_set(dof);
+            points[k]    = x;
+            found[k]     = true;
+          }
+      };
+      // The FE nodes this rank knows, then its own and ghost particles.
+      for (unsigned int k = 0; k < relevant_fe.n_elements(); ++k)
+        if (compact_index[k] != dealii::numbers::invalid_dof_index)
+          put(compact_index[k], support_points[k]);
+      for (unsigned int j = 0; j < cloud.size(); ++j)
+        put(n_fe_nodes + particle_index[j], cloud.position(j));
+      Assert(std::find(found.begin(), found.end(), false) == found.end(),
+             dealii::ExcInternalError());
+      return points;
+    }
+
+
+
+#define MESHBLEND_INSTANTIATE(dim)                                         \
+  template void HybridSpace<dim>::exchange_zones(                          \
+    const dealii::Triangulation<dim> &);                                   \
+  template void HybridSpace<dim>::number_fe_nodes_across_ranks();          \
+  template void HybridSpace<dim>::place_distributed_particles(             \
+    const dealii::Triangulation<dim> &, const std::vector<bool> &);        \
+  template std::vector<dealii::Point<dim>> HybridSpace<dim>::positions_of( \
+    const dealii::IndexSet &) const;
     MESHBLEND_INSTANTIATE(1)
     MESHBLEND_INSTANTIATE(2)
     MESHBLEND_INSTANTIATE(3)

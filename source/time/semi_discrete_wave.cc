@@ -8,6 +8,20 @@ namespace meshblend
 {
   namespace Time
   {
+    std::vector<std::uint64_t>
+    SemiDiscreteWave::dof_names() const
+    {
+      StateVector x;
+      initialize_vector(x);
+      std::vector<std::uint64_t> names;
+      names.reserve(x.locally_owned_size());
+      for (const auto i : x.locally_owned_elements())
+        names.push_back(i);
+      return names;
+    }
+
+
+
     void
     conservative_smoothing(const SemiDiscreteWave &system,
                            const double            alpha,

@@ -86,8 +86,8 @@ namespace
   /// distance moved from the initial state (in the mass norm).
   struct WaveOutcome
   {
-    double projection_error = 0, lambda_max = 0, energy = 0, distance = 0,
-           moved = 0;
+    double projection_error = 0, lambda_max = 0, early_lambda_max = 0,
+           energy = 0, distance = 0, moved = 0;
   };
 
   WaveOutcome
@@ -124,6 +124,9 @@ namespace
                                            : space.n_dofs()));
     outcome.projection_error = wave.l2_error(u, exact);
     outcome.lambda_max       = Time::critical_time_step(wave).lambda_max;
+    // Stopped after a few iterations, far from converged: the estimate then
+    // depends on the start vector as much as on the system.
+    outcome.early_lambda_max = Time::critical_time_step(wave, 0, 4).lambda_max;
 
     if (dt == 0)
       return outcome;
@@ -187,10 +190,12 @@ TEST(DistributedSolution, EachRankHoldsTheCoefficientsOfItsOwnCells)
 // vector of global length), and the projection, the critical step and 100
 // leap-frog steps give what one process gives, with the consistent and
 // the lumped mass. The DoF numberings differ, so the sums' round-off does:
-// 1e-10 relative is far above it (these systems are small). The critical
-// step's Lanczos starts from a vector indexed by DoF, so the two runs stop
-// at different iterates; 1e-6 is well inside the 1e-10 stopping rule's
-// room on this size, and the steps use the serial run's dt on both.
+// 1e-10 relative is far above it (these systems are small), for the
+// critical step too: its Lanczos start vector is drawn per DoF from where
+// the DoF sits, not from its number, so both runs start from the same
+// function and stop at the same iterate (even one stopped after four
+// iterations, far from converged, agrees). The steps use the serial run's
+// dt on both.
 TEST(DistributedSolution, WaveStatesHoldTheRanksOwnDoFs)
 {
   const MPI_Comm                                  comm = MPI_COMM_WORLD;
@@ -209,7 +214,11 @@ TEST(DistributedSolution, WaveStatesHoldTheRanksOwnDoFs)
                   1e-10 * reference.projection_error);
       EXPECT_NEAR(results.lambda_max,
                   reference.lambda_max,
-                  1e-6 * reference.lambda_max);
+                  1e-10 * reference.lambda_max);
+      EXPECT_NEAR(results.early_lambda_max,
+                  reference.early_lambda_max,
+                  1e-10 * reference.early_lambda_max);
+      EXPECT_LT(reference.early_lambda_max, 0.999 * reference.lambda_max);
       EXPECT_NEAR(results.energy, reference.energy, 1e-10 * reference.energy);
       EXPECT_NEAR(results.distance,
                   reference.distance,

@@ -114,6 +114,12 @@ namespace meshblend
       {
         return constraints.is_constrained(i);
       }
+      /// Where each owned DoF sits (in single precision, so that the same
+      /// point computed on another cell names the same DoF), and whether
+      /// it is an FE DoF or a particle's (the bridging hybrid has both at
+      /// one point).
+      std::vector<std::uint64_t>
+      dof_names() const override;
 
       /// The L2 projection of @p f (consistent mass), zero on fixed parts.
       void

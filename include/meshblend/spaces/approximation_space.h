@@ -138,6 +138,15 @@ namespace meshblend
       dof_positions() const = 0;
 
       /**
+       * Where the DoFs of @p dofs sit, in the set's order. Each must be one
+       * this rank knows: on a distributed mesh one of its own DoFs or of
+       * its cells' (there dof_positions() has no answer), any DoF
+       * elsewhere. The default picks them from dof_positions().
+       */
+      virtual std::vector<dealii::Point<dim>>
+      positions_of(const dealii::IndexSet &dofs) const;
+
+      /**
        * On a parallel::distributed mesh, where no rank sees every cell: the
        * DoFs this rank owns, as the space numbers them across the ranks
        * (deal.II's DoFHandler does for FE). An empty set (of size 0)

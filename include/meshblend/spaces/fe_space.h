@@ -70,6 +70,8 @@ namespace meshblend
                   CellShapeData<dim>                &data) const override;
       std::vector<dealii::Point<dim>>
       dof_positions() const override;
+      std::vector<dealii::Point<dim>>
+      positions_of(const dealii::IndexSet &dofs) const override;
       /// The DoFHandler's own DoFs on a distributed mesh, else empty.
       dealii::IndexSet
       locally_owned_dofs() const override;

@@ -166,6 +166,8 @@ namespace meshblend
       }
       std::vector<dealii::Point<dim>>
       dof_positions() const override;
+      std::vector<dealii::Point<dim>>
+      positions_of(const dealii::IndexSet &dofs) const override;
       std::map<std::string, double>
       phase_seconds() const override
       {

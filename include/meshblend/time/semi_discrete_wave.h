@@ -7,6 +7,7 @@
 
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -75,6 +76,17 @@ namespace meshblend
       /// alone). Asked for the DoFs a rank owns only.
       virtual bool
       is_fixed(dealii::types::global_dof_index i) const = 0;
+      /**
+       * A name for each owned DoF (in the order of a state's owned
+       * entries) that does not depend on how the DoFs are numbered, such as
+       * a hash of where the DoF sits. The critical step's start vector is
+       * drawn from these names, so that the same problem numbered
+       * otherwise (on a distributed mesh) starts from the same function and
+       * its Lanczos iteration stops at the same estimate. By default the
+       * DoF indices themselves.
+       */
+      virtual std::vector<std::uint64_t>
+      dof_names() const;
     };
 
     /**
