@@ -292,9 +292,10 @@ namespace meshblend
                " still needs the shared mesh.";
       if (method.is_meshfree() && !scene.vertex_particles)
         return "Mesh/Parallel mesh = distributed places the particles at the "
-               "mesh vertices, unperturbed; a particle file, "
-               "Particles/Refinement or Particles/Perturbation still need "
-               "the shared mesh.";
+               "mesh vertices, unperturbed or perturbed with "
+               "Particles/Perturbation draws = position; a particle file, "
+               "Particles/Refinement or a perturbation drawn in sequence "
+               "still needs the shared mesh.";
       return "";
     }
 

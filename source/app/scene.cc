@@ -85,12 +85,13 @@ namespace meshblend
     Scene::distributed_conditions() const
     {
       DistributedConditions conditions;
-      conditions.equation         = equation;
-      conditions.dimension        = dimension;
-      conditions.scheme           = method.integration.scheme;
-      conditions.vertex_particles = particles.particle_file.empty() &&
-                                    particles.particle_refinement == 0 &&
-                                    particles.perturbation == 0;
+      conditions.equation  = equation;
+      conditions.dimension = dimension;
+      conditions.scheme    = method.integration.scheme;
+      conditions.vertex_particles =
+        particles.particle_file.empty() && particles.particle_refinement == 0 &&
+        (particles.perturbation == 0 ||
+         particles.perturbation_draws == Spaces::PerturbationDraws::position);
       return conditions;
     }
 

@@ -33,6 +33,7 @@ namespace meshblend
         Meshfree::support_shape_from_string(scene.method.support_shape);
       particles.perturbation        = scene.particles.perturbation;
       particles.seed                = scene.particles.seed;
+      particles.perturbation_draws  = scene.particles.perturbation_draws;
       particles.particle_refinement = scene.particles.particle_refinement;
       if (method.space == SpaceKind::hybrid &&
           (!essential.empty() || scene.method.fe_band_at_interfaces))

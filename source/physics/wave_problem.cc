@@ -5,6 +5,7 @@
 #include <deal.II/lac/full_matrix.h>
 
 #include <meshblend/base/cell_loop.h>
+#include <meshblend/base/hashed_random.h>
 #include <meshblend/io/memory.h>
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
@@ -16,7 +17,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <sstream>
 
 namespace meshblend
@@ -325,15 +325,8 @@ namespace meshblend
       unsigned int k = 0;
       for (const auto i : owned)
         {
-          std::uint64_t name = i < space.n_fe_dofs() ? 1 : 2;
-          for (unsigned int d = 0; d < dim; ++d)
-            {
-              const float   x = static_cast<float>(positions[k][d]);
-              std::uint32_t bits;
-              std::memcpy(&bits, &x, sizeof bits);
-              name = (name ^ bits) * 0x100000001b3ULL;
-            }
-          names.push_back(name);
+          names.push_back(
+            Base::name_of_point(positions[k], i < space.n_fe_dofs() ? 1 : 2));
           ++k;
         }
       return names;

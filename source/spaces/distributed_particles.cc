@@ -4,6 +4,7 @@
 #include <deal.II/base/mpi.templates.h>
 
 #include <meshblend/spaces/distributed_particles.h>
+#include <meshblend/spaces/vertex_particles.h>
 
 #include <algorithm>
 #include <cmath>
@@ -58,6 +59,64 @@ namespace meshblend
             }
         return box;
       }
+
+
+
+      /**
+       * Sends each own particle of @p result to every other rank whose cells
+       * its support may reach, and appends the particles the others send
+       * (with their global indices) as ghosts.
+       */
+      template <int dim>
+      void
+      add_ghost_particles(const dealii::Triangulation<dim> &mesh,
+                          const MPI_Comm                    communicator,
+                          DistributedParticles<dim>        &result)
+      {
+        const unsigned int rank =
+          dealii::Utilities::MPI::this_mpi_process(communicator);
+        const unsigned int n_ranks =
+          dealii::Utilities::MPI::n_mpi_processes(communicator);
+        auto &cloud = result.cloud;
+        // Each own particle goes to every other rank whose cells its support
+        // may reach.
+        const auto boxes =
+          dealii::Utilities::MPI::all_gather(communicator, owned_box(mesh));
+        std::map<unsigned int, std::vector<double>> outgoing;
+        for (unsigned int j = 0; j < result.n_owned; ++j)
+          {
+            const auto support = cloud.support_box(j);
+            for (unsigned int r = 0; r < n_ranks; ++r)
+              {
+                if (r == rank)
+                  continue;
+                bool meets = true;
+                for (unsigned int d = 0; d < dim; ++d)
+                  meets = meets &&
+                          support.lower_bound(d) <= boxes[r][dim + d] &&
+                          support.upper_bound(d) >= boxes[r][d];
+                if (meets)
+                  append_record(outgoing[r], result.global_index[j], cloud, j);
+              }
+          }
+        const auto incoming =
+          dealii::Utilities::MPI::some_to_some(communicator, outgoing);
+        constexpr unsigned int size = 2 * dim + 2;
+        for (const auto &[from, records] : incoming)
+          for (unsigned int k = 0; k + size <= records.size(); k += size)
+            {
+              dealii::Point<dim>     x;
+              dealii::Tensor<1, dim> radii;
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  x[d]     = records[k + 1 + d];
+                  radii[d] = records[k + 1 + dim + d];
+                }
+              cloud.add(x, radii, records[k + 1 + 2 * dim]);
+              result.global_index.push_back(
+                static_cast<dealii::types::global_dof_index>(records[k]));
+            }
+      }
     } // namespace
 
 
@@ -68,7 +127,9 @@ namespace meshblend
                                  const double                      dilation,
                                  const bool               per_direction,
                                  const MPI_Comm           communicator,
-                                 const std::vector<bool> &skip)
+                                 const std::vector<bool> &skip,
+                                 const double             perturbation,
+                                 const unsigned int       seed)
     {
       const unsigned int rank =
         dealii::Utilities::MPI::this_mpi_process(communicator);
@@ -85,10 +146,15 @@ namespace meshblend
       std::vector<dealii::Tensor<1, dim>> extent(vertices.size());
       std::vector<unsigned int>           owner(vertices.size(), none);
       std::vector<bool>                   touched(vertices.size(), false);
+      std::vector<bool>                   on_boundary(vertices.size(), false);
       for (const auto &cell : mesh.active_cell_iterators())
         {
           if (cell->is_artificial())
             continue;
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary())
+              for (const unsigned int v : cell->face(f)->vertex_indices())
+                on_boundary[cell->face(f)->vertex_index(v)] = true;
           const double h    = cell->diameter() / std::sqrt(double(dim));
           const auto   bbox = cell->bounding_box();
           for (const unsigned int v : cell->vertex_indices())
@@ -109,10 +175,16 @@ namespace meshblend
       for (unsigned int v = 0; v < vertices.size(); ++v)
         if (touched[v] && owner[v] == rank && (skip.empty() || !skip[v]))
           {
+            const dealii::Point<dim> x =
+              perturbation > 0 && !on_boundary[v]
+                ? perturbed_position(vertices[v],
+                                     perturbation * spacing[v],
+                                     seed)
+                : vertices[v];
             if (per_direction)
-              cloud.add(vertices[v], dilation * extent[v], volume[v]);
+              cloud.add(x, dilation * extent[v], volume[v]);
             else
-              cloud.add(vertices[v], dilation * spacing[v], volume[v]);
+              cloud.add(x, dilation * spacing[v], volume[v]);
           }
       result.n_owned = cloud.size();
       const auto counts =
@@ -129,43 +201,7 @@ namespace meshblend
       for (unsigned int j = 0; j < result.n_owned; ++j)
         result.global_index.push_back(first + j);
 
-      // Each own particle goes to every other rank whose cells its support
-      // may reach.
-      const auto boxes =
-        dealii::Utilities::MPI::all_gather(communicator, owned_box(mesh));
-      std::map<unsigned int, std::vector<double>> outgoing;
-      for (unsigned int j = 0; j < result.n_owned; ++j)
-        {
-          const auto support = cloud.support_box(j);
-          for (unsigned int r = 0; r < n_ranks; ++r)
-            {
-              if (r == rank)
-                continue;
-              bool meets = true;
-              for (unsigned int d = 0; d < dim; ++d)
-                meets = meets && support.lower_bound(d) <= boxes[r][dim + d] &&
-                        support.upper_bound(d) >= boxes[r][d];
-              if (meets)
-                append_record(outgoing[r], first + j, cloud, j);
-            }
-        }
-      const auto incoming =
-        dealii::Utilities::MPI::some_to_some(communicator, outgoing);
-      constexpr unsigned int size = 2 * dim + 2;
-      for (const auto &[from, records] : incoming)
-        for (unsigned int k = 0; k + size <= records.size(); k += size)
-          {
-            dealii::Point<dim>     x;
-            dealii::Tensor<1, dim> radii;
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                x[d]     = records[k + 1 + d];
-                radii[d] = records[k + 1 + dim + d];
-              }
-            cloud.add(x, radii, records[k + 1 + 2 * dim]);
-            result.global_index.push_back(
-              static_cast<dealii::types::global_dof_index>(records[k]));
-          }
+      add_ghost_particles(mesh, communicator, result);
       return result;
     }
 
@@ -176,18 +212,24 @@ namespace meshblend
                                  double,
                                  bool,
                                  MPI_Comm,
-                                 const std::vector<bool> &);
+                                 const std::vector<bool> &,
+                                 double,
+                                 unsigned int);
     template DistributedParticles<2>
     distributed_vertex_particles(const dealii::Triangulation<2> &,
                                  double,
                                  bool,
                                  MPI_Comm,
-                                 const std::vector<bool> &);
+                                 const std::vector<bool> &,
+                                 double,
+                                 unsigned int);
     template DistributedParticles<3>
     distributed_vertex_particles(const dealii::Triangulation<3> &,
                                  double,
                                  bool,
                                  MPI_Comm,
-                                 const std::vector<bool> &);
+                                 const std::vector<bool> &,
+                                 double,
+                                 unsigned int);
   } // namespace Spaces
 } // namespace meshblend

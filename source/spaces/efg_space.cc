@@ -120,7 +120,8 @@ namespace meshblend
                              settings.perturbation,
                              settings.seed,
                              {},
-                             settings.shape == Meshfree::SupportShape::box);
+                             settings.shape == Meshfree::SupportShape::box,
+                             settings.perturbation_draws);
         }
       else
         cloud = vertex_particles(triangulation,
@@ -128,7 +129,8 @@ namespace meshblend
                                  settings.perturbation,
                                  settings.seed,
                                  {},
-                                 settings.shape == Meshfree::SupportShape::box);
+                                 settings.shape == Meshfree::SupportShape::box,
+                                 settings.perturbation_draws);
       make_particle_functions(cloud, kernel, settings, search, evaluator);
     }
 
@@ -141,19 +143,26 @@ namespace meshblend
     {
       AssertThrow(settings.particle_file.empty() &&
                     settings.particle_refinement == 0 &&
-                    settings.perturbation == 0,
+                    (settings.perturbation == 0 ||
+                     settings.perturbation_draws ==
+                       PerturbationDraws::position),
                   dealii::ExcMessage(
                     "EFG on a distributed mesh places its particles at the "
-                    "mesh vertices, unperturbed: a particle file, "
-                    "Particles/Refinement or Particles/Perturbation need "
-                    "the shared mesh (Mesh/Parallel mesh = shared)."));
+                    "mesh vertices, unperturbed or perturbed by position: a "
+                    "particle file, Particles/Refinement or a perturbation "
+                    "drawn in sequence needs the shared mesh (Mesh/Parallel "
+                    "mesh = shared), or set Particles/Perturbation draws = "
+                    "position."));
       distributed    = true;
       auto particles = distributed_vertex_particles(
         mesh,
         settings.dilation,
         settings.shape == Meshfree::SupportShape::box,
         dynamic_cast<const dealii::parallel::TriangulationBase<dim> &>(mesh)
-          .get_communicator());
+          .get_communicator(),
+        {},
+        settings.perturbation,
+        settings.seed);
       cloud        = std::move(particles.cloud);
       global_index = std::move(particles.global_index);
       owned        = std::move(particles.owned);

@@ -118,21 +118,24 @@ namespace meshblend
       const std::vector<bool>          &in_band)
     {
       AssertThrow(settings.particle_refinement == 0 &&
-                    settings.perturbation == 0,
+                    (settings.perturbation == 0 ||
+                     settings.perturbation_draws ==
+                       PerturbationDraws::position),
                   dealii::ExcMessage(
                     "The hybrid on a distributed mesh places its particles "
-                    "at the mesh vertices, unperturbed: Particles/Refinement "
-                    "or Particles/Perturbation need the shared mesh "
-                    "(Mesh/Parallel mesh = shared)."));
-      auto particles =
-        distributed_vertex_particles(triangulation,
-                                     settings.dilation,
-                                     settings.shape ==
-                                       Meshfree::SupportShape::box,
-                                     triangulation.get_communicator(),
-                                     settings.coupling == Coupling::bridging
-                                       ? std::vector<bool>()
-                                       : in_band);
+                    "at the mesh vertices, unperturbed or perturbed by "
+                    "position: Particles/Refinement or a perturbation drawn "
+                    "in sequence needs the shared mesh (Mesh/Parallel mesh "
+                    "= shared), or set Particles/Perturbation draws = "
+                    "position."));
+      auto particles = distributed_vertex_particles(
+        triangulation,
+        settings.dilation,
+        settings.shape == Meshfree::SupportShape::box,
+        triangulation.get_communicator(),
+        settings.coupling == Coupling::bridging ? std::vector<bool>() : in_band,
+        settings.perturbation,
+        settings.seed);
       cloud           = std::move(particles.cloud);
       particle_index  = std::move(particles.global_index);
       n_own_particles = particles.n_owned;

@@ -177,7 +177,8 @@ namespace meshblend
                                  settings.perturbation,
                                  settings.seed,
                                  bridging ? none : in_band,
-                                 settings.shape == Meshfree::SupportShape::box);
+                                 settings.shape == Meshfree::SupportShape::box,
+                                 settings.perturbation_draws);
       else
         {
           dealii::Triangulation<dim> refined;
@@ -202,7 +203,8 @@ namespace meshblend
                              settings.perturbation,
                              settings.seed,
                              skip,
-                             settings.shape == Meshfree::SupportShape::box);
+                             settings.shape == Meshfree::SupportShape::box,
+                             settings.perturbation_draws);
         }
     }
 

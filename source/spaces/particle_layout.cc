@@ -37,6 +37,17 @@ namespace meshblend
               Integer(0),
               "Seed of that perturbation.");
       declare(prm,
+              "Perturbation draws",
+              "sequence",
+              Selection("sequence|position"),
+              "How the perturbation is drawn: sequence, from one generator "
+              "seeded by Seed in the mesh's vertex order (one process, or "
+              "the shared mesh on several); position, from each vertex's "
+              "position and Seed, the same on any number of ranks and in "
+              "any vertex order, so that the distributed mesh (Mesh/"
+              "Parallel mesh) can place the particles. The two give "
+              "different layouts of the same statistics.");
+      declare(prm,
               "File",
               defaults.particle_file,
               Anything(),
@@ -56,6 +67,9 @@ namespace meshblend
       particle_refinement = prm.get_integer("Refinement");
       perturbation        = prm.get_double("Perturbation");
       seed                = prm.get_integer("Seed");
+      perturbation_draws  = prm.get("Perturbation draws") == "position"
+                              ? PerturbationDraws::position
+                              : PerturbationDraws::sequence;
       particle_file       = prm.get("File");
       prm.leave_subsection();
     }

@@ -1,5 +1,6 @@
 #include <deal.II/base/exceptions.h>
 
+#include <meshblend/base/hashed_random.h>
 #include <meshblend/spaces/vertex_particles.h>
 
 #include <cmath>
@@ -16,7 +17,8 @@ namespace meshblend
                      const double                      perturbation,
                      const unsigned int                seed,
                      const std::vector<bool>          &skip,
-                     const bool                        per_direction)
+                     const bool                        per_direction,
+                     const PerturbationDraws           draws)
     {
       Meshfree::ParticleCloud<dim> cloud;
       // Nodal spacing per vertex: the largest cell size around it, so that
@@ -54,8 +56,15 @@ namespace meshblend
             dealii::Point<dim> x = vertices[v];
             // Boundary particles stay put, so that the domain stays covered.
             if (perturbation > 0 && !on_boundary[v])
-              for (unsigned int k = 0; k < dim; ++k)
-                x[k] += perturbation * spacing[v] * shift(generator);
+              {
+                if (draws == PerturbationDraws::position)
+                  x = perturbed_position(vertices[v],
+                                         perturbation * spacing[v],
+                                         seed);
+                else
+                  for (unsigned int k = 0; k < dim; ++k)
+                    x[k] += perturbation * spacing[v] * shift(generator);
+              }
             if (per_direction)
               cloud.add(x, dilation * extent[v], volume[v]);
             else
@@ -66,26 +75,50 @@ namespace meshblend
 
 
 
+    template <int dim>
+    dealii::Point<dim>
+    perturbed_position(const dealii::Point<dim> &vertex,
+                       const double              amplitude,
+                       const unsigned int        seed)
+    {
+      const std::uint64_t name = Base::name_of_point(vertex, seed);
+      dealii::Point<dim>  x    = vertex;
+      for (unsigned int k = 0; k < dim; ++k)
+        x[k] += amplitude * Base::uniform_of_name(name + k);
+      return x;
+    }
+
+
+
+    template dealii::Point<1>
+    perturbed_position(const dealii::Point<1> &, double, unsigned int);
+    template dealii::Point<2>
+    perturbed_position(const dealii::Point<2> &, double, unsigned int);
+    template dealii::Point<3>
+    perturbed_position(const dealii::Point<3> &, double, unsigned int);
     template Meshfree::ParticleCloud<1>
     vertex_particles(const dealii::Triangulation<1> &,
                      double,
                      double,
                      unsigned int,
                      const std::vector<bool> &,
-                     bool);
+                     bool,
+                     PerturbationDraws);
     template Meshfree::ParticleCloud<2>
     vertex_particles(const dealii::Triangulation<2> &,
                      double,
                      double,
                      unsigned int,
                      const std::vector<bool> &,
-                     bool);
+                     bool,
+                     PerturbationDraws);
     template Meshfree::ParticleCloud<3>
     vertex_particles(const dealii::Triangulation<3> &,
                      double,
                      double,
                      unsigned int,
                      const std::vector<bool> &,
-                     bool);
+                     bool,
+                     PerturbationDraws);
   } // namespace Spaces
 } // namespace meshblend

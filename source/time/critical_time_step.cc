@@ -1,5 +1,6 @@
 #include <deal.II/base/exceptions.h>
 
+#include <meshblend/base/hashed_random.h>
 #include <meshblend/time/critical_time_step.h>
 
 #include <algorithm>
@@ -13,25 +14,6 @@ namespace meshblend
   {
     namespace
     {
-      /**
-       * A pseudo-random number in [-1, 1) that depends on @p name only
-       * (SplitMix64 of it), so that each rank draws its own entries of the
-       * start vector without the sequence of the others, and a DoF draws
-       * the same number however the DoFs are numbered
-       * (SemiDiscreteWave::dof_names).
-       */
-      double
-      uniform_of_name(const std::uint64_t name)
-      {
-        std::uint64_t z = (name + 12345) * 0x9e3779b97f4a7c15ULL;
-        z               = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        z               = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-        z ^= z >> 31;
-        return 2. * static_cast<double>(z >> 11) * 0x1.0p-53 - 1.;
-      }
-
-
-
       /// The fixed pseudo-random start (zero on fixed DoFs), of unit norm.
       StateVector
       start_vector(const SemiDiscreteWave &system)
@@ -44,7 +26,8 @@ namespace meshblend
         AssertDimension(names.size(), x.locally_owned_size());
         for (const auto i : x.locally_owned_elements())
           {
-            entries[k] = system.is_fixed(i) ? 0. : uniform_of_name(names[k]);
+            entries[k] =
+              system.is_fixed(i) ? 0. : Base::uniform_of_name(names[k]);
             ++k;
           }
         const double norm = x.l2_norm();

@@ -52,7 +52,7 @@ meshblend_test(NAME mpi.distributed.particles LABEL mpi TIMEOUT 120
   PROCESSORS 2
   COMMAND mpirun --allow-run-as-root --oversubscribe -np 3
     $<TARGET_FILE:meshblend_unit_tests>
-    --gtest_filter=DistributedParticles.*)
+    --gtest_filter=DistributedParticles*)
 
 # The hybrid on three ranks: each own cell's zone and functions as in the
 # serial space, every DoF owned once (the unit test, run by one rank too).

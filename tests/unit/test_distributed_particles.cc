@@ -37,18 +37,45 @@ namespace
 // vertex particles, with the same supports and volumes and the indices
 // 0 ... N-1 once each, and a rank holds every particle whose support meets
 // one of its own cells, so its cells' shape functions are the serial ones.
-TEST(DistributedParticles, OwnParticlesAreTheSerialOnesAndGhostsCoverEveryCell)
+// Unperturbed, and perturbed by 0.3 of the spacing with the draws by
+// position: each rank moves its own particles as the serial cloud moves
+// them.
+class DistributedParticlesPerturbed : public ::testing::TestWithParam<double>
+{};
+
+TEST_P(DistributedParticlesPerturbed,
+       OwnParticlesAreTheSerialOnesAndGhostsCoverEveryCell)
 {
   const MPI_Comm                                  comm = MPI_COMM_WORLD;
   dealii::Triangulation<2>                        serial;
   dealii::parallel::distributed::Triangulation<2> mesh(comm);
   test_support::distorted_square_twins(4, 3, serial, mesh);
 
-  const double dilation = 2.5;
-  const auto   reference =
-    Spaces::vertex_particles(serial, dilation, 0, 1, {}, false);
-  const auto held =
-    Spaces::distributed_vertex_particles(mesh, dilation, false, comm);
+  const double       dilation     = 2.5;
+  const double       perturbation = GetParam();
+  const unsigned int seed         = 7;
+  const auto         reference =
+    Spaces::vertex_particles(serial,
+                             dilation,
+                             perturbation,
+                             seed,
+                             {},
+                             false,
+                             Spaces::PerturbationDraws::position);
+  const auto held = Spaces::distributed_vertex_particles(
+    mesh, dilation, false, comm, {}, perturbation, seed);
+  if (perturbation > 0)
+    {
+      // The perturbation moved the interior particles off the vertices.
+      unsigned int moved = 0;
+      for (unsigned int j = 0; j < reference.size(); ++j)
+        moved += std::none_of(serial.get_vertices().begin(),
+                              serial.get_vertices().end(),
+                              [&](const auto &v) {
+                                return v == reference.position(j);
+                              });
+      EXPECT_GT(moved, reference.size() / 2);
+    }
   ASSERT_EQ(held.n_global, reference.size());
   ASSERT_EQ(held.global_index.size(), held.cloud.size());
   std::map<std::array<double, 2>, unsigned int> serial_index;
@@ -106,3 +133,7 @@ TEST(DistributedParticles, OwnParticlesAreTheSerialOnesAndGhostsCoverEveryCell)
         EXPECT_EQ(n_held, n_serial) << "cell " << cell->id().to_string();
       }
 }
+
+INSTANTIATE_TEST_SUITE_P(DistributedParticles,
+                         DistributedParticlesPerturbed,
+                         ::testing::Values(0., 0.3));

@@ -122,8 +122,8 @@ namespace meshblend
       std::string                equation;
       unsigned int               dimension = 2;
       Physics::IntegrationScheme scheme    = Physics::IntegrationScheme::gauss;
-      /// Particles at the mesh vertices, unperturbed (no particle file, no
-      /// particle refinement or perturbation).
+      /// Particles at the mesh vertices, perturbed or not (no particle file,
+      /// no particle refinement).
       bool vertex_particles = true;
     };
 

@@ -37,8 +37,9 @@ namespace meshblend
     };
 
     /**
-     * Vertex particles (as vertex_particles() places them, unperturbed) on a
-     * parallel::distributed @p mesh, without any rank holding them all.
+     * Vertex particles (as vertex_particles() places them, moved by the same
+     * @p perturbation drawn by position) on a parallel::distributed @p mesh,
+     * without any rank holding them all.
      *
      * A particle sits at each vertex of the locally owned cells; its
      * spacing, nodal volume and support come from the cells around it,
@@ -52,7 +53,10 @@ namespace meshblend
      * particle whose support reaches a cell is known to the rank that owns
      * the cell. A vertex marked in @p skip (the hybrid's FE nodes; empty:
      * none) gets no particle; the marks of the vertices of owned cells
-     * must be right.
+     * must be right. A particle is moved from its vertex as
+     * vertex_particles() moves it (perturbed_position(), which draws from
+     * where the vertex is), before it travels: its support and volume stay
+     * the vertex's.
      */
     template <int dim>
     DistributedParticles<dim>
@@ -60,7 +64,9 @@ namespace meshblend
                                  double                            dilation,
                                  bool                     per_direction,
                                  const MPI_Comm           communicator,
-                                 const std::vector<bool> &skip = {});
+                                 const std::vector<bool> &skip         = {},
+                                 double                   perturbation = 0,
+                                 unsigned int             seed         = 1);
   } // namespace Spaces
 } // namespace meshblend
 

@@ -5,6 +5,8 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <meshblend/spaces/particle_settings.h>
+
 #include <map>
 #include <set>
 #include <string>
@@ -21,7 +23,10 @@ namespace meshblend
       unsigned int particle_refinement = 0;
       double       perturbation        = 0;
       unsigned int seed                = 1;
-      std::string  particle_file;
+      /// How the perturbation is drawn (a sequence: one process or the
+      /// shared mesh; by position: any mesh).
+      PerturbationDraws perturbation_draws = PerturbationDraws::sequence;
+      std::string       particle_file;
 
       /// Declares the entries of this struct (with defaults, patterns and
       /// documentation) in their subsections of @p prm.

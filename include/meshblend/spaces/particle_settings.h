@@ -8,6 +8,18 @@ namespace meshblend
 {
   namespace Spaces
   {
+    /// How perturbed particles draw their displacements.
+    enum class PerturbationDraws
+    {
+      /// From one generator seeded by the seed, in the mesh's vertex order:
+      /// one process or the shared mesh, where every rank has every vertex.
+      sequence,
+      /// Per vertex, from where the vertex is and the seed
+      /// (perturbed_position()): the same on any number of ranks and in any
+      /// vertex order, so a distributed mesh can place them.
+      position
+    };
+
     /**
      * What every meshfree space (EFG, the hybrid) needs to place its
      * particles and build their shape functions: one struct, so that a
@@ -34,6 +46,8 @@ namespace meshblend
       /// layouts.
       double       perturbation = 0;
       unsigned int seed         = 1;
+      /// How the perturbation is drawn: a distributed mesh needs position.
+      PerturbationDraws perturbation_draws = PerturbationDraws::sequence;
     };
   } // namespace Spaces
 } // namespace meshblend

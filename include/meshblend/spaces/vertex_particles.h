@@ -8,6 +8,7 @@
 #include <deal.II/grid/tria.h>
 
 #include <meshblend/meshfree/particle_cloud.h>
+#include <meshblend/spaces/particle_settings.h>
 
 #include <vector>
 
@@ -22,7 +23,7 @@ namespace meshblend
      * around the vertex, so that every cell the vertex touches lies well
      * inside its support, and nodal volume the share of the adjacent cells'
      * measures. Interior particles are moved by up to perturbation * h_j per
-     * direction with a generator seeded by @p seed; boundary particles stay.
+     * direction, drawn as @p draws says; boundary particles stay.
      *
      * With @p per_direction (box supports) the half-width in direction d is
      * dilation times the largest extent in d of the adjacent cells' bounding
@@ -36,7 +37,20 @@ namespace meshblend
                      double                            perturbation  = 0,
                      unsigned int                      seed          = 1,
                      const std::vector<bool>          &skip          = {},
-                     bool                              per_direction = false);
+                     bool                              per_direction = false,
+                     PerturbationDraws draws = PerturbationDraws::sequence);
+
+    /**
+     * @p vertex moved by up to @p amplitude per direction, by numbers drawn
+     * from where the vertex is and @p seed (Base::name_of_point), not from
+     * a sequence: every rank of a distributed mesh moves the vertices of
+     * its cells as one process would, without the others' draws.
+     */
+    template <int dim>
+    dealii::Point<dim>
+    perturbed_position(const dealii::Point<dim> &vertex,
+                       double                    amplitude,
+                       unsigned int              seed);
 
     /**
      * The box whose meeting particle supports live on @p cell: the
