@@ -290,12 +290,16 @@ namespace meshblend
                method.name + " with Method/Integration = " +
                Physics::to_string(scene.scheme) +
                " still needs the shared mesh.";
-      if (method.is_meshfree() && !scene.vertex_particles)
+      // EFG takes its particles from a file in place of the vertices.
+      const bool from_file =
+        scene.particle_file && method.space == SpaceKind::efg;
+      if (method.is_meshfree() && !from_file &&
+          scene.vertex_particles_need_shared_mesh)
         return "Mesh/Parallel mesh = distributed places the particles at the "
                "mesh vertices, unperturbed or perturbed with "
-               "Particles/Perturbation draws = position; a particle file, "
-               "Particles/Refinement or a perturbation drawn in sequence "
-               "still needs the shared mesh.";
+               "Particles/Perturbation draws = position, or (EFG) where a "
+               "particle file says; Particles/Refinement or a perturbation "
+               "drawn in sequence still needs the shared mesh.";
       return "";
     }
 

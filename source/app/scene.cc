@@ -85,13 +85,14 @@ namespace meshblend
     Scene::distributed_conditions() const
     {
       DistributedConditions conditions;
-      conditions.equation  = equation;
-      conditions.dimension = dimension;
-      conditions.scheme    = method.integration.scheme;
-      conditions.vertex_particles =
-        particles.particle_file.empty() && particles.particle_refinement == 0 &&
-        (particles.perturbation == 0 ||
-         particles.perturbation_draws == Spaces::PerturbationDraws::position);
+      conditions.equation      = equation;
+      conditions.dimension     = dimension;
+      conditions.scheme        = method.integration.scheme;
+      conditions.particle_file = !particles.particle_file.empty();
+      conditions.vertex_particles_need_shared_mesh =
+        particles.particle_refinement > 0 ||
+        (particles.perturbation > 0 &&
+         particles.perturbation_draws == Spaces::PerturbationDraws::sequence);
       return conditions;
     }
 

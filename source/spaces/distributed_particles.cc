@@ -187,6 +187,22 @@ namespace meshblend
               cloud.add(x, dilation * spacing[v], volume[v]);
           }
       result.n_owned = cloud.size();
+      number_and_share_particles(mesh, communicator, result);
+      return result;
+    }
+
+
+
+    template <int dim>
+    void
+    number_and_share_particles(const dealii::Triangulation<dim> &mesh,
+                               const MPI_Comm                    communicator,
+                               DistributedParticles<dim>        &result)
+    {
+      const unsigned int rank =
+        dealii::Utilities::MPI::this_mpi_process(communicator);
+      const unsigned int n_ranks =
+        dealii::Utilities::MPI::n_mpi_processes(communicator);
       const auto counts =
         dealii::Utilities::MPI::all_gather(communicator, result.n_owned);
       dealii::types::global_dof_index first = 0;
@@ -202,11 +218,14 @@ namespace meshblend
         result.global_index.push_back(first + j);
 
       add_ghost_particles(mesh, communicator, result);
-      return result;
     }
 
 
 
+    template void
+    number_and_share_particles(const dealii::Triangulation<1> &,
+                               MPI_Comm,
+                               DistributedParticles<1> &);
     template DistributedParticles<1>
     distributed_vertex_particles(const dealii::Triangulation<1> &,
                                  double,
@@ -215,6 +234,10 @@ namespace meshblend
                                  const std::vector<bool> &,
                                  double,
                                  unsigned int);
+    template void
+    number_and_share_particles(const dealii::Triangulation<2> &,
+                               MPI_Comm,
+                               DistributedParticles<2> &);
     template DistributedParticles<2>
     distributed_vertex_particles(const dealii::Triangulation<2> &,
                                  double,
@@ -223,6 +246,10 @@ namespace meshblend
                                  const std::vector<bool> &,
                                  double,
                                  unsigned int);
+    template void
+    number_and_share_particles(const dealii::Triangulation<3> &,
+                               MPI_Comm,
+                               DistributedParticles<3> &);
     template DistributedParticles<3>
     distributed_vertex_particles(const dealii::Triangulation<3> &,
                                  double,

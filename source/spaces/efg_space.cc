@@ -8,6 +8,7 @@
 #include <meshblend/base/distributed_mesh.h>
 #include <meshblend/spaces/distributed_particles.h>
 #include <meshblend/spaces/efg_space.h>
+#include <meshblend/spaces/particle_file.h>
 #include <meshblend/spaces/vertex_particles.h>
 
 #include <algorithm>
@@ -24,48 +25,6 @@ namespace meshblend
 {
   namespace Spaces
   {
-    namespace
-    {
-      /**
-       * The dim coordinates of one line of a particle file (comments
-       * already removed), or nothing for a blank line. Refuses, naming the
-       * line (@p where) and the word, a line with too few or too many
-       * numbers, a word that is not a number as a whole, and a coordinate
-       * that is not finite.
-       */
-      template <int dim>
-      std::optional<dealii::Point<dim>>
-      parse_particle_line(const std::string &line, const std::string &where)
-      {
-        std::istringstream       stream(line);
-        std::vector<std::string> words;
-        for (std::string w; stream >> w;)
-          words.push_back(w);
-        if (words.empty())
-          return std::nullopt;
-        AssertThrow(words.size() == dim,
-                    dealii::ExcMessage(
-                      where + ": expected " + std::to_string(dim) +
-                      " coordinates per line, found " +
-                      std::to_string(words.size()) + " ('" + line + "')."));
-        dealii::Point<dim> x;
-        for (unsigned int d = 0; d < dim; ++d)
-          {
-            const char *begin = words[d].c_str();
-            char       *end   = nullptr;
-            x[d]              = std::strtod(begin, &end);
-            AssertThrow(end != begin && *end == '\0',
-                        dealii::ExcMessage(where + ": '" + words[d] +
-                                           "' is not a number."));
-            AssertThrow(std::isfinite(x[d]),
-                        dealii::ExcMessage(
-                          where + ": coordinate " + std::to_string(d + 1) +
-                          " is '" + words[d] +
-                          "'; every coordinate must be a finite number."));
-          }
-        return x;
-      }
-    } // namespace
 
 
 
@@ -108,7 +67,10 @@ namespace meshblend
       if (Base::is_distributed(triangulation))
         add_distributed_particles(triangulation);
       else if (!settings.particle_file.empty())
-        add_file_particles(triangulation);
+        cloud = file_particles(triangulation,
+                               mapping_q,
+                               settings.particle_file,
+                               settings.dilation);
       else if (settings.particle_refinement > 0)
         {
           dealii::Triangulation<dim> refined;
@@ -141,28 +103,38 @@ namespace meshblend
     EFGSpace<dim>::add_distributed_particles(
       const dealii::Triangulation<dim> &mesh)
     {
-      AssertThrow(settings.particle_file.empty() &&
-                    settings.particle_refinement == 0 &&
-                    (settings.perturbation == 0 ||
-                     settings.perturbation_draws ==
-                       PerturbationDraws::position),
+      distributed = true;
+      const MPI_Comm communicator =
+        dynamic_cast<const dealii::parallel::TriangulationBase<dim> &>(mesh)
+          .get_communicator();
+      // A particle file takes the place of the vertices, as on one process.
+      AssertThrow(!settings.particle_file.empty() ||
+                    (settings.particle_refinement == 0 &&
+                     (settings.perturbation == 0 ||
+                      settings.perturbation_draws ==
+                        PerturbationDraws::position)),
                   dealii::ExcMessage(
                     "EFG on a distributed mesh places its particles at the "
-                    "mesh vertices, unperturbed or perturbed by position: a "
-                    "particle file, Particles/Refinement or a perturbation "
-                    "drawn in sequence needs the shared mesh (Mesh/Parallel "
-                    "mesh = shared), or set Particles/Perturbation draws = "
-                    "position."));
-      distributed    = true;
-      auto particles = distributed_vertex_particles(
-        mesh,
-        settings.dilation,
-        settings.shape == Meshfree::SupportShape::box,
-        dynamic_cast<const dealii::parallel::TriangulationBase<dim> &>(mesh)
-          .get_communicator(),
-        {},
-        settings.perturbation,
-        settings.seed);
+                    "mesh vertices, unperturbed or perturbed by position, or "
+                    "where a particle file says: Particles/Refinement or a "
+                    "perturbation drawn in sequence needs the shared mesh "
+                    "(Mesh/Parallel mesh = shared), or set "
+                    "Particles/Perturbation draws = position."));
+      auto particles =
+        settings.particle_file.empty()
+          ? distributed_vertex_particles(mesh,
+                                         settings.dilation,
+                                         settings.shape ==
+                                           Meshfree::SupportShape::box,
+                                         communicator,
+                                         {},
+                                         settings.perturbation,
+                                         settings.seed)
+          : distributed_file_particles(mesh,
+                                       mapping_q,
+                                       settings.particle_file,
+                                       settings.dilation,
+                                       communicator);
       cloud        = std::move(particles.cloud);
       global_index = std::move(particles.global_index);
       owned        = std::move(particles.owned);
@@ -178,59 +150,6 @@ namespace meshblend
       if (distributed)
         for (auto &dof : data.dofs)
           dof = global_index[dof];
-    }
-
-
-
-    template <int dim>
-    void
-    EFGSpace<dim>::add_file_particles(const dealii::Triangulation<dim> &mesh)
-    {
-      std::ifstream in(settings.particle_file);
-      AssertThrow(in.good(),
-                  dealii::ExcMessage("Cannot read the particle file '" +
-                                     settings.particle_file + "'."));
-      const dealii::GridTools::Cache<dim> cache(mesh, mapping_q);
-      std::string                         line;
-      unsigned int                        line_number = 0;
-      // Where each position was read, to refuse a particle given twice
-      // (its moment matrix rows would repeat: a singular system).
-      std::map<std::array<double, dim>, unsigned int> seen;
-      while (std::getline(in, line))
-        {
-          ++line_number;
-          const auto hash = line.find('#');
-          if (hash != std::string::npos)
-            line.erase(hash);
-          const std::string where =
-            settings.particle_file + ":" + std::to_string(line_number);
-          const auto x = parse_particle_line<dim>(line, where);
-          if (!x)
-            continue; // blank or comment line
-          std::array<double, dim> key;
-          for (unsigned int d = 0; d < dim; ++d)
-            key[d] = (*x)[d];
-          const auto [it, fresh] = seen.emplace(key, line_number);
-          AssertThrow(fresh,
-                      dealii::ExcMessage(
-                        where + ": the particle repeats the one of line " +
-                        std::to_string(it->second) +
-                        " (same position); two particles at one place make "
-                        "the system singular. Remove one of them."));
-          const auto found =
-            dealii::GridTools::find_active_cell_around_point(cache, *x);
-          AssertThrow(found.first.state() == dealii::IteratorState::valid,
-                      dealii::ExcMessage(where +
-                                         ": the particle lies outside the "
-                                         "domain; every particle must be "
-                                         "inside the mesh."));
-          const double h = found.first->diameter() / std::sqrt(double(dim));
-          cloud.add(*x, settings.dilation * h, std::pow(h, dim));
-        }
-      AssertThrow(cloud.size() > 0,
-                  dealii::ExcMessage("The particle file '" +
-                                     settings.particle_file +
-                                     "' holds no particles."));
     }
 
 

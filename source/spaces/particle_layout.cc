@@ -52,7 +52,8 @@ namespace meshblend
               defaults.particle_file,
               Anything(),
               "A text file of particle positions (dim numbers a line) used "
-              "instead of the mesh vertices (EFG).");
+              "instead of the mesh vertices (EFG). Each particle's support "
+              "and volume follow the largest cell that holds it.");
       prm.leave_subsection();
     }
 

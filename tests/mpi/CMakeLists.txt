@@ -89,6 +89,28 @@ meshblend_test(NAME mpi.wave_smoothing_is_refused LABEL mpi TIMEOUT 120
     --set "Method/Compare=hybrid-smoothed:1"
     --output ${_out}/mpi_wave_smoothing_is_refused)
 
+# A particle file on the distributed mesh (3 ranks): a particle that no
+# rank holds is named on every rank, and one that repeats another is found
+# by the rank that holds both.
+meshblend_test(NAME mpi.distributed.particle_outside_is_refused LABEL mpi
+  TIMEOUT 120 PROCESSORS 2
+  COMMAND ${MESHBLEND_HARNESS}/expect_failure.sh
+    "outside_particles.txt:3: the particle lies outside the domain"
+    mpirun --allow-run-as-root --oversubscribe -np 3 ${MESHBLEND_PROGRAM}
+    ${_scenes}/stability/irregular_particles.prm --quiet
+    --set "Mesh/Parallel mesh=distributed"
+    --set "Particles/File=${MESHBLEND_TEST_DATA}/outside_particles.txt"
+    --output ${_out}/mpi_particle_outside_is_refused)
+meshblend_test(NAME mpi.distributed.particle_duplicate_is_refused LABEL mpi
+  TIMEOUT 120 PROCESSORS 2
+  COMMAND ${MESHBLEND_HARNESS}/expect_failure.sh
+    "particles_duplicate.txt:4: the particle repeats the one of line 2"
+    mpirun --allow-run-as-root --oversubscribe -np 3 ${MESHBLEND_PROGRAM}
+    ${_scenes}/stability/irregular_particles.prm --quiet
+    --set "Mesh/Parallel mesh=distributed"
+    --set "Particles/File=${MESHBLEND_TEST_DATA}/particles_duplicate.txt"
+    --output ${_out}/mpi_particle_duplicate_is_refused)
+
 # A failure that one rank finds in its own cells stops every rank, with the
 # message, instead of leaving the others waiting.
 meshblend_test(NAME mpi.singular_moment_matrix_stops_all_ranks LABEL mpi

@@ -122,9 +122,12 @@ namespace meshblend
       std::string                equation;
       unsigned int               dimension = 2;
       Physics::IntegrationScheme scheme    = Physics::IntegrationScheme::gauss;
-      /// Particles at the mesh vertices, perturbed or not (no particle file,
-      /// no particle refinement).
-      bool vertex_particles = true;
+      /// Particles/File is set (EFG's particles come from it, in place of
+      /// the vertices; the hybrid's do not).
+      bool particle_file = false;
+      /// Particles/Refinement > 0, or a perturbation drawn in sequence:
+      /// vertex particles that a distributed mesh cannot place yet.
+      bool vertex_particles_need_shared_mesh = false;
     };
 
     /// Why @p method needs the shared mesh in @p scene (a sentence naming

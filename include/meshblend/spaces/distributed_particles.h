@@ -67,6 +67,19 @@ namespace meshblend
                                  const std::vector<bool> &skip         = {},
                                  double                   perturbation = 0,
                                  unsigned int             seed         = 1);
+
+    /**
+     * Completes @p particles, whose cloud holds this rank's own particles
+     * (n_owned of them, nothing else yet): numbers them after those of the
+     * ranks before it (global_index, owned, n_global), then sends each to
+     * every other rank whose cells of @p mesh its support may reach and
+     * appends the particles the others send as ghosts.
+     */
+    template <int dim>
+    void
+    number_and_share_particles(const dealii::Triangulation<dim> &mesh,
+                               MPI_Comm                          communicator,
+                               DistributedParticles<dim>        &particles);
   } // namespace Spaces
 } // namespace meshblend
 

@@ -181,9 +181,6 @@ namespace meshblend
       void
       particle_dofs(const std::vector<unsigned int>              &ids,
                     std::vector<dealii::types::global_dof_index> &dofs) const;
-      /// Particles read from settings.particle_file, each inside @p mesh.
-      void
-      add_file_particles(const dealii::Triangulation<dim> &mesh);
       /// This rank's own and ghost particles on a distributed @p mesh.
       void
       add_distributed_particles(const dealii::Triangulation<dim> &mesh);
