@@ -44,6 +44,14 @@ meshblend_test(NAME benchmark-smoke.memory_per_rank
     ${_csv_dir}/memory_per_rank.csv "1 2"
     --set Mesh/Refinements=1)
 
+# The memory timeline, small: one level of the AMG scaling scene.
+meshblend_test(NAME benchmark-smoke.memory_timeline
+  LABEL benchmark-smoke TIMEOUT 300
+  COMMAND ${_expect_outputs} ${_csv_dir} "memory_timeline.csv"
+    ${_benchmarks}/memory_timeline.sh ${MESHBLEND_PROGRAM}
+    ${_scenes}/benchmarks/amg_scaling.prm
+    ${_csv_dir}/memory_timeline.csv --set Mesh/Refinements=1)
+
 # The solver comparison, small: AMG sweeps 2 and 6, direct MUMPS and KLU.
 meshblend_test(NAME benchmark-smoke.solver_settings
   LABEL benchmark-smoke TIMEOUT 300
