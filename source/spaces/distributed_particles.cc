@@ -59,64 +59,6 @@ namespace meshblend
             }
         return box;
       }
-
-
-
-      /**
-       * Sends each own particle of @p result to every other rank whose cells
-       * its support may reach, and appends the particles the others send
-       * (with their global indices) as ghosts.
-       */
-      template <int dim>
-      void
-      add_ghost_particles(const dealii::Triangulation<dim> &mesh,
-                          const MPI_Comm                    communicator,
-                          DistributedParticles<dim>        &result)
-      {
-        const unsigned int rank =
-          dealii::Utilities::MPI::this_mpi_process(communicator);
-        const unsigned int n_ranks =
-          dealii::Utilities::MPI::n_mpi_processes(communicator);
-        auto &cloud = result.cloud;
-        // Each own particle goes to every other rank whose cells its support
-        // may reach.
-        const auto boxes =
-          dealii::Utilities::MPI::all_gather(communicator, owned_box(mesh));
-        std::map<unsigned int, std::vector<double>> outgoing;
-        for (unsigned int j = 0; j < result.n_owned; ++j)
-          {
-            const auto support = cloud.support_box(j);
-            for (unsigned int r = 0; r < n_ranks; ++r)
-              {
-                if (r == rank)
-                  continue;
-                bool meets = true;
-                for (unsigned int d = 0; d < dim; ++d)
-                  meets = meets &&
-                          support.lower_bound(d) <= boxes[r][dim + d] &&
-                          support.upper_bound(d) >= boxes[r][d];
-                if (meets)
-                  append_record(outgoing[r], result.global_index[j], cloud, j);
-              }
-          }
-        const auto incoming =
-          dealii::Utilities::MPI::some_to_some(communicator, outgoing);
-        constexpr unsigned int size = 2 * dim + 2;
-        for (const auto &[from, records] : incoming)
-          for (unsigned int k = 0; k + size <= records.size(); k += size)
-            {
-              dealii::Point<dim>     x;
-              dealii::Tensor<1, dim> radii;
-              for (unsigned int d = 0; d < dim; ++d)
-                {
-                  x[d]     = records[k + 1 + d];
-                  radii[d] = records[k + 1 + dim + d];
-                }
-              cloud.add(x, radii, records[k + 1 + 2 * dim]);
-              result.global_index.push_back(
-                static_cast<dealii::types::global_dof_index>(records[k]));
-            }
-      }
     } // namespace
 
 
@@ -217,7 +159,44 @@ namespace meshblend
       for (unsigned int j = 0; j < result.n_owned; ++j)
         result.global_index.push_back(first + j);
 
-      add_ghost_particles(mesh, communicator, result);
+      // Each own particle goes to every other rank whose cells its support
+      // may reach; the particles the others send become ghosts.
+      auto      &cloud = result.cloud;
+      const auto boxes =
+        dealii::Utilities::MPI::all_gather(communicator, owned_box(mesh));
+      std::map<unsigned int, std::vector<double>> outgoing;
+      for (unsigned int j = 0; j < result.n_owned; ++j)
+        {
+          const auto support = cloud.support_box(j);
+          for (unsigned int r = 0; r < n_ranks; ++r)
+            {
+              if (r == rank)
+                continue;
+              bool meets = true;
+              for (unsigned int d = 0; d < dim; ++d)
+                meets = meets && support.lower_bound(d) <= boxes[r][dim + d] &&
+                        support.upper_bound(d) >= boxes[r][d];
+              if (meets)
+                append_record(outgoing[r], result.global_index[j], cloud, j);
+            }
+        }
+      const auto incoming =
+        dealii::Utilities::MPI::some_to_some(communicator, outgoing);
+      constexpr unsigned int size = 2 * dim + 2;
+      for (const auto &[from, records] : incoming)
+        for (unsigned int k = 0; k + size <= records.size(); k += size)
+          {
+            dealii::Point<dim>     x;
+            dealii::Tensor<1, dim> radii;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                x[d]     = records[k + 1 + d];
+                radii[d] = records[k + 1 + dim + d];
+              }
+            cloud.add(x, radii, records[k + 1 + 2 * dim]);
+            result.global_index.push_back(
+              static_cast<dealii::types::global_dof_index>(records[k]));
+          }
     }
 
 
