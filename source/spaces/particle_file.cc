@@ -5,9 +5,12 @@
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/grid_tools_cache.h>
 
+#include <deal.II/numerics/rtree.h>
+
 #include <meshblend/spaces/particle_file.h>
 #include <meshblend/spaces/vertex_particles.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -141,27 +144,30 @@ namespace meshblend
 
 
 
-      /// Refuses a particle at the position of one before it (per rank: a
-      /// repeated position goes to the rank of the first).
+      /// The position of a particle as a key, to find one given twice.
       template <int dim>
-      void
-      check_fresh(std::map<std::array<double, dim>, unsigned int> &seen,
-                  const dealii::Point<dim>                        &x,
-                  const std::string                               &file,
-                  const unsigned int                               line)
+      std::array<double, dim>
+      key_of(const dealii::Point<dim> &x)
       {
         std::array<double, dim> key;
         for (unsigned int d = 0; d < dim; ++d)
           key[d] = x[d];
-        const auto [it, fresh] = seen.emplace(key, line);
-        AssertThrow(fresh,
-                    dealii::ExcMessage(
-                      where(file, line) +
-                      ": the particle repeats the one of "
-                      "line " +
-                      std::to_string(it->second) +
-                      " (same position); two particles at one place make "
-                      "the system singular. Remove one of them."));
+        return key;
+      }
+
+
+
+      /// The message for a particle at the position of one before it (its
+      /// moment matrix rows would repeat: a singular system).
+      std::string
+      repeat(const std::string &file,
+             const unsigned int line,
+             const unsigned int original)
+      {
+        return where(file, line) + ": the particle repeats the one of line " +
+               std::to_string(original) +
+               " (same position); two particles at one place make the system "
+               "singular. Remove one of them.";
       }
 
 
@@ -173,6 +179,54 @@ namespace meshblend
         return where(file, line) +
                ": the particle lies outside the domain; every particle must "
                "be inside the mesh.";
+      }
+
+
+
+      /**
+       * The first particle (in file order) that no rank holds, given the
+       * sorted file indices @p kept of the particles this rank holds: the
+       * smallest m with fewer than m + 1 particles below m + 1 held, by
+       * bisection over the ranks' counts (the same sums on every rank).
+       */
+      unsigned int
+      first_not_held(const std::vector<unsigned int> &kept,
+                     const unsigned int               n_in_file,
+                     const MPI_Comm                   communicator)
+      {
+        const auto held_below = [&](const unsigned int m) {
+          return dealii::Utilities::MPI::sum(
+            static_cast<unsigned int>(
+              std::lower_bound(kept.begin(), kept.end(), m) - kept.begin()),
+            communicator);
+        };
+        unsigned int low = 0, high = n_in_file - 1;
+        while (low < high)
+          {
+            const unsigned int mid = (low + high) / 2;
+            if (held_below(mid + 1) < mid + 1)
+              high = mid;
+            else
+              low = mid + 1;
+          }
+        return low;
+      }
+
+
+
+      /// The line of @p file that holds its particle number @p k (from 0).
+      template <int dim>
+      unsigned int
+      line_of_particle(const std::string &file, const unsigned int k)
+      {
+        unsigned int count = 0, line_of_k = 0;
+        read_particle_file<dim>(file,
+                                [&](const dealii::Point<dim> &,
+                                    const unsigned int line) {
+                                  if (count++ == k)
+                                    line_of_k = line;
+                                });
+        return line_of_k;
       }
     } // namespace
 
@@ -190,7 +244,9 @@ namespace meshblend
       Meshfree::ParticleCloud<dim>                    cloud;
       read_particle_file<dim>(
         file, [&](const dealii::Point<dim> &x, const unsigned int line) {
-          check_fresh<dim>(seen, x, file, line);
+          const auto [it, fresh] = seen.emplace(key_of<dim>(x), line);
+          AssertThrow(fresh,
+                      dealii::ExcMessage(repeat(file, line, it->second)));
           const Holder holder = holder_of(cache, x);
           AssertThrow(holder.found, dealii::ExcMessage(outside(file, line)));
           cloud.add(x, dilation * holder.h, std::pow(holder.h, dim));
@@ -219,27 +275,31 @@ namespace meshblend
       // The file order of the particles kept, to find one no rank kept.
       std::vector<unsigned int> kept;
       unsigned int              n_in_file = 0;
-      // Only points in the box of the own cells need a cell search (each
-      // cell's box widened as particle_query_box() widens it, which covers
-      // the curved side of a boundary cell).
-      std::optional<dealii::BoundingBox<dim>> own_box;
+      // Only points in an own cell's box need a cell search (the box
+      // widened as particle_query_box() widens it, which covers the curved
+      // side of a boundary cell): a search for a point among cells this
+      // rank does not see would fall back to trying every cell.
+      std::vector<dealii::BoundingBox<dim>> own_boxes;
       for (const auto &cell : mesh.active_cell_iterators())
         if (cell->is_locally_owned())
-          {
-            const auto box = particle_query_box<dim>(cell);
-            if (own_box)
-              own_box->merge_with(box);
-            else
-              own_box = box;
-          }
+          own_boxes.push_back(particle_query_box<dim>(cell));
+      const auto own_tree = dealii::pack_rtree(own_boxes);
+      const auto near_own = [&](const dealii::Point<dim> &x) {
+        return own_tree.qbegin(boost::geometry::index::intersects(x)) !=
+               own_tree.qend();
+      };
+      // The first repeated particle this rank finds (its line and the
+      // line it repeats), refused on every rank together below.
+      std::pair<unsigned int, unsigned int> repeated = {
+        std::numeric_limits<unsigned int>::max(), 0};
       read_particle_file<dim>(
         file, [&](const dealii::Point<dim> &x, const unsigned int line) {
-          const Holder holder = own_box && own_box->point_inside(x)
-                                  ? holder_of(cache, x)
-                                  : Holder();
+          const Holder holder = near_own(x) ? holder_of(cache, x) : Holder();
           if (holder.found && holder.owner == rank)
             {
-              check_fresh<dim>(seen, x, file, line);
+              const auto [it, fresh] = seen.emplace(key_of<dim>(x), line);
+              if (!fresh && line < repeated.first)
+                repeated = {line, it->second};
               result.cloud.add(x, dilation * holder.h, std::pow(holder.h, dim));
               kept.push_back(n_in_file);
             }
@@ -248,35 +308,28 @@ namespace meshblend
       AssertThrow(n_in_file > 0,
                   dealii::ExcMessage("The particle file '" + file +
                                      "' holds no particles."));
-      if (dealii::Utilities::MPI::sum(kept.size(), communicator) < n_in_file)
+      // The first faulty line, named on every rank as one process names
+      // it: a repeated particle (both copies sit on one rank) or one that
+      // no rank holds, whichever comes first in the file.
+      constexpr unsigned int none = std::numeric_limits<unsigned int>::max();
+      const unsigned int     first_repeat =
+        dealii::Utilities::MPI::min(repeated.first, communicator);
+      const unsigned int first_outside =
+        dealii::Utilities::MPI::sum(kept.size(), communicator) < n_in_file
+          ? line_of_particle<dim>(file,
+                                  first_not_held(kept, n_in_file, communicator))
+          : none;
+      AssertThrow(first_outside == none || first_outside > first_repeat,
+                  dealii::ExcMessage(outside(file, first_outside)));
+      if (first_repeat != none)
         {
-          // The first particle that no rank holds: the smallest m with
-          // fewer than m + 1 particles below m + 1 held, by bisection over
-          // the ranks' counts (kept is sorted).
-          const auto held_below = [&](const unsigned int m) {
-            return dealii::Utilities::MPI::sum(
-              static_cast<unsigned int>(
-                std::lower_bound(kept.begin(), kept.end(), m) - kept.begin()),
-              communicator);
-          };
-          unsigned int low = 0, high = n_in_file - 1;
-          while (low < high)
-            {
-              const unsigned int mid = (low + high) / 2;
-              if (held_below(mid + 1) < mid + 1)
-                high = mid;
-              else
-                low = mid + 1;
-            }
-          unsigned int k = 0, line_of_missing = 0;
-          read_particle_file<dim>(file,
-                                  [&](const dealii::Point<dim> &,
-                                      const unsigned int line) {
-                                    if (k++ == low)
-                                      line_of_missing = line;
-                                  });
+          const unsigned int original =
+            dealii::Utilities::MPI::max(repeated.first == first_repeat
+                                          ? repeated.second
+                                          : 0u,
+                                        communicator);
           AssertThrow(false,
-                      dealii::ExcMessage(outside(file, line_of_missing)));
+                      dealii::ExcMessage(repeat(file, first_repeat, original)));
         }
       result.n_owned = result.cloud.size();
       number_and_share_particles(mesh, communicator, result);

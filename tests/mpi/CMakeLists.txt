@@ -90,8 +90,8 @@ meshblend_test(NAME mpi.wave_smoothing_is_refused LABEL mpi TIMEOUT 120
     --output ${_out}/mpi_wave_smoothing_is_refused)
 
 # A particle file on the distributed mesh (3 ranks): a particle that no
-# rank holds is named on every rank, and one that repeats another is found
-# by the rank that holds both.
+# rank holds, or one that repeats another (found by the rank that holds
+# both), is named on every rank, the first in the file as on one process.
 meshblend_test(NAME mpi.distributed.particle_outside_is_refused LABEL mpi
   TIMEOUT 120 PROCESSORS 2
   COMMAND ${MESHBLEND_HARNESS}/expect_failure.sh
@@ -110,6 +110,16 @@ meshblend_test(NAME mpi.distributed.particle_duplicate_is_refused LABEL mpi
     --set "Mesh/Parallel mesh=distributed"
     --set "Particles/File=${MESHBLEND_TEST_DATA}/particles_duplicate.txt"
     --output ${_out}/mpi_particle_duplicate_is_refused)
+
+meshblend_test(NAME mpi.distributed.particle_first_fault_is_named LABEL mpi
+  TIMEOUT 120 PROCESSORS 2
+  COMMAND ${MESHBLEND_HARNESS}/expect_failure.sh
+    "particles_outside_then_repeated.txt:3: the particle lies outside the domain"
+    mpirun --allow-run-as-root --oversubscribe -np 3 ${MESHBLEND_PROGRAM}
+    ${_scenes}/stability/irregular_particles.prm --quiet
+    --set "Mesh/Parallel mesh=distributed"
+    --set "Particles/File=${MESHBLEND_TEST_DATA}/particles_outside_then_repeated.txt"
+    --output ${_out}/mpi_particle_first_fault_is_named)
 
 # A failure that one rank finds in its own cells stops every rank, with the
 # message, instead of leaving the others waiting.

@@ -123,7 +123,9 @@ namespace meshblend
       unsigned int               dimension = 2;
       Physics::IntegrationScheme scheme    = Physics::IntegrationScheme::gauss;
       /// Particles/File is set (EFG's particles come from it, in place of
-      /// the vertices; the hybrid's do not).
+      /// the vertices; the hybrid's do not, unless it has no essential
+      /// boundary and is built as EFG, for which the rule below is stricter
+      /// than it needs to be).
       bool particle_file = false;
       /// Particles/Refinement > 0, or a perturbation drawn in sequence:
       /// vertex particles that a distributed mesh cannot place yet.
