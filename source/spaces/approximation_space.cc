@@ -2,6 +2,8 @@
 
 #include <meshblend/spaces/approximation_space.h>
 
+#include <algorithm>
+
 namespace meshblend
 {
   namespace Spaces
@@ -67,6 +69,44 @@ namespace meshblend
 
 
 
+    template <int dim>
+    DofPositions<dim>::DofPositions(const dealii::IndexSet &dofs)
+        : dofs(dofs)
+        , points(dofs.n_elements())
+        , found(dofs.n_elements(), false)
+    {}
+
+
+
+    template <int dim>
+    void
+    DofPositions<dim>::put(const dealii::types::global_dof_index dof,
+                           const dealii::Point<dim>             &x)
+    {
+      if (dofs.is_element(dof))
+        {
+          const auto k = dofs.index_within_set(dof);
+          points[k]    = x;
+          found[k]     = true;
+        }
+    }
+
+
+
+    template <int dim>
+    std::vector<dealii::Point<dim>>
+    DofPositions<dim>::take()
+    {
+      Assert(std::find(found.begin(), found.end(), false) == found.end(),
+             dealii::ExcInternalError());
+      return std::move(points);
+    }
+
+
+
+    template class DofPositions<1>;
+    template class DofPositions<2>;
+    template class DofPositions<3>;
     template class ApproximationSpace<1>;
     template class ApproximationSpace<2>;
     template class ApproximationSpace<3>;

@@ -290,18 +290,10 @@ namespace meshblend
     {
       if (!distributed)
         return ApproximationSpace<dim>::positions_of(dofs);
-      std::vector<dealii::Point<dim>> points(dofs.n_elements());
-      std::vector<bool>               found(dofs.n_elements(), false);
+      DofPositions<dim> positions(dofs);
       for (unsigned int j = 0; j < cloud.size(); ++j)
-        if (dofs.is_element(global_index[j]))
-          {
-            const auto k = dofs.index_within_set(global_index[j]);
-            points[k]    = cloud.position(j);
-            found[k]     = true;
-          }
-      Assert(std::find(found.begin(), found.end(), false) == found.end(),
-             dealii::ExcInternalError());
-      return points;
+        positions.put(global_index[j], cloud.position(j));
+      return positions.take();
     }
 
 

@@ -159,15 +159,10 @@ namespace meshblend
       dealii::DoFTools::map_dofs_to_support_points(mapping_q,
                                                    dof_handler,
                                                    known);
-      std::vector<dealii::Point<dim>> points;
-      points.reserve(dofs.n_elements());
-      for (const auto dof : dofs)
-        {
-          const auto it = known.find(dof);
-          Assert(it != known.end(), dealii::ExcInternalError());
-          points.push_back(it->second);
-        }
-      return points;
+      DofPositions<dim> positions(dofs);
+      for (const auto &[dof, x] : known)
+        positions.put(dof, x);
+      return positions.take();
     }
 
 

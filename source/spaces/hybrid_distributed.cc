@@ -156,26 +156,14 @@ namespace meshblend
     {
       if (!distributed)
         return ApproximationSpace<dim>::positions_of(dofs);
-      std::vector<dealii::Point<dim>> points(dofs.n_elements());
-      std::vector<bool>               found(dofs.n_elements(), false);
-      const auto put = [&](const dealii::types::global_dof_index dof,
-                           const dealii::Point<dim>             &x) {
-        if (dofs.is_element(dof))
-          {
-            const auto k = dofs.index_within_set(dof);
-            points[k]    = x;
-            found[k]     = true;
-          }
-      };
+      DofPositions<dim> positions(dofs);
       // The FE nodes this rank knows, then its own and ghost particles.
       for (unsigned int k = 0; k < relevant_fe.n_elements(); ++k)
         if (compact_index[k] != dealii::numbers::invalid_dof_index)
-          put(compact_index[k], support_points[k]);
+          positions.put(compact_index[k], support_points[k]);
       for (unsigned int j = 0; j < cloud.size(); ++j)
-        put(n_fe_nodes + particle_index[j], cloud.position(j));
-      Assert(std::find(found.begin(), found.end(), false) == found.end(),
-             dealii::ExcInternalError());
-      return points;
+        positions.put(n_fe_nodes + particle_index[j], cloud.position(j));
+      return positions.take();
     }
 
 

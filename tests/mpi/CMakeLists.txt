@@ -92,34 +92,23 @@ meshblend_test(NAME mpi.wave_smoothing_is_refused LABEL mpi TIMEOUT 120
 # A particle file on the distributed mesh (3 ranks): a particle that no
 # rank holds, or one that repeats another (found by the rank that holds
 # both), is named on every rank, the first in the file as on one process.
-meshblend_test(NAME mpi.distributed.particle_outside_is_refused LABEL mpi
-  TIMEOUT 120 PROCESSORS 2
-  COMMAND ${MESHBLEND_HARNESS}/expect_failure.sh
-    "outside_particles.txt:3: the particle lies outside the domain"
-    mpirun --allow-run-as-root --oversubscribe -np 3 ${MESHBLEND_PROGRAM}
-    ${_scenes}/stability/irregular_particles.prm --quiet
-    --set "Mesh/Parallel mesh=distributed"
-    --set "Particles/File=${MESHBLEND_TEST_DATA}/outside_particles.txt"
-    --output ${_out}/mpi_particle_outside_is_refused)
-meshblend_test(NAME mpi.distributed.particle_duplicate_is_refused LABEL mpi
-  TIMEOUT 120 PROCESSORS 2
-  COMMAND ${MESHBLEND_HARNESS}/expect_failure.sh
-    "particles_duplicate.txt:4: the particle repeats the one of line 2"
-    mpirun --allow-run-as-root --oversubscribe -np 3 ${MESHBLEND_PROGRAM}
-    ${_scenes}/stability/irregular_particles.prm --quiet
-    --set "Mesh/Parallel mesh=distributed"
-    --set "Particles/File=${MESHBLEND_TEST_DATA}/particles_duplicate.txt"
-    --output ${_out}/mpi_particle_duplicate_is_refused)
-
-meshblend_test(NAME mpi.distributed.particle_first_fault_is_named LABEL mpi
-  TIMEOUT 120 PROCESSORS 2
-  COMMAND ${MESHBLEND_HARNESS}/expect_failure.sh
-    "particles_outside_then_repeated.txt:3: the particle lies outside the domain"
-    mpirun --allow-run-as-root --oversubscribe -np 3 ${MESHBLEND_PROGRAM}
-    ${_scenes}/stability/irregular_particles.prm --quiet
-    --set "Mesh/Parallel mesh=distributed"
-    --set "Particles/File=${MESHBLEND_TEST_DATA}/particles_outside_then_repeated.txt"
-    --output ${_out}/mpi_particle_first_fault_is_named)
+function(meshblend_distributed_particle_refusal name file message)
+  meshblend_test(NAME mpi.distributed.${name} LABEL mpi
+    TIMEOUT 120 PROCESSORS 2
+    COMMAND ${MESHBLEND_HARNESS}/expect_failure.sh "${file}:${message}"
+      mpirun --allow-run-as-root --oversubscribe -np 3 ${MESHBLEND_PROGRAM}
+      ${_scenes}/stability/irregular_particles.prm --quiet
+      --set "Mesh/Parallel mesh=distributed"
+      --set "Particles/File=${MESHBLEND_TEST_DATA}/${file}"
+      --output ${_out}/mpi_${name})
+endfunction()
+meshblend_distributed_particle_refusal(particle_outside_is_refused
+  outside_particles.txt "3: the particle lies outside the domain")
+meshblend_distributed_particle_refusal(particle_duplicate_is_refused
+  particles_duplicate.txt "4: the particle repeats the one of line 2")
+meshblend_distributed_particle_refusal(particle_first_fault_is_named
+  particles_outside_then_repeated.txt
+  "3: the particle lies outside the domain")
 
 # A failure that one rank finds in its own cells stops every rank, with the
 # message, instead of leaving the others waiting.

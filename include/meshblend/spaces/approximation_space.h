@@ -222,6 +222,34 @@ namespace meshblend
         return 0;
       }
     };
+
+
+
+    /**
+     * The positions of a set of DoFs, in the set's order, gathered from
+     * the (DoF, point) pairs a space knows: how positions_of() answers on a
+     * distributed mesh, where a rank knows only its own cells' DoFs and no
+     * array by global index exists.
+     */
+    template <int dim>
+    class DofPositions
+    {
+    public:
+      explicit DofPositions(const dealii::IndexSet &dofs);
+
+      /// Records @p x for @p dof if the set holds it; skips any other DoF.
+      void
+      put(dealii::types::global_dof_index dof, const dealii::Point<dim> &x);
+
+      /// The positions; every DoF of the set must have been put.
+      std::vector<dealii::Point<dim>>
+      take();
+
+    private:
+      const dealii::IndexSet         &dofs;
+      std::vector<dealii::Point<dim>> points;
+      std::vector<bool>               found;
+    };
   } // namespace Spaces
 } // namespace meshblend
 
