@@ -90,6 +90,7 @@ set(MESHBLEND_SOURCES
   source/physics/diffusion_parameters.cc
   source/physics/dilatation_projection.cc
   source/physics/incompatible_modes.cc
+  source/physics/nodal_volumes.cc
   source/physics/diffusion_problem.cc
   source/physics/elasticity_parameters.cc
   source/physics/elasticity_problem.cc

@@ -279,17 +279,6 @@ namespace meshblend
                method.name +
                " still needs every cell on every rank (a "
                "shared mesh).";
-      // SCNI smooths over each cell's own subcells; nodal volumes and
-      // stress points come from the particles nearest to every cell's
-      // Gauss points, which a rank does not see beyond its ghost layer.
-      if (method.is_meshfree() &&
-          scene.scheme != Physics::IntegrationScheme::gauss &&
-          scene.scheme != Physics::IntegrationScheme::scni)
-        return "Mesh/Parallel mesh = distributed runs meshfree methods with "
-               "Gauss points or SCNI; " +
-               method.name + " with Method/Integration = " +
-               Physics::to_string(scene.scheme) +
-               " still needs the shared mesh.";
       // EFG takes its particles from a file in place of the vertices.
       const bool from_file =
         scene.particle_file && method.space == SpaceKind::efg;

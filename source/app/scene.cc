@@ -87,7 +87,6 @@ namespace meshblend
       DistributedConditions conditions;
       conditions.equation      = equation;
       conditions.dimension     = dimension;
-      conditions.scheme        = method.integration.scheme;
       conditions.particle_file = !particles.particle_file.empty();
       conditions.vertex_particles_need_shared_mesh =
         particles.particle_refinement > 0 ||

@@ -10,6 +10,7 @@
 #include <deal.II/numerics/rtree.h>
 
 #include <meshblend/physics/cell_integration.h>
+#include <meshblend/physics/nodal_volumes.h>
 
 #include <array>
 #include <cmath>
@@ -239,63 +240,9 @@ namespace meshblend
     CellIntegration<dim>::compute_nodal_points(
       const dealii::Triangulation<dim> &triangulation)
     {
-      const auto                     &cloud     = *space->particle_cloud();
-      const auto                      positions = space->dof_positions();
-      const auto                      offset    = space->n_fe_dofs();
-      std::vector<dealii::Point<dim>> particles(positions.begin() + offset,
-                                                positions.end());
-      AssertDimension(particles.size(), cloud.size());
-      (void)cloud;
-      // Each Gauss point of a non-FE cell belongs to its nearest particle.
-      const auto            tree = dealii::pack_rtree_of_indices(particles);
-      dealii::FE_Q<dim>     fe(1);
-      dealii::FEValues<dim> fe_values(space->mapping(),
-                                      fe,
-                                      gauss,
-                                      dealii::update_quadrature_points |
-                                        dealii::update_JxW_values);
-      volumes.assign(particles.size(), 0.);
-      double meshfree_volume = 0;
-      for (const auto &cell : triangulation.active_cell_iterators())
-        {
-          if (space->zone(cell) == Spaces::Zone::fe)
-            continue;
-          fe_values.reinit(cell);
-          for (unsigned int q = 0; q < gauss.size(); ++q)
-            {
-              std::vector<unsigned int> nearest;
-              tree.query(boost::geometry::index::nearest(
-                           fe_values.quadrature_point(q), 1),
-                         std::back_inserter(nearest));
-              AssertThrow(!nearest.empty(),
-                          dealii::ExcMessage("No particles to integrate at."));
-              volumes[nearest[0]] += fe_values.JxW(q);
-              meshfree_volume += fe_values.JxW(q);
-            }
-        }
-      // Each particle's point is used in the one cell that holds it.
-      dealii::GridTools::Cache<dim> cache(triangulation, space->mapping());
-      const auto [cells, reference, maps, others] =
-        dealii::GridTools::compute_point_locations_try_all(cache, particles);
-      AssertThrow(others.empty(),
-                  dealii::ExcMessage(
-                    std::to_string(others.size()) +
-                    " particles lie outside the mesh, so their nodal volumes "
-                    "cannot be integrated at them: move them inside or use "
-                    "Method/Integration = gauss."));
-      nodal_points.assign(triangulation.n_active_cells(), {});
-      double placed = 0;
-      for (unsigned int c = 0; c < cells.size(); ++c)
-        for (unsigned int k = 0; k < maps[c].size(); ++k)
-          if (volumes[maps[c][k]] > 0)
-            {
-              nodal_points[cells[c]->active_cell_index()].emplace_back(
-                reference[c][k], volumes[maps[c][k]]);
-              placed += volumes[maps[c][k]];
-            }
-      Assert(std::abs(placed - meshfree_volume) <= 1e-10 * meshfree_volume,
-             dealii::ExcInternalError());
-      (void)placed;
+      volumes = Physics::nodal_volumes(triangulation, *space, gauss);
+      nodal_points =
+        Physics::place_nodal_points(triangulation, *space, volumes);
     }
 
 

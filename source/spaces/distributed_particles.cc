@@ -75,8 +75,6 @@ namespace meshblend
     {
       const unsigned int rank =
         dealii::Utilities::MPI::this_mpi_process(communicator);
-      const unsigned int n_ranks =
-        dealii::Utilities::MPI::n_mpi_processes(communicator);
       constexpr unsigned int none = std::numeric_limits<unsigned int>::max();
 
       // Per vertex, over the cells this rank knows (owned and ghost), the

@@ -99,6 +99,46 @@ TEST(CellIntegration, NodalVolumesPartitionTheDomain)
   EXPECT_NEAR(carried, area, 1e-12);
 }
 
+// In the hybrid, FE and transition cells keep Gauss points and the nodal
+// volumes cover the meshfree cells only, each particle's point used in one
+// cell: the points integrate 1 to the area, for nodal and stress points.
+// (Volumes that also took the transition cells' Gauss points counted
+// those cells twice; a particle's point put in an FE cell was lost.)
+TEST(CellIntegration, HybridNodalPointsIntegrateEveryCellOnce)
+{
+  dealii::Triangulation<2> tria;
+  make_distorted_square(tria);
+  Spaces::HybridSettings settings;
+  settings.perturbation = 0.3;
+  const Spaces::HybridSpace<2> hybrid(tria, {0}, settings);
+  const double                 area          = dealii::GridTools::volume(tria);
+  double                       meshfree_area = 0;
+  for (const auto &cell : tria.active_cell_iterators())
+    if (hybrid.zone(cell) == Spaces::Zone::meshfree)
+      meshfree_area += cell->measure();
+  ASSERT_GT(meshfree_area, 0.1 * area);
+  ASSERT_LT(meshfree_area, 0.9 * area);
+  for (const auto scheme :
+       {IntegrationScheme::nodal, IntegrationScheme::stress_points})
+    {
+      Physics::CellIntegration<2> integration;
+      integration.initialize(tria, hybrid, scheme, 3);
+      const auto &v = integration.nodal_volumes();
+      EXPECT_NEAR(std::accumulate(v.begin(), v.end(), 0.),
+                  meshfree_area,
+                  1e-12);
+      double                   carried = 0;
+      Spaces::CellShapeData<2> cd;
+      for (const auto &cell : tria.active_cell_iterators())
+        {
+          integration.reinit(cell, cd);
+          for (const double w : cd.JxW)
+            carried += w;
+        }
+      EXPECT_NEAR(carried, area, 1e-12) << Physics::to_string(scheme);
+    }
+}
+
 // SCNI's smoothed gradients meet the integration constraint to round-off
 // on distorted cells with perturbed particles, for EFG and for the hybrid
 // (whose FE cells keep Gauss points); direct nodal and stress-point

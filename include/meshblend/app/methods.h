@@ -119,9 +119,8 @@ namespace meshblend
     /// parallel::distributed mesh.
     struct DistributedConditions
     {
-      std::string                equation;
-      unsigned int               dimension = 2;
-      Physics::IntegrationScheme scheme    = Physics::IntegrationScheme::gauss;
+      std::string  equation;
+      unsigned int dimension = 2;
       /// Particles/File is set (EFG's particles come from it, in place of
       /// the vertices; the hybrid's do not, unless it has no essential
       /// boundary and is built as EFG, for which the rule below is stricter

@@ -101,10 +101,11 @@ namespace meshblend
      * for instead of a Gauss rule.
      *
      * Nodal volumes come from the background mesh: each Gauss point of a
-     * non-FE cell belongs to its nearest particle, so a particle's volume is
-     * the measure of its Voronoi cell inside the meshfree zone (for
+     * meshfree cell belongs to its nearest particle, so a particle's volume
+     * is the measure of its Voronoi cell inside the meshfree zone (for
      * particles at the vertices of a uniform mesh: the dual cell). A
-     * particle's point is used in the one cell that contains it.
+     * particle's point is used in one cell that contains it, the same on
+     * any number of ranks (nodal_volumes.h).
      *
      * The representative domains of SCNI are the 2^dim sub-cells that split
      * each background cell at its midlines: for particles at mesh vertices
