@@ -275,7 +275,7 @@ namespace meshblend
                "two and three dimensions; this scene is 1D.";
       if (!method.runs_on_distributed_mesh())
         return "Mesh/Parallel mesh = distributed runs FEM, the hybrids and "
-               "EFG with penalty or Nitsche terms; " +
+               "EFG; " +
                method.name +
                " still needs every cell on every rank (a "
                "shared mesh).";

@@ -20,21 +20,20 @@ namespace meshblend
       {
         using namespace dealii::Patterns;
         using IO::declare;
-        declare(
-          prm,
-          "Parallel mesh",
-          defaults.parallel_mesh,
-          Selection("auto|shared|distributed"),
-          "The mesh on several MPI ranks: distributed (deal.II's "
-          "parallel::distributed on p4est: each rank holds its own cells "
-          "and a ghost layer, so the memory per rank falls with the "
-          "ranks; FEM, the hybrids and EFG with penalty or Nitsche "
-          "terms, for every equation in 2D and 3D, with every integration "
-          "scheme and particles at the mesh vertices), shared "
-          "(parallel::shared: every rank holds the whole mesh, which "
-          "every method runs on), or auto (distributed for the methods "
-          "that run on it, shared for the others). One rank: the serial "
-          "mesh.");
+        declare(prm,
+                "Parallel mesh",
+                defaults.parallel_mesh,
+                Selection("auto|shared|distributed"),
+                "The mesh on several MPI ranks: distributed (deal.II's "
+                "parallel::distributed on p4est: each rank holds its own cells "
+                "and a ghost layer, so the memory per rank falls with the "
+                "ranks; FEM, the hybrids and EFG with every boundary method, "
+                "for every equation in 2D and 3D, with every integration "
+                "scheme and particles at the mesh vertices), shared "
+                "(parallel::shared: every rank holds the whole mesh, which "
+                "every method runs on), or auto (distributed for the methods "
+                "that run on it, shared for the others). One rank: the serial "
+                "mesh.");
         declare(
           prm,
           "Partition by cost",

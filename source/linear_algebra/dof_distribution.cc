@@ -3,6 +3,7 @@
 
 #include <deal.II/fe/mapping.h>
 
+#include <meshblend/base/rank_range.h>
 #include <meshblend/linear_algebra/dof_distribution.h>
 
 #include <algorithm>
@@ -24,18 +25,21 @@ namespace meshblend
       partition          = &cells;
       const auto n_space = space.n_dofs();
       n_dofs             = components * n_space + extra_homes.size();
+      const dealii::IndexSet space_owned = space.locally_owned_dofs();
+      if (space_owned.size() > 0)
+        n_dofs = components * n_space +
+                 Base::rank_range(extra_homes.size(), communicator).total;
       if (cells.size() == 1)
         {
           owned_dofs    = dealii::complete_index_set(n_dofs);
           relevant_dofs = owned_dofs;
           return;
         }
-      distributed                        = false;
-      const dealii::IndexSet space_owned = space.locally_owned_dofs();
+      distributed = false;
       if (space_owned.size() > 0)
         {
-          reinit_from_space(triangulation, space, space_owned, components);
-          Assert(extra_homes.empty(), dealii::ExcNotImplemented());
+          reinit_from_space(
+            triangulation, space, space_owned, components, extra_homes);
           return;
         }
       constexpr unsigned int none    = std::numeric_limits<unsigned int>::max();
@@ -113,7 +117,8 @@ namespace meshblend
       const dealii::Triangulation<dim>      &triangulation,
       const Spaces::ApproximationSpace<dim> &space,
       const dealii::IndexSet                &space_owned,
-      const unsigned int                     components)
+      const unsigned int                     components,
+      const std::vector<unsigned int>       &extra_homes)
     {
       // A space numbered across the ranks (FE or EFG on a distributed
       // mesh) says which DoFs are this rank's; its relevant ones are those
@@ -124,9 +129,17 @@ namespace meshblend
       owned_dofs.set_size(n_dofs);
       for (const auto i : space_owned)
         owned_dofs.add_range(components * i, components * (i + 1));
+      // The extra unknowns of the own cells, after those of the ranks
+      // before this one.
+      const dealii::types::global_dof_index n_extra = extra_homes.size();
+      const auto first_extra = components * space.n_dofs() +
+                               Base::rank_range(n_extra, communicator).first;
+      owned_dofs.add_range(first_extra, first_extra + n_extra);
       owned_dofs.compress();
-      relevant_dofs =
-        dofs_of_own_cells(triangulation, space, *partition, components);
+      relevant_dofs.clear();
+      relevant_dofs.set_size(n_dofs);
+      relevant_dofs.add_indices(
+        dofs_of_own_cells(triangulation, space, *partition, components));
       relevant_dofs.add_indices(owned_dofs);
       relevant_dofs.compress();
     }

@@ -12,15 +12,28 @@ namespace meshblend
                         const Spaces::ApproximationSpace<dim> &space,
                         const CellPartition                   &partition,
                         const unsigned int                     components,
-                        dealii::AffineConstraints<double>     &constraints)
+                        dealii::AffineConstraints<double>     &constraints,
+                        const dealii::IndexSet                &extra_lines)
     {
       // reinit() rather than clear(): clear() keeps the local lines of an
       // earlier set-up.
-      if (Base::is_distributed(triangulation))
-        constraints.reinit(
-          dofs_of_own_cells(triangulation, space, partition, components));
-      else
-        constraints.reinit();
+      if (!Base::is_distributed(triangulation))
+        {
+          constraints.reinit();
+          return;
+        }
+      const auto own =
+        dofs_of_own_cells(triangulation, space, partition, components);
+      if (extra_lines.size() == 0)
+        {
+          constraints.reinit(own);
+          return;
+        }
+      dealii::IndexSet lines(extra_lines.size());
+      lines.add_indices(own);
+      lines.add_indices(extra_lines);
+      lines.compress();
+      constraints.reinit(lines);
     }
 
 
@@ -30,7 +43,8 @@ namespace meshblend
                                     const Spaces::ApproximationSpace<dim> &, \
                                     const CellPartition &,                   \
                                     unsigned int,                            \
-                                    dealii::AffineConstraints<double> &);
+                                    dealii::AffineConstraints<double> &,     \
+                                    const dealii::IndexSet &);
     MESHBLEND_INSTANTIATE(1)
     MESHBLEND_INSTANTIATE(2)
     MESHBLEND_INSTANTIATE(3)

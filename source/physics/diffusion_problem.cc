@@ -109,8 +109,15 @@ namespace meshblend
       if (settings.method == DirichletMethod::lagrange)
         multipliers.reinit(triangulation, data.dirichlet_ids, space.n_dofs());
       const auto n_multipliers = multipliers.size();
-      LinearAlgebra::prepare_constraints(
-        triangulation, space, this->partition, 1, constraints);
+      LinearAlgebra::prepare_constraints(triangulation,
+                                         space,
+                                         this->partition,
+                                         1,
+                                         constraints,
+                                         n_multipliers > 0
+                                           ? multipliers.own(space.n_dofs() +
+                                                             n_multipliers)
+                                           : dealii::IndexSet());
       if (settings.method == DirichletMethod::constraints &&
           !data.dirichlet_ids.empty())
         space.make_dirichlet_constraints(data.dirichlet_ids,

@@ -3,6 +3,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/mpi.templates.h>
 
+#include <meshblend/base/rank_range.h>
 #include <meshblend/spaces/distributed_particles.h>
 #include <meshblend/spaces/vertex_particles.h>
 
@@ -143,15 +144,9 @@ namespace meshblend
         dealii::Utilities::MPI::this_mpi_process(communicator);
       const unsigned int n_ranks =
         dealii::Utilities::MPI::n_mpi_processes(communicator);
-      const auto counts =
-        dealii::Utilities::MPI::all_gather(communicator, result.n_owned);
-      dealii::types::global_dof_index first = 0;
-      for (unsigned int r = 0; r < n_ranks; ++r)
-        {
-          if (r < rank)
-            first += counts[r];
-          result.n_global += counts[r];
-        }
+      const auto [first, total] =
+        Base::rank_range(result.n_owned, communicator);
+      result.n_global = total;
       result.owned.set_size(result.n_global);
       result.owned.add_range(first, first + result.n_owned);
       for (unsigned int j = 0; j < result.n_owned; ++j)

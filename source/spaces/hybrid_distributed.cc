@@ -6,6 +6,7 @@
 
 #include <deal.II/dofs/dof_tools.h>
 
+#include <meshblend/base/rank_range.h>
 #include <meshblend/spaces/distributed_particles.h>
 #include <meshblend/spaces/hybrid_space.h>
 
@@ -64,16 +65,8 @@ namespace meshblend
                   compact_index[known] = n_own++;
               }
           }
-      const auto counts       = dealii::Utilities::MPI::all_gather(comm, n_own);
-      const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(comm);
-      dealii::types::global_dof_index first = 0;
-      n_fe_nodes                            = 0;
-      for (unsigned int r = 0; r < counts.size(); ++r)
-        {
-          if (r < rank)
-            first += counts[r];
-          n_fe_nodes += counts[r];
-        }
+      const auto [first, total] = Base::rank_range(n_own, comm);
+      n_fe_nodes                = total;
       // The owners' numbers reach the ghost FE nodes through a ghosted
       // vector (number + 1; 0 marks a DoF that is no FE node).
       dealii::LinearAlgebra::distributed::Vector<double> numbers(owned_fe,

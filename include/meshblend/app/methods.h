@@ -73,18 +73,18 @@ namespace meshblend
       /**
        * Whether the method runs on a parallel::distributed mesh: FE spaces
        * (deal.II's DoFHandler numbers their DoFs across the ranks), EFG
-       * with penalty or Nitsche terms and both hybrids (vertex particles
-       * owned by the rank of their cells, ghost particles from the others;
-       * the hybrid's FE nodes numbered by the DoFHandler's owners); the
-       * multipliers and collocation still need every cell on every rank.
-       * The equation does not matter: the wave equation runs on it too.
+       * with every boundary method (its multipliers numbered by the ranks
+       * of their faces' cells) and both hybrids (vertex particles owned by
+       * the rank of their cells, ghost particles from the others; the
+       * hybrid's FE nodes numbered by the DoFHandler's owners); collocation
+       * still needs every cell on every rank. The equation does not
+       * matter: the wave equation runs on it too.
        */
       bool
       runs_on_distributed_mesh() const
       {
         return space == SpaceKind::fe || space == SpaceKind::hybrid ||
-               (space == SpaceKind::efg &&
-                dirichlet != Boundary::DirichletMethod::lagrange);
+               space == SpaceKind::efg;
       }
     };
 

@@ -3,6 +3,7 @@
 
 #include <deal.II/base/config.h>
 
+#include <deal.II/base/index_set.h>
 #include <deal.II/base/types.h>
 
 #include <deal.II/grid/tria.h>
@@ -18,7 +19,9 @@ namespace meshblend
      * The Lagrange multipliers of DirichletMethod::lagrange: one constant
      * per boundary face on the Dirichlet parts, numbered after the space's
      * DoFs in the order of the cell loop, so that setup (sparsity) and
-     * assembly (add_multiplier) agree on every index.
+     * assembly (add_multiplier) agree on every index. On a distributed mesh
+     * each rank numbers the faces of its own cells, after those of the
+     * ranks before it (as LinearAlgebra::DofDistribution expects).
      */
     template <int dim>
     class FaceMultipliers
@@ -38,11 +41,21 @@ namespace meshblend
       void
       clear();
 
-      /// How many multipliers there are.
+      /// How many multipliers there are (on all ranks).
       dealii::types::global_dof_index
       size() const
       {
-        return homes.size();
+        return n_global;
+      }
+
+      /// The multipliers of this rank's cells (all of them but on a
+      /// distributed mesh), in an index set of @p n_rows, every row's count.
+      dealii::IndexSet
+      own(dealii::types::global_dof_index n_rows) const
+      {
+        dealii::IndexSet set(n_rows);
+        set.add_range(first_own, first_own + homes.size());
+        return set;
       }
 
       /// Whether face @p f of @p cell carries a multiplier.
@@ -58,7 +71,8 @@ namespace meshblend
       }
 
       /// The active index of each multiplier's cell, in multiplier order:
-      /// where its matrix row lives on several ranks.
+      /// where its matrix row lives on several ranks (on a distributed
+      /// mesh: this rank's multipliers only).
       const std::vector<unsigned int> &
       home_cells() const
       {
@@ -69,6 +83,8 @@ namespace meshblend
       std::set<dealii::types::boundary_id>         ids;
       std::vector<dealii::types::global_dof_index> first;
       std::vector<unsigned int>                    homes;
+      dealii::types::global_dof_index              n_global  = 0;
+      dealii::types::global_dof_index              first_own = 0;
     };
   } // namespace Boundary
 } // namespace meshblend

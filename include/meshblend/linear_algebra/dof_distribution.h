@@ -67,7 +67,10 @@ namespace meshblend
        * The space's DoFs times @p components (DoF components * i + c is
        * component c of the space's DoF i), followed by @p extra_homes.size()
        * further unknowns (Lagrange multipliers), each homed at the active
-       * cell index given for it.
+       * cell index given for it. On a distributed mesh @p extra_homes lists
+       * this rank's own such unknowns (on its own cells), numbered after the
+       * space's DoFs in rank order: each rank's after those of the ranks
+       * before it (Boundary::FaceMultipliers numbers them so).
        */
       template <int dim>
       void
@@ -124,7 +127,8 @@ namespace meshblend
       reinit_from_space(const dealii::Triangulation<dim>      &triangulation,
                         const Spaces::ApproximationSpace<dim> &space,
                         const dealii::IndexSet                &space_owned,
-                        unsigned int                           components);
+                        unsigned int                           components,
+                        const std::vector<unsigned int>       &extra_homes);
 
       MPI_Comm                        communicator = MPI_COMM_WORLD;
       bool                            distributed  = false;

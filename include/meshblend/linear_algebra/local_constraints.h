@@ -3,6 +3,8 @@
 
 #include <deal.II/base/config.h>
 
+#include <deal.II/base/index_set.h>
+
 #include <deal.II/lac/affine_constraints.h>
 
 #include <deal.II/grid/tria.h>
@@ -28,14 +30,20 @@ namespace meshblend
      * as the rank's own set. A line outside it is not stored: the spaces
      * ask can_store_line() (deal.II's interpolate_boundary_values does too),
      * which drops the boundary DoFs of ghost cells that no own cell uses.
+     *
+     * Unknowns after the space's (Lagrange multipliers) that this rank's
+     * cells use are @p extra_lines, whose size is the count of every row;
+     * they carry no constraint, but the assembly asks about them.
      */
     template <int dim>
     void
-    prepare_constraints(const dealii::Triangulation<dim>      &triangulation,
-                        const Spaces::ApproximationSpace<dim> &space,
-                        const CellPartition                   &partition,
-                        unsigned int                           components,
-                        dealii::AffineConstraints<double>     &constraints);
+    prepare_constraints(
+      const dealii::Triangulation<dim>      &triangulation,
+      const Spaces::ApproximationSpace<dim> &space,
+      const CellPartition                   &partition,
+      unsigned int                           components,
+      dealii::AffineConstraints<double>     &constraints,
+      const dealii::IndexSet                &extra_lines = dealii::IndexSet());
   } // namespace LinearAlgebra
 } // namespace meshblend
 
