@@ -117,19 +117,19 @@ namespace meshblend
 
 
 
-      /// Whether the ball of radius @p r around @p x lies in @p box: then a
-      /// particle nearer to @p x than @p r lies in the box, and the rank
-      /// holds it (its support box meets the box).
+      /// How far @p x lies inside @p box, in the maximum norm (0 outside).
+      /// A particle the rank does not hold has a support box of half-width
+      /// r that misses the box, so it lies farther than r + depth from
+      /// @p x in some direction.
       template <int dim>
-      bool
-      ball_inside(const std::pair<dealii::Point<dim>, dealii::Point<dim>> &box,
-                  const dealii::Point<dim>                                &x,
-                  const double                                             r)
+      double
+      depth_in(const std::pair<dealii::Point<dim>, dealii::Point<dim>> &box,
+               const dealii::Point<dim>                                &x)
       {
+        double depth = std::numeric_limits<double>::max();
         for (unsigned int d = 0; d < dim; ++d)
-          if (x[d] - r < box.first[d] || x[d] + r > box.second[d])
-            return false;
-        return true;
+          depth = std::min({depth, x[d] - box.first[d], box.second[d] - x[d]});
+        return std::max(depth, 0.);
       }
 
 
@@ -227,10 +227,9 @@ namespace meshblend
                                  particles,
                                  fe_values.quadrature_point(q));
               out_of_reach =
-                out_of_reach || (distance_square > reach * reach &&
-                                 !ball_inside(own_box,
-                                              fe_values.quadrature_point(q),
-                                              std::sqrt(distance_square)));
+                out_of_reach ||
+                (std::sqrt(distance_square) >
+                 reach + depth_in(own_box, fe_values.quadrature_point(q)));
               volumes[nearest] += fe_values.JxW(q);
             }
         }
@@ -275,8 +274,9 @@ namespace meshblend
         return !distributed || cell->is_locally_owned() || cell->is_ghost();
       };
       // Among the cells holding a particle: a meshfree one before a
-      // transition one, then the one whose centre comes first (CellIds
-      // would not do: p4est numbers the coarse cells its own way).
+      // transition one, then the one whose centre comes first. (Ordered by
+      // CellId instead, the 2-rank EFG plate with nodal integration and VCI
+      // differed from one process by 1.8e-2.)
       const auto before = [&](const auto &a, const auto &b) {
         const auto pa = preference(space.zone(a)),
                    pb = preference(space.zone(b));
@@ -306,7 +306,8 @@ namespace meshblend
         for (unsigned int k = 0; k < maps[c].size(); ++k)
           {
             // Every cell holding the particle, to choose one however the
-            // mesh is split (deal.II returns the non-artificial ones).
+            // mesh is split (known() keeps the own and ghost ones; those
+            // are all of them around a particle in an own cell).
             const auto around =
               dealii::GridTools::find_all_active_cells_around_point(
                 space.mapping(),
@@ -324,6 +325,26 @@ namespace meshblend
               points[best->first->active_cell_index()].emplace_back(
                 best->second, volumes[which[maps[c][k]]]);
           }
+#ifdef DEBUG
+      // Every own particle's volume is placed once, over all ranks.
+      double placed = 0, owned = 0;
+      for (const auto &cell_points : points)
+        for (const auto &point : cell_points)
+          placed += point.second;
+      for (unsigned int j = 0; j < space.n_locally_owned_particles(); ++j)
+        owned += volumes[j];
+      if (distributed)
+        {
+          const auto &communicator =
+            dynamic_cast<const dealii::parallel::TriangulationBase<dim> &>(
+              triangulation)
+              .get_communicator();
+          placed = dealii::Utilities::MPI::sum(placed, communicator);
+          owned  = dealii::Utilities::MPI::sum(owned, communicator);
+        }
+      Assert(std::abs(placed - owned) <= 1e-10 * owned,
+             dealii::ExcInternalError());
+#endif
       return points;
     }
 

@@ -15,6 +15,7 @@
 #include <meshblend/physics/point_couplings.h>
 #include <meshblend/physics/wave_problem.h>
 
+#include <Epetra_CrsMatrix.h>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -388,30 +389,51 @@ namespace meshblend
 
 
     template <int dim>
-    const Time::SemiDiscreteWave::Neighbours &
-    WaveProblem<dim>::neighbours() const
+    void
+    WaveProblem<dim>::smooth(const double       alpha,
+                             Time::StateVector &velocity) const
     {
-      AssertThrow(!distributed(),
-                  dealii::ExcMessage(
-                    "Conservative smoothing runs on one process: it reads "
-                    "every row of the mass matrix. Run it without mpirun."));
-      if (!graph)
+      // v_i += alpha sum_j w_ij (v_j - v_i) / sum_j w_ij over the free j,
+      // that is alpha ((W v)_i - s_i v_i) / s_i with s = W f, f the free
+      // DoFs' indicator: the fixed DoFs' velocity is zero, so W v has no
+      // share of them.
+      if (alpha == 0)
+        return;
+      if (!smoothing_weights)
         {
-          graph                = std::make_unique<Neighbours>();
-          const unsigned int n = size();
-          graph->indices.resize(n);
-          graph->weights.resize(n);
-          for (unsigned int i = 0; i < n; ++i)
-            for (auto entry = mass.begin(i); entry != mass.end(i); ++entry)
-              if (entry->column() != i &&
-                  !constraints.is_constrained(entry->column()) &&
-                  entry->value() != 0)
-                {
-                  graph->indices[i].push_back(entry->column());
-                  graph->weights[i].push_back(std::abs(entry->value()));
-                }
+          smoothing_weights =
+            std::make_unique<dealii::TrilinosWrappers::SparseMatrix>();
+          smoothing_weights->copy_from(mass);
+          auto &w = const_cast<Epetra_CrsMatrix &>(
+            smoothing_weights->trilinos_matrix());
+          for (int row = 0; row < w.NumMyRows(); ++row)
+            {
+              int     n = 0;
+              double *values;
+              int    *columns;
+              w.ExtractMyRowView(row, n, values, columns);
+              for (int k = 0; k < n; ++k)
+                values[k] =
+                  w.GCID(columns[k]) == w.GRID(row) ? 0. : std::abs(values[k]);
+            }
+          Time::StateVector free(layout);
+          free = 1.;
+          zero_fixed(free);
+          smoothing_sums.reinit(layout);
+          smoothing_weights->vmult(smoothing_sums, free);
         }
-      return *graph;
+      if (product.size() != velocity.size())
+        product.reinit(layout);
+      smoothing_weights->vmult(product, velocity);
+      double           *v = velocity.begin();
+      const double     *y = product.begin();
+      const double     *s = smoothing_sums.begin();
+      std::vector<bool> fixed(velocity.locally_owned_size(), false);
+      for (const unsigned int k : fixed_positions)
+        fixed[k] = true;
+      for (unsigned int k = 0; k < velocity.locally_owned_size(); ++k)
+        if (!fixed[k] && s[k] > 0)
+          v[k] += alpha * (y[k] - s[k] * v[k]) / s[k];
     }
 
 

@@ -90,7 +90,7 @@ namespace meshblend
           system.apply(u, a);
           v_next = v_half;
           v_next.add(-dt, a);
-          conservative_smoothing(system, settings.smoothing, v_next);
+          system.smooth(settings.smoothing, v_next);
           v_mean = v_half;
           v_mean += v_next;
           v_mean *= 0.5;

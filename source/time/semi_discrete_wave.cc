@@ -22,6 +22,23 @@ namespace meshblend
 
 
 
+    const SemiDiscreteWave::Neighbours &
+    SemiDiscreteWave::neighbours() const
+    {
+      static const Neighbours none;
+      return none;
+    }
+
+
+
+    void
+    SemiDiscreteWave::smooth(const double alpha, StateVector &velocity) const
+    {
+      conservative_smoothing(*this, alpha, velocity);
+    }
+
+
+
     void
     conservative_smoothing(const SemiDiscreteWave &system,
                            const double            alpha,

@@ -80,15 +80,6 @@ meshblend_test(NAME mpi.distributed.solution_per_rank LABEL mpi TIMEOUT 120
     $<TARGET_FILE:meshblend_unit_tests>
     --gtest_filter=DistributedSolution.*)
 
-# What is not distributed yet says so and stops, on every rank.
-meshblend_test(NAME mpi.wave_smoothing_is_refused LABEL mpi TIMEOUT 120
-  PROCESSORS 2
-  COMMAND ${MESHBLEND_HARNESS}/expect_failure.sh
-    "Conservative smoothing runs on one process"
-    ${_mpirun} ${MESHBLEND_PROGRAM} ${_scenes}/wave/string_fixed_free.prm --quiet
-    --set "Method/Compare=hybrid-smoothed:1"
-    --output ${_out}/mpi_wave_smoothing_is_refused)
-
 # A particle file on the distributed mesh (3 ranks): a particle that no
 # rank holds, or one that repeats another (found by the rank that holds
 # both), is named on every rank, the first in the file as on one process.

@@ -161,3 +161,59 @@ TEST(LeapFrog, StandingWaveAfterOnePeriod)
     EXPECT_LT(worst, 2e-3);
   }
 }
+
+// Conservative smoothing on a fixed string of linear elements (consistent
+// mass, equal weights h/6 between neighbours): alpha = 1/2 removes the
+// node-to-node mode (-1)^i in one step, and sum_i s_i v_i (s_i the weights
+// to the free neighbours) is kept for any velocity.
+TEST(ConservativeSmoothing, RemovesTheNodeToNodeModeAndKeepsTheWeightedSum)
+{
+  const unsigned int N = 8;
+  String             s(N, Physics::MassMatrix::consistent);
+  const auto         x = s.space->dof_positions();
+  Time::StateVector  v;
+  s.wave->initialize_vector(v);
+  const auto at = [&](const unsigned int i) {
+    return static_cast<unsigned int>(std::lround(x[i][0] * N));
+  };
+  for (unsigned int i = 0; i < v.size(); ++i)
+    v[i] = at(i) == 0 || at(i) == N ? 0. : (at(i) % 2 == 0 ? 1. : -1.);
+  s.wave->smooth(0.5, v);
+  EXPECT_LT(v.linfty_norm(), 1e-14);
+
+  // Each interior node has two neighbours, but the nodes next to the fixed
+  // ends have one free neighbour: s_i = h/6 (2 or 1).
+  const auto weight = [&](const unsigned int i) {
+    return at(i) == 0 || at(i) == N ? 0.
+                                    : (at(i) == 1 || at(i) == N - 1 ? 1. : 2.);
+  };
+  double before = 0;
+  for (unsigned int i = 0; i < v.size(); ++i)
+    {
+      v[i] = at(i) == 0 || at(i) == N ? 0. : std::sin(3. * at(i)) + 0.1 * at(i);
+      before += weight(i) * v[i];
+    }
+  const Time::StateVector old = v;
+  s.wave->smooth(0.3, v);
+  double after = 0, change = 0;
+  for (unsigned int i = 0; i < v.size(); ++i)
+    {
+      after += weight(i) * v[i];
+      change += std::abs(v[i] - old[i]);
+    }
+  EXPECT_NEAR(after, before, 1e-13);
+  EXPECT_GT(change, 0.1);
+  // Node 1 sees node 2 only: v_1 + 0.3 (v_2 - v_1).
+  for (unsigned int i = 0; i < v.size(); ++i)
+    {
+      if (at(i) != 1)
+        continue;
+      for (unsigned int j = 0; j < v.size(); ++j)
+        {
+          if (at(j) == 2)
+            {
+              EXPECT_NEAR(v[i], old[i] + 0.3 * (old[j] - old[i]), 1e-14);
+            }
+        }
+    }
+}

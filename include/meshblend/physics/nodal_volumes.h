@@ -33,11 +33,12 @@ namespace meshblend
      * the particles' owners, which return them to the ranks that hold the
      * particle as a ghost: every rank gets the volumes one process gets, to
      * round-off. A rank holds every particle whose support box meets the
-     * bounding box of its cells, so it holds the nearest particle of each of
-     * its Gauss points if that point lies within the smallest support
-     * half-width of all particles of its nearest held particle, or if the
-     * ball through that particle around the point lies inside the box;
-     * this is checked, and a run where neither holds is refused.
+     * bounding box of its cells, so a particle it does not hold lies
+     * farther from a Gauss point than the smallest support half-width r of
+     * all particles plus the point's depth in that box. A point whose
+     * nearest held particle lies within that distance has it as its
+     * nearest particle; a run with a point where it does not (strongly
+     * graded particles near a rank's edge) is refused with a message.
      */
     template <int dim>
     std::vector<double>

@@ -107,8 +107,11 @@ namespace meshblend
       {
         return true;
       }
-      const Neighbours &
-      neighbours() const override;
+      /// Conservative smoothing with the weights w_ij = |M_ij| (i != j) of
+      /// the mass matrix, as one product with that matrix, so that each
+      /// rank smooths its own rows (on any mesh and number of ranks).
+      void
+      smooth(double alpha, Time::StateVector &velocity) const override;
       bool
       is_fixed(const dealii::types::global_dof_index i) const override
       {
@@ -183,10 +186,14 @@ namespace meshblend
       /// A zero state: the layout (and map) of every state and work vector.
       Time::StateVector                             layout;
       mutable dealii::TrilinosWrappers::MPI::Vector rhs;
-      mutable std::unique_ptr<Neighbours>           graph;
-      LinearAlgebra::CellPartition                  partition;
-      LinearAlgebra::DofDistribution                dof_distribution;
-      mutable Time::StateVector                     product;
+      /// |M| off the diagonal, and its row sums over the free DoFs: the
+      /// weights of conservative smoothing (made at its first step).
+      mutable std::unique_ptr<dealii::TrilinosWrappers::SparseMatrix>
+                                     smoothing_weights;
+      mutable Time::StateVector      smoothing_sums;
+      LinearAlgebra::CellPartition   partition;
+      LinearAlgebra::DofDistribution dof_distribution;
+      mutable Time::StateVector      product;
     };
   } // namespace Physics
 } // namespace meshblend

@@ -71,7 +71,15 @@ namespace meshblend
         std::vector<std::vector<double>>       weights;
       };
       virtual const Neighbours &
-      neighbours() const = 0;
+      neighbours() const;
+      /**
+       * Conservative smoothing of @p velocity with parameter @p alpha
+       * (conservative_smoothing() below). The default smooths over
+       * neighbours() on one process; a system whose states are split over
+       * ranks does it with its own distributed operator.
+       */
+      virtual void
+      smooth(double alpha, StateVector &velocity) const;
       /// Whether DoF @p i is fixed (velocity stays zero; smoothing leaves it
       /// alone). Asked for the DoFs a rank owns only.
       virtual bool
@@ -96,7 +104,8 @@ namespace meshblend
      * the smoothing damps node-to-node modes without a net force. alpha in
      * [0, 1/2]: 0 is off, and 1/2 removes a pure +-1 mode in one step on a
      * uniform 1D chain. It reads every DoF's neighbours, so it runs where
-     * a rank owns every DoF (one process).
+     * a rank owns every DoF (SemiDiscreteWave::smooth() by default;
+     * Physics::WaveProblem smooths with a distributed matrix instead).
      */
     void
     conservative_smoothing(const SemiDiscreteWave &system,
