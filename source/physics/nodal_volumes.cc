@@ -148,7 +148,7 @@ namespace meshblend
         dealii::IndexSet owned(n_particles), relevant(n_particles);
         for (unsigned int j = 0; j < volumes.size(); ++j)
           {
-            const auto index = space.global_dof_index(j) - n_fe;
+            const auto index = space.global_particle_index(j);
             relevant.add_index(index);
             if (j < n_own)
               owned.add_index(index);
@@ -161,11 +161,11 @@ namespace meshblend
                                                                 communicator);
         dealii::LinearAlgebra::distributed::Vector<double> sums(partitioner);
         for (unsigned int j = 0; j < volumes.size(); ++j)
-          sums(space.global_dof_index(j) - n_fe) += volumes[j];
+          sums(space.global_particle_index(j)) += volumes[j];
         sums.compress(dealii::VectorOperation::add);
         sums.update_ghost_values();
         for (unsigned int j = 0; j < volumes.size(); ++j)
-          volumes[j] = sums(space.global_dof_index(j) - n_fe);
+          volumes[j] = sums(space.global_particle_index(j));
       }
 
 

@@ -327,7 +327,7 @@ namespace meshblend
       for (const auto i : owned)
         {
           names.push_back(
-            Base::name_of_point(positions[k], i < space.n_fe_dofs() ? 1 : 2));
+            Base::name_of_point(positions[k], space.is_fe_dof(i) ? 1 : 2));
           ++k;
         }
       return names;

@@ -133,12 +133,74 @@ namespace meshblend
       particle_index  = std::move(particles.global_index);
       n_own_particles = particles.n_owned;
       n_particles     = particles.n_global;
+      number_in_rank_blocks();
+    }
+
+
+
+    template <int dim>
+    void
+    HybridSpace<dim>::number_in_rank_blocks()
+    {
+      // Until here the FE nodes are numbered alone (each rank's after those
+      // of the ranks before it) and so are the particles; a DoF's new
+      // number follows from its owner's ranges, which every rank gathers.
+      constexpr auto invalid    = dealii::numbers::invalid_dof_index;
+      const MPI_Comm comm       = dof_handler.get_communicator();
+      const auto     n_fe_own   = own_fe_nodes.second - own_fe_nodes.first;
+      const auto particle_first = Base::rank_range(n_own_particles, comm).first;
+      Assert(n_own_particles == 0 || particle_index[0] == particle_first,
+             dealii::ExcInternalError());
+      const auto fe_first =
+        dealii::Utilities::MPI::all_gather(comm, own_fe_nodes.first);
+      block_fe = dealii::Utilities::MPI::all_gather(comm, n_fe_own);
+      const auto particles_first =
+        dealii::Utilities::MPI::all_gather(comm, particle_first);
+      const auto n_own = dealii::Utilities::MPI::all_gather(
+        comm,
+        n_fe_own +
+          static_cast<dealii::types::global_dof_index>(n_own_particles));
+      block_first.assign(n_own.size(), 0);
+      for (unsigned int r = 1; r < n_own.size(); ++r)
+        block_first[r] = block_first[r - 1] + n_own[r - 1];
+      // The last rank whose range starts at or before @p i holds it (ranks
+      // with empty ranges start where the next one does).
+      const auto owner = [](const auto &firsts, const auto i) {
+        return static_cast<unsigned int>(
+          std::upper_bound(firsts.begin(), firsts.end(), i) - firsts.begin() -
+          1);
+      };
+      for (auto &c : compact_index)
+        if (c != invalid)
+          {
+            const unsigned int r = owner(fe_first, c);
+            c                    = block_first[r] + (c - fe_first[r]);
+          }
+      particle_dofs.resize(particle_index.size());
+      for (unsigned int j = 0; j < particle_index.size(); ++j)
+        {
+          const unsigned int r = owner(particles_first, particle_index[j]);
+          particle_dofs[j]     = block_first[r] + block_fe[r] +
+                             (particle_index[j] - particles_first[r]);
+        }
+      const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(comm);
       owned.set_size(n_dofs());
-      owned.add_range(own_fe_nodes.first, own_fe_nodes.second);
-      if (n_own_particles > 0)
-        owned.add_range(n_fe_nodes + particle_index[0],
-                        n_fe_nodes + particle_index[0] + n_own_particles);
+      owned.add_range(block_first[rank], block_first[rank] + n_own[rank]);
       owned.compress();
+    }
+
+
+
+    template <int dim>
+    bool
+    HybridSpace<dim>::is_fe_dof(const dealii::types::global_dof_index i) const
+    {
+      if (!distributed)
+        return i < n_fe_nodes;
+      const auto r =
+        std::upper_bound(block_first.begin(), block_first.end(), i) -
+        block_first.begin() - 1;
+      return i - block_first[r] < block_fe[r];
     }
 
 
@@ -155,19 +217,22 @@ namespace meshblend
         if (compact_index[k] != dealii::numbers::invalid_dof_index)
           positions.put(compact_index[k], support_points[k]);
       for (unsigned int j = 0; j < cloud.size(); ++j)
-        positions.put(n_fe_nodes + particle_index[j], cloud.position(j));
+        positions.put(particle_dofs[j], cloud.position(j));
       return positions.take();
     }
 
 
 
-#define MESHBLEND_INSTANTIATE(dim)                                         \
-  template void HybridSpace<dim>::exchange_zones(                          \
-    const dealii::Triangulation<dim> &);                                   \
-  template void HybridSpace<dim>::number_fe_nodes_across_ranks();          \
-  template void HybridSpace<dim>::place_distributed_particles(             \
-    const dealii::Triangulation<dim> &, const std::vector<bool> &);        \
-  template std::vector<dealii::Point<dim>> HybridSpace<dim>::positions_of( \
+#define MESHBLEND_INSTANTIATE(dim)                                           \
+  template void HybridSpace<dim>::exchange_zones(                            \
+    const dealii::Triangulation<dim> &);                                     \
+  template void HybridSpace<dim>::number_fe_nodes_across_ranks();            \
+  template void HybridSpace<dim>::place_distributed_particles(               \
+    const dealii::Triangulation<dim> &, const std::vector<bool> &);          \
+  template void HybridSpace<dim>::number_in_rank_blocks();                   \
+  template bool HybridSpace<dim>::is_fe_dof(dealii::types::global_dof_index) \
+    const;                                                                   \
+  template std::vector<dealii::Point<dim>> HybridSpace<dim>::positions_of(   \
     const dealii::IndexSet &) const;
     MESHBLEND_INSTANTIATE(1)
     MESHBLEND_INSTANTIATE(2)

@@ -160,9 +160,19 @@ namespace meshblend
       }
 
       /// How many DoFs are FE DoFs; they are numbered first, the particles'
-      /// DoFs follow (n_dofs() for FE, 0 for a pure meshfree space).
+      /// DoFs follow (n_dofs() for FE, 0 for a pure meshfree space), unless
+      /// the space numbers its DoFs in rank blocks on a distributed mesh
+      /// (see is_fe_dof()).
       virtual dealii::types::global_dof_index
       n_fe_dofs() const = 0;
+
+      /// Whether DoF @p i is an FE DoF rather than a particle's; on a
+      /// distributed mesh for the DoFs this rank knows.
+      virtual bool
+      is_fe_dof(const dealii::types::global_dof_index i) const
+      {
+        return i < n_fe_dofs();
+      }
 
       /// The particles whose functions the space holds, in DoF order after
       /// the FE DoFs; null for a space without particles.
@@ -179,6 +189,15 @@ namespace meshblend
       global_dof_index(const unsigned int particle) const
       {
         return n_fe_dofs() + particle;
+      }
+
+      /// The number of particle @p particle of particle_cloud() among all
+      /// particles of all ranks (0 to n_dofs() - n_fe_dofs()): the same
+      /// on every rank that holds it.
+      virtual dealii::types::global_dof_index
+      global_particle_index(const unsigned int particle) const
+      {
+        return global_dof_index(particle) - n_fe_dofs();
       }
 
       /// How many particles of particle_cloud(), from its first, are this

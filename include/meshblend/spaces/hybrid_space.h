@@ -201,16 +201,22 @@ namespace meshblend
       dealii::types::global_dof_index
       global_dof_index(const unsigned int particle) const override
       {
-        return n_fe_nodes + (distributed ? particle_index[particle] : particle);
+        return distributed ? particle_dofs[particle] : n_fe_nodes + particle;
       }
+      dealii::types::global_dof_index
+      global_particle_index(const unsigned int particle) const override
+      {
+        return distributed ? particle_index[particle] : particle;
+      }
+      bool
+      is_fe_dof(dealii::types::global_dof_index i) const override;
       unsigned int
       n_locally_owned_particles() const override
       {
         return distributed ? n_own_particles : cloud.size();
       }
-      /// On a distributed mesh: this rank's FE nodes (one range of the
-      /// compact numbering) and its own particles (one range after all FE
-      /// nodes).
+      /// On a distributed mesh: this rank's block of the numbering, its
+      /// FE nodes and then its own particles (see number_in_rank_blocks()).
       dealii::IndexSet
       locally_owned_dofs() const override
       {
@@ -303,6 +309,16 @@ namespace meshblend
         const std::vector<dealii::Point<dim>>              &points,
         MeshfreeScratch<dim>                               &thread,
         std::vector<unsigned int>                          &ids) const;
+      /**
+       * Renumbers the DoFs of a distributed mesh in rank blocks: each
+       * rank's FE nodes and then its own particles, after the blocks of
+       * the ranks before it. Every rank's rows are then one range, which
+       * Trilinos stores as a linear map: with two ranges per rank each of
+       * its maps kept a hash table of the particles' rows (the vector of
+       * the right-hand side cost 40 MiB at 5e5 rows a rank).
+       */
+      void
+      number_in_rank_blocks();
       /// The compact FE indices of @p cell's kept local DoFs (the FE
       /// nodes), their local numbers, and their known_fe_index().
       void
@@ -336,10 +352,16 @@ namespace meshblend
       std::vector<dealii::types::global_dof_index> particle_index;
       unsigned int                                 n_own_particles = 0;
       dealii::types::global_dof_index              n_particles     = 0;
-      /// Distributed mesh: this rank's FE nodes, [first, last).
+      /// Distributed mesh: the DoF of each particle of the cloud.
+      std::vector<dealii::types::global_dof_index> particle_dofs;
+      /// Distributed mesh: this rank's FE nodes, [first, last), in the
+      /// numbering of the FE nodes alone.
       std::pair<dealii::types::global_dof_index,
                 dealii::types::global_dof_index>
-                                                      own_fe_nodes;
+        own_fe_nodes;
+      /// Distributed mesh: the first DoF of every rank's block, and how
+      /// many FE nodes open it.
+      std::vector<dealii::types::global_dof_index>    block_first, block_fe;
       dealii::IndexSet                                owned;
       Meshfree::ParticleCloud<dim>                    cloud;
       Meshfree::Kernel<dim>                           kernel;
