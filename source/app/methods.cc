@@ -285,10 +285,12 @@ namespace meshblend
       if (method.is_meshfree() && !from_file &&
           scene.vertex_particles_need_shared_mesh)
         return "Mesh/Parallel mesh = distributed places the particles at the "
-               "mesh vertices, unperturbed or perturbed with "
-               "Particles/Perturbation draws = position, or (EFG) where a "
-               "particle file says; Particles/Refinement or a perturbation "
-               "drawn in sequence still needs the shared mesh.";
+               "vertices of the mesh or of its refined copy, unperturbed or "
+               "perturbed with Particles/Perturbation draws = position, or "
+               "(EFG) where a particle file says; a perturbation drawn in "
+               "sequence needs the shared mesh (its draws follow the serial "
+               "order of all particles, which no rank of a distributed mesh "
+               "knows).";
       return "";
     }
 

@@ -89,9 +89,8 @@ namespace meshblend
       conditions.dimension     = dimension;
       conditions.particle_file = !particles.particle_file.empty();
       conditions.vertex_particles_need_shared_mesh =
-        particles.particle_refinement > 0 ||
-        (particles.perturbation > 0 &&
-         particles.perturbation_draws == Spaces::PerturbationDraws::sequence);
+        particles.perturbation > 0 &&
+        particles.perturbation_draws == Spaces::PerturbationDraws::sequence;
       return conditions;
     }
 

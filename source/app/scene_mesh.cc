@@ -3,6 +3,8 @@
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
 
+#include <deal.II/distributed/tria.h>
+
 #include <meshblend/app/scene_mesh.h>
 #include <meshblend/base/distributed_mesh.h>
 #include <meshblend/io/mesh_reader.h>
@@ -157,7 +159,23 @@ namespace meshblend
           for (const auto id : scene->mesh.spherical_boundary_ids)
             IO::attach_spherical_boundary(tria, id, centre);
         }
-      tria.refine_global(level + scene->mesh.initial_refinement);
+      const unsigned int n_refinements = level + scene->mesh.initial_refinement;
+      if constexpr (dim > 1)
+        if (auto *distributed =
+              dynamic_cast<dealii::parallel::distributed::Triangulation<dim> *>(
+                &tria))
+          {
+            // The mesh repartitions only when asked
+            // (LinearAlgebra::make_triangulation): after every step, as p4est
+            // would by itself, so no rank holds more than its share.
+            for (unsigned int r = 0; r < n_refinements; ++r)
+              {
+                tria.refine_global(1);
+                distributed->repartition();
+              }
+          }
+      if (!Base::is_distributed(tria))
+        tria.refine_global(n_refinements);
       if (scene->mesh.grading > 0)
         {
           // The check in check_inputs() made sure the mesh fills its box.

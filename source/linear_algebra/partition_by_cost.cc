@@ -178,8 +178,14 @@ namespace meshblend
         dealii::Utilities::MPI::n_mpi_processes(communicator) > 1;
       if constexpr (dim > 1)
         if (parallel && kind == ParallelMesh::distributed)
+          // Repartitioned when asked (after each refinement, by cost), so
+          // that its copies refine on its partition (Spaces::refined_copy).
           return std::make_unique<
-            dealii::parallel::distributed::Triangulation<dim>>(communicator);
+            dealii::parallel::distributed::Triangulation<dim>>(
+            communicator,
+            dealii::Triangulation<dim>::none,
+            dealii::parallel::distributed::Triangulation<
+              dim>::no_automatic_repartitioning);
       Assert(kind == ParallelMesh::shared || dim > 1,
              dealii::ExcMessage("p4est meshes have two or three dimensions."));
       if (parallel)

@@ -421,18 +421,17 @@ namespace meshblend
           zero_fixed(free);
           smoothing_sums.reinit(layout);
           smoothing_weights->vmult(smoothing_sums, free);
+          // A zero sum marks a DoF the smoothing leaves: the fixed ones.
+          zero_fixed(smoothing_sums);
         }
       if (product.size() != velocity.size())
         product.reinit(layout);
       smoothing_weights->vmult(product, velocity);
-      double           *v = velocity.begin();
-      const double     *y = product.begin();
-      const double     *s = smoothing_sums.begin();
-      std::vector<bool> fixed(velocity.locally_owned_size(), false);
-      for (const unsigned int k : fixed_positions)
-        fixed[k] = true;
+      double       *v = velocity.begin();
+      const double *y = product.begin();
+      const double *s = smoothing_sums.begin();
       for (unsigned int k = 0; k < velocity.locally_owned_size(); ++k)
-        if (!fixed[k] && s[k] > 0)
+        if (s[k] > 0)
           v[k] += alpha * (y[k] - s[k] * v[k]) / s[k];
     }
 

@@ -3,6 +3,8 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/mpi.templates.h>
 
+#include <deal.II/distributed/tria.h>
+
 #include <meshblend/base/rank_range.h>
 #include <meshblend/spaces/distributed_particles.h>
 #include <meshblend/spaces/vertex_particles.h>
@@ -60,6 +62,24 @@ namespace meshblend
             }
         return box;
       }
+
+      /// The cell @p id of @p mesh if this rank knows it (an own or ghost
+      /// cell, or one of their parents), else mesh.end().
+      template <int dim>
+      typename dealii::Triangulation<dim>::cell_iterator
+      known_cell(const dealii::Triangulation<dim> &mesh,
+                 const dealii::CellId             &id)
+      {
+        auto cell = mesh.create_cell_iterator(
+          dealii::CellId(id.get_coarse_cell_id(), std::vector<std::uint8_t>()));
+        for (const auto child : id.get_child_indices())
+          {
+            if (!cell->has_children())
+              return mesh.end();
+            cell = cell->child(child);
+          }
+        return cell->is_active() && cell->is_artificial() ? mesh.end() : cell;
+      }
     } // namespace
 
 
@@ -72,7 +92,8 @@ namespace meshblend
                                  const MPI_Comm           communicator,
                                  const std::vector<bool> &skip,
                                  const double             perturbation,
-                                 const unsigned int       seed)
+                                 const unsigned int       seed,
+                                 const dealii::Triangulation<dim> *space_mesh)
     {
       const unsigned int rank =
         dealii::Utilities::MPI::this_mpi_process(communicator);
@@ -128,8 +149,59 @@ namespace meshblend
               cloud.add(x, dilation * spacing[v], volume[v]);
           }
       result.n_owned = cloud.size();
-      number_and_share_particles(mesh, communicator, result);
+      number_and_share_particles(space_mesh ? *space_mesh : mesh,
+                                 communicator,
+                                 result);
       return result;
+    }
+
+
+
+    template <int dim>
+    std::unique_ptr<dealii::Triangulation<dim>>
+    refined_copy(const dealii::Triangulation<dim> &mesh,
+                 const unsigned int                refinement)
+    {
+      if constexpr (dim == 1)
+        {
+          (void)mesh;
+          (void)refinement;
+          AssertThrow(false, dealii::ExcNotImplemented());
+          return {};
+        }
+      else
+        {
+          using Distributed = dealii::parallel::distributed::Triangulation<dim>;
+          const auto &original = dynamic_cast<const Distributed &>(mesh);
+          auto        copy =
+            std::make_unique<Distributed>(original.get_communicator());
+          copy->copy_triangulation(original);
+          copy->refine_global(refinement);
+          // Every cell the copy knows descends from one the mesh knows, on
+          // the same rank: otherwise the hybrid could not tell a refined
+          // vertex's zone. All ranks refuse together.
+          unsigned int strangers = 0;
+          for (const auto &cell : copy->active_cell_iterators())
+            if (!cell->is_artificial())
+              {
+                typename dealii::Triangulation<dim>::cell_iterator ancestor =
+                  cell;
+                for (unsigned int r = 0; r < refinement; ++r)
+                  ancestor = ancestor->parent();
+                const auto there = known_cell(mesh, ancestor->id());
+                strangers += there == mesh.end() ||
+                             there->subdomain_id() != cell->subdomain_id();
+              }
+          AssertThrow(
+            dealii::Utilities::MPI::sum(strangers,
+                                        original.get_communicator()) == 0,
+            dealii::ExcMessage("The refined copy of the distributed mesh lies "
+                               "on another partition than the mesh (a mesh "
+                               "that repartitions by itself on refinement); "
+                               "run Particles/Refinement on the shared mesh "
+                               "(Mesh/Parallel mesh = shared)."));
+          return copy;
+        }
     }
 
 
@@ -205,7 +277,10 @@ namespace meshblend
                                  MPI_Comm,
                                  const std::vector<bool> &,
                                  double,
-                                 unsigned int);
+                                 unsigned int,
+                                 const dealii::Triangulation<1> *);
+    template std::unique_ptr<dealii::Triangulation<1>>
+    refined_copy(const dealii::Triangulation<1> &, unsigned int);
     template void
     number_and_share_particles(const dealii::Triangulation<2> &,
                                MPI_Comm,
@@ -217,7 +292,10 @@ namespace meshblend
                                  MPI_Comm,
                                  const std::vector<bool> &,
                                  double,
-                                 unsigned int);
+                                 unsigned int,
+                                 const dealii::Triangulation<2> *);
+    template std::unique_ptr<dealii::Triangulation<2>>
+    refined_copy(const dealii::Triangulation<2> &, unsigned int);
     template void
     number_and_share_particles(const dealii::Triangulation<3> &,
                                MPI_Comm,
@@ -229,6 +307,9 @@ namespace meshblend
                                  MPI_Comm,
                                  const std::vector<bool> &,
                                  double,
-                                 unsigned int);
+                                 unsigned int,
+                                 const dealii::Triangulation<3> *);
+    template std::unique_ptr<dealii::Triangulation<3>>
+    refined_copy(const dealii::Triangulation<3> &, unsigned int);
   } // namespace Spaces
 } // namespace meshblend

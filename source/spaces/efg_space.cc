@@ -109,27 +109,32 @@ namespace meshblend
           .get_communicator();
       // A particle file takes the place of the vertices, as on one process.
       AssertThrow(!settings.particle_file.empty() ||
-                    (settings.particle_refinement == 0 &&
-                     (settings.perturbation == 0 ||
-                      settings.perturbation_draws ==
-                        PerturbationDraws::position)),
+                    settings.perturbation == 0 ||
+                    settings.perturbation_draws == PerturbationDraws::position,
                   dealii::ExcMessage(
                     "EFG on a distributed mesh places its particles at the "
-                    "mesh vertices, unperturbed or perturbed by position, or "
-                    "where a particle file says: Particles/Refinement or a "
-                    "perturbation drawn in sequence needs the shared mesh "
-                    "(Mesh/Parallel mesh = shared), or set "
+                    "vertices of the mesh or of its refined copy, unperturbed "
+                    "or perturbed by position, or where a particle file "
+                    "says: a perturbation drawn in sequence needs the shared "
+                    "mesh (Mesh/Parallel mesh = shared), or set "
                     "Particles/Perturbation draws = position."));
+      // Particles/Refinement: the vertices of a refined copy on the same
+      // partition, as the serial path takes those of its refined copy.
+      const auto refined =
+        settings.particle_file.empty() && settings.particle_refinement > 0
+          ? refined_copy(mesh, settings.particle_refinement)
+          : nullptr;
       auto particles =
         settings.particle_file.empty()
-          ? distributed_vertex_particles(mesh,
+          ? distributed_vertex_particles(refined ? *refined : mesh,
                                          settings.dilation,
                                          settings.shape ==
                                            Meshfree::SupportShape::box,
                                          communicator,
                                          {},
                                          settings.perturbation,
-                                         settings.seed)
+                                         settings.seed,
+                                         &mesh)
           : distributed_file_particles(mesh,
                                        mapping_q,
                                        settings.particle_file,

@@ -110,25 +110,65 @@ namespace meshblend
       const dealii::Triangulation<dim> &triangulation,
       const std::vector<bool>          &in_band)
     {
-      AssertThrow(settings.particle_refinement == 0 &&
-                    (settings.perturbation == 0 ||
-                     settings.perturbation_draws ==
-                       PerturbationDraws::position),
+      AssertThrow(settings.perturbation == 0 ||
+                    settings.perturbation_draws == PerturbationDraws::position,
                   dealii::ExcMessage(
                     "The hybrid on a distributed mesh places its particles "
-                    "at the mesh vertices, unperturbed or perturbed by "
-                    "position: Particles/Refinement or a perturbation drawn "
-                    "in sequence needs the shared mesh (Mesh/Parallel mesh "
-                    "= shared), or set Particles/Perturbation draws = "
+                    "at the vertices of the mesh or of its refined copy, "
+                    "unperturbed or perturbed by position: a perturbation "
+                    "drawn in sequence needs the shared mesh (Mesh/Parallel "
+                    "mesh = shared), or set Particles/Perturbation draws = "
                     "position."));
-      auto particles = distributed_vertex_particles(
-        triangulation,
-        settings.dilation,
-        settings.shape == Meshfree::SupportShape::box,
-        triangulation.get_communicator(),
-        settings.coupling == Coupling::bridging ? std::vector<bool>() : in_band,
-        settings.perturbation,
-        settings.seed);
+      const bool bridging = settings.coupling == Coupling::bridging;
+      if (settings.particle_refinement == 0)
+        {
+          take_particles(distributed_vertex_particles(
+            triangulation,
+            settings.dilation,
+            settings.shape == Meshfree::SupportShape::box,
+            triangulation.get_communicator(),
+            bridging ? std::vector<bool>() : in_band,
+            settings.perturbation,
+            settings.seed));
+          return;
+        }
+      // As place_particles(): the vertices of a refined copy, but those on
+      // the closure of a cell whose ancestor here is an FE cell.
+      const auto refined =
+        refined_copy(triangulation, settings.particle_refinement);
+      std::vector<bool> skip(refined->n_vertices(), false);
+      if (!bridging)
+        for (const auto &cell : refined->active_cell_iterators())
+          if (!cell->is_artificial())
+            {
+              typename dealii::Triangulation<dim>::cell_iterator ancestor =
+                cell;
+              for (unsigned int r = 0; r < settings.particle_refinement; ++r)
+                ancestor = ancestor->parent();
+              const auto here =
+                triangulation.create_cell_iterator(ancestor->id());
+              if (zones[here->active_cell_index()] == Zone::fe)
+                for (const unsigned int v : cell->vertex_indices())
+                  skip[cell->vertex_index(v)] = true;
+            }
+      take_particles(
+        distributed_vertex_particles(*refined,
+                                     settings.dilation,
+                                     settings.shape ==
+                                       Meshfree::SupportShape::box,
+                                     triangulation.get_communicator(),
+                                     skip,
+                                     settings.perturbation,
+                                     settings.seed,
+                                     &triangulation));
+    }
+
+
+
+    template <int dim>
+    void
+    HybridSpace<dim>::take_particles(DistributedParticles<dim> &&particles)
+    {
       cloud           = std::move(particles.cloud);
       particle_index  = std::move(particles.global_index);
       n_own_particles = particles.n_owned;

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <tuple>
 #include <vector>
 
 #include "test_helpers.h"
@@ -39,31 +40,51 @@ namespace
 // one of its own cells, so its cells' shape functions are the serial ones.
 // Unperturbed, and perturbed by 0.3 of the spacing with the draws by
 // position: each rank moves its own particles as the serial cloud moves
-// them.
-class DistributedParticlesPerturbed : public ::testing::TestWithParam<double>
+// them. With Particles/Refinement 1 the particles are those of the mesh
+// refined once more: the serial path refines a copy, each rank refines its
+// part of the distributed mesh (Spaces::refined_copy).
+class DistributedParticlesPerturbed
+    : public ::testing::TestWithParam<std::tuple<double, unsigned int>>
 {};
 
 TEST_P(DistributedParticlesPerturbed,
        OwnParticlesAreTheSerialOnesAndGhostsCoverEveryCell)
 {
-  const MPI_Comm                                  comm = MPI_COMM_WORLD;
-  dealii::Triangulation<2>                        serial;
-  dealii::parallel::distributed::Triangulation<2> mesh(comm);
+  using Mesh = dealii::parallel::distributed::Triangulation<2>;
+  const MPI_Comm           comm = MPI_COMM_WORLD;
+  dealii::Triangulation<2> serial;
+  Mesh                     mesh(comm,
+            dealii::Triangulation<2>::none,
+            Mesh::no_automatic_repartitioning);
   test_support::distorted_square_twins(4, 3, serial, mesh);
+  mesh.repartition();
 
-  const double       dilation     = 2.5;
-  const double       perturbation = GetParam();
-  const unsigned int seed         = 7;
-  const auto         reference =
-    Spaces::vertex_particles(serial,
+  const double             dilation     = 2.5;
+  const double             perturbation = std::get<0>(GetParam());
+  const unsigned int       refinement   = std::get<1>(GetParam());
+  const unsigned int       seed         = 7;
+  dealii::Triangulation<2> serial_particles;
+  serial_particles.copy_triangulation(serial);
+  serial_particles.refine_global(refinement);
+  const auto reference =
+    Spaces::vertex_particles(serial_particles,
                              dilation,
                              perturbation,
                              seed,
                              {},
                              false,
                              Spaces::PerturbationDraws::position);
-  const auto held = Spaces::distributed_vertex_particles(
-    mesh, dilation, false, comm, {}, perturbation, seed);
+  const auto refined =
+    refinement > 0 ? Spaces::refined_copy(mesh, refinement) : nullptr;
+  const auto held =
+    Spaces::distributed_vertex_particles(refined ? *refined : mesh,
+                                         dilation,
+                                         false,
+                                         comm,
+                                         {},
+                                         perturbation,
+                                         seed,
+                                         &mesh);
   if (perturbation > 0)
     {
       // The perturbation moved the interior particles off the vertices.
@@ -136,4 +157,27 @@ TEST_P(DistributedParticlesPerturbed,
 
 INSTANTIATE_TEST_SUITE_P(DistributedParticles,
                          DistributedParticlesPerturbed,
-                         ::testing::Values(0., 0.3));
+                         ::testing::Combine(::testing::Values(0., 0.3),
+                                            ::testing::Values(0u, 1u)));
+
+// A mesh that repartitions by itself on refinement (p4est's default) moves
+// the refined copy's cells to other ranks when its own partition was
+// weighted: the copy is refused on every rank, not used with zones it
+// cannot see. (On one rank there is nothing to move.)
+TEST(DistributedParticlesRefinedCopy, RefusesAnotherPartition)
+{
+  const MPI_Comm comm = MPI_COMM_WORLD;
+  if (dealii::Utilities::MPI::n_mpi_processes(comm) == 1)
+    GTEST_SKIP() << "one rank: every partition is the same";
+  dealii::Triangulation<2>                        serial;
+  dealii::parallel::distributed::Triangulation<2> mesh(comm);
+  test_support::distorted_square_twins(4, 3, serial, mesh);
+  {
+    const boost::signals2::scoped_connection weights =
+      mesh.signals.weight.connect([](const auto &cell, const auto) {
+        return cell->center()[0] < 0.3 ? 50u : 1u;
+      });
+    mesh.repartition();
+  }
+  EXPECT_THROW(Spaces::refined_copy(mesh, 1), dealii::ExceptionBase);
+}

@@ -55,6 +55,12 @@ TEST(PartitionByCost, P4estBalancesTheHybridsCostOverTheRanks)
     comm, LinearAlgebra::ParallelMesh::distributed);
   mesh->copy_triangulation(coarse);
   mesh->refine_global(4);
+  // The program's distributed mesh repartitions when asked (by cell count
+  // here, as SceneMesh::refine does after each refinement).
+  if (auto *distributed =
+        dynamic_cast<dealii::parallel::distributed::Triangulation<2> *>(
+          mesh.get()))
+    distributed->repartition();
 
   Spaces::HybridSettings settings;
   settings.n_fe_layers = 6;

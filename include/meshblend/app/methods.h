@@ -126,8 +126,8 @@ namespace meshblend
       /// boundary and is built as EFG, for which the rule below is stricter
       /// than it needs to be).
       bool particle_file = false;
-      /// Particles/Refinement > 0, or a perturbation drawn in sequence:
-      /// vertex particles that a distributed mesh cannot place yet.
+      /// A perturbation drawn in sequence: its draws follow the serial order
+      /// of all particles, which no rank of a distributed mesh knows.
       bool vertex_particles_need_shared_mesh = false;
     };
 

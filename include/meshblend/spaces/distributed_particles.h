@@ -10,6 +10,7 @@
 
 #include <meshblend/meshfree/particle_cloud.h>
 
+#include <memory>
 #include <vector>
 
 namespace meshblend
@@ -57,16 +58,36 @@ namespace meshblend
      * vertex_particles() moves it (perturbed_position(), which draws from
      * where the vertex is), before it travels: its support and volume stay
      * the vertex's.
+     *
+     * With Particles/Refinement @p mesh is refined_copy() of the mesh the
+     * space lives on, @p space_mesh: the particles sit at the copy's
+     * vertices, and the ghosts go where the supports reach @p space_mesh's
+     * cells.
      */
     template <int dim>
     DistributedParticles<dim>
-    distributed_vertex_particles(const dealii::Triangulation<dim> &mesh,
-                                 double                            dilation,
-                                 bool                     per_direction,
-                                 const MPI_Comm           communicator,
-                                 const std::vector<bool> &skip         = {},
-                                 double                   perturbation = 0,
-                                 unsigned int             seed         = 1);
+    distributed_vertex_particles(
+      const dealii::Triangulation<dim> &mesh,
+      double                            dilation,
+      bool                              per_direction,
+      const MPI_Comm                    communicator,
+      const std::vector<bool>          &skip         = {},
+      double                            perturbation = 0,
+      unsigned int                      seed         = 1,
+      const dealii::Triangulation<dim> *space_mesh   = nullptr);
+
+    /**
+     * A copy of the distributed @p mesh refined @p refinement more times on
+     * the same partition: each rank owns the children of its cells, and
+     * the cells it knows are children of cells it knows (the distributed
+     * mesh repartitions only when asked, LinearAlgebra::make_triangulation,
+     * and the copy inherits that). Its vertices are where serial runs put
+     * the particles of Particles/Refinement (their own refined copy).
+     */
+    template <int dim>
+    std::unique_ptr<dealii::Triangulation<dim>>
+    refined_copy(const dealii::Triangulation<dim> &mesh,
+                 unsigned int                      refinement);
 
     /**
      * Completes @p particles, whose cloud holds this rank's own particles

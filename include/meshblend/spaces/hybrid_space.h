@@ -83,6 +83,9 @@ namespace meshblend
      * dependent; the constructor refuses that case.
      */
     template <int dim>
+    struct DistributedParticles;
+
+    template <int dim>
     class HybridSpace : public ApproximationSpace<dim>
     {
     public:
@@ -319,6 +322,9 @@ namespace meshblend
        */
       void
       number_in_rank_blocks();
+      /// Keeps the distributed particles and numbers the DoFs.
+      void
+      take_particles(DistributedParticles<dim> &&particles);
       /// The compact FE indices of @p cell's kept local DoFs (the FE
       /// nodes), their local numbers, and their known_fe_index().
       void
