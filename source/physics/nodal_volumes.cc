@@ -290,10 +290,15 @@ namespace meshblend
       // A ghost particle may lie beyond the cells a rank knows; an own one
       // lies in one of its own cells.
       const auto n_own = space.n_locally_owned_particles();
-      const auto lost =
+      // On a distributed mesh counted over the ranks (each counts its own
+      // particles), so that all of them refuse together.
+      auto lost = static_cast<unsigned long long>(
         std::count_if(others.begin(), others.end(), [&](const unsigned int k) {
           return which[k] < n_own;
-        });
+        }));
+      if (distributed)
+        lost =
+          dealii::Utilities::MPI::sum(lost, triangulation.get_communicator());
       AssertThrow(lost == 0,
                   dealii::ExcMessage(
                     std::to_string(lost) +

@@ -90,8 +90,8 @@ TEST_P(DistributedParticlesPerturbed,
       // The perturbation moved the interior particles off the vertices.
       unsigned int moved = 0;
       for (unsigned int j = 0; j < reference.size(); ++j)
-        moved += std::none_of(serial.get_vertices().begin(),
-                              serial.get_vertices().end(),
+        moved += std::none_of(serial_particles.get_vertices().begin(),
+                              serial_particles.get_vertices().end(),
                               [&](const auto &v) {
                                 return v == reference.position(j);
                               });

@@ -81,9 +81,12 @@ namespace meshblend
      * The program's mesh: on more than one rank of @p communicator a
      * parallel::shared::Triangulation with partition_custom_signal or,
      * with @p kind distributed (dim > 1), a
-     * parallel::distributed::Triangulation, which p4est partitions along
-     * its space-filling curve by cell count; both are partitioned by cost by
-     * partition_by_cost() once a space exists. On one rank a serial one.
+     * parallel::distributed::Triangulation with no_automatic_repartitioning:
+     * the caller repartitions it after refining (SceneMesh::refine, by cell
+     * count along p4est's space-filling curve after every step), so that
+     * its copies refine on its partition (Spaces::refined_copy). Both are
+     * partitioned by cost by partition_by_cost() once a space exists. On
+     * one rank a serial one.
      */
     template <int dim>
     std::unique_ptr<dealii::Triangulation<dim>>

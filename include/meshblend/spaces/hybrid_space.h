@@ -50,6 +50,9 @@ namespace meshblend
       unsigned int fe_degree = 0;
     };
 
+    template <int dim>
+    struct DistributedParticles;
+
     /**
      * The blended FE-meshfree space (Huerta & Fernandez-Mendez 2000, DESIGN
      * §2): FE_Q(p) on the cells within n_fe_layers of the essential boundary,
@@ -82,9 +85,6 @@ namespace meshblend
      * vanishes, so without any meshfree cell the basis would be linearly
      * dependent; the constructor refuses that case.
      */
-    template <int dim>
-    struct DistributedParticles;
-
     template <int dim>
     class HybridSpace : public ApproximationSpace<dim>
     {
