@@ -113,6 +113,7 @@ set(MESHBLEND_SOURCES
   source/spaces/hybrid_distributed.cc
   source/spaces/hybrid_space.cc
   source/spaces/hybrid_zones.cc
+  source/spaces/kept_shape_data.cc
   source/spaces/particle_layout.cc
   source/spaces/particle_file.cc
   source/spaces/vertex_particles.cc

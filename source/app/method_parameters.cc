@@ -152,6 +152,15 @@ namespace meshblend
               "0: assemble cell by cell through WorkStream on deal.II's "
               "thread pool (every core, or DEAL_II_NUM_THREADS); 1: "
               "assemble serially. The matrix is the same either way.");
+      declare(prm,
+              "Kept shape data MiB",
+              IO::parameter_text(defaults.kept_shape_data_mib),
+              Integer(0, 1 << 20),
+              "With Method/VCI: at most this many MiB of the shape functions "
+              "that VCI's pass over the cells evaluates are kept for the "
+              "assembly, which asks for the same points (cells beyond the "
+              "bound are evaluated again). Freed after the assembly, before "
+              "the solve. 0 keeps nothing.");
       prm.leave_subsection();
     }
 
@@ -189,7 +198,8 @@ namespace meshblend
       integration.scni_stabilisation   = prm.get_double("SCNI stabilisation");
       prm.leave_subsection();
       prm.enter_subsection("Solver");
-      assembly_threads = prm.get_integer("Assembly threads");
+      assembly_threads    = prm.get_integer("Assembly threads");
+      kept_shape_data_mib = prm.get_integer("Kept shape data MiB");
       prm.leave_subsection();
     }
   } // namespace App

@@ -172,6 +172,8 @@ namespace meshblend
                                                    : Physics::IntegrationSettings();
         s.solver            = scene.solver;
         s.threads           = scene.method.assembly_threads;
+        s.kept_shape_data_bytes = std::size_t(scene.method.kept_shape_data_mib)
+                                  << 20;
         return s;
       }
 

@@ -116,6 +116,8 @@ namespace meshblend
       const unsigned int                     n_gauss)
     {
       const IntegrationScheme scheme = settings.scheme;
+      n_cells                        = triangulation.n_active_cells();
+      kept.clear();
       AssertThrow(settings.least_squares_factor >= 0,
                   dealii::ExcMessage(
                     "Method/Least squares factor must not be negative."));
@@ -261,8 +263,45 @@ namespace meshblend
 
     template <int dim>
     void
+    CellIntegration<dim>::keep_shape_data(const std::size_t bytes) const
+    {
+      Assert(space, dealii::ExcInternalError());
+      kept.start(n_cells, bytes);
+    }
+
+
+
+    template <int dim>
+    void
+    CellIntegration<dim>::release_shape_data() const
+    {
+      kept.clear();
+    }
+
+
+
+    template <int dim>
+    void
     CellIntegration<dim>::reinit(const cell_iterator        &cell,
                                  Spaces::CellShapeData<dim> &data) const
+    {
+      if (!kept.active())
+        {
+          compute(cell, data);
+          return;
+        }
+      if (kept.get(cell->active_cell_index(), data))
+        return;
+      compute(cell, data);
+      kept.put(cell->active_cell_index(), data);
+    }
+
+
+
+    template <int dim>
+    void
+    CellIntegration<dim>::compute(const cell_iterator        &cell,
+                                  Spaces::CellShapeData<dim> &data) const
     {
       const auto zone = space->zone(cell);
       if (integration_scheme == IntegrationScheme::gauss ||

@@ -45,15 +45,19 @@ namespace meshblend
       if (settings.vci)
         {
           dealii::TimerOutput::Scope t(timer, "vci");
+          integration.keep_shape_data(settings.kept_shape_data_bytes);
           vci.initialize(triangulation,
                          space,
                          n_q_cell,
                          std::clamp(space.degree(), 1u, 2u),
                          &partition,
-                         &integration);
+                         &integration,
+                         settings.threads);
         }
       dealii::TimerOutput::Scope t(timer, "assembly");
       assemble_system();
+      // The solve needs the memory more.
+      integration.release_shape_data();
     }
 
 

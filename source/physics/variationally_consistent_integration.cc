@@ -3,6 +3,7 @@
 
 #include <deal.II/lac/full_matrix.h>
 
+#include <meshblend/base/cell_loop.h>
 #include <meshblend/base/distributed_mesh.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/linear_algebra/sum_over_holders.h>
@@ -58,10 +59,7 @@ namespace meshblend
     template <int dim>
     void
     VariationallyConsistentIntegration<dim>::add_cell_integrals(
-      const cell_iterator                 &cell,
-      const Spaces::CellShapeData<dim>    &cd,
-      std::vector<double>                 &moments,
-      std::vector<dealii::Tensor<1, dim>> &defect)
+      const Spaces::CellShapeData<dim> &cd, CellSums &sums) const
     {
       const unsigned int n = n_monomials();
       double             q[dim + 1];
@@ -70,9 +68,12 @@ namespace meshblend
           if (!is_present(cd, i))
             continue;
           const unsigned int k = slot(cd.dofs[i]);
-          touch(k, cell);
-          double                 *m = &moments[k * n * n];
-          dealii::Tensor<1, dim> *r = &defect[k * n];
+          sums.cell_slots.push_back(k);
+          sums.moments.resize(sums.moments.size() + n * n, 0.);
+          sums.cell_defect.resize(sums.cell_defect.size() + n);
+          double *m = &sums.moments[sums.moments.size() - n * n];
+          dealii::Tensor<1, dim> *r =
+            &sums.cell_defect[sums.cell_defect.size() - n];
           for (unsigned int p = 0; p < cd.n_points(); ++p)
             {
               monomials(k, cd.points[p], q);
@@ -97,17 +98,17 @@ namespace meshblend
     template <int dim>
     void
     VariationallyConsistentIntegration<dim>::add_face_integrals(
-      const cell_iterator                 &cell,
-      const Spaces::CellShapeData<dim>    &cd,
-      std::vector<dealii::Tensor<1, dim>> &defect)
+      const Spaces::CellShapeData<dim> &cd, CellSums &sums) const
     {
       const unsigned int n = n_monomials();
       double             q[dim + 1];
       for (unsigned int i = 0; i < cd.n_dofs(); ++i)
         {
           const unsigned int k = slot(cd.dofs[i]);
-          touch(k, cell);
-          dealii::Tensor<1, dim> *r = &defect[k * n];
+          sums.face_slots.push_back(k);
+          sums.face_defect.resize(sums.face_defect.size() + n);
+          dealii::Tensor<1, dim> *r =
+            &sums.face_defect[sums.face_defect.size() - n];
           for (unsigned int p = 0; p < cd.n_points(); ++p)
             {
               monomials(k, cd.points[p], q);
@@ -208,24 +209,88 @@ namespace meshblend
 
     template <int dim>
     void
+    VariationallyConsistentIntegration<dim>::integrate_cells(
+      const dealii::Triangulation<dim>      &triangulation,
+      const Spaces::ApproximationSpace<dim> &space,
+      const unsigned int                     n_points,
+      const LinearAlgebra::CellPartition    *partition,
+      const CellIntegration<dim>            *integration,
+      const unsigned int                     threads,
+      std::vector<double>                   &moments,
+      std::vector<dealii::Tensor<1, dim>>   &defect) const
+    {
+      const unsigned int            n = n_monomials();
+      const dealii::QGauss<dim>     quadrature(n_points);
+      const dealii::QGauss<dim - 1> face_quadrature(n_points);
+      IO::Progress progress("  VCI", triangulation.n_active_cells());
+      const auto   worker = [&](const cell_iterator &cell,
+                              CellScratch         &scratch,
+                              CellSums            &sums) {
+        sums.clear();
+        sums.cell_index = cell->active_cell_index();
+        if (partition && !partition->is_mine(cell->active_cell_index()))
+          return;
+        // The corrections make the identities exact at the points the
+        // assembly uses: Gauss points, or those of another scheme.
+        if (integration)
+          integration->reinit(cell, scratch.cd);
+        else
+          space.reinit(cell, quadrature, scratch.cd);
+        add_cell_integrals(scratch.cd, sums);
+        if (!cell->at_boundary())
+          return;
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary())
+            {
+              space.reinit_face(cell,
+                                f,
+                                integration ? integration->face_quadrature(cell)
+                                              : face_quadrature,
+                                scratch.cd);
+              add_face_integrals(scratch.cd, sums);
+            }
+      };
+      // In cell order, as the serial loop adds them: the sums do not depend
+      // on the number of threads.
+      const auto copier = [&](const CellSums &sums) {
+        progress.update(sums.cell_index + 1);
+        for (unsigned int s = 0; s < sums.cell_slots.size(); ++s)
+          {
+            const unsigned int k = sums.cell_slots[s];
+            for (unsigned int a = 0; a < n * n; ++a)
+              moments[k * n * n + a] += sums.moments[s * n * n + a];
+            for (unsigned int a = 0; a < n; ++a)
+              defect[k * n + a] += sums.cell_defect[s * n + a];
+          }
+        for (unsigned int s = 0; s < sums.face_slots.size(); ++s)
+          for (unsigned int a = 0; a < n; ++a)
+            defect[sums.face_slots[s] * n + a] += sums.face_defect[s * n + a];
+      };
+      Base::run_cell_loop(
+        triangulation, threads, worker, copier, CellScratch(), CellSums());
+    }
+
+
+
+    template <int dim>
+    void
     VariationallyConsistentIntegration<dim>::initialize(
       const dealii::Triangulation<dim>      &triangulation,
       const Spaces::ApproximationSpace<dim> &space,
       const unsigned int                     n_points,
       const unsigned int                     exactness,
       const LinearAlgebra::CellPartition    *partition,
-      const CellIntegration<dim>            *integration)
+      const CellIntegration<dim>            *integration,
+      const unsigned int                     threads)
     {
       AssertThrow(exactness == 1 || exactness == 2,
                   dealii::ExcMessage(
                     "Variationally consistent integration is built for "
                     "exactness degree 1 or 2; got " +
                     std::to_string(exactness) + "."));
-      order                            = exactness;
-      const unsigned int            n  = n_monomials();
-      const bool                    mp = partition && partition->size() > 1;
-      const dealii::QGauss<dim>     quadrature(n_points);
-      const dealii::QGauss<dim - 1> face_quadrature(n_points);
+      order                 = exactness;
+      const unsigned int n  = n_monomials();
+      const bool         mp = partition && partition->size() > 1;
       // On a distributed mesh a rank holds the DoFs of its own cells (all
       // its assembly reads) and the space's owned ones (whose sums it
       // collects); elsewhere every DoF.
@@ -246,53 +311,33 @@ namespace meshblend
       std::vector<double>                 moments(n_held * n * n, 0.);
       std::vector<dealii::Tensor<1, dim>> defect(n_held * n);
 
-      if (mp)
-        {
-          // The monomials of a DoF must be the same on every rank: centre
-          // them at the first cell that lists the DoF, in global cell order
-          // (on a distributed mesh: the mean of the first own cells of the
-          // ranks that have one). The correction field itself does not
-          // depend on this choice.
-          std::vector<dealii::types::global_dof_index> dofs;
-          for (const auto &cell : triangulation.active_cell_iterators())
-            if (owned.size() == 0 || cell->is_locally_owned())
-              {
-                space.get_dof_indices(cell, dofs);
-                for (const auto dof : dofs)
-                  touch(slot(dof), cell);
-              }
-          if (owned.size() > 0)
-            agree_on_centres(owned, partition->comm());
-        }
+      // The monomials of a DoF are centred at the first cell that lists
+      // it, in global cell order, before the pass over the cells (whose
+      // threads must not race to set them). On several ranks they must be
+      // the same on each (on a distributed mesh: the mean of the first own
+      // cells of the ranks that have one). The correction field itself
+      // does not depend on this choice.
+      {
+        std::vector<dealii::types::global_dof_index> dofs;
+        for (const auto &cell : triangulation.active_cell_iterators())
+          if (owned.size() == 0 || cell->is_locally_owned())
+            {
+              space.get_dof_indices(cell, dofs);
+              for (const auto dof : dofs)
+                touch(slot(dof), cell);
+            }
+        if (mp && owned.size() > 0)
+          agree_on_centres(owned, partition->comm());
+      }
 
-      Spaces::CellShapeData<dim> cd;
-      IO::Progress progress("  VCI", triangulation.n_active_cells());
-      for (const auto &cell : triangulation.active_cell_iterators())
-        {
-          progress.update(cell->active_cell_index() + 1);
-          if (partition && !partition->is_mine(cell->active_cell_index()))
-            continue;
-          // The corrections make the identities exact at the points the
-          // assembly uses: Gauss points, or those of another scheme.
-          if (integration)
-            integration->reinit(cell, cd);
-          else
-            space.reinit(cell, quadrature, cd);
-          add_cell_integrals(cell, cd, moments, defect);
-          if (!cell->at_boundary())
-            continue;
-          for (const unsigned int f : cell->face_indices())
-            if (cell->face(f)->at_boundary())
-              {
-                space.reinit_face(cell,
-                                  f,
-                                  integration
-                                    ? integration->face_quadrature(cell)
-                                    : face_quadrature,
-                                  cd);
-                add_face_integrals(cell, cd, defect);
-              }
-        }
+      integrate_cells(triangulation,
+                      space,
+                      n_points,
+                      partition,
+                      integration,
+                      threads,
+                      moments,
+                      defect);
       if (mp)
         sum_over_ranks(owned, partition->comm(), moments, defect);
       xi.assign(n_held * n, dealii::Tensor<1, dim>());

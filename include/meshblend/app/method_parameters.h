@@ -50,6 +50,8 @@ namespace meshblend
       Physics::IntegrationSettings integration;
       /// Solver/Assembly threads: 1 assembles serially, 0 through WorkStream.
       unsigned int assembly_threads = 0;
+      /// Solver/Kept shape data MiB: VCI's shape data kept for the assembly.
+      unsigned int kept_shape_data_mib = 1024;
 
       /// Declares the entries of this struct (with defaults, patterns and
       /// documentation) in their subsections of @p prm.

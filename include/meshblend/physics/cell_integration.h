@@ -11,6 +11,7 @@
 
 #include <meshblend/spaces/approximation_space.h>
 #include <meshblend/spaces/cell_shape_data.h>
+#include <meshblend/spaces/kept_shape_data.h>
 
 #include <string>
 #include <utility>
@@ -163,6 +164,27 @@ namespace meshblend
       void
       reinit(const cell_iterator &cell, Spaces::CellShapeData<dim> &data) const;
 
+      /**
+       * From now on keep the shape data that reinit() computes, up to
+       * @p bytes in all, and hand them back when the same cell is asked for
+       * again: VCI's pass and the assembly after it ask for the same
+       * points, so the assembly need not evaluate the shape functions a
+       * second time. 0 keeps nothing.
+       */
+      void
+      keep_shape_data(std::size_t bytes) const;
+
+      /// Frees what keep_shape_data() kept and stops keeping.
+      void
+      release_shape_data() const;
+
+      /// The bytes kept now.
+      std::size_t
+      kept_bytes() const
+      {
+        return kept.bytes();
+      }
+
       /// The rule on the boundary faces of @p cell: for SCNI the midpoints
       /// of the sub-cell faces (the points of the smoothing, so that
       /// boundary terms and smoothed gradients meet the same integration
@@ -186,6 +208,10 @@ namespace meshblend
       }
 
     private:
+      /// The shape data of @p cell at this scheme's points, computed.
+      void
+      compute(const cell_iterator        &cell,
+              Spaces::CellShapeData<dim> &data) const;
       /// Fills @p data with the smoothed shape data of @p cell.
       void
       reinit_smoothed(const cell_iterator        &cell,
@@ -235,6 +261,9 @@ namespace meshblend
         std::vector<dealii::Point<dim>> grid;
       };
       mutable dealii::Threads::ThreadLocalStorage<Scratch> scratch;
+      /// The active cells of the triangulation of initialize().
+      unsigned int                       n_cells = 0;
+      mutable Spaces::KeptShapeData<dim> kept;
     };
   } // namespace Physics
 } // namespace meshblend

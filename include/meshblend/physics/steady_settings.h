@@ -11,6 +11,8 @@
 #include <meshblend/linear_algebra/linear_solver.h>
 #include <meshblend/physics/cell_integration.h>
 
+#include <cstddef>
+
 namespace meshblend
 {
   namespace Physics
@@ -44,6 +46,9 @@ namespace meshblend
       /// runs it through WorkStream on deal.II's thread pool (all cores,
       /// or DEAL_II_NUM_THREADS).
       unsigned int threads = 0;
+      /// With VCI: the bytes of VCI's shape data kept for the assembly
+      /// (CellIntegration::keep_shape_data); 0 keeps none.
+      std::size_t kept_shape_data_bytes = std::size_t(1024) << 20;
       /**
        * The ranks that share the work. Every rank holds the whole mesh and
        * particle cloud; each assembles and integrates the errors on its

@@ -66,6 +66,10 @@ namespace meshblend
        * the corrections of the DoFs of its own cells (the ranks that hold
        * a DoF exchange its sums, LinearAlgebra::sum_over_holders), on any
        * other mesh every rank gets all of them.
+       *
+       * The pass over the cells runs on @p threads as the assembly does
+       * (Base::run_cell_loop: 1 serially); the sums are added in cell
+       * order, so they do not depend on the number of threads.
        */
       void
       initialize(const dealii::Triangulation<dim>      &triangulation,
@@ -73,7 +77,8 @@ namespace meshblend
                  unsigned int                           n_points,
                  unsigned int                           order,
                  const LinearAlgebra::CellPartition    *partition   = nullptr,
-                 const CellIntegration<dim>            *integration = nullptr);
+                 const CellIntegration<dim>            *integration = nullptr,
+                 unsigned int                           threads     = 0);
 
       /// Whether initialize() was called.
       bool
@@ -130,18 +135,51 @@ namespace meshblend
       /// @p cell if it has none yet.
       void
       touch(unsigned int k, const cell_iterator &cell);
+      /// What one cell adds: for each present DoF (its slot) its moment
+      /// matrix and defect from the cell, and the defects of its boundary
+      /// faces.
+      struct CellSums
+      {
+        unsigned int                        cell_index = 0;
+        std::vector<unsigned int>           cell_slots, face_slots;
+        std::vector<double>                 moments;
+        std::vector<dealii::Tensor<1, dim>> cell_defect, face_defect;
+
+        void
+        clear()
+        {
+          cell_slots.clear();
+          face_slots.clear();
+          moments.clear();
+          cell_defect.clear();
+          face_defect.clear();
+        }
+      };
+      struct CellScratch
+      {
+        Spaces::CellShapeData<dim> cd;
+      };
+      /// The pass over the cells: every present DoF's moment matrix and
+      /// defect, summed over this rank's cells into @p moments and
+      /// @p defect (by slot).
+      void
+      integrate_cells(const dealii::Triangulation<dim>      &triangulation,
+                      const Spaces::ApproximationSpace<dim> &space,
+                      unsigned int                           n_points,
+                      const LinearAlgebra::CellPartition    *partition,
+                      const CellIntegration<dim>            *integration,
+                      unsigned int                           threads,
+                      std::vector<double>                   &moments,
+                      std::vector<dealii::Tensor<1, dim>>   &defect) const;
       /// A cell's share of every present DoF's moment matrix and of the
       /// domain terms of its defect.
       void
-      add_cell_integrals(const cell_iterator                 &cell,
-                         const Spaces::CellShapeData<dim>    &cd,
-                         std::vector<double>                 &moments,
-                         std::vector<dealii::Tensor<1, dim>> &defect);
+      add_cell_integrals(const Spaces::CellShapeData<dim> &cd,
+                         CellSums                         &sums) const;
       /// A boundary face's share of the defects (the boundary term).
       void
-      add_face_integrals(const cell_iterator                 &cell,
-                         const Spaces::CellShapeData<dim>    &cd,
-                         std::vector<dealii::Tensor<1, dim>> &defect);
+      add_face_integrals(const Spaces::CellShapeData<dim> &cd,
+                         CellSums                         &sums) const;
       /// On a distributed mesh (@p owned: the space's own DoFs), where a
       /// rank knows only the cells near its own: every DoF takes the mean
       /// of the centres and scales the ranks touching it gave it, so that
