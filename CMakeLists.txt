@@ -76,6 +76,7 @@ set(MESHBLEND_SOURCES
   source/linear_algebra/linear_solver.cc
   source/linear_algebra/local_constraints.cc
   source/linear_algebra/partition_by_cost.cc
+  source/linear_algebra/checkerboard_quotient.cc
   source/linear_algebra/sum_over_holders.cc
   source/meshfree/exceptions.cc
   source/meshfree/kernel.cc
@@ -108,6 +109,7 @@ set(MESHBLEND_SOURCES
   source/postprocess/solution_output.cc
   source/spaces/approximation_space.cc
   source/spaces/distributed_particles.cc
+  source/spaces/checkerboard.cc
   source/spaces/efg_space.cc
   source/spaces/fe_space.cc
   source/spaces/hybrid_distributed.cc

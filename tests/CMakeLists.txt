@@ -14,6 +14,7 @@ add_executable(meshblend_unit_tests
   unit/test_neighbour_search.cc
   unit/test_shape_function_evaluator.cc
   unit/test_kept_shape_data.cc
+  unit/test_checkerboard.cc
   unit/test_sph_estimate.cc
   unit/test_cell_integration.cc
   unit/test_dilatation_projection.cc

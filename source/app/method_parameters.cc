@@ -96,6 +96,14 @@ namespace meshblend
               "Support radius over local particle spacing. 0: the default "
               "(2.5 for degree 1, 3.5 for degree 2).");
       declare(prm,
+              "Interior dilation",
+              IO::parameter_text(defaults.interior_dilation),
+              Double(0),
+              "Hybrid: the dilation of the particles whose supports reach no "
+              "transition cell (between 1 and Dilation); they need not "
+              "bridge the FE band, and a smaller support lets CG + AMG "
+              "converge in fewer iterations. 0: Dilation everywhere.");
+      declare(prm,
               "Kernel",
               defaults.kernel,
               Selection(Meshfree::kernel_type_names()),
@@ -190,6 +198,7 @@ namespace meshblend
       fe_band_width         = prm.get_double("FE band width");
       fe_band_at_interfaces = prm.get_bool("FE band at interfaces");
       fe_band_degree        = prm.get_integer("FE band degree");
+      interior_dilation     = prm.get_double("Interior dilation");
       vci                   = prm.get_bool("VCI");
       quadrature_points     = prm.get_integer("Quadrature points");
       integration.scheme =

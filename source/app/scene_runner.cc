@@ -254,10 +254,13 @@ namespace meshblend
             s["mesh"]  = mesh_seconds;
             s["space"] = space_seconds;
             s["total"] += mesh_seconds + space_seconds;
-            // The time to the solution: all but the error integral.
-            const auto errors = s.find("errors");
-            s["to solution"] =
-              s["total"] - (errors == s.end() ? 0. : errors->second);
+            // The time to the solution: all but the error integral and the
+            // solver diagnostics measured after it.
+            double after = 0;
+            for (const char *phase : {"errors", "diagnostics"})
+              if (s.count(phase))
+                after += s[phase];
+            s["to solution"] = s["total"] - after;
             for (const auto &[phase, seconds] : s)
               samples[phase].push_back(seconds);
           }

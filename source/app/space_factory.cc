@@ -25,9 +25,10 @@ namespace meshblend
       if (method.space == SpaceKind::fe)
         return std::make_unique<Spaces::FESpace<dim>>(tria, choice.degree);
       Spaces::ParticleSettings particles;
-      particles.degree     = choice.degree;
-      particles.correction = method.correction;
-      particles.dilation   = scene.method.dilation;
+      particles.degree            = choice.degree;
+      particles.correction        = method.correction;
+      particles.dilation          = scene.method.dilation;
+      particles.interior_dilation = scene.method.interior_dilation;
       particles.kernel = Meshfree::kernel_type_from_string(scene.method.kernel);
       particles.shape =
         Meshfree::support_shape_from_string(scene.method.support_shape);

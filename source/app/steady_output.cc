@@ -282,6 +282,8 @@ namespace meshblend
                 << ", \"residual\": " << json_number(r.solver.residual)
                 << ", \"condition_estimate\": "
                 << json_number(r.solver.condition_estimate)
+                << ", \"checkerboard_quotient\": "
+                << json_number(r.solver.checkerboard_quotient)
                 << "},\n       \"max_condition_number\": "
                 << json_number(r.max_condition_number)
                 << ",\n       \"min_covering_particles\": " << r.min_covering

@@ -1,6 +1,8 @@
 #include <deal.II/base/quadrature_lib.h>
 
+#include <meshblend/linear_algebra/checkerboard_quotient.h>
 #include <meshblend/physics/steady_problem.h>
+#include <meshblend/spaces/checkerboard.h>
 
 #include <exception>
 #include <iostream>
@@ -75,6 +77,42 @@ namespace meshblend
       constraints.distribute(x);
       solution_vector.reinit(owned_dofs, read_dofs(), partition.comm());
       solution_vector = x;
+    }
+
+
+
+    template <int dim>
+    void
+    SteadyProblem<dim>::measure_checkerboard()
+    {
+      // The pattern on every component of each scalar DoF; 0 on the
+      // constrained rows (their unit diagonal says nothing of the
+      // functions), on rows beyond the space's (multipliers) and, where
+      // there are particles, on the FE rows: the checkerboard is FE_Q's
+      // highest mode, and a hybrid's band would hide its particles' lack.
+      const dealii::types::global_dof_index n_scalar = space.n_dofs();
+      const bool particles_only = space.n_fe_dofs() < n_scalar;
+      const auto measured       = [&](const dealii::types::global_dof_index i) {
+        return i < n_components * n_scalar && !constraints.is_constrained(i) &&
+               !(particles_only && space.is_fe_dof(i / n_components));
+      };
+      dealii::IndexSet scalars(n_scalar);
+      for (const auto i : owned_dofs)
+        if (i < n_components * n_scalar)
+          scalars.add_index(i / n_components);
+      scalars.compress();
+      const auto signs =
+        Spaces::checkerboard_signs(triangulation, space, scalars);
+      if (signs.empty())
+        return;
+      dealii::TrilinosWrappers::MPI::Vector pattern(system_rhs);
+      pattern = 0;
+      for (const auto i : owned_dofs)
+        if (measured(i))
+          pattern(i) = signs[scalars.index_within_set(i / n_components)];
+      pattern.compress(dealii::VectorOperation::insert);
+      results.solver.checkerboard_quotient =
+        LinearAlgebra::checkerboard_quotient(system_matrix, pattern);
     }
 
 
@@ -176,6 +214,10 @@ namespace meshblend
         {
           dealii::TimerOutput::Scope t(timer, "solve");
           solve();
+        }
+        {
+          dealii::TimerOutput::Scope t(timer, "diagnostics");
+          measure_checkerboard();
         }
         dealii::TimerOutput::Scope t(timer, "errors");
         compute_errors();

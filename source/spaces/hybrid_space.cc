@@ -88,6 +88,8 @@ namespace meshblend
         place_distributed_particles(triangulation, in_band);
       else
         place_particles(triangulation, in_band);
+      if (settings.interior_dilation > 0)
+        grade_dilation(triangulation);
       make_particle_functions(cloud, kernel, settings, search, evaluator);
     }
 

@@ -371,3 +371,57 @@ TEST(HybridSpace, BandFollowsMaterialInterfaces)
     cell->set_material_id(0);
   EXPECT_THROW(HybridSpace<2>(tria, {0}, settings), dealii::ExceptionBase);
 }
+
+// Method/Interior dilation: the supports that reach no transition cell
+// shrink to the interior dilation, those that reach one keep the full one
+// (their moment matrices bridge the band's missing particles), and the
+// space still reproduces the quadratics in every zone, blended and
+// bridging.
+TEST(HybridSpace, InteriorDilationShrinksOnlySupportsAwayFromTheTransition)
+{
+  dealii::Triangulation<2> tria;
+  dealii::GridGenerator::subdivided_hyper_cube(tria, 24);
+  for (const Coupling coupling : {Coupling::blended, Coupling::bridging})
+    {
+      HybridSettings settings;
+      settings.degree            = 2;
+      settings.coupling          = coupling;
+      settings.interior_dilation = 3.0;
+      const HybridSpace<2>          space(tria, {0}, settings);
+      const double                  h = 1. / 24;
+      std::vector<dealii::Point<2>> transition;
+      for (const auto &cell : tria.active_cell_iterators())
+        if (space.zone(cell) == Zone::transition)
+          for (const unsigned int v : cell->vertex_indices())
+            transition.push_back(cell->vertex(v));
+      unsigned int small = 0, large = 0;
+      const auto  &cloud = space.particles();
+      for (unsigned int j = 0; j < cloud.size(); ++j)
+        {
+          double nearest = 1e9;
+          for (const auto &x : transition)
+            nearest = std::min(nearest, x.distance(cloud.position(j)));
+          const double r = cloud.radii(j)[0];
+          if (std::abs(r - 3.0 * h) < 1e-12)
+            {
+              ++small;
+              EXPECT_GT(nearest, 3.5 * h) << cloud.position(j);
+            }
+          else
+            {
+              ++large;
+              EXPECT_NEAR(r, 3.5 * h, 1e-12);
+            }
+        }
+      EXPECT_GT(small, 50u);
+      EXPECT_GT(large, 50u);
+      std::mt19937 g(31);
+      const auto   worst = worst_reproduction_error(tria, space, 2, g);
+      for (unsigned int z = 0; z < 3; ++z)
+        EXPECT_LT(worst[z], 1e-11) << "zone " << to_string(Zone(z));
+    }
+  HybridSettings too_large;
+  too_large.degree            = 2;
+  too_large.interior_dilation = 4;
+  EXPECT_THROW(HybridSpace<2>(tria, {0}, too_large), dealii::ExceptionBase);
+}

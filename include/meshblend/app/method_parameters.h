@@ -36,6 +36,7 @@ namespace meshblend
       /// text of its declaration.
       std::vector<MethodChoice> methods;
       double                    dilation = 0; ///< 0: the space's default
+      double interior_dilation = 0; ///< hybrid; 0: Dilation everywhere
       /// The library's default (Spaces::ParticleSettings), by name.
       std::string kernel =
         Meshfree::to_string(Spaces::ParticleSettings().kernel);

@@ -78,6 +78,11 @@ namespace meshblend
        * long before the iteration limit.
        */
       double condition_estimate = std::numeric_limits<double>::quiet_NaN();
+      /// The checkerboard's energy against the largest a smoother sees
+      /// (checkerboard_quotient(), on the particles' rows where there are
+      /// particles; of order 1 for FE_Q, far below for supports that hide
+      /// it); NaN where not measured (a distributed mesh).
+      double checkerboard_quotient = std::numeric_limits<double>::quiet_NaN();
       /// Wall time to set up the preconditioner (AMG) or factorise (MUMPS or
       /// KLU), and of the iterations or the triangular solves.
       double setup_seconds = 0, solve_seconds = 0;

@@ -58,6 +58,12 @@ namespace meshblend
       {
         volumes[j] = v;
       }
+      /// Scales the support half-widths of particle @p j by @p factor.
+      void
+      scale_support(unsigned int j, double factor)
+      {
+        support_radii[j] *= factor;
+      }
       /// The largest half-width over all particles and directions.
       double
       max_radius() const;

@@ -164,6 +164,11 @@ namespace meshblend
       void
       solve();
 
+      /// The solver diagnostic of the matrix after the solve:
+      /// results.solver.checkerboard_quotient (not on a distributed mesh).
+      void
+      measure_checkerboard();
+
       /// The DoFs whose coefficients this rank reads (see solution()).
       dealii::IndexSet
       read_dofs() const;

@@ -272,6 +272,10 @@ namespace meshblend
       number_fe_nodes_across_ranks();
       /// Particles at every vertex (of the mesh or of a refined copy) that
       /// is not an FE node.
+      /// Settings::interior_dilation: shrinks the supports that reach no
+      /// transition cell.
+      void
+      grade_dilation(const dealii::Triangulation<dim> &triangulation);
       void
       place_particles(const dealii::Triangulation<dim> &triangulation,
                       const std::vector<bool>          &in_band);

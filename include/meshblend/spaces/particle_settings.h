@@ -34,9 +34,18 @@ namespace meshblend
       /// Support radius = dilation * local particle spacing h_j; 0: 2.5 for
       /// degree 1, 3.5 for degree 2 (below these the transition cells'
       /// moment matrices are singular on a lattice, DESIGN §2).
-      double                 dilation = 0;
-      Meshfree::KernelType   kernel   = Meshfree::KernelType::wendland_c2;
-      Meshfree::SupportShape shape    = Meshfree::SupportShape::ball;
+      double dilation = 0;
+      /**
+       * Hybrid: the dilation of the particles whose supports (at the
+       * dilation above) reach no transition cell; 0: the same. Those
+       * supports need not bridge the band's missing particles, and a
+       * smaller one gives the checkerboard more energy (fewer CG
+       * iterations, SOLVER-NOTES); the particles that meet the transition
+       * keep the larger support their moment matrices need.
+       */
+      double                 interior_dilation = 0;
+      Meshfree::KernelType   kernel = Meshfree::KernelType::wendland_c2;
+      Meshfree::SupportShape shape  = Meshfree::SupportShape::ball;
       /// Particles at the vertices of the mesh refined this many more times
       /// (the background cells stay those of the mesh).
       unsigned int particle_refinement = 0;
