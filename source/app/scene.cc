@@ -342,7 +342,8 @@ namespace meshblend
         {"Solver",
          {"Kept shape data MiB"},
          method.vci && !is_wave,
-         " (Method/VCI is false)"},
+         is_wave ? " (the wave equation has no VCI)"
+                 : " (Method/VCI is false)"},
         {"Output",
          {"Accuracy target"},
          output.error_vs_runtime,

@@ -255,7 +255,7 @@ namespace meshblend
             s["space"] = space_seconds;
             s["total"] += mesh_seconds + space_seconds;
             // The time to the solution: all but the error integral and the
-            // solver diagnostics measured after it.
+            // solver diagnostics measured after the solve.
             double after = 0;
             for (const char *phase : {"errors", "diagnostics"})
               if (s.count(phase))

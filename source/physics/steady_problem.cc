@@ -1,5 +1,6 @@
 #include <deal.II/base/quadrature_lib.h>
 
+#include <meshblend/base/distributed_mesh.h>
 #include <meshblend/linear_algebra/checkerboard_quotient.h>
 #include <meshblend/physics/steady_problem.h>
 #include <meshblend/spaces/checkerboard.h>
@@ -101,10 +102,12 @@ namespace meshblend
         if (i < n_components * n_scalar)
           scalars.add_index(i / n_components);
       scalars.compress();
+      // Decided alike on every rank: the quotient is collective, and a rank
+      // that owns no DoF takes part with an empty pattern.
+      if (Base::is_distributed(triangulation))
+        return;
       const auto signs =
         Spaces::checkerboard_signs(triangulation, space, scalars);
-      if (signs.empty())
-        return;
       dealii::TrilinosWrappers::MPI::Vector pattern(system_rhs);
       pattern = 0;
       for (const auto i : owned_dofs)

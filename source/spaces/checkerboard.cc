@@ -1,5 +1,7 @@
 #include <deal.II/base/exceptions.h>
 
+#include <deal.II/numerics/rtree.h>
+
 #include <meshblend/base/distributed_mesh.h>
 #include <meshblend/spaces/checkerboard.h>
 
@@ -8,7 +10,6 @@
 #include <cmath>
 #include <deque>
 #include <limits>
-#include <unordered_map>
 
 namespace meshblend
 {
@@ -71,65 +72,18 @@ namespace meshblend
         return {};
       const std::vector<int> colour   = vertex_colours(triangulation);
       const auto            &vertices = triangulation.get_vertices();
-      // The vertices in buckets of about one cell, for the nearest vertex.
-      double h = std::numeric_limits<double>::max();
-      for (const auto &cell : triangulation.active_cell_iterators())
-        h = std::min(h, cell->minimum_vertex_distance());
-      using Key      = std::array<long, dim>;
-      const auto key = [h](const dealii::Point<dim> &x) {
-        Key k;
-        for (unsigned int d = 0; d < dim; ++d)
-          k[d] = long(std::floor(x[d] / h));
-        return k;
-      };
-      const auto hash = [](const Key &k) {
-        std::size_t v = 0;
-        for (unsigned int d = 0; d < dim; ++d)
-          v = v * 1000003u ^ std::size_t(k[d]);
-        return v;
-      };
-      std::unordered_map<Key, std::vector<unsigned int>, decltype(hash)>
-        buckets(vertices.size(), hash);
+      // The coloured vertices in an R-tree, for the nearest one.
+      std::vector<std::pair<dealii::Point<dim>, unsigned int>> coloured;
       for (unsigned int v = 0; v < vertices.size(); ++v)
         if (colour[v] != 0)
-          buckets[key(vertices[v])].push_back(v);
+          coloured.emplace_back(vertices[v], v);
+      const auto tree    = dealii::pack_rtree(coloured);
       const auto nearest = [&](const dealii::Point<dim> &x) {
-        const Key    centre = key(x);
-        unsigned int best   = dealii::numbers::invalid_unsigned_int;
-        double       best_d = std::numeric_limits<double>::max();
-        // Boxes of buckets around x, wider by one bucket each time, until
-        // the nearest vertex found is closer than any outside the box.
-        for (long ring = 1; ring <= 64; ++ring)
-          {
-            const long width = 2 * ring + 1;
-            long       n     = 1;
-            for (unsigned int d = 0; d < dim; ++d)
-              n *= width;
-            for (long t = 0; t < n; ++t)
-              {
-                Key  k    = centre;
-                long rest = t;
-                for (unsigned int d = 0; d < dim; ++d)
-                  {
-                    k[d] += rest % width - ring;
-                    rest /= width;
-                  }
-                const auto it = buckets.find(k);
-                if (it == buckets.end())
-                  continue;
-                for (const unsigned int v : it->second)
-                  if (x.distance_square(vertices[v]) < best_d)
-                    {
-                      best_d = x.distance_square(vertices[v]);
-                      best   = v;
-                    }
-              }
-            if (best_d <= (ring * h) * (ring * h))
-              break;
-          }
-        Assert(best != dealii::numbers::invalid_unsigned_int,
-               dealii::ExcInternalError());
-        return best;
+        std::vector<std::pair<dealii::Point<dim>, unsigned int>> found;
+        tree.query(boost::geometry::index::nearest(x, 1),
+                   std::back_inserter(found));
+        AssertThrow(!found.empty(), dealii::ExcInternalError());
+        return found.front().second;
       };
       const auto          positions = space.positions_of(dofs);
       std::vector<double> signs(positions.size());

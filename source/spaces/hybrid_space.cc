@@ -147,6 +147,23 @@ namespace meshblend
                     std::to_string(
                       EFGSpace<dim>::default_dilation(settings.degree)) +
                     ")."));
+      if (settings.interior_dilation > 0)
+        {
+          AssertThrow(!distributed,
+                      dealii::ExcMessage(
+                        "Method/Interior dilation needs the shared mesh: on "
+                        "a distributed one a rank does not see every "
+                        "transition cell its particles' supports may reach. "
+                        "Set Method/Interior dilation = 0, or Mesh/Parallel "
+                        "mesh = shared."));
+          AssertThrow(settings.interior_dilation >= 1.0 &&
+                        settings.interior_dilation <= settings.dilation,
+                      dealii::ExcMessage(
+                        "Method/Interior dilation must lie between 1 and "
+                        "Method/Dilation (" +
+                        std::to_string(settings.dilation) +
+                        "), or be 0 for the same support everywhere."));
+        }
     }
 
 

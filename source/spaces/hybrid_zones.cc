@@ -1,5 +1,4 @@
 #include <deal.II/base/mpi.h>
-#include <deal.II/base/quadrature_lib.h>
 
 #include <deal.II/numerics/rtree.h>
 
@@ -216,47 +215,35 @@ namespace meshblend
     HybridSpace<dim>::grade_dilation(
       const dealii::Triangulation<dim> &triangulation)
     {
-      AssertThrow(!distributed,
-                  dealii::ExcMessage(
-                    "Method/Interior dilation needs the shared mesh: on a "
-                    "distributed one a rank does not see every transition "
-                    "cell its particles' supports may reach."));
-      AssertThrow(settings.interior_dilation >= 1.0 &&
-                    settings.interior_dilation <= settings.dilation,
-                  dealii::ExcMessage(
-                    "Method/Interior dilation must lie between 1 and "
-                    "Method/Dilation (" +
-                    std::to_string(settings.dilation) +
-                    "), or be 0 for the same support everywhere."));
-      // The transition cells, sampled at their vertices and at a 4^dim
-      // grid inside: a support reaches a cell if it covers a sample point.
-      std::vector<dealii::Point<dim>> samples;
-      const dealii::QGauss<dim>       inner(4);
+      // The transition cells' boxes: a support reaches a cell if it meets
+      // the cell's bounding box (conservative: a particle kept wide too
+      // many costs time, one shrunk wrongly its moment matrix).
+      std::vector<dealii::BoundingBox<dim>> boxes;
       for (const auto &cell : triangulation.active_cell_iterators())
         if (zones[cell->active_cell_index()] == Zone::transition)
-          {
-            for (const unsigned int v : cell->vertex_indices())
-              samples.push_back(cell->vertex(v));
-            for (const auto &x : inner.get_points())
-              samples.push_back(mapping_q.transform_unit_to_real_cell(cell, x));
-          }
-      const auto   tree   = dealii::pack_rtree(samples);
+          boxes.push_back(cell->bounding_box());
+      const auto   tree   = dealii::pack_rtree(boxes);
       const double factor = settings.interior_dilation / settings.dilation;
-      std::vector<dealii::Point<dim>> nearest;
+      const bool   ball   = settings.shape == Meshfree::SupportShape::ball;
+      std::vector<dealii::BoundingBox<dim>> found;
       for (unsigned int j = 0; j < cloud.size(); ++j)
         {
-          nearest.clear();
-          tree.query(boost::geometry::index::nearest(cloud.position(j), 1),
-                     std::back_inserter(nearest));
-          bool reaches = false;
-          if (!nearest.empty())
+          found.clear();
+          tree.query(boost::geometry::index::intersects(cloud.support_box(j)),
+                     std::back_inserter(found));
+          const auto &x       = cloud.position(j);
+          bool        reaches = !ball && !found.empty();
+          for (unsigned int b = 0; ball && b < found.size() && !reaches; ++b)
             {
-              const auto d = nearest[0] - cloud.position(j);
-              reaches      = true;
+              // The distance from x to the box, against the radius.
+              const auto [lo, hi] = found[b].get_boundary_points();
+              double d2           = 0;
               for (unsigned int k = 0; k < dim; ++k)
-                reaches = reaches && std::abs(d[k]) <= cloud.radii(j)[k];
-              if (settings.shape == Meshfree::SupportShape::ball)
-                reaches = d.norm() <= cloud.radii(j)[0];
+                {
+                  const double t = std::max({lo[k] - x[k], 0., x[k] - hi[k]});
+                  d2 += t * t;
+                }
+              reaches = d2 <= cloud.radii(j)[0] * cloud.radii(j)[0];
             }
           if (!reaches)
             cloud.scale_support(j, factor);

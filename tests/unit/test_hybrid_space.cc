@@ -381,12 +381,17 @@ TEST(HybridSpace, InteriorDilationShrinksOnlySupportsAwayFromTheTransition)
 {
   dealii::Triangulation<2> tria;
   dealii::GridGenerator::subdivided_hyper_cube(tria, 24);
-  for (const Coupling coupling : {Coupling::blended, Coupling::bridging})
+  for (const auto &[coupling, shape] :
+       {std::pair(Coupling::blended, Meshfree::SupportShape::ball),
+        std::pair(Coupling::bridging, Meshfree::SupportShape::ball),
+        std::pair(Coupling::blended, Meshfree::SupportShape::box)})
     {
       HybridSettings settings;
-      settings.degree            = 2;
-      settings.coupling          = coupling;
-      settings.interior_dilation = 3.0;
+      settings.degree                   = 2;
+      settings.coupling                 = coupling;
+      settings.shape                    = shape;
+      settings.interior_dilation        = 3.0;
+      const bool                    box = shape == Meshfree::SupportShape::box;
       const HybridSpace<2>          space(tria, {0}, settings);
       const double                  h = 1. / 24;
       std::vector<dealii::Point<2>> transition;
@@ -398,9 +403,15 @@ TEST(HybridSpace, InteriorDilationShrinksOnlySupportsAwayFromTheTransition)
       const auto  &cloud = space.particles();
       for (unsigned int j = 0; j < cloud.size(); ++j)
         {
+          // The distance in the support's own norm (max norm for boxes).
           double nearest = 1e9;
           for (const auto &x : transition)
-            nearest = std::min(nearest, x.distance(cloud.position(j)));
+            {
+              const auto d = x - cloud.position(j);
+              nearest      = std::min(nearest,
+                                 box ? std::max(std::abs(d[0]), std::abs(d[1]))
+                                          : d.norm());
+            }
           const double r = cloud.radii(j)[0];
           if (std::abs(r - 3.0 * h) < 1e-12)
             {

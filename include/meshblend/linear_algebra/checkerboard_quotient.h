@@ -26,8 +26,9 @@ namespace meshblend
      * space reaches it and CG needs hundreds of iterations.
      *
      * lambda_max comes from @p iterations steps of the power iteration on
-     * the symmetric scaling D^-1/2 A D^-1/2 (its Rayleigh quotient, a
-     * lower bound that errs by a few per cent, so q errs high by as much).
+     * the scaling D^-1/2 A D^-1/2 (for a symmetric A its Rayleigh quotient,
+     * a lower bound that errs by a few per cent, so q errs high by as
+     * much; with VCI's non-symmetric A an estimate of the same order).
      * NaN if the pattern is zero on every row.
      */
     double

@@ -33,7 +33,10 @@ namespace meshblend
      * A mesh whose vertex graph has odd cycles (a triangle of quads at a
      * hole, before refinement) has no two-colouring; the breadth-first
      * colouring then disagrees along a seam, and the pattern is a
-     * checkerboard everywhere else. Empty on a parallel::distributed mesh,
+     * checkerboard everywhere else. Particles at the vertices of a refined
+     * copy (Particles/Refinement) sit between the mesh's vertices: the
+     * pattern is then the mesh's checkerboard, not the particles' highest
+     * mode. Empty on a parallel::distributed mesh,
      * where no rank sees every vertex to colour them alike.
      */
     template <int dim>
