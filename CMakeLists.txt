@@ -78,12 +78,14 @@ set(MESHBLEND_SOURCES
   source/linear_algebra/partition_by_cost.cc
   source/linear_algebra/checkerboard_quotient.cc
   source/linear_algebra/sum_over_holders.cc
+  source/meshfree/batched_products.cc
   source/meshfree/exceptions.cc
   source/meshfree/kernel.cc
   source/meshfree/neighbour_search.cc
   source/meshfree/particle_cloud.cc
   source/meshfree/polynomial_basis.cc
   source/meshfree/shape_function_evaluator.cc
+  source/meshfree/shape_function_evaluator_batched.cc
   source/meshfree/sph_estimate.cc
   source/physics/cell_integration.cc
   source/physics/collocation_1d.cc
@@ -141,23 +143,47 @@ target_precompile_headers(meshblend PRIVATE
 # Where scenes find the gmsh meshes generated from meshes/*.geo, and the
 # gnuplot that draws error_vs_runtime.png.
 set(MESHBLEND_MESH_DIR ${CMAKE_BINARY_DIR}/meshes)
-# The shape functions are most of every meshfree run's time. Their batched
-# loops (source/meshfree/shape_function_evaluator.cc) vectorize at -O3 once
-# sqrt need not set errno and selects may run both sides (no FP traps are
-# used anywhere); contraction into FMAs stays off, so that the
-# results are those of the general path to the bit. Only that unit uses
-# Eigen, and deal.II's VectorizedArray width is fixed by its own build, so a
-# wider instruction set there (MESHBLEND_NATIVE_SHAPE_FUNCTIONS: the build
-# machine's, -march=native) changes no layout shared with other units.
+# The shape functions are most of every meshfree run's time. The
+# evaluator's loops (source/meshfree/shape_function_evaluator*.cc) vectorize
+# at -O3 once sqrt need not set errno and selects may run both sides (no FP
+# traps are used anywhere); contraction into FMAs stays off. Those units use
+# Eigen, whose reductions follow the vector width, so they keep the
+# baseline instruction set unless MESHBLEND_NATIVE_SHAPE_FUNCTIONS asks for
+# the build machine's (-march=native; deal.II's VectorizedArray width is
+# fixed by its own build, so no layout shared with other units changes).
 option(MESHBLEND_NATIVE_SHAPE_FUNCTIONS
   "Compile the shape-function evaluator for the build machine's vector width" OFF)
 set(_shape_function_options -O3 -fno-math-errno -fno-trapping-math -ffp-contract=off)
 if(MESHBLEND_NATIVE_SHAPE_FUNCTIONS)
   list(APPEND _shape_function_options -march=native)
 endif()
-# (Its flags differ from the precompiled header's, so it parses its own.)
+# (Their flags differ from the precompiled header's, so they parse their own.)
 set_source_files_properties(source/meshfree/shape_function_evaluator.cc
-  PROPERTIES COMPILE_OPTIONS "${_shape_function_options}"
+  source/meshfree/shape_function_evaluator_batched.cc PROPERTIES
+  COMPILE_OPTIONS "${_shape_function_options}"
+  SKIP_PRECOMPILE_HEADERS ON)
+# The cell-batched kernels (source/meshfree/batched_products.cc: weights,
+# moment sums, combination) include neither deal.II nor Eigen and never
+# reorder a sum, so the vector width changes no result there, not a bit;
+# they take the build machine's by default. Turn MESHBLEND_NATIVE_PRODUCTS
+# off when the build machine is not the one that runs (a cluster's login
+# node with other processors than its compute nodes).
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native MESHBLEND_HAVE_MARCH_NATIVE)
+option(MESHBLEND_NATIVE_PRODUCTS
+  "Compile the cell-batched shape-function kernels for the build machine's vector width"
+  ${MESHBLEND_HAVE_MARCH_NATIVE})
+# AVX-512 is left out by default: valgrind, which counts the instructions
+# (benchmark-smoke.instruction_counts), cannot run it. Set this empty to
+# take it (examples/benchmarks/README.md has both throughputs).
+set(MESHBLEND_PRODUCTS_EXTRA_FLAGS "-mno-avx512f" CACHE STRING
+  "Flags after -march=native for the cell-batched kernels")
+set(_product_options -O3 -fno-math-errno -fno-trapping-math -ffp-contract=off)
+if(MESHBLEND_NATIVE_PRODUCTS)
+  list(APPEND _product_options -march=native ${MESHBLEND_PRODUCTS_EXTRA_FLAGS})
+endif()
+set_source_files_properties(source/meshfree/batched_products.cc
+  PROPERTIES COMPILE_OPTIONS "${_product_options}"
   SKIP_PRECOMPILE_HEADERS ON)
 
 set_source_files_properties(source/app/scene_mesh.cc source/app/steady_output.cc source/app/wave_output.cc PROPERTIES

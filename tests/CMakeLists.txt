@@ -13,6 +13,7 @@ add_executable(meshblend_unit_tests
   unit/test_methods.cc
   unit/test_neighbour_search.cc
   unit/test_shape_function_evaluator.cc
+  unit/test_batched_products.cc
   unit/test_kept_shape_data.cc
   unit/test_checkerboard.cc
   unit/test_sph_estimate.cc
@@ -31,6 +32,9 @@ add_executable(meshblend_unit_tests
   unit/test_direct_refinement.cc
   )
 target_link_libraries(meshblend_unit_tests meshblend GTest::gtest)
+# Its reference sums must not be contracted into FMAs either.
+set_source_files_properties(unit/test_batched_products.cc PROPERTIES
+  COMPILE_OPTIONS "-ffp-contract=off")
 set_source_files_properties(unit/test_scene_parameters.cc PROPERTIES
   COMPILE_DEFINITIONS "MESHBLEND_SCENE_DIR=\"${PROJECT_SOURCE_DIR}/examples/scenes\"")
 deal_ii_setup_target(meshblend_unit_tests)

@@ -7,6 +7,7 @@
  * Sample runs:
  *   shape_function_throughput                     # full run, CSV to stdout dir
  *   shape_function_throughput --cells 20 --csv out.csv   # the smoke test
+ *   shape_function_throughput --case 2:1 --repeats 20     # one case
  *
  * Each rate is the best of --repeats passes (5; 3D degree 2 runs once).
  *
@@ -21,6 +22,7 @@
 #include <meshblend/meshfree/shape_function_evaluator.h>
 
 #include <chrono>
+#include <cstdio>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -111,9 +113,10 @@ main(int argc, char **argv)
   try
     {
       dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-      unsigned int cells   = 0; // 0: the full sizes below
-      unsigned int repeats = 5;
-      std::string  csv     = "output/benchmarks/shape_function_throughput.csv";
+      unsigned int cells    = 0; // 0: the full sizes below
+      unsigned int repeats  = 5;
+      std::string  csv      = "output/benchmarks/shape_function_throughput.csv";
+      unsigned int only_dim = 0, only_degree = 0; // 0: every case
       for (int i = 1; i < argc; ++i)
         {
           const std::string arg = argv[i];
@@ -123,23 +126,36 @@ main(int argc, char **argv)
             csv = argv[++i];
           else if (arg == "--repeats" && i + 1 < argc)
             repeats = std::max(1, std::stoi(argv[++i]));
+          else if (arg == "--case" && i + 1 < argc &&
+                   std::sscanf(argv[++i], "%u:%u", &only_dim, &only_degree) ==
+                     2 &&
+                   (only_dim == 2 || only_dim == 3) &&
+                   (only_degree == 1 || only_degree == 2))
+            continue;
           else
             {
               std::cerr << "usage: shape_function_throughput [--cells N] "
-                           "[--repeats R] [--csv FILE]\n";
+                           "[--repeats R] [--case DIM:DEGREE] [--csv FILE]\n"
+                           "  (--case: 2:1, 2:2, 3:1 or 3:2 alone)\n";
               return arg == "--help" ? 0 : 1;
             }
         }
       std::cout << "Shape-function throughput (values + gradients, one core)\n";
       std::string table =
         "dim,degree,cells,points_per_cell,pairs,seconds,pairs_per_second\n";
+      const auto wanted = [&](const unsigned int dim,
+                              const unsigned int degree) {
+        return only_dim == 0 || (only_dim == dim && only_degree == degree);
+      };
       for (const unsigned int degree : {1u, 2u})
         {
-          table += measure<2>(degree, cells ? cells : 100, repeats);
-          // 3D degree 2 takes 9 s a pass: once is enough for it.
-          table += measure<3>(degree,
-                              cells ? std::max(2u, cells / 4) : 16,
-                              degree == 2 ? 1 : repeats);
+          if (wanted(2, degree))
+            table += measure<2>(degree, cells ? cells : 100, repeats);
+          // 3D degree 2 takes 2 s a pass: once is enough for it.
+          if (wanted(3, degree))
+            table += measure<3>(degree,
+                                cells ? std::max(2u, cells / 4) : 16,
+                                degree == 2 ? 1 : repeats);
         }
       IO::write_file_atomically(csv, table);
       std::cout << "Wrote " << csv << '\n';

@@ -1,50 +1,25 @@
 #include <deal.II/base/exceptions.h>
 
-#include <meshblend/meshfree/ball_weights.h>
 #include <meshblend/meshfree/exceptions.h>
 #include <meshblend/meshfree/shape_function_evaluator.h>
 
-#include <Eigen/Dense>
-
 #include <cmath>
 #include <sstream>
+
+#include "point_system.h"
 
 namespace meshblend
 {
   namespace Meshfree
   {
+    using internal::Matrix;
+    using internal::max_terms;
+    using internal::solve_coefficients;
+    using internal::vanishing_tolerance;
+    using internal::Vector;
+
     namespace
     {
-      constexpr int max_terms = PolynomialBasis<3>::max_size;
-      // Fixed maximum sizes: Eigen keeps these on the stack.
-      using Matrix = Eigen::
-        Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_terms, max_terms>;
-      using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, max_terms, 1>;
-
-      /// b(x) counts as zero below this (its first entry is 1 without FE).
-      constexpr double vanishing_tolerance = 1e-12;
-
-      /// alpha = M^-1 b and its derivatives (from M alpha = b) at a point.
-      template <int dim, typename PointSystem>
-      void
-      solve_coefficients(const bool   want_gradients,
-                         const bool   want_hessians,
-                         PointSystem &s)
-      {
-        s.alpha = s.ldlt.solve(s.b);
-        if (want_gradients)
-          for (unsigned int d = 0; d < dim; ++d)
-            s.dalpha[d] = s.ldlt.solve(s.db[d] - s.dM[d] * s.alpha);
-        if (want_hessians)
-          for (unsigned int d = 0; d < dim; ++d)
-            for (unsigned int e = d; e < dim; ++e)
-              s.d2alpha[d][e] =
-                s.ldlt.solve(s.d2b[d][e] - s.dM[d] * s.dalpha[e] -
-                             s.dM[e] * s.dalpha[d] - s.d2M[d][e] * s.alpha);
-      }
-
-
-
       template <int dim>
       std::string
       point_to_string(const dealii::Point<dim> &x)
@@ -92,20 +67,6 @@ namespace meshblend
         , data(data)
         , poly(data.degree)
     {}
-
-
-
-    /// The small dense systems of one evaluation point: the target basis
-    /// b(x) (minus the reproduced FE part) and the moment matrix M with
-    /// their derivatives, and M's factorization.
-    template <int dim>
-    struct ShapeFunctionEvaluator<dim>::PointSystem
-    {
-      Vector              b, db[dim], d2b[dim][dim];
-      Matrix              M, dM[dim], d2M[dim][dim];
-      Eigen::LDLT<Matrix> ldlt;
-      Vector              alpha, dalpha[dim], d2alpha[dim][dim];
-    };
 
 
 
@@ -170,7 +131,11 @@ namespace meshblend
                            kernel.shape() == SupportShape::ball &&
                            kernel.type() != KernelType::gaussian;
       if (batched)
-        prepare_batch();
+        {
+          prepare_batch();
+          batched_reinit(points, centre, scale, want_gradients, reproduced);
+          return;
+        }
 
       PointSystem s;
       for (unsigned int q = 0; q < n_q; ++q)
@@ -189,14 +154,9 @@ namespace meshblend
               point_vanishes[q] = true;
               continue;
             }
-          covering[q] =
-            batched ? batched_moment_matrices(x, want_gradients, s)
-                    : moment_matrices(x, want_gradients, want_hessians, s);
+          covering[q] = moment_matrices(x, want_gradients, want_hessians, s);
           factor_moment_matrix(x, covering[q], s);
-          if (batched)
-            batched_combine(q, want_gradients, s);
-          else
-            combine(q, want_gradients, want_hessians, s);
+          combine(q, want_gradients, want_hessians, s);
         }
     }
 
@@ -458,135 +418,6 @@ namespace meshblend
                 hess_psi[qk][d][e] = h;
                 hess_psi[qk][e][d] = h;
               }
-        }
-    }
-
-
-
-    template <int dim>
-    void
-    ShapeFunctionEvaluator<dim>::prepare_batch()
-    {
-      const unsigned int n = particle_ids.size(), m = poly.size();
-      batch_positions.resize(dim * n);
-      batch_radii.resize(dim * n);
-      batch_basis.resize(m * n);
-      batch_products.resize(m * (m + 1) / 2 * n);
-      batch_weights.resize((3 + dim) * n);
-      batch_combined.resize((1 + dim) * n);
-      for (unsigned int k = 0; k < n; ++k)
-        {
-          const unsigned int j = particle_ids[k];
-          for (unsigned int d = 0; d < dim; ++d)
-            {
-              batch_positions[d * n + k] = cloud.position(j)[d];
-              batch_radii[d * n + k]     = cloud.radii(j)[d];
-            }
-          for (unsigned int a = 0; a < m; ++a)
-            batch_basis[a * n + k] = p_particles[k * m + a];
-        }
-      const unsigned int n_pairs = m * (m + 1) / 2;
-      for (unsigned int k = 0; k < n; ++k)
-        {
-          unsigned int pair = 0;
-          for (unsigned int a = 0; a < m; ++a)
-            for (unsigned int c = 0; c <= a; ++c, ++pair)
-              batch_products[k * n_pairs + pair] =
-                batch_basis[a * n + k] * batch_basis[c * n + k];
-        }
-    }
-
-
-
-    template <int dim>
-    unsigned int
-    ShapeFunctionEvaluator<dim>::batched_moment_matrices(
-      const dealii::Point<dim> &x, const bool want_gradients, PointSystem &s)
-    {
-      const unsigned int n = particle_ids.size(), m = poly.size();
-      const unsigned int n_cover = ball_weights(kernel,
-                                                want_gradients,
-                                                x,
-                                                n,
-                                                batch_positions.data(),
-                                                batch_radii.data(),
-                                                batch_weights.data());
-      // M and dM_d, [column * n_pairs + pair], summed in the general path's
-      // order (the same bits); the loop over one particle's pairs vectorizes.
-      const unsigned int n_pairs   = m * (m + 1) / 2;
-      const unsigned int n_columns = want_gradients ? 1 + dim : 1;
-      double             sums[(1 + dim) * max_terms * (max_terms + 1) / 2];
-      for (unsigned int i = 0; i < n_columns * n_pairs; ++i)
-        sums[i] = 0;
-      for (unsigned int k = 0; k < n; ++k)
-        {
-          if (batch_weights[k] == 0)
-            continue;
-          const double *const pp = &batch_products[k * n_pairs];
-          for (unsigned int column = 0; column < n_columns; ++column)
-            {
-              const double  weight = batch_weights[column * n + k];
-              double *const sum    = &sums[column * n_pairs];
-              for (unsigned int pair = 0; pair < n_pairs; ++pair)
-                sum[pair] += weight * pp[pair];
-            }
-        }
-      s.M.resize(m, m);
-      for (unsigned int d = 0; d + 1 < n_columns; ++d)
-        s.dM[d].resize(m, m);
-      unsigned int pair = 0;
-      for (unsigned int a = 0; a < m; ++a)
-        for (unsigned int c = 0; c <= a; ++c, ++pair)
-          {
-            s.M(a, c) = s.M(c, a) = sums[pair];
-            for (unsigned int d = 0; d + 1 < n_columns; ++d)
-              s.dM[d](a, c) = s.dM[d](c, a) = sums[(1 + d) * n_pairs + pair];
-          }
-      return n_cover;
-    }
-
-
-
-    template <int dim>
-    void
-    ShapeFunctionEvaluator<dim>::batched_combine(const unsigned int q,
-                                                 const bool   want_gradients,
-                                                 PointSystem &s)
-    {
-      const unsigned int m = poly.size(), n = particle_ids.size();
-      solve_coefficients<dim>(want_gradients, false, s);
-      // P alpha and P dalpha_d, [c * n + k]: a loop over particles.
-      const unsigned int n_columns = want_gradients ? 1 + dim : 1;
-      for (unsigned int column = 0; column < n_columns; ++column)
-        {
-          const Vector &coefficients =
-            column == 0 ? s.alpha : s.dalpha[column - 1];
-          double *const out = &batch_combined[column * n];
-          for (unsigned int k = 0; k < n; ++k)
-            out[k] = 0;
-          for (unsigned int a = 0; a < m; ++a)
-            {
-              const double        alpha_a = coefficients[a];
-              const double *const p_a     = &batch_basis[a * n];
-              for (unsigned int k = 0; k < n; ++k)
-                out[k] += p_a[k] * alpha_a;
-            }
-        }
-      const double *const weight = batch_weights.data();
-      const double *const pa     = batch_combined.data();
-      double *const       values = &psi[q * n];
-      for (unsigned int k = 0; k < n; ++k)
-        values[k] = weight[k] > 0 ? weight[k] * pa[k] : 0.;
-      if (!want_gradients)
-        return;
-      dealii::Tensor<1, dim> *const gradients = &grad_psi[q * n];
-      for (unsigned int d = 0; d < dim; ++d)
-        {
-          const double *const dweight = &batch_weights[(1 + d) * n];
-          const double *const pda     = &batch_combined[(1 + d) * n];
-          for (unsigned int k = 0; k < n; ++k)
-            gradients[k][d] =
-              weight[k] > 0 ? dweight[k] * pa[k] + weight[k] * pda[k] : 0.;
         }
     }
 

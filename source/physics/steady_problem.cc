@@ -86,6 +86,10 @@ namespace meshblend
     void
     SteadyProblem<dim>::measure_checkerboard()
     {
+      // Not measured on a distributed mesh, which every rank knows alike:
+      // the quotient is collective.
+      if (Base::is_distributed(triangulation))
+        return;
       // The pattern on every component of each scalar DoF; 0 on the
       // constrained rows (their unit diagonal says nothing of the
       // functions), on rows beyond the space's (multipliers) and, where
@@ -102,10 +106,7 @@ namespace meshblend
         if (i < n_components * n_scalar)
           scalars.add_index(i / n_components);
       scalars.compress();
-      // Decided alike on every rank: the quotient is collective, and a rank
-      // that owns no DoF takes part with an empty pattern.
-      if (Base::is_distributed(triangulation))
-        return;
+      // A rank that owns no DoF takes part with an empty pattern.
       const auto signs =
         Spaces::checkerboard_signs(triangulation, space, scalars);
       dealii::TrilinosWrappers::MPI::Vector pattern(system_rhs);

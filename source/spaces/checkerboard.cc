@@ -5,11 +5,7 @@
 #include <meshblend/base/distributed_mesh.h>
 #include <meshblend/spaces/checkerboard.h>
 
-#include <algorithm>
-#include <array>
-#include <cmath>
 #include <deque>
-#include <limits>
 
 namespace meshblend
 {

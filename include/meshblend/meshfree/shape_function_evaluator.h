@@ -230,26 +230,44 @@ namespace meshblend
 
       /**
        * The batched path of reinit() for MLS on ball supports without
-       * second derivatives (EFG and the hybrid's assembly, VCI and errors):
-       * the particles' data in structure-of-arrays form once per batch, the
-       * weights of all particles at a point in one loop that vectorizes,
-       * the moment matrices as dot products of the weights with the
-       * products p_a p_c of the particles' basis (also once per batch), and
-       * the shape functions as one small product P alpha. The results are
-       * those of the general path up to the order of the sums.
+       * second derivatives (EFG and the hybrid's assembly, VCI and errors),
+       * all points of the cell at once: the particles' data in
+       * structure-of-arrays form, the weights of all particles at a point in
+       * one loop that vectorizes, the moment matrices of every point as one
+       * product of the weights with the basis products p_a p_c, and the
+       * shape functions of every point as one product of the coefficients
+       * with the basis (BatchedProducts); per point, the factorization and
+       * the solves in Eigen's fixed-size types where the basis has 3, 4, 6
+       * or 10 terms. The results are those of the general path up to
+       * round-off.
        */
       void
       prepare_batch();
-      /// The weights (and gradients) of every listed particle at @p x into
-      /// batch_weights; the moment matrices from them; returns the number of
-      /// particles covering @p x.
-      unsigned int
-      batched_moment_matrices(const dealii::Point<dim> &x,
-                              bool                      want_gradients,
-                              PointSystem              &s);
-      /// combine() for the batched path.
+      /// reinit() for the batched path, after prepare_batch().
       void
-      batched_combine(unsigned int q, bool want_gradients, PointSystem &s);
+      batched_reinit(const std::vector<dealii::Point<dim>> &points,
+                     const dealii::Point<dim>              &centre,
+                     double                                 scale,
+                     bool                                   want_gradients,
+                     const ReproducedPart<dim>             *reproduced);
+      /// The target basis and the weights of every point, by point.
+      void
+      batched_weights(const std::vector<dealii::Point<dim>> &points,
+                      const dealii::Point<dim>              &centre,
+                      double                                 scale,
+                      bool                                   want_gradients,
+                      const ReproducedPart<dim>             *reproduced);
+      /// alpha and dalpha_d of point @p q from the moment sums (rows
+      /// @p stride apart); throws ExcSingularMomentMatrix where M is
+      /// singular.
+      void
+      batched_coefficients(const dealii::Point<dim> &x,
+                           unsigned int              q,
+                           unsigned int              n_columns,
+                           std::size_t               stride);
+      /// psi and its gradient from the weights and P alpha.
+      void
+      batched_shape_functions(bool want_gradients);
 
       const ParticleCloud<dim> &cloud;
       const Kernel<dim>        &kernel;
@@ -272,10 +290,16 @@ namespace meshblend
       std::vector<double>                 p_particles;
       // The batched path's scratch: positions and radii [d * n + k], the
       // basis [a * n + k], the basis products [pair * n + k] (pairs a >= c),
-      // the weights [0 * n + k] with their gradients [(1 + d) * n + k], and
-      // P alpha likewise.
+      // one point's weights [0 * n + k] with their gradients
+      // [(1 + d) * n + k] (and two rows of scratch); then by rows
+      // r = q * columns + column (column 0 the values, 1 + d the
+      // derivatives) the weights [r * n + k] and [k * rows + r] (rows
+      // padded), the target basis [r * m + a], the moment sums
+      // [pair * rows + r], the coefficients [r * m + a] and P alpha
+      // [r * n + k].
       std::vector<double> batch_positions, batch_radii, batch_basis,
-        batch_products, batch_weights, batch_combined;
+        batch_products, batch_weights, batch_point_weights, batch_targets,
+        batch_cell_weights, batch_sums, batch_coefficients, batch_combined;
 
       double       worst_condition = 0;
       unsigned int fewest_covering = static_cast<unsigned int>(-1);

@@ -1,0 +1,350 @@
+#include <meshblend/meshfree/batched_products.h>
+
+#include <type_traits>
+
+namespace meshblend
+{
+  namespace Meshfree
+  {
+    namespace BatchedProducts
+    {
+      namespace
+      {
+        // One vector register of doubles, operated on element by element
+        // (GCC's vector extension), and as many pairs per block as leave
+        // the sums in registers: 32 registers with AVX-512, 16 without.
+#ifdef __AVX512F__
+        constexpr std::size_t lanes        = 8;
+        constexpr std::size_t pair_block   = 6;
+        constexpr std::size_t combine_rows = 4;
+#else
+        constexpr std::size_t lanes        = 4;
+        constexpr std::size_t pair_block   = 3;
+        constexpr std::size_t combine_rows = 2;
+#endif
+        typedef double Lanes __attribute__((vector_size(lanes * sizeof(double)),
+                                            aligned(sizeof(double)),
+                                            may_alias));
+        static_assert(row_block % lanes == 0, "whole lanes per row block");
+
+        /// Unaligned loads and stores (the type's alignment is a double's).
+        inline Lanes
+        load(const double *const p)
+        {
+          return *reinterpret_cast<const Lanes *>(p);
+        }
+
+        inline void
+        store(double *const p, const Lanes &v)
+        {
+          *reinterpret_cast<Lanes *>(p) = v;
+        }
+
+        /// The profile f(q) and f'(q) of @p type for q < 1, written without
+        /// branches (selects) so that a loop over particles vectorizes; the
+        /// same polynomials as Kernel::profile().
+        template <WeightProfile type>
+        inline void
+        profile_inside(const double q, double &f, double &df)
+        {
+          if constexpr (type == WeightProfile::cubic_spline)
+            {
+              const double s = 2 * q, t = 2 - s;
+              const bool   inner = s <= 1;
+              f  = inner ? 2. / 3. - s * s + 0.5 * s * s * s : t * t * t / 6;
+              df = inner ? 2 * (-2 * s + 1.5 * s * s) : 2 * (-0.5 * t * t);
+            }
+          else if constexpr (type == WeightProfile::quartic_spline)
+            {
+              f  = 1 - 6 * q * q + 8 * q * q * q - 3 * q * q * q * q;
+              df = -12 * q + 24 * q * q - 12 * q * q * q;
+            }
+          else if constexpr (type == WeightProfile::wendland_c2)
+            {
+              const double t = 1 - q;
+              f              = t * t * t * t * (4 * q + 1);
+              df             = -20 * q * t * t * t;
+            }
+        }
+
+
+
+        /// BatchedProducts::ball_weights() for one profile and dimension.
+        template <unsigned int dim, WeightProfile type, bool gradients>
+        std::size_t
+        profile_weights(const double *const x,
+                        const std::size_t   n,
+                        const double *const positions,
+                        const double *const radii,
+                        const double        d2f_at_zero,
+                        double *const       weights)
+        {
+          double *__restrict__ value = weights;
+          double *__restrict__ r2    = weights + (1 + dim) * n;
+          double *__restrict__ dfr   = weights + (2 + dim) * n;
+          for (std::size_t k = 0; k < n; ++k)
+            r2[k] = 0;
+          // y_d = (x_d - x_jd) / r_jd, kept in the gradient rows meanwhile.
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              const double *__restrict__ position = positions + d * n;
+              const double *__restrict__ radius   = radii + d * n;
+              double *__restrict__ y              = weights + (1 + d) * n;
+              const double xd                     = x[d];
+              for (std::size_t k = 0; k < n; ++k)
+                {
+                  y[k] = (xd - position[k]) / radius[k];
+                  r2[k] += y[k] * y[k];
+                }
+            }
+          for (std::size_t k = 0; k < n; ++k)
+            {
+              const double r      = __builtin_sqrt(r2[k]);
+              const bool   inside = r < 1;
+              double       f, df;
+              profile_inside<type>(r, f, df);
+              value[k] = inside ? f : 0.;
+              dfr[k]   = inside ? (r < 1e-10 ? d2f_at_zero : df / r) : 0.;
+            }
+          std::size_t covering = 0;
+          for (std::size_t k = 0; k < n; ++k)
+            covering += value[k] > 0;
+          if constexpr (gradients)
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                const double *__restrict__ radius = radii + d * n;
+                double *__restrict__ y            = weights + (1 + d) * n;
+                for (std::size_t k = 0; k < n; ++k)
+                  y[k] = dfr[k] * y[k] / radius[k];
+              }
+          return covering;
+        }
+
+
+
+        constexpr std::size_t row_lanes = row_block / lanes;
+
+        /// P pairs by row_block rows of the sums, kept in registers over k.
+        template <std::size_t P>
+        inline void
+        moment_block(const std::size_t n,
+                     const std::size_t n_rows,
+                     const double *__restrict__ products,
+                     const double *__restrict__ weights,
+                     double *__restrict__ sums)
+        {
+          Lanes acc[P][row_lanes];
+#pragma GCC unroll 8
+          for (std::size_t p = 0; p < P; ++p)
+#pragma GCC unroll 8
+            for (std::size_t l = 0; l < row_lanes; ++l)
+              acc[p][l] = Lanes{};
+          for (std::size_t k = 0; k < n; ++k)
+            {
+              Lanes w[row_lanes];
+#pragma GCC unroll 8
+              for (std::size_t l = 0; l < row_lanes; ++l)
+                w[l] = load(weights + k * n_rows + l * lanes);
+#pragma GCC unroll 8
+              for (std::size_t p = 0; p < P; ++p)
+                {
+                  const double c = products[p * n + k];
+#pragma GCC unroll 8
+                  for (std::size_t l = 0; l < row_lanes; ++l)
+                    acc[p][l] += c * w[l];
+                }
+            }
+#pragma GCC unroll 8
+          for (std::size_t p = 0; p < P; ++p)
+#pragma GCC unroll 8
+            for (std::size_t l = 0; l < row_lanes; ++l)
+              store(sums + p * n_rows + l * lanes, acc[p][l]);
+        }
+
+
+
+        constexpr std::size_t column_lanes = 16 / lanes;
+        constexpr std::size_t column_block = column_lanes * lanes;
+
+        /// R rows by column_block particles of the combination.
+        template <std::size_t R>
+        inline void
+        combine_block(const std::size_t m,
+                      const std::size_t n,
+                      const double *__restrict__ coefficients,
+                      const double *__restrict__ basis,
+                      double *__restrict__ out)
+        {
+          Lanes acc[R][column_lanes];
+#pragma GCC unroll 8
+          for (std::size_t i = 0; i < R; ++i)
+#pragma GCC unroll 8
+            for (std::size_t l = 0; l < column_lanes; ++l)
+              acc[i][l] = Lanes{};
+          for (std::size_t a = 0; a < m; ++a)
+            {
+              Lanes b[column_lanes];
+#pragma GCC unroll 8
+              for (std::size_t l = 0; l < column_lanes; ++l)
+                b[l] = load(basis + a * n + l * lanes);
+#pragma GCC unroll 8
+              for (std::size_t i = 0; i < R; ++i)
+                {
+                  const double c = coefficients[i * m + a];
+#pragma GCC unroll 8
+                  for (std::size_t l = 0; l < column_lanes; ++l)
+                    acc[i][l] += c * b[l];
+                }
+            }
+#pragma GCC unroll 8
+          for (std::size_t i = 0; i < R; ++i)
+#pragma GCC unroll 8
+            for (std::size_t l = 0; l < column_lanes; ++l)
+              store(out + i * n + l * lanes, acc[i][l]);
+        }
+      } // namespace
+
+
+
+      std::size_t
+      ball_weights(const WeightProfile profile,
+                   const unsigned int  dim,
+                   const bool          gradients,
+                   const double *const x,
+                   const std::size_t   n,
+                   const double *const positions,
+                   const double *const radii,
+                   const double        d2f_at_zero,
+                   double *const       weights)
+      {
+        const auto run = [&](auto type, auto d) -> std::size_t {
+          constexpr WeightProfile t    = decltype(type)::value;
+          constexpr unsigned int  dims = decltype(d)::value;
+          return gradients ? profile_weights<dims, t, true>(
+                               x, n, positions, radii, d2f_at_zero, weights)
+                           : profile_weights<dims, t, false>(
+                               x, n, positions, radii, d2f_at_zero, weights);
+        };
+        const auto run_dim = [&](auto type) -> std::size_t {
+          switch (dim)
+            {
+              case 1:
+                return run(type, std::integral_constant<unsigned int, 1>());
+              case 2:
+                return run(type, std::integral_constant<unsigned int, 2>());
+              default:
+                return run(type, std::integral_constant<unsigned int, 3>());
+            }
+        };
+        using WP = WeightProfile;
+        switch (profile)
+          {
+            case WP::cubic_spline:
+              return run_dim(std::integral_constant<WP, WP::cubic_spline>());
+            case WP::quartic_spline:
+              return run_dim(std::integral_constant<WP, WP::quartic_spline>());
+            default:
+              return run_dim(std::integral_constant<WP, WP::wendland_c2>());
+          }
+      }
+
+
+
+      void
+      transpose(const std::size_t   n_rows,
+                const std::size_t   n,
+                const double *const in,
+                const std::size_t   n_padded,
+                double *const       out)
+      {
+        // Tiles of tile x tile, so that the rows read and written stay in
+        // the first-level cache.
+        constexpr std::size_t tile = 8;
+        for (std::size_t rb = 0; rb < n_rows; rb += tile)
+          {
+            const std::size_t r_end = rb + tile < n_rows ? rb + tile : n_rows;
+            for (std::size_t kb = 0; kb < n; kb += tile)
+              {
+                const std::size_t k_end = kb + tile < n ? kb + tile : n;
+                for (std::size_t k = kb; k < k_end; ++k)
+                  for (std::size_t r = rb; r < r_end; ++r)
+                    out[k * n_padded + r] = in[r * n + k];
+              }
+          }
+        for (std::size_t k = 0; k < n; ++k)
+          for (std::size_t r = n_rows; r < n_padded; ++r)
+            out[k * n_padded + r] = 0;
+      }
+
+
+
+      void
+      moment_sums(const std::size_t   n_pairs,
+                  const std::size_t   n,
+                  const std::size_t   n_rows,
+                  const double *const products,
+                  const double *const weights,
+                  double *const       sums)
+      {
+        for (std::size_t rb = 0; rb < n_rows; rb += row_block)
+          for (std::size_t pb = 0; pb < n_pairs; pb += pair_block)
+            {
+              const double *const p = products + pb * n;
+              const double *const w = weights + rb;
+              double *const       s = sums + pb * n_rows + rb;
+              switch (n_pairs - pb < pair_block ? n_pairs - pb : pair_block)
+                {
+                  case 1:
+                    moment_block<1>(n, n_rows, p, w, s);
+                    break;
+                  case 2:
+                    moment_block<2>(n, n_rows, p, w, s);
+                    break;
+                  case 3:
+                    moment_block<3>(n, n_rows, p, w, s);
+                    break;
+                  case 4:
+                    moment_block<4>(n, n_rows, p, w, s);
+                    break;
+                  case 5:
+                    moment_block<5>(n, n_rows, p, w, s);
+                    break;
+                  default:
+                    moment_block<pair_block>(n, n_rows, p, w, s);
+                }
+            }
+      }
+
+
+
+      void
+      combine(const std::size_t   n_rows,
+              const std::size_t   m,
+              const std::size_t   n,
+              const double *const coefficients,
+              const double *const basis,
+              double *const       out)
+      {
+        const std::size_t n_full = n - n % column_block;
+        std::size_t       r      = 0;
+        for (; r + combine_rows <= n_rows; r += combine_rows)
+          for (std::size_t k = 0; k < n_full; k += column_block)
+            combine_block<combine_rows>(
+              m, n, coefficients + r * m, basis + k, out + r * n + k);
+        for (; r < n_rows; ++r)
+          for (std::size_t k = 0; k < n_full; k += column_block)
+            combine_block<1>(
+              m, n, coefficients + r * m, basis + k, out + r * n + k);
+        // The particles beyond the last whole block.
+        for (r = 0; r < n_rows; ++r)
+          for (std::size_t k = n_full; k < n; ++k)
+            {
+              double sum = 0;
+              for (std::size_t a = 0; a < m; ++a)
+                sum += coefficients[r * m + a] * basis[a * n + k];
+              out[r * n + k] = sum;
+            }
+      }
+    } // namespace BatchedProducts
+  }   // namespace Meshfree
+} // namespace meshblend
