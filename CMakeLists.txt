@@ -176,7 +176,13 @@ option(MESHBLEND_NATIVE_PRODUCTS
 # AVX-512 is left out by default: valgrind, which counts the instructions
 # (benchmark-smoke.instruction_counts), cannot run it. Set this empty to
 # take it (examples/benchmarks/README.md has both throughputs).
-set(MESHBLEND_PRODUCTS_EXTRA_FLAGS "-mno-avx512f" CACHE STRING
+# (x86 only: other processors take -march=native alone.)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  set(_product_extra_default "-mno-avx512f")
+else()
+  set(_product_extra_default "")
+endif()
+set(MESHBLEND_PRODUCTS_EXTRA_FLAGS "${_product_extra_default}" CACHE STRING
   "Flags after -march=native for the cell-batched kernels")
 set(_product_options -O3 -fno-math-errno -fno-trapping-math -ffp-contract=off)
 if(MESHBLEND_NATIVE_PRODUCTS)

@@ -1,5 +1,6 @@
 #include <meshblend/meshfree/batched_products.h>
 
+#include <cassert>
 #include <type_traits>
 
 namespace meshblend
@@ -12,15 +13,20 @@ namespace meshblend
       {
         // One vector register of doubles, operated on element by element
         // (GCC's vector extension), and as many pairs per block as leave
-        // the sums in registers: 32 registers with AVX-512, 16 without.
-#ifdef __AVX512F__
+        // the sums in registers: 32 registers of 8 with AVX-512, 16 of 4
+        // with AVX, 16 of 2 with the baseline SSE2.
+#if defined(__AVX512F__)
         constexpr std::size_t lanes        = 8;
         constexpr std::size_t pair_block   = 6;
         constexpr std::size_t combine_rows = 4;
-#else
+#elif defined(__AVX__)
         constexpr std::size_t lanes        = 4;
         constexpr std::size_t pair_block   = 3;
         constexpr std::size_t combine_rows = 2;
+#else
+        constexpr std::size_t lanes        = 2;
+        constexpr std::size_t pair_block   = 1;
+        constexpr std::size_t combine_rows = 1;
 #endif
         typedef double Lanes __attribute__((vector_size(lanes * sizeof(double)),
                                             aligned(sizeof(double)),
@@ -286,6 +292,7 @@ namespace meshblend
                   const double *const weights,
                   double *const       sums)
       {
+        assert(n_rows % row_block == 0);
         for (std::size_t rb = 0; rb < n_rows; rb += row_block)
           for (std::size_t pb = 0; pb < n_pairs; pb += pair_block)
             {

@@ -61,7 +61,10 @@ namespace meshblend
        * targets[column * M + a]; the coefficients into
        * coefficients[column * M + a]. False where M is singular or covered
        * by fewer particles than terms (the caller then reports it), as in
-       * factor_moment_matrix().
+       * factor_moment_matrix(). The fixed-size factorization rounds
+       * differently from the dynamic one, so right at the threshold of the
+       * reciprocal condition the two may disagree; where this one refuses,
+       * the dynamic one decides.
        */
       template <int dim, int M>
       bool

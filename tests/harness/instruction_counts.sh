@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Instruction counts (valgrind's callgrind: Ir, machine independent up to
-# the compiler) of the shape-function kernel and of assembly, so that a
+# Instruction counts (valgrind's callgrind: Ir, independent of the machine's
+# load up to the compiler and the instruction set the build chose) of the
+# shape-function kernel and of assembly, so that a
 # regression shows without wall-clock noise. Writes CSV rows
 #   what,function,instructions,per_unit,unit
 # to OUT_CSV and fails only if a count is missing (never on its size).

@@ -8,13 +8,14 @@ namespace meshblend
   namespace Meshfree
   {
     /**
-     * The two dense products of the cell-batched MLS evaluation, where the
-     * shape-function time goes: the moment sums of every point of a cell at
-     * once, and the combination of the particles' basis with every point's
+     * The kernels of the cell-batched MLS evaluation, where the
+     * shape-function time goes: the weights of all particles at a point,
+     * their transpose, the moment sums of every point of a cell at once,
+     * and the combination of the particles' basis with every point's
      * coefficients. They are plain loops over arrays, in a unit that
      * includes neither deal.II nor Eigen, so that it can be compiled for the
-     * build machine's vector width (CMake option
-     * MESHBLEND_NATIVE_SHAPE_FUNCTIONS) without sharing an inline function
+     * build machine's vector width (CMake options MESHBLEND_NATIVE_PRODUCTS
+     * and MESHBLEND_PRODUCTS_EXTRA_FLAGS) without sharing an inline function
      * or a layout with another unit.
      *
      * Every output is a sum over its inner index in increasing order,
@@ -24,10 +25,11 @@ namespace meshblend
      * are the same bits with any vector width, and the same bits as a
      * point-by-point loop in that order (the unit tests compare with one).
      *
+     * Usage, for sums[p * n_rows + r] = sum over k of
+     * products[p * n + k] * weights[k * n_rows + r]:
      * @code
-     * // sums[p * n_rows + r] = sum_k products[p * n + k] weights[k * n_rows +
-     * r] BatchedProducts::moment_sums(n_pairs, n, n_rows, products, weights,
-     * sums);
+     * BatchedProducts::moment_sums(n_pairs, n, n_rows,
+     *                              products, weights, sums);
      * @endcode
      */
     namespace BatchedProducts
