@@ -128,85 +128,51 @@ namespace meshblend
 
 
 
-        constexpr std::size_t row_lanes = row_block / lanes;
+        constexpr std::size_t block_lanes = row_block / lanes;
 
-        /// P pairs by row_block rows of the sums, kept in registers over k.
-        template <std::size_t P>
-        inline void
-        moment_block(const std::size_t n,
-                     const std::size_t n_rows,
-                     const double *__restrict__ products,
-                     const double *__restrict__ weights,
-                     double *__restrict__ sums)
-        {
-          Lanes acc[P][row_lanes];
-#pragma GCC unroll 8
-          for (std::size_t p = 0; p < P; ++p)
-#pragma GCC unroll 8
-            for (std::size_t l = 0; l < row_lanes; ++l)
-              acc[p][l] = Lanes{};
-          for (std::size_t k = 0; k < n; ++k)
-            {
-              Lanes w[row_lanes];
-#pragma GCC unroll 8
-              for (std::size_t l = 0; l < row_lanes; ++l)
-                w[l] = load(weights + k * n_rows + l * lanes);
-#pragma GCC unroll 8
-              for (std::size_t p = 0; p < P; ++p)
-                {
-                  const double c = products[p * n + k];
-#pragma GCC unroll 8
-                  for (std::size_t l = 0; l < row_lanes; ++l)
-                    acc[p][l] += c * w[l];
-                }
-            }
-#pragma GCC unroll 8
-          for (std::size_t p = 0; p < P; ++p)
-#pragma GCC unroll 8
-            for (std::size_t l = 0; l < row_lanes; ++l)
-              store(sums + p * n_rows + l * lanes, acc[p][l]);
-        }
-
-
-
-        constexpr std::size_t column_lanes = 16 / lanes;
-        constexpr std::size_t column_block = column_lanes * lanes;
-
-        /// R rows by column_block particles of the combination.
+        /**
+         * The one blocked product both sums use: R rows of C (row_block
+         * wide, stride ldc) = sum over k < K of A(r, k) B(k, :), with A row
+         * major (stride lda) and B row_block wide (stride ldb). The sums
+         * stay in registers over k, and every element sums over k in order,
+         * so the result is that of the plain loop whatever the lane count.
+         */
         template <std::size_t R>
         inline void
-        combine_block(const std::size_t m,
-                      const std::size_t n,
-                      const double *__restrict__ coefficients,
-                      const double *__restrict__ basis,
-                      double *__restrict__ out)
+        block_product(const std::size_t K,
+                      const double *__restrict__ A,
+                      const std::size_t lda,
+                      const double *__restrict__ B,
+                      const std::size_t ldb,
+                      double *__restrict__ C,
+                      const std::size_t ldc)
         {
-          Lanes acc[R][column_lanes];
+          Lanes acc[R][block_lanes];
 #pragma GCC unroll 8
-          for (std::size_t i = 0; i < R; ++i)
+          for (std::size_t r = 0; r < R; ++r)
 #pragma GCC unroll 8
-            for (std::size_t l = 0; l < column_lanes; ++l)
-              acc[i][l] = Lanes{};
-          for (std::size_t a = 0; a < m; ++a)
+            for (std::size_t l = 0; l < block_lanes; ++l)
+              acc[r][l] = Lanes{};
+          for (std::size_t k = 0; k < K; ++k)
             {
-              Lanes b[column_lanes];
+              Lanes b[block_lanes];
 #pragma GCC unroll 8
-              for (std::size_t l = 0; l < column_lanes; ++l)
-                b[l] = load(basis + a * n + l * lanes);
+              for (std::size_t l = 0; l < block_lanes; ++l)
+                b[l] = load(B + k * ldb + l * lanes);
 #pragma GCC unroll 8
-              for (std::size_t i = 0; i < R; ++i)
+              for (std::size_t r = 0; r < R; ++r)
                 {
-                  const double c = coefficients[i * m + a];
+                  const double c = A[r * lda + k];
 #pragma GCC unroll 8
-                  for (std::size_t l = 0; l < column_lanes; ++l)
-                    acc[i][l] += c * b[l];
+                  for (std::size_t l = 0; l < block_lanes; ++l)
+                    acc[r][l] += c * b[l];
                 }
             }
 #pragma GCC unroll 8
-          for (std::size_t i = 0; i < R; ++i)
+          for (std::size_t r = 0; r < R; ++r)
 #pragma GCC unroll 8
-            for (std::size_t l = 0; l < column_lanes; ++l)
-              store(out + i * n + l * lanes, acc[i][l]);
+            for (std::size_t l = 0; l < block_lanes; ++l)
+              store(C + r * ldc + l * lanes, acc[r][l]);
         }
       } // namespace
 
@@ -302,22 +268,22 @@ namespace meshblend
               switch (n_pairs - pb < pair_block ? n_pairs - pb : pair_block)
                 {
                   case 1:
-                    moment_block<1>(n, n_rows, p, w, s);
+                    block_product<1>(n, p, n, w, n_rows, s, n_rows);
                     break;
                   case 2:
-                    moment_block<2>(n, n_rows, p, w, s);
+                    block_product<2>(n, p, n, w, n_rows, s, n_rows);
                     break;
                   case 3:
-                    moment_block<3>(n, n_rows, p, w, s);
+                    block_product<3>(n, p, n, w, n_rows, s, n_rows);
                     break;
                   case 4:
-                    moment_block<4>(n, n_rows, p, w, s);
+                    block_product<4>(n, p, n, w, n_rows, s, n_rows);
                     break;
                   case 5:
-                    moment_block<5>(n, n_rows, p, w, s);
+                    block_product<5>(n, p, n, w, n_rows, s, n_rows);
                     break;
                   default:
-                    moment_block<pair_block>(n, n_rows, p, w, s);
+                    block_product<pair_block>(n, p, n, w, n_rows, s, n_rows);
                 }
             }
       }
@@ -332,16 +298,16 @@ namespace meshblend
               const double *const basis,
               double *const       out)
       {
-        const std::size_t n_full = n - n % column_block;
+        const std::size_t n_full = n - n % row_block;
         std::size_t       r      = 0;
         for (; r + combine_rows <= n_rows; r += combine_rows)
-          for (std::size_t k = 0; k < n_full; k += column_block)
-            combine_block<combine_rows>(
-              m, n, coefficients + r * m, basis + k, out + r * n + k);
+          for (std::size_t k = 0; k < n_full; k += row_block)
+            block_product<combine_rows>(
+              m, coefficients + r * m, m, basis + k, n, out + r * n + k, n);
         for (; r < n_rows; ++r)
-          for (std::size_t k = 0; k < n_full; k += column_block)
-            combine_block<1>(
-              m, n, coefficients + r * m, basis + k, out + r * n + k);
+          for (std::size_t k = 0; k < n_full; k += row_block)
+            block_product<1>(
+              m, coefficients + r * m, m, basis + k, n, out + r * n + k, n);
         // The particles beyond the last whole block.
         for (r = 0; r < n_rows; ++r)
           for (std::size_t k = n_full; k < n; ++k)
