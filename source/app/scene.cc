@@ -340,6 +340,11 @@ namespace meshblend
          " (the wave equation factors its mass matrix directly)"},
         {"Method", {"VCI"}, !is_wave, " (not for the wave equation)"},
         {"Solver",
+         {"Direct ordering"},
+         solver.direct == "mumps",
+         " (Solver/Direct solver is " + solver.direct +
+           ", which orders by itself)"},
+        {"Solver",
          {"Kept shape data MiB"},
          method.vci && !is_wave,
          is_wave ? " (the wave equation has no VCI)"

@@ -20,6 +20,7 @@
 #include <iomanip>
 #include <memory>
 #include <sstream>
+#include <utility>
 
 namespace meshblend
 {
@@ -45,6 +46,16 @@ namespace meshblend
               Selection("mumps|klu"),
               "The Amesos direct solver: MUMPS (multifrontal; faster than KLU "
               "on meshfree matrices) or KLU.");
+      declare(prm,
+              "Direct ordering",
+              defaults.direct_ordering,
+              Selection("auto|amd|qamd|amf|metis|scotch|pord|mumps"),
+              "MUMPS's fill-reducing ordering (ICNTL(7)). auto: QAMD (AMD "
+              "with dense-row detection) on 1D and 2D meshes, where it "
+              "factorises faster than MUMPS's own choice, and MUMPS's "
+              "choice (METIS nested dissection) in 3D; mumps: MUMPS's "
+              "choice everywhere. KLU orders by itself: leave auto with "
+              "Direct solver = klu.");
       declare(prm,
               "Refinement steps",
               IO::parameter_text(defaults.refinement_steps),
@@ -92,6 +103,7 @@ namespace meshblend
       prm.enter_subsection("Solver");
       type                      = prm.get("Type");
       direct                    = prm.get("Direct solver");
+      direct_ordering           = prm.get("Direct ordering");
       refinement_steps          = prm.get_integer("Refinement steps");
       amg_sweeps                = prm.get_integer("AMG smoother sweeps");
       amg_aggregation_threshold = prm.get_double("AMG aggregation threshold");
@@ -128,6 +140,32 @@ namespace meshblend
       seconds_since(const Clock::time_point t0)
       {
         return std::chrono::duration<double>(Clock::now() - t0).count();
+      }
+
+
+
+      /// MUMPS's ICNTL(7) for Solver/Direct ordering.
+      int
+      mumps_ordering(const SolverSettings &settings)
+      {
+        const std::string &o = settings.direct_ordering;
+        if (o == "auto")
+          return settings.dimension <= 2 ? 6 : 7;
+        const std::pair<const char *, int> codes[] = {{"amd", 0},
+                                                      {"amf", 2},
+                                                      {"scotch", 3},
+                                                      {"pord", 4},
+                                                      {"metis", 5},
+                                                      {"qamd", 6},
+                                                      {"mumps", 7}};
+        for (const auto &[name, code] : codes)
+          if (o == name)
+            return code;
+        AssertThrow(false,
+                    dealii::ExcMessage("Unknown Solver/Direct ordering '" + o +
+                                       "'; use auto, amd, qamd, amf, metis, "
+                                       "scotch, pord or mumps."));
+        return 7;
       }
 
 
@@ -182,6 +220,8 @@ namespace meshblend
         Teuchos::ParameterList parameters;
         if (settings.direct == "mumps" && has_zero_diagonal(A))
           parameters.sublist("mumps").set("CNTL(1)", 0.5);
+        if (settings.direct == "mumps")
+          parameters.sublist("mumps").set("ICNTL(7)", mumps_ordering(settings));
         solver->SetParameters(parameters);
         const auto check = [&](const int error, const char *phase) {
           AssertThrow(error == 0,

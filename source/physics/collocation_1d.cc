@@ -96,7 +96,8 @@ namespace meshblend
       auto settings = solver;
       if (settings.type == "auto" || settings.type == "cg-amg")
         settings.type = "direct";
-      const auto report = LinearAlgebra::solve(matrix, u, rhs, settings);
+      settings.dimension = 1;
+      const auto report  = LinearAlgebra::solve(matrix, u, rhs, settings);
       coefficients.resize(n);
       for (unsigned int j = 0; j < n; ++j)
         coefficients[j] = u[j];

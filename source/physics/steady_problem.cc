@@ -73,6 +73,7 @@ namespace meshblend
       x                 = 0;
       auto solver       = settings.solver_for(system_matrix.m());
       solver.components = n_components;
+      solver.dimension  = dim;
       results.solver =
         LinearAlgebra::solve(system_matrix, x, system_rhs, solver);
       constraints.distribute(x);

@@ -25,6 +25,19 @@ namespace meshblend
       /// meshfree matrices, with their wide stencils, factorise faster than
       /// with KLU, examples/results/direct_solvers_kirsch.csv) or "klu".
       std::string direct = "mumps";
+      /// MUMPS's fill-reducing ordering (ICNTL(7)): "auto" takes QAMD (AMD
+      /// with quasi-dense row detection) on meshes of dimension 1 and 2 and
+      /// MUMPS's own choice (METIS nested dissection here) in 3D. On the 2D
+      /// error-against-run-time scene QAMD factorises FEM and the hybrid up
+      /// to 2.6 times faster than MUMPS's choice at up to 2e4 DoFs, the
+      /// meshfree methods on their finest level about as fast; on the 3D
+      /// cube it is 1.5 to 1.8 times slower (examples/results/
+      /// direct_ordering.csv, direct_ordering_cube.csv). Or "amd", "qamd",
+      /// "amf", "metis", "scotch", "pord", "mumps" (MUMPS's choice). KLU
+      /// orders by itself.
+      std::string direct_ordering = "auto";
+      /// The mesh's dimension, which "auto" orders by (set by the problem).
+      unsigned int dimension = 2;
       /// Iterative refinement of a direct solve, with compensated
       /// residuals (compensated_residual): at most this many steps, ended
       /// when a correction reaches the round-off of x. Then x is the
