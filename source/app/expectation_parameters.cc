@@ -59,10 +59,11 @@ namespace meshblend
                 "Compared method",
                 defaults.compared_method,
                 Anything(),
-                "A method of Method/Compare (name:degree) whose finest level "
-                "the ratio entries below compare with Reference method's "
-                "errors at the same DoFs (interpolated log-log between the "
-                "reference's levels, or extrapolated from its two finest).");
+                "A method of Method/Compare (name:degree) whose errors the "
+                "ratio entries below compare with Reference method's at the "
+                "same DoFs: the smaller of the two finest DoF counts, where "
+                "the method with more DoFs is interpolated log-log between "
+                "its levels.");
         declare(prm,
                 "Reference method",
                 defaults.reference_method,
@@ -77,7 +78,7 @@ namespace meshblend
                   "Max " + error + " ratio",
                   IO::parameter_text(bound),
                   Double(),
-                  "Compared method's finest-level " + error +
+                  "Compared method's " + error +
                     " error over Reference method's at the same DoFs, at "
                     "most this." +
                     off);

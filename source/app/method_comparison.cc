@@ -65,19 +65,25 @@ namespace meshblend
 
 
     double
-    error_at_dofs(const MethodRecord &reference,
+    error_at_dofs(const MethodRecord &record,
                   const double        n_dofs,
                   double Physics::SolveResults::*error,
                   std::string                   &how)
     {
-      const auto &levels = reference.levels;
+      const auto &levels = record.levels;
       Assert(!levels.empty(), dealii::ExcInternalError());
+      for (const auto &level : levels)
+        if (level.results.n_dofs == n_dofs)
+          {
+            how = "measured";
+            return level.results.*error;
+          }
       if (levels.size() == 1)
         {
           how = "on its only level";
           return levels.front().results.*error;
         }
-      // The bracketing pair of levels, or the two finest beyond them.
+      // The bracketing pair of levels, or the two finest (coarsest) beyond.
       unsigned int k = 1;
       while (k + 1 < levels.size() && levels[k].results.n_dofs < n_dofs)
         ++k;
@@ -86,7 +92,8 @@ namespace meshblend
       const double e0 = levels[k - 1].results.*error,
                    e1 = levels[k].results.*error;
       how             = n_dofs > n1 ? "extrapolated from its two finest levels"
-                                    : "interpolated between its levels";
+                        : n_dofs < n0 ? "extrapolated from its two coarsest levels"
+                                      : "interpolated between its levels";
       if (!(e0 > 0 && e1 > 0 && n1 > n0))
         return e1;
       const double t = std::log(n_dofs / n0) / std::log(n1 / n0);
@@ -116,21 +123,28 @@ namespace meshblend
             reference = &record;
         }
       Assert(compared && reference, dealii::ExcInternalError());
-      const auto &finest = compared->levels.back().results;
-      const auto  check  = [&](const std::string &what,
+      // Both at the finer of the two methods' finest DoF counts that both
+      // reached: the method with more DoFs on its finest level is
+      // interpolated between its levels, so neither curve is extrapolated.
+      const double n_dofs =
+        std::min<double>(compared->levels.back().results.n_dofs,
+                         reference->levels.back().results.n_dofs);
+      const auto check = [&](const std::string &what,
                              const double       factor,
                              double Physics::SolveResults::*error) {
         if (factor < 0)
           return;
-        std::string  how;
-        const double r = error_at_dofs(*reference, finest.n_dofs, error, how);
-        const double ratio = finest.*error / r;
+        std::string  how_compared, how_reference;
+        const double c = error_at_dofs(*compared, n_dofs, error, how_compared);
+        const double r =
+          error_at_dofs(*reference, n_dofs, error, how_reference);
+        const double       ratio = c / r;
         std::ostringstream s;
-        s << std::setprecision(4) << compared->label << ": finest " << what
-          << " error (" << finest.*error << ", " << finest.n_dofs
-          << " DoFs) <= " << factor << " x " << reference->label << "'s at "
-          << "the same DoFs (" << r << ", " << how << ") (measured ratio "
-          << ratio << ")";
+        s << std::setprecision(4) << compared->label << ": " << what
+          << " error at " << static_cast<unsigned long long>(n_dofs)
+          << " DoFs (" << c << ", " << how_compared << ") <= " << factor
+          << " x " << reference->label << "'s (" << r << ", " << how_reference
+          << ") (measured ratio " << ratio << ")";
         checks.emplace_back(s.str(), ratio <= factor);
       };
       check("L2", e.max_l2_ratio, &Physics::SolveResults::l2);

@@ -19,11 +19,13 @@ namespace meshblend
      *
      * "At the same number of DoFs" because two spaces on one mesh rarely
      * have equal DoFs (the bridging hybrid holds its band's FE nodes and a
-     * particle at every vertex): the reference's error is interpolated
-     * log-log between its two levels around the compared DoFs, or, beyond
-     * its finest level, extrapolated with the slope of its two finest
-     * (the rate the scene's rate expectations pin). The check's text says
-     * which.
+     * particle at every vertex): both errors are taken at the smaller of
+     * the two finest DoF counts, where one method has its finest level and
+     * the other's error is interpolated log-log between its two levels
+     * around it. So neither curve is extrapolated, and a method with more
+     * DoFs on its finest level is judged at the DoFs the other reached.
+     * The check's text says which value is measured and which
+     * interpolated.
      */
 
     /// The method of Method/Compare that @p text ("name" or "name:degree";
@@ -39,10 +41,11 @@ namespace meshblend
     void
     check_comparison_names(const Scene &scene);
 
-    /// @p reference's value of @p error (a SolveResults member) at
-    /// @p n_dofs DoFs; @p how says "interpolated" or "extrapolated".
+    /// @p record's value of @p error (a SolveResults member) at @p n_dofs
+    /// DoFs: a level's own value, or log-log interpolated between levels;
+    /// @p how says "measured", "interpolated" or "extrapolated".
     double
-    error_at_dofs(const MethodRecord &reference,
+    error_at_dofs(const MethodRecord &record,
                   double              n_dofs,
                   double Physics::SolveResults::*error,
                   std::string                   &how);
