@@ -10,6 +10,7 @@
 #include <meshblend/io/progress.h>
 #include <meshblend/linear_algebra/dof_distribution.h>
 #include <meshblend/linear_algebra/local_constraints.h>
+#include <meshblend/meshfree/batched_products.h>
 #include <meshblend/physics/diffusion_problem.h>
 
 #include <algorithm>
@@ -165,6 +166,9 @@ namespace meshblend
       {
         Spaces::CellShapeData<dim>          cd, fd;
         std::vector<dealii::Tensor<1, dim>> test_gradients;
+        /// The cell matrix's two factors (see assemble_cell()), and the
+        /// coefficients times JxW at the points.
+        std::vector<double> test_rows, trial_rows, product, k_q, c_q;
       };
     } // namespace internal
 
@@ -186,8 +190,7 @@ namespace meshblend
       auto              &b    = part.b;
       part.dofs               = cd.dofs;
       // The test gradients: VCI-corrected ones make the matrix
-      // non-symmetric; without VCI only the lower triangle is summed and
-      // then mirrored.
+      // non-symmetric; without VCI its lower triangle is mirrored.
       const bool  symmetric = !vci.active();
       const auto *test      = &cd.gradients;
       if (!symmetric)
@@ -195,32 +198,62 @@ namespace meshblend
           vci.corrected_gradients(cd, scratch.test_gradients);
           test = &scratch.test_gradients;
         }
-      for (unsigned int q = 0; q < cd.n_points(); ++q)
+      // A = T G, one product over the rows r = (q, d): T(i, r) = kappa JxW
+      // (grad v_i)_d at point q, G(r, j) = (grad u_j)_d, and where the
+      // reaction is not zero a row (q, value) more, c JxW v_i and u_j. The
+      // product runs in the vectorized unit (BatchedProducts::combine): a
+      // meshfree cell has some 50 functions and 16 to 36 points, where the
+      // plain loop ran at about a fifth of the core's speed.
+      const unsigned int   n_q    = cd.n_points();
+      bool                 reacts = false;
+      std::vector<double> &k_q = scratch.k_q, &c_q = scratch.c_q;
+      k_q.resize(n_q);
+      c_q.resize(n_q);
+      for (unsigned int q = 0; q < n_q; ++q)
         {
-          const auto  &x  = cd.points[q];
-          const double k  = kappa(x, cell->material_id()) * cd.JxW[q];
-          const double c  = reaction(x, cell->material_id()) * cd.JxW[q];
+          const auto &x   = cd.points[q];
+          k_q[q]          = kappa(x, cell->material_id()) * cd.JxW[q];
+          c_q[q]          = reaction(x, cell->material_id()) * cd.JxW[q];
+          reacts          = reacts || c_q[q] != 0.;
           const double fx = data.source ? data.source->value(x) * cd.JxW[q] : 0;
-          const dealii::Tensor<1, dim> *grad      = &cd.gradients[q * n];
-          const dealii::Tensor<1, dim> *grad_test = &(*test)[q * n];
-          const double                 *phi       = &cd.values[q * n];
           for (unsigned int i = 0; i < n; ++i)
-            {
-              const unsigned int           j_end    = symmetric ? i + 1 : n;
-              const dealii::Tensor<1, dim> k_grad_i = k * grad_test[i];
-              double                      *row      = &A(i, 0);
-              if (c != 0.)
-                {
-                  const double c_phi_i = c * phi[i];
-                  for (unsigned int j = 0; j < j_end; ++j)
-                    row[j] += k_grad_i * grad[j] + c_phi_i * phi[j];
-                }
-              else
-                for (unsigned int j = 0; j < j_end; ++j)
-                  row[j] += k_grad_i * grad[j];
-              b(i) += fx * phi[i];
-            }
+            b(i) += fx * cd.values[q * n + i];
         }
+      const unsigned int per_point = reacts ? dim + 1 : dim;
+      const unsigned int m         = n_q * per_point;
+      // G's rows padded with zeros to whole blocks of the product.
+      constexpr unsigned int block = Meshfree::BatchedProducts::row_block;
+      const unsigned int     n_pad = (n + block - 1) / block * block;
+      auto                  &T = scratch.test_rows, &G = scratch.trial_rows;
+      auto                  &P = scratch.product;
+      T.resize(n * m);
+      G.assign(m * n_pad, 0.);
+      P.resize(n * n_pad);
+      for (unsigned int q = 0; q < n_q; ++q)
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            const auto        &g_test = (*test)[q * n + i];
+            const auto        &g      = cd.gradients[q * n + i];
+            const unsigned int r      = q * per_point;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                T[i * m + r + d]       = k_q[q] * g_test[d];
+                G[(r + d) * n_pad + i] = g[d];
+              }
+            if (reacts)
+              {
+                const double v           = cd.values[q * n + i];
+                T[i * m + r + dim]       = c_q[q] * v;
+                G[(r + dim) * n_pad + i] = v;
+              }
+          }
+      if (n > 0)
+        Meshfree::BatchedProducts::combine(
+          n, m, n_pad, T.data(), G.data(), P.data());
+      for (unsigned int i = 0; i < n; ++i)
+        std::copy_n(&P[i * n_pad], n, &A(i, 0));
+      // Without VCI the form is symmetric: keep A exactly so (T G rounds
+      // (kappa g_i) g_j and (kappa g_j) g_i apart).
       if (symmetric)
         for (unsigned int i = 0; i < n; ++i)
           for (unsigned int j = 0; j < i; ++j)
