@@ -202,8 +202,9 @@ namespace meshblend
       // (grad v_i)_d at point q, G(r, j) = (grad u_j)_d, and where the
       // reaction is not zero a row (q, value) more, c JxW v_i and u_j. The
       // product runs in the vectorized unit (BatchedProducts::combine): a
-      // meshfree cell has some 50 functions and 16 to 36 points, where the
-      // plain loop ran at about a fifth of the core's speed.
+      // meshfree cell has some 50 functions and 16 to 36 points, and the
+      // plain loop over them ran scalar (the degree-2 hybrid's cell worker:
+      // 936 million instructions under callgrind against 382 now).
       const unsigned int   n_q    = cd.n_points();
       bool                 reacts = false;
       std::vector<double> &k_q = scratch.k_q, &c_q = scratch.c_q;
