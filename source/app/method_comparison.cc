@@ -123,8 +123,8 @@ namespace meshblend
             reference = &record;
         }
       Assert(compared && reference, dealii::ExcInternalError());
-      // Both at the finer of the two methods' finest DoF counts that both
-      // reached: the method with more DoFs on its finest level is
+      // Both at the smaller of the two methods' finest DoF counts, which
+      // both reached: the method with more DoFs on its finest level is
       // interpolated between its levels, so neither curve is extrapolated.
       const double n_dofs =
         std::min<double>(compared->levels.back().results.n_dofs,

@@ -6,6 +6,7 @@
 #include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/trilinos_precondition.h>
 
+#include <meshblend/io/memory.h>
 #include <meshblend/io/parameters.h>
 #include <meshblend/linear_algebra/compensated_residual.h>
 #include <meshblend/linear_algebra/linear_solver.h>
@@ -298,7 +299,10 @@ namespace meshblend
             for (unsigned int i = 0; i < A.m(); ++i)
               data.constant_modes[i % settings.components][i] = true;
           }
-        amg.initialize(A, data);
+        {
+          const IO::LargeBlocksFromTheSystem unmapped_when_freed;
+          amg.initialize(A, data);
+        }
         report.setup_seconds = seconds_since(t0);
         t0                   = Clock::now();
         try
