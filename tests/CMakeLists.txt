@@ -12,6 +12,7 @@ add_executable(meshblend_unit_tests
   unit/test_kernel.cc
   unit/test_methods.cc
   unit/test_method_comparison.cc
+  unit/test_memory.cc
   unit/test_neighbour_search.cc
   unit/test_shape_function_evaluator.cc
   unit/test_batched_products.cc

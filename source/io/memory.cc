@@ -46,7 +46,7 @@ namespace meshblend
       // touched (so never resident), says whether it was mapped.
       constexpr std::size_t probe_bytes   = std::size_t(64) << 20;
       const std::size_t     mapped_before = mallinfo2().hblkhd;
-      void                 *probe         = std::malloc(probe_bytes);
+      void *volatile probe                = std::malloc(probe_bytes);
       const bool mapped = mallinfo2().hblkhd >= mapped_before + probe_bytes;
       std::free(probe);
       if (!mapped)
