@@ -11,6 +11,7 @@
 #include <meshblend/spaces/hybrid_space.h>
 #include <meshblend/spaces/vertex_particles.h>
 
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 
@@ -440,23 +441,32 @@ namespace meshblend
                   w -= values.shape_value(local[a], q);
                   grad_w -= values.shape_grad(local[a], q);
                 }
-          for (unsigned int k = 0; k < ids.size(); ++k)
+          const unsigned int n_ids = ids.size();
+          if (n_ids == 0)
+            continue;
+          double                 *v = &data.values[q * n + nk];
+          dealii::Tensor<1, dim> *g = &data.gradients[q * n + nk];
+          std::copy_n(evaluator.values_at(q), n_ids, v);
+          std::copy_n(evaluator.gradients_at(q), n_ids, g);
+          if (!bridging)
+            continue;
+          // Node by node, the inner loop over contiguous particles.
+          for (unsigned int a = 0; a < nk; ++a)
             {
-              double                 v = evaluator.value(q, k);
-              dealii::Tensor<1, dim> g = evaluator.gradient(q, k);
-              if (bridging)
+              const double N_a = values.shape_value(local[a], q);
+              const dealii::Tensor<1, dim> dN_a =
+                values.shape_grad(local[a], q);
+              const double *at_node = evaluator.values_at(nq + a);
+              for (unsigned int k = 0; k < n_ids; ++k)
                 {
-                  for (unsigned int a = 0; a < nk; ++a)
-                    {
-                      const double at_node = evaluator.value(nq + a, k);
-                      v -= values.shape_value(local[a], q) * at_node;
-                      g -= values.shape_grad(local[a], q) * at_node;
-                    }
-                  g = w * g + v * grad_w;
-                  v = w * v;
+                  v[k] -= N_a * at_node[k];
+                  g[k] -= dN_a * at_node[k];
                 }
-              data.values[q * n + nk + k]    = v;
-              data.gradients[q * n + nk + k] = g;
+            }
+          for (unsigned int k = 0; k < n_ids; ++k)
+            {
+              g[k] = w * g[k] + v[k] * grad_w;
+              v[k] = w * v[k];
             }
         }
     }

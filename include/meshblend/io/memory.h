@@ -28,12 +28,14 @@ namespace meshblend
      * While it lives, blocks of 32 MiB and more are mapped from the system
      * and unmapped when freed, where the process had turned that off.
      *
-     * UCX, which OpenMPI loads for its transports, sets glibc's M_MMAP_MAX
-     * to 0 (its own hooks see munmap, so letting it map is safe for its
-     * registration cache): every block then comes from the heap, and what
-     * ML's AMG set-up forms and frees (its matrix products' work space)
-     * stays resident. Around that set-up, the 2D degree-1 hybrid's peak at
-     * 1.05e6 DoFs fell from 2179 to 1972 bytes per DoF. Only there: mapped
+     * In meshblend runs large blocks are not mapped (which library turns
+     * glibc's M_MMAP_MAX to 0 is not settled: UCX, which OpenMPI loads,
+     * carries such settings, but a minimal MPI program here still maps
+     * after MPI_Init; if it is UCX, its hooks also see munmap, so its
+     * registration cache stays correct). Every block then comes from the heap,
+     * and what ML's AMG set-up forms and frees (its matrix products' work
+     * space) stays resident. Around that set-up, the 2D degree-1 hybrid's peak
+     * at 1.05e6 DoFs fell from 2179 to 1972 bytes per DoF. Only there: mapped
      * blocks come back as fresh pages, which made FEM Q1 at the same size
      * 7 % slower to its solution when it held for the whole run. Where
      * large blocks were mapped already, nothing is changed.

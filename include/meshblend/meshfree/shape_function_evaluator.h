@@ -158,6 +158,18 @@ namespace meshblend
       {
         return grad_psi[q * particle_ids.size() + k];
       }
+      /// The values at point q, one per listed particle, contiguous.
+      const double *
+      values_at(unsigned int q) const
+      {
+        return psi.data() + q * particle_ids.size();
+      }
+      /// The gradients at point q, one per listed particle, contiguous.
+      const dealii::Tensor<1, dim> *
+      gradients_at(unsigned int q) const
+      {
+        return grad_psi.data() + q * particle_ids.size();
+      }
       const dealii::Tensor<2, dim> &
       hessian(unsigned int q, unsigned int k) const
       {
