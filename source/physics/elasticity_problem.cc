@@ -8,6 +8,7 @@
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/linear_algebra/local_constraints.h>
+#include <meshblend/meshfree/batched_products.h>
 #include <meshblend/physics/elasticity_problem.h>
 #include <meshblend/physics/incompatible_modes.h>
 
@@ -226,6 +227,7 @@ namespace meshblend
       {
         Spaces::CellShapeData<dim>          cd, fd;
         std::vector<dealii::Tensor<1, dim>> test_gradients;
+        std::vector<double>                 test_rows, trial_rows, product;
         dealii::Vector<double>              force{dim};
         DilatationProjection<dim>           projection;
         IncompatibleModes<dim>              modes;
@@ -323,6 +325,68 @@ namespace meshblend
               }
           }
       }
+
+      /**
+       * The cell matrix sum_q JxW (lambda div v div u + 2 mu eps(v) : eps(u))
+       * from the dim x dim blocks M_ef(i, j) = sum_q JxW (grad v_i)_e (grad
+       * u_j)_f, all of them one product in the vectorized unit
+       * (BatchedProducts::combine) as the diffusion cell matrix is:
+       * A((i, c), (j, d)) = lambda M_cd + mu M_dc + [c = d] mu sum_e M_ee,
+       * with (i, c) test function i in direction c. Without VCI the lower
+       * triangle is mirrored: the matrix stays exactly symmetric.
+       */
+      template <int dim>
+      void
+      elastic_cell_matrix(const Spaces::CellShapeData<dim>          &cd,
+                          const std::vector<dealii::Tensor<1, dim>> &test,
+                          const double                               lambda,
+                          const double                               mu,
+                          const bool                                 symmetric,
+                          ElasticityScratch<dim>                    &scratch,
+                          dealii::FullMatrix<double>                &A)
+      {
+        const unsigned int n = cd.n_dofs(), n_q = cd.n_points(), rows = dim * n;
+        constexpr unsigned int block = Meshfree::BatchedProducts::row_block;
+        const unsigned int     n_pad = (rows + block - 1) / block * block;
+        auto                  &T = scratch.test_rows, &G = scratch.trial_rows;
+        auto                  &M = scratch.product;
+        T.resize(rows * n_q);
+        G.assign(n_q * n_pad, 0.);
+        M.resize(rows * n_pad);
+        // T((e, i), q) = JxW (grad v_i)_e, G(q, (f, j)) = (grad u_j)_f.
+        for (unsigned int q = 0; q < n_q; ++q)
+          for (unsigned int i = 0; i < n; ++i)
+            for (unsigned int e = 0; e < dim; ++e)
+              {
+                T[(e * n + i) * n_q + q] = cd.JxW[q] * test[q * n + i][e];
+                G[q * n_pad + e * n + i] = cd.gradients[q * n + i][e];
+              }
+        if (n > 0)
+          Meshfree::BatchedProducts::combine(
+            rows, n_q, n_pad, T.data(), G.data(), M.data());
+        const auto block_of = [&](unsigned int e, unsigned int f) {
+          return &M[e * n * n_pad + f * n];
+        };
+        for (unsigned int c = 0; c < dim; ++c)
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              const double *M_cd = block_of(c, d), *M_dc = block_of(d, c);
+              for (unsigned int i = 0; i < n; ++i)
+                for (unsigned int j = 0; j < n; ++j)
+                  {
+                    double a =
+                      lambda * M_cd[i * n_pad + j] + mu * M_dc[i * n_pad + j];
+                    if (c == d)
+                      for (unsigned int e = 0; e < dim; ++e)
+                        a += mu * block_of(e, e)[i * n_pad + j];
+                    A(dim * i + c, dim * j + d) = a;
+                  }
+            }
+        if (symmetric)
+          for (unsigned int a = 0; a < rows; ++a)
+            for (unsigned int b = 0; b < a; ++b)
+              A(b, a) = A(a, b);
+      }
     } // namespace
 
 
@@ -352,30 +416,17 @@ namespace meshblend
                              space, cell, cd, integration.gauss_rule());
         const bool   projected        = data.projected_dilatation && !modes;
         const double lambda_pointwise = projected ? 0. : lambda;
-        for (unsigned int q = 0; q < cd.n_points(); ++q)
-          {
-            const double JxW = cd.JxW[q];
-            if (data.body_force)
+        elastic_cell_matrix(
+          cd, test_gradients, lambda_pointwise, mu, !vci.active(), scratch, A);
+        if (data.body_force)
+          for (unsigned int q = 0; q < cd.n_points(); ++q)
+            {
               data.body_force->vector_value(cd.points[q], scratch.force);
-            for (unsigned int i = 0; i < n; ++i)
-              {
-                const auto &gi = test_gradients[q * n + i];
-                for (unsigned int j = 0; j < n; ++j)
-                  {
-                    const auto  &gj = cd.gradient(j, q);
-                    const double gg = mu * (gi * gj);
-                    for (unsigned int c = 0; c < dim; ++c)
-                      for (unsigned int d = 0; d < dim; ++d)
-                        A(dim * i + c, dim * j + d) +=
-                          (lambda_pointwise * gi[c] * gj[d] +
-                           mu * gi[d] * gj[c] + (c == d ? gg : 0.)) *
-                          JxW;
-                  }
-                if (data.body_force)
-                  for (unsigned int c = 0; c < dim; ++c)
-                    b(dim * i + c) += scratch.force[c] * cd.value(i, q) * JxW;
-              }
-          }
+              for (unsigned int i = 0; i < n; ++i)
+                for (unsigned int c = 0; c < dim; ++c)
+                  b(dim * i + c) +=
+                    scratch.force[c] * cd.value(i, q) * cd.JxW[q];
+            }
         if (!cd.hessians.empty())
           add_least_squares(cd,
                             integration.least_squares_factor(),
