@@ -82,7 +82,7 @@ namespace meshblend
               const auto  &g   = cd.gradient(i, p);
               for (unsigned int a = 0; a < n; ++a)
                 {
-                  for (unsigned int b = 0; b < n; ++b)
+                  for (unsigned int b = a; b < n; ++b)
                     m[a * n + b] += q[a] * q[b] * w;
                   // - int d_i psi q_a - int psi d_i q_a
                   r[a] -= g * (q[a] * w);
@@ -90,6 +90,10 @@ namespace meshblend
                     r[a][a - 1] -= psi * w / scale[k];
                 }
             }
+          // The moments are symmetric: the upper triangle, mirrored.
+          for (unsigned int a = 0; a < n; ++a)
+            for (unsigned int b = 0; b < a; ++b)
+              m[a * n + b] = m[b * n + a];
         }
     }
 
