@@ -10,7 +10,7 @@
 #include <meshblend/io/progress.h>
 #include <meshblend/linear_algebra/dof_distribution.h>
 #include <meshblend/linear_algebra/local_constraints.h>
-#include <meshblend/meshfree/batched_products.h>
+#include <meshblend/physics/cell_product.h>
 #include <meshblend/physics/diffusion_problem.h>
 
 #include <algorithm>
@@ -166,9 +166,10 @@ namespace meshblend
       {
         Spaces::CellShapeData<dim>          cd, fd;
         std::vector<dealii::Tensor<1, dim>> test_gradients;
-        /// The cell matrix's two factors (see assemble_cell()), and the
+        /// The cell matrix's product (see assemble_cell()), and the
         /// coefficients times JxW at the points.
-        std::vector<double> test_rows, trial_rows, product, k_q, c_q;
+        CellProduct         product;
+        std::vector<double> k_q, c_q;
       };
     } // namespace internal
 
@@ -222,14 +223,10 @@ namespace meshblend
         }
       const unsigned int per_point = reacts ? dim + 1 : dim;
       const unsigned int m         = n_q * per_point;
-      // G's rows padded with zeros to whole blocks of the product.
-      constexpr unsigned int block = Meshfree::BatchedProducts::row_block;
-      const unsigned int     n_pad = (n + block - 1) / block * block;
-      auto                  &T = scratch.test_rows, &G = scratch.trial_rows;
-      auto                  &P = scratch.product;
-      T.resize(n * m);
-      G.assign(m * n_pad, 0.);
-      P.resize(n * n_pad);
+      auto              &product   = scratch.product;
+      product.reinit(n, m, n);
+      auto              &T = product.T, &G = product.G;
+      const unsigned int n_pad = product.n_pad;
       for (unsigned int q = 0; q < n_q; ++q)
         for (unsigned int i = 0; i < n; ++i)
           {
@@ -248,11 +245,9 @@ namespace meshblend
                 G[(r + dim) * n_pad + i] = v;
               }
           }
-      if (n > 0)
-        Meshfree::BatchedProducts::combine(
-          n, m, n_pad, T.data(), G.data(), P.data());
+      product.multiply();
       for (unsigned int i = 0; i < n; ++i)
-        std::copy_n(&P[i * n_pad], n, &A(i, 0));
+        std::copy_n(&product.out[i * n_pad], n, &A(i, 0));
       // Without VCI the form is symmetric: keep A exactly so (T G rounds
       // (kappa g_i) g_j and (kappa g_j) g_i apart).
       if (symmetric)

@@ -8,7 +8,7 @@
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/linear_algebra/local_constraints.h>
-#include <meshblend/meshfree/batched_products.h>
+#include <meshblend/physics/cell_product.h>
 #include <meshblend/physics/elasticity_problem.h>
 #include <meshblend/physics/incompatible_modes.h>
 
@@ -227,7 +227,7 @@ namespace meshblend
       {
         Spaces::CellShapeData<dim>          cd, fd;
         std::vector<dealii::Tensor<1, dim>> test_gradients;
-        std::vector<double>                 test_rows, trial_rows, product;
+        CellProduct                         product;
         dealii::Vector<double>              force{dim};
         DilatationProjection<dim>           projection;
         IncompatibleModes<dim>              modes;
@@ -346,13 +346,11 @@ namespace meshblend
                           dealii::FullMatrix<double>                &A)
       {
         const unsigned int n = cd.n_dofs(), n_q = cd.n_points(), rows = dim * n;
-        constexpr unsigned int block = Meshfree::BatchedProducts::row_block;
-        const unsigned int     n_pad = (rows + block - 1) / block * block;
-        auto                  &T = scratch.test_rows, &G = scratch.trial_rows;
-        auto                  &M = scratch.product;
-        T.resize(rows * n_q);
-        G.assign(n_q * n_pad, 0.);
-        M.resize(rows * n_pad);
+        auto              &product = scratch.product;
+        product.reinit(rows, n_q, rows);
+        auto              &T = product.T, &G = product.G;
+        const auto        &M     = product.out;
+        const unsigned int n_pad = product.n_pad;
         // T((e, i), q) = JxW (grad v_i)_e, G(q, (f, j)) = (grad u_j)_f.
         for (unsigned int q = 0; q < n_q; ++q)
           for (unsigned int i = 0; i < n; ++i)
@@ -361,9 +359,7 @@ namespace meshblend
                 T[(e * n + i) * n_q + q] = cd.JxW[q] * test[q * n + i][e];
                 G[q * n_pad + e * n + i] = cd.gradients[q * n + i][e];
               }
-        if (n > 0)
-          Meshfree::BatchedProducts::combine(
-            rows, n_q, n_pad, T.data(), G.data(), M.data());
+        product.multiply();
         const auto block_of = [&](unsigned int e, unsigned int f) {
           return &M[e * n * n_pad + f * n];
         };
