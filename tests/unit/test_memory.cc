@@ -1,6 +1,6 @@
 // IO::LargeBlocksFromTheSystem: inside it a large block is mapped from the
-// system (so freeing it gives the memory back), whatever UCX or anyone
-// else set before; after it, the process maps as it did before.
+// system (so freeing it gives the memory back), even where mapping was
+// turned off before; after it, the process maps as it did before.
 
 #include <meshblend/io/memory.h>
 
@@ -34,7 +34,7 @@ namespace
 
 TEST(LargeBlocksFromTheSystem, MapsThemEvenWhereMappingWasOff)
 {
-  mallopt(M_MMAP_MAX, 0); // what UCX sets
+  mallopt(M_MMAP_MAX, 0); // mapping off, as in meshblend's runs
   ASSERT_FALSE(large_block_is_mapped());
   {
     const IO::LargeBlocksFromTheSystem guard;
