@@ -75,6 +75,7 @@ set(MESHBLEND_SOURCES
   source/linear_algebra/dof_distribution.cc
   source/linear_algebra/linear_solver.cc
   source/linear_algebra/local_constraints.cc
+  source/linear_algebra/local_to_global.cc
   source/linear_algebra/partition_by_cost.cc
   source/linear_algebra/checkerboard_quotient.cc
   source/linear_algebra/sum_over_holders.cc

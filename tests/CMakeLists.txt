@@ -32,6 +32,7 @@ add_executable(meshblend_unit_tests
   unit/test_sparsity.cc
   unit/test_distributed_solution.cc
   unit/test_direct_refinement.cc
+  unit/test_local_to_global.cc
   )
 target_link_libraries(meshblend_unit_tests meshblend GTest::gtest)
 # Its reference sums must not be contracted into FMAs either.

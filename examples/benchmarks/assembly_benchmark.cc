@@ -17,6 +17,7 @@
  * Sample runs:
  *   assembly_benchmark                              # 128 x 128 cells
  *   assembly_benchmark --cells 16 --csv out.csv     # the smoke test
+ *   assembly_benchmark --only efg-nitsche:1:scni    # one method (and FEM)
  *
  * Each time is the best of --repeats runs (3). Timings are wall-clock and
  * machine dependent: a benchmark, not a test; the smoke test only checks
@@ -141,6 +142,7 @@ main(int argc, char **argv)
       unsigned int cells   = 128;
       unsigned int repeats = 3;
       std::string  csv     = "output/benchmarks/assembly_benchmark.csv";
+      std::string  only;
       for (int i = 1; i < argc; ++i)
         {
           const std::string arg = argv[i];
@@ -150,10 +152,13 @@ main(int argc, char **argv)
             repeats = std::max(1, std::stoi(argv[++i]));
           else if (arg == "--csv" && i + 1 < argc)
             csv = argv[++i];
+          else if (arg == "--only" && i + 1 < argc)
+            only = argv[++i];
           else
             {
               std::cerr << "usage: assembly_benchmark [--cells N] "
-                           "[--repeats R] [--csv FILE]\n";
+                           "[--repeats R] [--csv FILE] [--only "
+                           "METHOD:DEGREE:INTEGRATION]\n";
               return 2;
             }
         }
@@ -184,6 +189,11 @@ main(int argc, char **argv)
                 << threads << " threads, best of " << repeats << '\n';
       for (const auto &m : methods)
         {
+          // FEM Q1 and Q2 always run: the ratios are taken against them.
+          const std::string id = m.name + ':' + std::to_string(m.degree) + ':' +
+                                 Physics::to_string(m.integration);
+          if (!only.empty() && m.name != "fem" && id != only)
+            continue;
           unsigned long n_points = 0, n_dofs = 0;
           double        shape = 0, shape_threaded = 0;
           const double  serial =

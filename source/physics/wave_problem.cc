@@ -10,6 +10,7 @@
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
 #include <meshblend/linear_algebra/local_constraints.h>
+#include <meshblend/linear_algebra/local_to_global.h>
 #include <meshblend/physics/error_integrator.h>
 #include <meshblend/physics/local_systems.h>
 #include <meshblend/physics/point_couplings.h>
@@ -191,16 +192,17 @@ namespace meshblend
           add_least_squares(cd, Kc);
         systems.parts[0].dofs = cd.dofs;
       };
-      unsigned int           done = 0;
-      dealii::Vector<double> sums;
-      const auto             copier = [&](const LocalSystems &systems) {
+      unsigned int                 done = 0;
+      dealii::Vector<double>       sums;
+      LinearAlgebra::LocalToGlobal adder;
+      const auto                   copier = [&](const LocalSystems &systems) {
         progress.update(++done);
         if (systems.n_parts == 0)
           return;
         const auto &Mc   = systems.parts[0].A;
         const auto &Kc   = systems.parts[1].A;
         const auto &dofs = systems.parts[0].dofs;
-        constraints.distribute_local_to_global(Mc, dofs, mass);
+        adder.add(constraints, Mc, dofs, mass);
         // Row sums before the fixed DoFs are eliminated: int phi_i. The
         // rows of ghost DoFs travel to their owners in compress().
         sums.reinit(dofs.size());
@@ -208,7 +210,7 @@ namespace meshblend
           for (unsigned int j = 0; j < dofs.size(); ++j)
             sums[i] += Mc(i, j);
         row_sums.add(dofs, sums);
-        constraints.distribute_local_to_global(Kc, dofs, stiffness);
+        adder.add(constraints, Kc, dofs, stiffness);
       };
       // One thread: the products of the time loop dominate a wave run.
       Base::run_cell_loop(triangulation,

@@ -19,6 +19,7 @@
 #include <meshblend/io/progress.h>
 #include <meshblend/linear_algebra/cell_partition.h>
 #include <meshblend/linear_algebra/dof_distribution.h>
+#include <meshblend/linear_algebra/local_to_global.h>
 #include <meshblend/physics/cell_integration.h>
 #include <meshblend/physics/error_integrator.h>
 #include <meshblend/physics/local_systems.h>
@@ -250,14 +251,16 @@ namespace meshblend
                                        const Scratch &scratch)
     {
       IO::Progress progress("  assembly", triangulation.n_active_cells());
-      unsigned int done   = 0;
-      const auto   copier = [&](const LocalSystems &systems) {
+      unsigned int done = 0;
+      LinearAlgebra::LocalToGlobal adder;
+      const auto                   copier = [&](const LocalSystems &systems) {
         for (unsigned int p = 0; p < systems.n_parts; ++p)
-          constraints.distribute_local_to_global(systems.parts[p].A,
-                                                 systems.parts[p].b,
-                                                 systems.parts[p].dofs,
-                                                 system_matrix,
-                                                 system_rhs);
+          adder.add(constraints,
+                    systems.parts[p].A,
+                    systems.parts[p].b,
+                    systems.parts[p].dofs,
+                    system_matrix,
+                    system_rhs);
         progress.update(++done);
       };
       const auto own_cells =
