@@ -117,6 +117,7 @@ set(MESHBLEND_SOURCES
   source/spaces/fe_space.cc
   source/spaces/hybrid_distributed.cc
   source/spaces/hybrid_space.cc
+  source/spaces/hybrid_settings.cc
   source/spaces/hybrid_zones.cc
   source/spaces/kept_shape_data.cc
   source/spaces/particle_layout.cc

@@ -18,6 +18,7 @@
  *   assembly_benchmark                              # 128 x 128 cells
  *   assembly_benchmark --cells 16 --csv out.csv     # the smoke test
  *   assembly_benchmark --only efg-nitsche:1:scni    # one method (and FEM)
+ *   assembly_benchmark --dilation 1.6               # smaller supports
  *
  * Each time is the best of --repeats runs (3). Timings are wall-clock and
  * machine dependent: a benchmark, not a test; the smoke test only checks
@@ -58,6 +59,9 @@ namespace
   /// C2 kernel replaced it); the cost per point hardly depends on it.
   constexpr Meshfree::KernelType kernel = Meshfree::KernelType::cubic_spline;
 
+  /// --dilation: the meshfree supports (0: the degree's default).
+  double dilation = 0;
+
   /// The space of @p m as the method table describes it.
   std::unique_ptr<Spaces::ApproximationSpace<2>>
   make_space(const Method &m, const dealii::Triangulation<2> &tria)
@@ -71,6 +75,7 @@ namespace
         s.degree     = m.degree;
         s.correction = row.correction;
         s.kernel     = kernel;
+        s.dilation   = dilation;
         return std::make_unique<Spaces::HybridSpace<2>>(
           tria, std::set<dealii::types::boundary_id>{0}, s);
       }
@@ -78,6 +83,7 @@ namespace
     s.degree     = m.degree;
     s.correction = row.correction;
     s.kernel     = kernel;
+    s.dilation   = dilation;
     return std::make_unique<Spaces::EFGSpace<2>>(tria, s);
   }
 
@@ -154,6 +160,8 @@ main(int argc, char **argv)
             csv = argv[++i];
           else if (arg == "--only" && i + 1 < argc)
             only = argv[++i];
+          else if (arg == "--dilation" && i + 1 < argc)
+            dilation = std::stod(argv[++i]);
           else
             {
               std::cerr << "usage: assembly_benchmark [--cells N] "

@@ -363,7 +363,7 @@ namespace meshblend
     {
       auto &s  = scratch.get();
       auto &at = s.at_points;
-      space->reinit(cell, smoothing_points, at);
+      space->reinit_values(cell, smoothing_points, at);
       s.grid.resize(subcell_grid.size());
       for (unsigned int i = 0; i < subcell_grid.size(); ++i)
         s.grid[i] =

@@ -40,6 +40,18 @@ namespace meshblend
 
     template <int dim>
     void
+    ApproximationSpace<dim>::reinit_values(
+      const cell_iterator           &cell,
+      const dealii::Quadrature<dim> &quadrature,
+      CellShapeData<dim>            &data) const
+    {
+      reinit(cell, quadrature, data);
+    }
+
+
+
+    template <int dim>
+    void
     ApproximationSpace<dim>::reinit_with_hessians(
       const cell_iterator &,
       const dealii::Quadrature<dim> &,

@@ -232,6 +232,26 @@ namespace meshblend
 
     template <int dim>
     void
+    EFGSpace<dim>::reinit_values(const cell_iterator           &cell,
+                                 const dealii::Quadrature<dim> &quadrature,
+                                 CellShapeData<dim>            &data) const
+    {
+      auto &thread = scratch.get();
+      copy_geometry(thread.fe_values.reinit(cell, quadrature), false, data);
+      evaluate_particle_functions(*search,
+                                  cell,
+                                  "cell " + cell->id().to_string(),
+                                  Meshfree::values,
+                                  0,
+                                  thread,
+                                  data);
+      to_global(data);
+    }
+
+
+
+    template <int dim>
+    void
     EFGSpace<dim>::reinit_with_hessians(
       const cell_iterator           &cell,
       const dealii::Quadrature<dim> &quadrature,

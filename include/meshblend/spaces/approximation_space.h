@@ -100,6 +100,17 @@ namespace meshblend
              const dealii::Quadrature<dim> &quadrature,
              CellShapeData<dim>            &data) const = 0;
       /**
+       * As reinit(), where only the values are used (SCNI takes the values
+       * on the boundaries of its smoothing domains and makes the gradients
+       * by the divergence theorem): a meshfree space skips its gradients,
+       * which cost more than the values, and may leave them zero. The
+       * default is reinit().
+       */
+      virtual void
+      reinit_values(const cell_iterator           &cell,
+                    const dealii::Quadrature<dim> &quadrature,
+                    CellShapeData<dim>            &data) const;
+      /**
        * As reinit(), with the second derivatives of the shape functions too:
        * for terms built from the strong residual of an equation (the
        * least-squares stabilisation of nodal integration). The default

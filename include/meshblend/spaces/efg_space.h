@@ -102,6 +102,10 @@ namespace meshblend
              const dealii::Quadrature<dim> &quadrature,
              CellShapeData<dim>            &data) const override;
       void
+      reinit_values(const cell_iterator           &cell,
+                    const dealii::Quadrature<dim> &quadrature,
+                    CellShapeData<dim>            &data) const override;
+      void
       reinit_with_hessians(const cell_iterator           &cell,
                            const dealii::Quadrature<dim> &quadrature,
                            CellShapeData<dim>            &data) const override;

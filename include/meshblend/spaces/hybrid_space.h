@@ -135,6 +135,12 @@ namespace meshblend
       reinit(const cell_iterator           &cell,
              const dealii::Quadrature<dim> &quadrature,
              CellShapeData<dim>            &data) const override;
+      /// Particle values alone on meshfree cells of the blended coupling,
+      /// reinit() elsewhere.
+      void
+      reinit_values(const cell_iterator           &cell,
+                    const dealii::Quadrature<dim> &quadrature,
+                    CellShapeData<dim>            &data) const override;
       /// Only on meshfree cells of the blended coupling, where the
       /// functions are plain particle functions; refused elsewhere (the
       /// ramp's and the enrichment's second derivatives are not built).
@@ -296,6 +302,13 @@ namespace meshblend
       /// The DoFHandler's view of a triangulation cell.
       typename dealii::DoFHandler<dim>::active_cell_iterator
       to_dof_cell(const cell_iterator &cell) const;
+      /// The particle functions alone (a meshfree cell of the blended
+      /// coupling) at the points of @p quadrature, as @p flags asks.
+      void
+      reinit_particle_cell(const cell_iterator           &cell,
+                           const dealii::Quadrature<dim> &quadrature,
+                           unsigned int                   flags,
+                           CellShapeData<dim>            &data) const;
       /// FE part and particle part of @p cell at the points of @p fe_values.
       void
       fill(const cell_iterator             &cell,

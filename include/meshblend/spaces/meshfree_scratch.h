@@ -76,8 +76,9 @@ namespace meshblend
     /**
      * Copies the functions that @p evaluator holds into @p data, as the
      * DoFs @p offset + particle index (a cell of particle functions only):
-     * values and gradients, and second derivatives when @p with_hessians
-     * (the evaluator must have computed them).
+     * values, the gradients (zero unless @p with_gradients) and second
+     * derivatives when @p with_hessians (the evaluator must have computed
+     * what is asked).
      */
     template <int dim>
     void
@@ -85,6 +86,7 @@ namespace meshblend
       const Meshfree::ShapeFunctionEvaluator<dim> &evaluator,
       const std::vector<unsigned int>             &ids,
       const dealii::types::global_dof_index        offset,
+      const bool                                   with_gradients,
       const bool                                   with_hessians,
       CellShapeData<dim>                          &data)
     {
@@ -93,13 +95,17 @@ namespace meshblend
       for (unsigned int k = 0; k < n; ++k)
         data.dofs[k] = offset + ids[k];
       data.values.resize(n * nq);
-      data.gradients.resize(n * nq);
       data.hessians.resize(with_hessians ? n * nq : 0);
+      if (!with_gradients)
+        data.gradients.assign(n * nq, dealii::Tensor<1, dim>());
+      else
+        data.gradients.resize(n * nq);
       for (unsigned int q = 0; q < nq; ++q)
         for (unsigned int k = 0; k < n; ++k)
           {
-            data.values[q * n + k]    = evaluator.value(q, k);
-            data.gradients[q * n + k] = evaluator.gradient(q, k);
+            data.values[q * n + k] = evaluator.value(q, k);
+            if (with_gradients)
+              data.gradients[q * n + k] = evaluator.gradient(q, k);
             if (with_hessians)
               data.hessians[q * n + k] = evaluator.hessian(q, k);
           }
@@ -132,8 +138,13 @@ namespace meshblend
       thread.search_seconds += std::chrono::duration<double>(t1 - t0).count();
       thread.shape_function_seconds +=
         std::chrono::duration<double>(Clock::now() - t1).count();
-      copy_particle_functions(
-        thread.evaluator, ids, offset, (flags & Meshfree::hessians) != 0, data);
+      copy_particle_functions(thread.evaluator,
+                              ids,
+                              offset,
+                              (flags &
+                               (Meshfree::gradients | Meshfree::hessians)) != 0,
+                              (flags & Meshfree::hessians) != 0,
+                              data);
     }
 
     /// The worst moment-matrix condition number over all threads.
