@@ -212,16 +212,17 @@ namespace meshblend
 
     template <int dim>
     void
-    EFGSpace<dim>::reinit(const cell_iterator           &cell,
-                          const dealii::Quadrature<dim> &quadrature,
-                          CellShapeData<dim>            &data) const
+    EFGSpace<dim>::reinit_cell(const cell_iterator           &cell,
+                               const dealii::Quadrature<dim> &quadrature,
+                               const unsigned int             flags,
+                               CellShapeData<dim>            &data) const
     {
       auto &thread = scratch.get();
       copy_geometry(thread.fe_values.reinit(cell, quadrature), false, data);
       evaluate_particle_functions(*search,
                                   cell,
                                   "cell " + cell->id().to_string(),
-                                  Meshfree::values | Meshfree::gradients,
+                                  flags,
                                   0,
                                   thread,
                                   data);
@@ -232,20 +233,25 @@ namespace meshblend
 
     template <int dim>
     void
+    EFGSpace<dim>::reinit(const cell_iterator           &cell,
+                          const dealii::Quadrature<dim> &quadrature,
+                          CellShapeData<dim>            &data) const
+    {
+      reinit_cell(cell,
+                  quadrature,
+                  Meshfree::values | Meshfree::gradients,
+                  data);
+    }
+
+
+
+    template <int dim>
+    void
     EFGSpace<dim>::reinit_values(const cell_iterator           &cell,
                                  const dealii::Quadrature<dim> &quadrature,
                                  CellShapeData<dim>            &data) const
     {
-      auto &thread = scratch.get();
-      copy_geometry(thread.fe_values.reinit(cell, quadrature), false, data);
-      evaluate_particle_functions(*search,
-                                  cell,
-                                  "cell " + cell->id().to_string(),
-                                  Meshfree::values,
-                                  0,
-                                  thread,
-                                  data);
-      to_global(data);
+      reinit_cell(cell, quadrature, Meshfree::values, data);
     }
 
 
@@ -257,17 +263,10 @@ namespace meshblend
       const dealii::Quadrature<dim> &quadrature,
       CellShapeData<dim>            &data) const
     {
-      auto &thread = scratch.get();
-      copy_geometry(thread.fe_values.reinit(cell, quadrature), false, data);
-      evaluate_particle_functions(*search,
-                                  cell,
-                                  "cell " + cell->id().to_string(),
-                                  Meshfree::values | Meshfree::gradients |
-                                    Meshfree::hessians,
-                                  0,
-                                  thread,
-                                  data);
-      to_global(data);
+      reinit_cell(cell,
+                  quadrature,
+                  Meshfree::values | Meshfree::gradients | Meshfree::hessians,
+                  data);
     }
 
 

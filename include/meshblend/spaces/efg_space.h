@@ -191,6 +191,13 @@ namespace meshblend
       /// The particle indices of @p data's DoFs as global DoF indices.
       void
       to_global(CellShapeData<dim> &data) const;
+      /// The particle functions of @p cell at the points of @p quadrature,
+      /// as @p flags asks (values, gradients, second derivatives).
+      void
+      reinit_cell(const cell_iterator           &cell,
+                  const dealii::Quadrature<dim> &quadrature,
+                  unsigned int                   flags,
+                  CellShapeData<dim>            &data) const;
 
 
 
