@@ -20,14 +20,14 @@ namespace meshblend
       if (!E.Filled())
         return false;
       const unsigned int n = dofs.size();
-      for (const auto i : dofs)
-        if (constraints.is_constrained(i) || !E.RowMap().MyGID(int(i)))
-          return false;
+      row.resize(n);
       column.resize(n);
       for (unsigned int k = 0; k < n; ++k)
         {
+          row[k]    = E.RowMap().LID(int(dofs[k]));
           column[k] = E.ColMap().LID(int(dofs[k]));
-          if (column[k] < 0)
+          if (row[k] < 0 || column[k] < 0 ||
+              constraints.is_constrained(dofs[k]))
             return false;
         }
       order.resize(n);
@@ -46,10 +46,7 @@ namespace meshblend
           int     n_stored = 0;
           double *values   = nullptr;
           int    *indices  = nullptr;
-          E.ExtractMyRowView(E.RowMap().LID(int(dofs[i])),
-                             n_stored,
-                             values,
-                             indices);
+          E.ExtractMyRowView(row[i], n_stored, values, indices);
           int p = 0;
           for (unsigned int k = 0; k < n; ++k)
             {
@@ -90,24 +87,18 @@ namespace meshblend
           return;
         }
       ++n_merged;
-      // The right-hand side as deal.II writes it: the non-zero entries in
-      // one call.
-      rows.clear();
-      values.clear();
-      by_dof.resize(dofs.size());
-      std::iota(by_dof.begin(), by_dof.end(), 0u);
-      std::sort(by_dof.begin(),
-                by_dof.end(),
-                [&](unsigned int a, unsigned int c) {
-                  return dofs[a] < dofs[c];
-                });
-      for (const auto k : by_dof)
+      // The right-hand side's non-zero entries in one call, as deal.II
+      // writes them; every row is owned and listed once, so each entry
+      // gets one addition, in any order.
+      rhs_rows.clear();
+      rhs_values.clear();
+      for (unsigned int k = 0; k < dofs.size(); ++k)
         if (b(k) != 0.)
           {
-            rows.push_back(dofs[k]);
-            values.push_back(b(k));
+            rhs_rows.push_back(dofs[k]);
+            rhs_values.push_back(b(k));
           }
-      rhs.add(rows, values);
+      rhs.add(rhs_rows, rhs_values);
     }
 
 

@@ -70,11 +70,12 @@ namespace meshblend
             const std::vector<dealii::types::global_dof_index> &dofs,
             dealii::TrilinosWrappers::SparseMatrix             &matrix);
 
-      std::vector<int>                             column;
+      /// Per local DoF: its local row and column in the matrix, and the
+      /// local DoFs by column.
+      std::vector<int>                             row, column;
       std::vector<unsigned int>                    order;
-      std::vector<unsigned int>                    by_dof;
-      std::vector<dealii::types::global_dof_index> rows;
-      std::vector<double>                          values;
+      std::vector<dealii::types::global_dof_index> rhs_rows;
+      std::vector<double>                          rhs_values;
     };
   } // namespace LinearAlgebra
 } // namespace meshblend
