@@ -284,6 +284,7 @@ namespace meshblend
                 << json_number(r.solver.condition_estimate)
                 << ", \"checkerboard_quotient\": "
                 << json_number(r.solver.checkerboard_quotient)
+                << ", \"stored_entries\": " << r.solver.stored_entries
                 << "},\n       \"max_condition_number\": "
                 << json_number(r.max_condition_number)
                 << ",\n       \"min_covering_particles\": " << r.min_covering

@@ -363,6 +363,7 @@ namespace meshblend
                                      settings.direct + "'; use mumps or klu."));
       SolverReport report;
       report.solver                = type;
+      report.stored_entries        = A.n_nonzero_elements();
       const double          target = settings.tolerance * b.l2_norm();
       dealii::SolverControl control(settings.max_iterations,
                                     std::max(target, 1e-300),

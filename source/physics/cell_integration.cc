@@ -262,6 +262,32 @@ namespace meshblend
 
 
     template <int dim>
+    const dealii::Quadrature<dim> *
+    CellIntegration<dim>::coupling_points(
+      std::vector<std::vector<unsigned int>> &groups) const
+    {
+      groups.clear();
+      if (integration_scheme == IntegrationScheme::gauss)
+        return &gauss;
+      if (integration_scheme != IntegrationScheme::scni)
+        return nullptr;
+      if (beta < 1)
+        {
+          groups.resize(1);
+          for (unsigned int q = 0; q < smoothing_points.size(); ++q)
+            groups[0].push_back(q);
+          return &smoothing_points;
+        }
+      groups.resize(subcell_faces.size());
+      for (unsigned int s = 0; s < subcell_faces.size(); ++s)
+        for (const auto &face : subcell_faces[s])
+          groups[s].push_back(face.point);
+      return &smoothing_points;
+    }
+
+
+
+    template <int dim>
     void
     CellIntegration<dim>::keep_shape_data(const std::size_t bytes) const
     {

@@ -12,16 +12,36 @@ namespace meshblend
       const bool                             applies)
         : space(space)
         , n_components(n_components)
-        , applies(applies && integration.scheme() == IntegrationScheme::gauss &&
+        , rule(integration.coupling_points(groups))
+        , applies(applies && rule != nullptr &&
                   space.particle_cloud() != nullptr)
         , fe(1)
     {
       if (this->applies)
         points = std::make_unique<dealii::FEValues<dim>>(
-          space.mapping(),
-          fe,
-          integration.gauss_rule(),
-          dealii::update_quadrature_points);
+          space.mapping(), fe, *rule, dealii::update_quadrature_points);
+    }
+
+
+
+    template <int dim>
+    void
+    PointCouplings<dim>::group_supports(const std::size_t n_functions,
+                                        const std::size_t n_points)
+    {
+      // One word per function: at most 2^dim groups (SCNI's sub-cells).
+      Assert(groups.size() <= 64, dealii::ExcInternalError());
+      const std::size_t words = (n_points + 63) / 64;
+      grouped.assign(n_functions, 0);
+      for (std::size_t i = 0; i < n_functions; ++i)
+        for (std::size_t g = 0; g < groups.size(); ++g)
+          for (const unsigned int q : groups[g])
+            if ((bits[i * words + q / 64] >> (q % 64)) & 1u)
+              {
+                grouped[i] |= std::uint64_t(1) << g;
+                break;
+              }
+      bits.swap(grouped);
     }
 
 
@@ -42,9 +62,12 @@ namespace meshblend
       points->reinit(cell);
       const auto &x = points->get_quadrature_points();
       space.point_supports(cell, x, dofs, bits);
-      const std::size_t  n     = dofs.size();
-      const std::size_t  words = (x.size() + 63) / 64;
-      const unsigned int c     = n_components;
+      const std::size_t n = dofs.size();
+      if (!groups.empty())
+        group_supports(n, x.size());
+      const std::size_t words =
+        groups.empty() ? (x.size() + 63) / 64 : std::size_t(1);
+      const unsigned int c = n_components;
       Assert(bits.size() == n * words, dealii::ExcInternalError());
       mask.reinit(c * n, c * n);
       for (std::size_t i = 0; i < n; ++i)

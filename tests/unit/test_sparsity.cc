@@ -135,3 +135,75 @@ TEST(Sparsity, StoresNoEntryThatNoAssemblyPointFills)
   EXPECT_EQ(zeros, 0u) << "elasticity: " << zeros << " of " << stored
                        << " stored entries are zero";
 }
+
+
+
+namespace
+{
+  /// A diffusion problem whose pattern can be switched to the cell clique.
+  struct CouplingsSwitch : Physics::DiffusionProblem<2>
+  {
+    using Physics::DiffusionProblem<2>::DiffusionProblem;
+    void
+    couple_by_points(const bool by_points)
+    {
+      couplings_by_points = by_points;
+    }
+  };
+} // namespace
+
+
+
+// SCNI sums each entry over the face midpoints of one sub-cell
+// (CellIntegration::coupling_points), so the pattern couples two functions
+// only where both reach a midpoint of a common sub-cell; with the cell
+// clique 29 % of the entries of SCNI's EFG matrix on the error-against-
+// run-time scene were stored zeros. With the stabilisation (beta < 1) the
+// sub-cells of a cell mix and the cell's midpoints form one group. The
+// negative control: the clique (point couplings off) stores zeros here.
+TEST(Sparsity, StoresNoEntryThatNoSmoothingDomainFills)
+{
+  dealii::Triangulation<2> tria;
+  dealii::GridGenerator::subdivided_hyper_cube(tria, 12);
+  dealii::GridTools::distort_random(0.2, tria, false, 3);
+  const dealii::Functions::ConstantFunction<2>                source(1.);
+  const dealii::Functions::ZeroFunction<2>                    zero(1);
+  std::vector<std::unique_ptr<Spaces::ApproximationSpace<2>>> spaces;
+  Spaces::EFGSettings                                         es;
+  es.perturbation = 0.3;
+  spaces.push_back(std::make_unique<Spaces::EFGSpace<2>>(tria, es));
+  Spaces::HybridSettings hs;
+  hs.perturbation = 0.3;
+  spaces.push_back(std::make_unique<Spaces::HybridSpace<2>>(
+    tria, std::set<dealii::types::boundary_id>{0}, hs));
+  for (const auto &space : spaces)
+    for (const double beta : {1., 0.5})
+      for (const bool by_points : {true, false})
+        {
+          Physics::DiffusionData<2> data;
+          data.source        = &source;
+          data.dirichlet     = &zero;
+          data.dirichlet_ids = {0};
+          Physics::DiffusionSettings settings;
+          settings.method             = space->has_boundary_dofs()
+                                          ? Physics::DirichletMethod::constraints
+                                          : Physics::DirichletMethod::nitsche;
+          settings.integration.scheme = Physics::IntegrationScheme::scni;
+          settings.integration.scni_stabilisation = beta;
+          CouplingsSwitch problem(tria, *space, data, settings);
+          problem.couple_by_points(by_points);
+          problem.assemble_only();
+          const auto [stored, zeros] =
+            interior_stored_zeros(problem.matrix(),
+                                  boundary_cell_rows(tria, *space, 1));
+          const std::string what = space->name() + ", beta " +
+                                   std::to_string(beta) +
+                                   (by_points ? "" : ", clique");
+          EXPECT_GT(stored, space->n_dofs()) << what;
+          if (by_points)
+            EXPECT_EQ(zeros, 0u) << what << ": " << zeros << " of " << stored
+                                 << " stored entries are zero";
+          else
+            EXPECT_GT(zeros, 0u) << what;
+        }
+}

@@ -8,6 +8,7 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <cstdint>
 #include <limits>
 #include <string>
 
@@ -96,6 +97,10 @@ namespace meshblend
       /// particles; of order 1 for FE_Q, far below for supports that hide
       /// it); NaN where not measured (a distributed mesh).
       double checkerboard_quotient = std::numeric_limits<double>::quiet_NaN();
+      /// The entries the matrix stores, on all ranks: what every product,
+      /// the AMG set-up and a factorisation pay for (a pattern that keeps
+      /// pairs of functions sharing no integration point stores zeros).
+      std::uint64_t stored_entries = 0;
       /// Wall time to set up the preconditioner (AMG) or factorise (MUMPS or
       /// KLU), and of the iterations or the triangular solves.
       double setup_seconds = 0, solve_seconds = 0;

@@ -192,6 +192,22 @@ namespace meshblend
       const dealii::Quadrature<dim - 1> &
       face_quadrature(const cell_iterator &cell) const;
 
+      /**
+       * What the sparsity of a meshfree cell's local system follows
+       * (PointCouplings): the reference points at which this scheme
+       * evaluates the cell's functions, and in @p groups the points that
+       * each entry of the local system sums over together. Two functions
+       * couple where both can be nonzero at a point of a common group. An
+       * empty @p groups stands for every point alone (Gauss points); for
+       * SCNI a group is the face midpoints of one sub-cell (its smoothed
+       * gradient and value are sums over them), or with the stabilisation,
+       * which mixes a cell's sub-cells, every midpoint of the cell. Returns
+       * null for the schemes whose points differ from cell to cell (nodal
+       * and stress points), which couple the whole cell.
+       */
+      const dealii::Quadrature<dim> *
+      coupling_points(std::vector<std::vector<unsigned int>> &groups) const;
+
       /// The Gauss rule of the cells that use Gauss points (every FE cell).
       const dealii::Quadrature<dim> &
       gauss_rule() const

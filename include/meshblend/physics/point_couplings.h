@@ -31,12 +31,15 @@ namespace meshblend
      * product, the
      * AMG set-up and the memory paid for them.
      *
-     * It applies to Gauss points only, to spaces with particles (FE
-     * functions are nonzero at every point of their cells), and not on
-     * cells at the boundary (their face terms integrate elsewhere); a
-     * caller whose terms couple
-     * a whole cell (VCI's gradient corrections, a B-bar projection) asks
-     * for the clique with @p applies false.
+     * It applies to Gauss points and to SCNI, whose entries sum over the
+     * face midpoints of a sub-cell (CellIntegration::coupling_points: two
+     * functions couple where both reach a midpoint of a common sub-cell;
+     * with the whole-cell pattern 29 % of the entries of SCNI's EFG matrix
+     * were stored zeros), to spaces with particles (FE functions are
+     * nonzero at every point of their cells), and not on cells at the
+     * boundary (their face terms integrate elsewhere); a caller whose
+     * terms couple a whole cell (VCI's gradient corrections, a B-bar
+     * projection) asks for the clique with @p applies false.
      */
     template <int dim>
     class PointCouplings
@@ -63,14 +66,23 @@ namespace meshblend
                  dealii::Table<2, bool>                       &mask);
 
     private:
+      /// Replaces the point bits of each function by one word of group
+      /// bits: bit g where the function reaches a point of group g.
+      void
+      group_supports(std::size_t n_functions, std::size_t n_points);
+
       const Spaces::ApproximationSpace<dim> &space;
       const unsigned int                     n_components;
+      /// The points that decide the couplings (null: the whole cell) and
+      /// the groups an entry sums over (empty: each point alone).
+      std::vector<std::vector<unsigned int>> groups;
+      const dealii::Quadrature<dim>         *rule;
       const bool                             applies;
       dealii::FE_Q<dim>                      fe;
       /// The assembly rule's points on a cell (null where it does not
       /// apply).
       std::unique_ptr<dealii::FEValues<dim>> points;
-      std::vector<std::uint64_t>             bits;
+      std::vector<std::uint64_t>             bits, grouped;
     };
   } // namespace Physics
 } // namespace meshblend
