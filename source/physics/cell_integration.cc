@@ -262,6 +262,56 @@ namespace meshblend
 
 
     template <int dim>
+    unsigned int
+    CellIntegration<dim>::nodal_rule(const cell_iterator             &cell,
+                                     std::vector<dealii::Point<dim>> &points,
+                                     std::vector<double> &weights) const
+    {
+      // Nodal or stress points: the particle points of this cell, after the
+      // Gauss points (transition cells) or the stress points.
+      const auto &nodes = nodal_points[cell->active_cell_index()];
+      const auto  zone  = space->zone(cell);
+      const bool  stress =
+        integration_scheme == IntegrationScheme::stress_points;
+      const dealii::Quadrature<dim> &base =
+        zone == Spaces::Zone::transition ? gauss : stress_points;
+      const bool         with_base = zone == Spaces::Zone::transition || stress;
+      const unsigned int n_base    = with_base ? base.size() : 0;
+      points.clear();
+      weights.clear();
+      for (unsigned int q = 0; q < n_base; ++q)
+        {
+          points.push_back(base.point(q));
+          weights.push_back(base.weight(q));
+        }
+      for (const auto &node : nodes)
+        {
+          points.push_back(node.first);
+          weights.push_back(1.);
+        }
+      return n_base;
+    }
+
+
+
+    template <int dim>
+    void
+    CellIntegration<dim>::cell_points(
+      const cell_iterator &cell, std::vector<dealii::Point<dim>> &points) const
+    {
+      Assert(!coupling_points_fixed(), dealii::ExcInternalError());
+      if (space->zone(cell) == Spaces::Zone::fe)
+        {
+          points = gauss.get_points();
+          return;
+        }
+      std::vector<double> weights;
+      nodal_rule(cell, points, weights);
+    }
+
+
+
+    template <int dim>
     const dealii::Quadrature<dim> *
     CellIntegration<dim>::coupling_points(
       std::vector<std::vector<unsigned int>> &groups) const
@@ -341,27 +391,12 @@ namespace meshblend
           reinit_smoothed(cell, data);
           return;
         }
-      // Nodal or stress points: the particle points of this cell, after the
-      // Gauss points (transition cells) or the stress points.
       const auto &nodes = nodal_points[cell->active_cell_index()];
       const bool  stress =
         integration_scheme == IntegrationScheme::stress_points;
-      const dealii::Quadrature<dim> &base =
-        zone == Spaces::Zone::transition ? gauss : stress_points;
-      const bool         with_base = zone == Spaces::Zone::transition || stress;
-      const unsigned int n_base    = with_base ? base.size() : 0;
       std::vector<dealii::Point<dim>> points;
       std::vector<double>             weights;
-      for (unsigned int q = 0; q < n_base; ++q)
-        {
-          points.push_back(base.point(q));
-          weights.push_back(base.weight(q));
-        }
-      for (const auto &node : nodes)
-        {
-          points.push_back(node.first);
-          weights.push_back(1.);
-        }
+      const unsigned int n_base = nodal_rule(cell, points, weights);
       if (points.empty())
         {
           data.resize(0, 0);

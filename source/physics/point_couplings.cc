@@ -11,13 +11,13 @@ namespace meshblend
       const unsigned int                     n_components,
       const bool                             applies)
         : space(space)
+        , integration(integration)
         , n_components(n_components)
         , rule(integration.coupling_points(groups))
-        , applies(applies && rule != nullptr &&
-                  space.particle_cloud() != nullptr)
+        , applies(applies && space.particle_cloud() != nullptr)
         , fe(1)
     {
-      if (this->applies)
+      if (this->applies && rule)
         points = std::make_unique<dealii::FEValues<dim>>(
           space.mapping(), fe, *rule, dealii::update_quadrature_points);
     }
@@ -59,8 +59,18 @@ namespace meshblend
           mask.reinit(0, 0);
           return false;
         }
-      points->reinit(cell);
-      const auto &x = points->get_quadrature_points();
+      if (rule)
+        points->reinit(cell);
+      else
+        {
+          // Nodal and stress points: this cell's own points.
+          integration.cell_points(cell, unit_points);
+          real_points.resize(unit_points.size());
+          for (std::size_t q = 0; q < unit_points.size(); ++q)
+            real_points[q] =
+              space.mapping().transform_unit_to_real_cell(cell, unit_points[q]);
+        }
+      const auto &x = rule ? points->get_quadrature_points() : real_points;
       space.point_supports(cell, x, dofs, bits);
       const std::size_t n = dofs.size();
       if (!groups.empty())

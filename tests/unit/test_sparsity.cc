@@ -154,14 +154,16 @@ namespace
 
 
 
-// SCNI sums each entry over the face midpoints of one sub-cell
-// (CellIntegration::coupling_points), so the pattern couples two functions
-// only where both reach a midpoint of a common sub-cell; with the cell
-// clique 29 % of the entries of SCNI's EFG matrix on the error-against-
-// run-time scene were stored zeros. With the stabilisation (beta < 1) the
-// sub-cells of a cell mix and the cell's midpoints form one group. The
-// negative control: the clique (point couplings off) stores zeros here.
-TEST(Sparsity, StoresNoEntryThatNoSmoothingDomainFills)
+// The other integration schemes: SCNI sums each entry over the face
+// midpoints of one sub-cell (CellIntegration::coupling_points), so the
+// pattern couples two functions only where both reach a midpoint of a
+// common sub-cell (with the cell clique 29 % of the entries of SCNI's EFG
+// matrix on the error-against-run-time scene were stored zeros); with the
+// stabilisation (beta < 1) the sub-cells of a cell mix and its midpoints
+// form one group. Nodal and stress points couple at each cell's own points
+// (CellIntegration::cell_points), with least squares too. The negative
+// control: the clique (point couplings off) stores zeros here.
+TEST(Sparsity, StoresNoEntryThatNoSmoothingDomainOrNodeFills)
 {
   dealii::Triangulation<2> tria;
   dealii::GridGenerator::subdivided_hyper_cube(tria, 12);
@@ -176,8 +178,15 @@ TEST(Sparsity, StoresNoEntryThatNoSmoothingDomainFills)
   hs.perturbation = 0.3;
   spaces.push_back(std::make_unique<Spaces::HybridSpace<2>>(
     tria, std::set<dealii::types::boundary_id>{0}, hs));
+  using Scheme = Physics::IntegrationScheme;
+  const std::vector<std::pair<Scheme, double>> schemes = {
+    {Scheme::scni, 1.},
+    {Scheme::scni, 0.5},
+    {Scheme::nodal, 1.},
+    {Scheme::stress_points, 1.},
+    {Scheme::nodal_least_squares, 1.}};
   for (const auto &space : spaces)
-    for (const double beta : {1., 0.5})
+    for (const auto &[scheme, beta] : schemes)
       for (const bool by_points : {true, false})
         {
           Physics::DiffusionData<2> data;
@@ -185,10 +194,10 @@ TEST(Sparsity, StoresNoEntryThatNoSmoothingDomainFills)
           data.dirichlet     = &zero;
           data.dirichlet_ids = {0};
           Physics::DiffusionSettings settings;
-          settings.method             = space->has_boundary_dofs()
-                                          ? Physics::DirichletMethod::constraints
-                                          : Physics::DirichletMethod::nitsche;
-          settings.integration.scheme = Physics::IntegrationScheme::scni;
+          settings.method                         = space->has_boundary_dofs()
+                                                      ? Physics::DirichletMethod::constraints
+                                                      : Physics::DirichletMethod::nitsche;
+          settings.integration.scheme             = scheme;
           settings.integration.scni_stabilisation = beta;
           CouplingsSwitch problem(tria, *space, data, settings);
           problem.couple_by_points(by_points);
@@ -196,9 +205,9 @@ TEST(Sparsity, StoresNoEntryThatNoSmoothingDomainFills)
           const auto [stored, zeros] =
             interior_stored_zeros(problem.matrix(),
                                   boundary_cell_rows(tria, *space, 1));
-          const std::string what = space->name() + ", beta " +
-                                   std::to_string(beta) +
-                                   (by_points ? "" : ", clique");
+          const std::string what =
+            space->name() + ", " + Physics::to_string(scheme) + ", beta " +
+            std::to_string(beta) + (by_points ? "" : ", clique");
           EXPECT_GT(stored, space->n_dofs()) << what;
           if (by_points)
             EXPECT_EQ(zeros, 0u) << what << ": " << zeros << " of " << stored

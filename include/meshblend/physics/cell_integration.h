@@ -203,10 +203,25 @@ namespace meshblend
        * gradient and value are sums over them), or with the stabilisation,
        * which mixes a cell's sub-cells, every midpoint of the cell. Returns
        * null for the schemes whose points differ from cell to cell (nodal
-       * and stress points), which couple the whole cell.
+       * and stress points): cell_points() gives those, each point alone.
        */
       const dealii::Quadrature<dim> *
       coupling_points(std::vector<std::vector<unsigned int>> &groups) const;
+
+      /// Whether coupling_points() gives one rule for every cell.
+      bool
+      coupling_points_fixed() const
+      {
+        return integration_scheme == IntegrationScheme::gauss ||
+               integration_scheme == IntegrationScheme::scni;
+      }
+
+      /// The reference points of @p cell for nodal integration and stress
+      /// points: the points compute() evaluates there (Gauss points on FE
+      /// cells, none on a meshfree cell that holds no particle point).
+      void
+      cell_points(const cell_iterator             &cell,
+                  std::vector<dealii::Point<dim>> &points) const;
 
       /// The Gauss rule of the cells that use Gauss points (every FE cell).
       const dealii::Quadrature<dim> &
@@ -228,6 +243,13 @@ namespace meshblend
       void
       compute(const cell_iterator        &cell,
               Spaces::CellShapeData<dim> &data) const;
+      /// The nodal or stress-point rule of a non-FE @p cell (reference
+      /// points, unit weights on the particle points); returns how many
+      /// Gauss or stress points come first.
+      unsigned int
+      nodal_rule(const cell_iterator             &cell,
+                 std::vector<dealii::Point<dim>> &points,
+                 std::vector<double>             &weights) const;
       /// Fills @p data with the smoothed shape data of @p cell.
       void
       reinit_smoothed(const cell_iterator        &cell,

@@ -31,7 +31,9 @@ namespace meshblend
      * product, the
      * AMG set-up and the memory paid for them.
      *
-     * It applies to Gauss points and to SCNI, whose entries sum over the
+     * It applies to Gauss, nodal and stress points (each point alone; the
+     * nodal and stress points of each cell as CellIntegration::cell_points
+     * gives them), and to SCNI, whose entries sum over the
      * face midpoints of a sub-cell (CellIntegration::coupling_points: two
      * functions couple where both reach a midpoint of a common sub-cell;
      * with the whole-cell pattern 29 % of the entries of SCNI's EFG matrix
@@ -72,6 +74,7 @@ namespace meshblend
       group_supports(std::size_t n_functions, std::size_t n_points);
 
       const Spaces::ApproximationSpace<dim> &space;
+      const CellIntegration<dim>            &integration;
       const unsigned int                     n_components;
       /// The points that decide the couplings (null: the whole cell) and
       /// the groups an entry sums over (empty: each point alone).
@@ -83,6 +86,8 @@ namespace meshblend
       /// apply).
       std::unique_ptr<dealii::FEValues<dim>> points;
       std::vector<std::uint64_t>             bits, grouped;
+      /// A cell's own points (nodal and stress points).
+      std::vector<dealii::Point<dim>> unit_points, real_points;
     };
   } // namespace Physics
 } // namespace meshblend
