@@ -74,6 +74,7 @@ set(MESHBLEND_SOURCES
   source/linear_algebra/compensated_residual.cc
   source/linear_algebra/dof_distribution.cc
   source/linear_algebra/linear_solver.cc
+  source/base/cells_holding.cc
   source/linear_algebra/local_constraints.cc
   source/linear_algebra/local_to_global.cc
   source/linear_algebra/partition_by_cost.cc

@@ -30,6 +30,7 @@ add_executable(meshblend_unit_tests
   unit/test_distributed_hybrid.cc
   unit/test_partition_by_cost.cc
   unit/test_sparsity.cc
+  unit/test_cells_holding.cc
   unit/test_distributed_solution.cc
   unit/test_direct_refinement.cc
   unit/test_local_to_global.cc

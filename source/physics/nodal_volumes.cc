@@ -14,6 +14,7 @@
 
 #include <deal.II/distributed/tria_base.h>
 
+#include <meshblend/base/cells_holding.h>
 #include <meshblend/base/distributed_mesh.h>
 #include <meshblend/physics/nodal_volumes.h>
 
@@ -21,7 +22,6 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <set>
 #include <string>
 
 namespace meshblend
@@ -252,63 +252,6 @@ namespace meshblend
 
 
 
-    namespace
-    {
-      /**
-       * The cells that hold @p p within @p tolerance in reference
-       * coordinates: @p first (a cell holding it, with p's reference point)
-       * and, where p lies on its boundary, those around @p first's vertices
-       * that hold it too. deal.II 9.4's find_all_active_cells_around_point
-       * finds the cells around a vertex by a pass over every cell, which
-       * made placing the particles quadratic in the number of cells (3.5 s
-       * of set-up at 16641 particles); the cache's vertex-to-cell map
-       * answers at once.
-       */
-      template <int dim>
-      std::vector<
-        std::pair<typename dealii::Triangulation<dim>::active_cell_iterator,
-                  dealii::Point<dim>>>
-      cells_holding(const dealii::GridTools::Cache<dim> &cache,
-                    const dealii::Point<dim>            &p,
-                    const double                         tolerance,
-                    const std::pair<
-                      typename dealii::Triangulation<dim>::active_cell_iterator,
-                      dealii::Point<dim>> &first)
-      {
-        std::vector<
-          std::pair<typename dealii::Triangulation<dim>::active_cell_iterator,
-                    dealii::Point<dim>>>
-                   around{first};
-        const auto cell       = first.first;
-        bool       on_surface = false;
-        for (unsigned int d = 0; d < dim; ++d)
-          on_surface |= std::abs(first.second[d] - 0.5) > 0.5 - tolerance;
-        if (!on_surface)
-          return around;
-        const auto &vertex_to_cells = cache.get_vertex_to_cell_map();
-        std::set<typename dealii::Triangulation<dim>::active_cell_iterator>
-          candidates;
-        for (const auto v : cell->vertex_indices())
-          for (const auto &other : vertex_to_cells[cell->vertex_index(v)])
-            if (other != cell)
-              candidates.insert(other);
-        for (const auto &other : candidates)
-          try
-            {
-              const auto unit =
-                cache.get_mapping().transform_real_to_unit_cell(other, p);
-              if (dealii::GeometryInfo<dim>::is_inside_unit_cell(unit,
-                                                                 tolerance))
-                around.emplace_back(other, unit);
-            }
-          catch (const typename dealii::Mapping<dim>::ExcTransformationFailed &)
-            {}
-        return around;
-      }
-    } // namespace
-
-
-
     template <int dim>
     std::vector<std::vector<std::pair<dealii::Point<dim>, double>>>
     place_nodal_points(const dealii::Triangulation<dim>      &triangulation,
@@ -372,10 +315,10 @@ namespace meshblend
             // mesh is split (known() keeps the own and ghost ones; those
             // are all of them around a particle in an own cell).
             const auto around =
-              cells_holding(cache,
-                            particles[maps[c][k]],
-                            1e-10,
-                            std::make_pair(cells[c], reference[c][k]));
+              Base::cells_holding(cache,
+                                  particles[maps[c][k]],
+                                  1e-10,
+                                  std::make_pair(cells[c], reference[c][k]));
             auto best = around.end();
             for (auto it = around.begin(); it != around.end(); ++it)
               if (known(it->first) &&

@@ -7,6 +7,7 @@
 
 #include <deal.II/numerics/rtree.h>
 
+#include <meshblend/base/cells_holding.h>
 #include <meshblend/spaces/particle_file.h>
 #include <meshblend/spaces/vertex_particles.h>
 
@@ -130,8 +131,7 @@ namespace meshblend
         if (first.first.state() != dealii::IteratorState::valid)
           return result;
         for (const auto &[cell, unit] :
-             dealii::GridTools::find_all_active_cells_around_point(
-               cache.get_mapping(), cache.get_triangulation(), x, 1e-10, first))
+             Base::cells_holding(cache, x, 1e-10, first))
           if (!cell->is_artificial())
             {
               result.found = true;
