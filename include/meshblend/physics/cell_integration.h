@@ -114,8 +114,9 @@ namespace meshblend
      * the cells around a vertex make up its dual cell. Smoothing on the
      * pieces keeps the integration constraint (the divergence theorem holds
      * on each piece, and so on their union) and keeps the couplings of a
-     * cell inside the cell, so the matrix has the sparsity of the Gauss
-     * rule; for general particle sets the same sub-cells are used. Each
+     * cell among the cell's functions (two of them couple where both reach
+     * a face midpoint of a common sub-cell: coupling_points()); for
+     * general particle sets the same sub-cells are used. Each
      * sub-cell face is integrated with its midpoint, which is exact for the
      * linear fields the patch test reproduces. The value at a domain's
      * point (for sources and masses) is the boundary average. Transition
