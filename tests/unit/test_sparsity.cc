@@ -55,6 +55,34 @@ namespace
       }
     return {stored, zeros};
   }
+
+  /// The unit square in 12 x 12 randomly distorted cells.
+  void
+  distorted_square(dealii::Triangulation<2> &tria)
+  {
+    dealii::GridGenerator::subdivided_hyper_cube(tria, 12);
+    dealii::GridTools::distort_random(0.2, tria, false, 3);
+  }
+
+  /// -Laplace u = 1, u = 0 on boundary id 0, imposed as @p space takes it.
+  struct UnitSource
+  {
+    explicit UnitSource(const Spaces::ApproximationSpace<2> &space)
+    {
+      data.source        = &source;
+      data.dirichlet     = &zero;
+      data.dirichlet_ids = {0};
+      settings.method    = space.has_boundary_dofs()
+                             ? Physics::DirichletMethod::constraints
+                             : Physics::DirichletMethod::nitsche;
+    }
+    UnitSource(const UnitSource &) = delete;
+
+    const dealii::Functions::ConstantFunction<2> source{1.};
+    const dealii::Functions::ZeroFunction<2>     zero{1};
+    Physics::DiffusionData<2>                    data;
+    Physics::DiffusionSettings                   settings;
+  };
 } // namespace
 
 
@@ -71,10 +99,7 @@ namespace
 TEST(Sparsity, StoresNoEntryThatNoAssemblyPointFills)
 {
   dealii::Triangulation<2> tria;
-  dealii::GridGenerator::subdivided_hyper_cube(tria, 12);
-  dealii::GridTools::distort_random(0.2, tria, false, 3);
-  const dealii::Functions::ConstantFunction<2>                source(1.);
-  const dealii::Functions::ZeroFunction<2>                    zero(1);
+  distorted_square(tria);
   std::vector<std::unique_ptr<Spaces::ApproximationSpace<2>>> spaces;
   for (const unsigned int degree : {1u, 2u})
     {
@@ -101,15 +126,11 @@ TEST(Sparsity, StoresNoEntryThatNoAssemblyPointFills)
     tria, std::set<dealii::types::boundary_id>{0}, rkpm));
   for (const auto &space : spaces)
     {
-      Physics::DiffusionData<2> data;
-      data.source        = &source;
-      data.dirichlet     = &zero;
-      data.dirichlet_ids = {0};
-      Physics::DiffusionSettings settings;
-      settings.method = space->has_boundary_dofs()
-                          ? Physics::DirichletMethod::constraints
-                          : Physics::DirichletMethod::nitsche;
-      Physics::DiffusionProblem<2> problem(tria, *space, data, settings);
+      UnitSource                   source(*space);
+      Physics::DiffusionProblem<2> problem(tria,
+                                           *space,
+                                           source.data,
+                                           source.settings);
       problem.assemble_only();
       const auto [stored, zeros] =
         interior_stored_zeros(problem.matrix(),
@@ -166,10 +187,7 @@ namespace
 TEST(Sparsity, StoresNoEntryThatNoSmoothingDomainOrNodeFills)
 {
   dealii::Triangulation<2> tria;
-  dealii::GridGenerator::subdivided_hyper_cube(tria, 12);
-  dealii::GridTools::distort_random(0.2, tria, false, 3);
-  const dealii::Functions::ConstantFunction<2>                source(1.);
-  const dealii::Functions::ZeroFunction<2>                    zero(1);
+  distorted_square(tria);
   std::vector<std::unique_ptr<Spaces::ApproximationSpace<2>>> spaces;
   Spaces::EFGSettings                                         es;
   es.perturbation = 0.3;
@@ -189,17 +207,10 @@ TEST(Sparsity, StoresNoEntryThatNoSmoothingDomainOrNodeFills)
     for (const auto &[scheme, beta] : schemes)
       for (const bool by_points : {true, false})
         {
-          Physics::DiffusionData<2> data;
-          data.source        = &source;
-          data.dirichlet     = &zero;
-          data.dirichlet_ids = {0};
-          Physics::DiffusionSettings settings;
-          settings.method                         = space->has_boundary_dofs()
-                                                      ? Physics::DirichletMethod::constraints
-                                                      : Physics::DirichletMethod::nitsche;
-          settings.integration.scheme             = scheme;
-          settings.integration.scni_stabilisation = beta;
-          CouplingsSwitch problem(tria, *space, data, settings);
+          UnitSource source(*space);
+          source.settings.integration.scheme             = scheme;
+          source.settings.integration.scni_stabilisation = beta;
+          CouplingsSwitch problem(tria, *space, source.data, source.settings);
           problem.couple_by_points(by_points);
           problem.assemble_only();
           const auto [stored, zeros] =
