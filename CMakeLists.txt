@@ -94,10 +94,12 @@ set(MESHBLEND_SOURCES
   source/physics/collocation_wave_1d.cc
   source/physics/diffusion_parameters.cc
   source/physics/dilatation_projection.cc
+  source/physics/dilatation_patches.cc
   source/physics/incompatible_modes.cc
   source/physics/nodal_volumes.cc
   source/physics/diffusion_problem.cc
   source/physics/elasticity_parameters.cc
+  source/physics/elasticity_faces.cc
   source/physics/elasticity_problem.cc
   source/physics/error_integrator.cc
   source/physics/solve_results.cc

@@ -1,5 +1,6 @@
 #include <meshblend/boundary/face_terms.h>
 
+#include <array>
 #include <cmath>
 
 namespace meshblend
@@ -150,6 +151,109 @@ namespace meshblend
               A(a, c) += s * w(a) * w(c);
           }
       }
+
+      /**
+       * The same for a projection of degree k >= 1 (B-bar over a patch):
+       * Nitsche's lambda term then sees the moments of (u - g) . n against
+       * P_k(F), so the penalty is beta sum_r w_r(u) w_r(v) with w_r(u) =
+       * int_F sum_{c fixed} u_c n_c phi_r over an L2-orthonormal basis
+       * phi_r of P_k restricted to the face (Gram-Schmidt on the face
+       * points; monomials that the face's points do not separate drop out).
+       */
+      template <int dim>
+      void
+      add_projected_moment_penalty(const Spaces::CellShapeData<dim> &face,
+                                   const unsigned int                degree,
+                                   const double                      beta,
+                                   const std::vector<bool>          &mask,
+                                   const dealii::Function<dim>      &g_function,
+                                   dealii::FullMatrix<double>       &A,
+                                   dealii::Vector<double>           &b)
+      {
+        const unsigned int n_q = face.n_points(), m = face.n_dofs();
+        double             area = 0;
+        dealii::Point<dim> centre;
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            area += face.JxW[q];
+            centre += face.JxW[q] * face.points[q];
+          }
+        if (area <= 0)
+          return;
+        centre /= area;
+        double size = 0;
+        for (unsigned int q = 0; q < n_q; ++q)
+          size = std::max(size, face.points[q].distance(centre));
+        size = std::max(size, 1e-300);
+        // The monomials of total degree <= k, then Gram-Schmidt.
+        std::vector<std::vector<double>> basis;
+        const unsigned int               n_tuples = std::pow(degree + 1, dim);
+        for (unsigned int t = 0; t < n_tuples; ++t)
+          {
+            unsigned int                  rest = t, total = 0;
+            std::array<unsigned int, dim> e;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                e[d] = rest % (degree + 1);
+                rest /= degree + 1;
+                total += e[d];
+              }
+            if (total > degree)
+              continue;
+            std::vector<double> phi(n_q, 1.);
+            for (unsigned int q = 0; q < n_q; ++q)
+              for (unsigned int d = 0; d < dim; ++d)
+                phi[q] *=
+                  std::pow((face.points[q][d] - centre[d]) / size, e[d]);
+            const auto dot = [&](const std::vector<double> &f,
+                                 const std::vector<double> &g) {
+              double v = 0;
+              for (unsigned int q = 0; q < n_q; ++q)
+                v += f[q] * g[q] * face.JxW[q];
+              return v;
+            };
+            const double before = std::sqrt(dot(phi, phi));
+            for (const auto &psi : basis)
+              {
+                const double c = dot(phi, psi);
+                for (unsigned int q = 0; q < n_q; ++q)
+                  phi[q] -= c * psi[q];
+              }
+            const double after = std::sqrt(dot(phi, phi));
+            if (!(after > 1e-8 * before))
+              continue;
+            for (auto &v : phi)
+              v /= after;
+            basis.push_back(std::move(phi));
+          }
+        dealii::Vector<double> w(dim * m), g(dim);
+        for (const auto &phi : basis)
+          {
+            w          = 0;
+            double w_g = 0;
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                const auto  &nq = face.normals[q];
+                const double s  = phi[q] * face.JxW[q];
+                g_function.vector_value(face.points[q], g);
+                for (unsigned int c = 0; c < dim; ++c)
+                  if (mask[c])
+                    {
+                      w_g += g[c] * nq[c] * s;
+                      for (unsigned int i = 0; i < m; ++i)
+                        w(dim * i + c) += face.value(i, q) * nq[c] * s;
+                    }
+              }
+            for (unsigned int a = 0; a < dim * m; ++a)
+              {
+                if (w(a) == 0)
+                  continue;
+                b(a) += beta * w_g * w(a);
+                for (unsigned int c = 0; c < dim * m; ++c)
+                  A(a, c) += beta * w(a) * w(c);
+              }
+          }
+      }
     } // namespace
 
 
@@ -175,9 +279,17 @@ namespace meshblend
         gamma * ((projected ? 0. : traction.lambda) + 2 * traction.mu) / h;
       const unsigned int     m = face.n_dofs();
       dealii::Vector<double> g(dim);
-      if (projected)
+      if (projected && traction.projection_degree == 0)
         add_projected_flux_penalty(
           face, gamma * traction.lambda / h, mask, g_function, A, b);
+      else if (projected)
+        add_projected_moment_penalty(face,
+                                     traction.projection_degree,
+                                     gamma * traction.lambda / h,
+                                     mask,
+                                     g_function,
+                                     A,
+                                     b);
       for (unsigned int q = 0; q < face.n_points(); ++q)
         {
           const auto  &nq  = face.normals[q];

@@ -2,6 +2,7 @@
 #include <deal.II/base/quadrature_lib.h>
 
 #include <meshblend/linear_algebra/cell_coefficients.h>
+#include <meshblend/physics/dilatation_patches.h>
 #include <meshblend/physics/dilatation_projection.h>
 
 #include <cmath>
@@ -37,6 +38,20 @@ namespace meshblend
       const Spaces::CellShapeData<dim>          &cd,
       const std::vector<dealii::Tensor<1, dim>> &test_gradients)
     {
+      begin(degree_in, center_in, size_in, cd.n_dofs());
+      add_cell(cd, test_gradients, nullptr);
+      finish();
+    }
+
+
+
+    template <int dim>
+    void
+    DilatationProjection<dim>::begin(const unsigned int        degree_in,
+                                     const dealii::Point<dim> &center_in,
+                                     const double              size_in,
+                                     const unsigned int        n_functions)
+    {
       if (exponents.empty() || degree_in != degree)
         {
           degree = degree_in;
@@ -57,12 +72,27 @@ namespace meshblend
                 exponents.push_back(e);
             }
         }
-      center                       = center_in;
-      size                         = size_in;
-      n_scalar                     = cd.n_dofs();
-      const unsigned int         m = exponents.size(), n = dim * n_scalar;
-      dealii::FullMatrix<double> M(m, m), trial_moments(m, n);
+      center               = center_in;
+      size                 = size_in;
+      n_scalar             = n_functions;
+      n_points_added       = 0;
+      const unsigned int m = exponents.size(), n = dim * n_scalar;
+      M.reinit(m, m);
+      trial_moments.reinit(m, n);
       test_moments.reinit(m, n);
+    }
+
+
+
+    template <int dim>
+    void
+    DilatationProjection<dim>::add_cell(
+      const Spaces::CellShapeData<dim>          &cd,
+      const std::vector<dealii::Tensor<1, dim>> &test_gradients,
+      const std::vector<unsigned int>           *to_patch)
+    {
+      const unsigned int m = exponents.size(), n_cell = cd.n_dofs();
+      Assert(to_patch || n_cell == n_scalar, dealii::ExcInternalError());
       for (unsigned int q = 0; q < cd.n_points(); ++q)
         {
           basis(cd.points[q], q_scratch);
@@ -72,18 +102,29 @@ namespace meshblend
               const double qk = q_scratch[k] * JxW;
               for (unsigned int l = 0; l < m; ++l)
                 M(k, l) += qk * q_scratch[l];
-              for (unsigned int j = 0; j < n_scalar; ++j)
+              for (unsigned int j = 0; j < n_cell; ++j)
                 {
                   const auto &g  = cd.gradient(j, q);
-                  const auto &gt = test_gradients[q * n_scalar + j];
+                  const auto &gt = test_gradients[q * n_cell + j];
+                  const auto  J  = to_patch ? (*to_patch)[j] : j;
                   for (unsigned int d = 0; d < dim; ++d)
                     {
-                      trial_moments(k, dim * j + d) += qk * g[d];
-                      test_moments(k, dim * j + d) += qk * gt[d];
+                      trial_moments(k, dim * J + d) += qk * g[d];
+                      test_moments(k, dim * J + d) += qk * gt[d];
                     }
                 }
             }
         }
+      n_points_added += cd.n_points();
+    }
+
+
+
+    template <int dim>
+    void
+    DilatationProjection<dim>::finish()
+    {
+      const unsigned int m = exponents.size(), n = dim * n_scalar;
       // A cell's own Gauss points always determine P_k; a singular M means
       // a point set that cannot (fewer points than polynomials). The
       // inverse is checked, not trusted: gauss_jordan checks pivots only in
@@ -107,7 +148,7 @@ namespace meshblend
       if (!regular)
         {
           std::ostringstream s;
-          s << "Elasticity/Locking remedy = B-bar: the " << cd.n_points()
+          s << "Elasticity/Locking remedy = B-bar: the " << n_points_added
             << " integration points of a cell at " << center
             << " do not determine the polynomials of degree " << degree
             << " the volumetric strain is projected on. Use more "
@@ -163,7 +204,8 @@ namespace meshblend
       const Spaces::ApproximationSpace<dim>                           &space,
       const typename dealii::Triangulation<dim>::active_cell_iterator &cell)
     {
-      return space.zone(cell) == Spaces::Zone::fe ? space.degree() - 1 : 0;
+      (void)cell;
+      return space.degree() - 1;
     }
 
 
@@ -183,25 +225,49 @@ namespace meshblend
     ProjectedDivergence<dim>::value(const cell_iterator      &cell,
                                     const dealii::Point<dim> &x)
     {
-      if (!has_current || cell != current)
+      // The patch's first cell names the projection kept.
+      const DilatationPatches<dim> patches(space);
+      cell_iterator                first = cell;
+      if (patches.patched(cell))
         {
-          space.reinit(cell,
-                       dealii::QGauss<dim>(space.default_quadrature_points()),
-                       cd);
-          projection.reinit(dilatation_projection_degree(space, cell),
-                            cell->center(),
-                            cell->diameter(),
-                            cd,
-                            cd.gradients);
-          LinearAlgebra::cell_coefficients(solution,
-                                           cd.dofs,
-                                           dim,
-                                           coefficients);
-          current     = cell;
+          std::vector<cell_iterator> cells;
+          patches.cells(cell, cells);
+          first = cells[0];
+        }
+      if (!has_current || first != current)
+        {
+          const dealii::QGauss<dim> rule(space.default_quadrature_points());
+          if (first == cell && !patches.patched(cell))
+            {
+              space.reinit(cell, rule, cd);
+              projection.reinit(patches.degree(),
+                                cell->center(),
+                                cell->diameter(),
+                                cd,
+                                cd.gradients);
+              dofs = cd.dofs;
+            }
+          else
+            {
+              project_over_patch<dim>(
+                patches,
+                cell,
+                [this, &rule](const cell_iterator                 &c,
+                              Spaces::CellShapeData<dim>          &d,
+                              std::vector<dealii::Tensor<1, dim>> &tests) {
+                  space.reinit(c, rule, d);
+                  tests = d.gradients;
+                },
+                patch,
+                projection);
+              dofs = patch.dofs;
+            }
+          LinearAlgebra::cell_coefficients(solution, dofs, dim, coefficients);
+          current     = first;
           has_current = true;
         }
       double divergence = 0;
-      for (unsigned int j = 0; j < cd.n_dofs(); ++j)
+      for (unsigned int j = 0; j < dofs.size(); ++j)
         for (unsigned int d = 0; d < dim; ++d)
           divergence += coefficients[dim * j + d] *
                         projection.projected_divergence(x, j, d);

@@ -7,8 +7,10 @@
 #include <meshblend/boundary/face_terms.h>
 #include <meshblend/io/mesh_reader.h>
 #include <meshblend/io/progress.h>
+#include <meshblend/linear_algebra/cell_coefficients.h>
 #include <meshblend/linear_algebra/local_constraints.h>
 #include <meshblend/physics/cell_product.h>
+#include <meshblend/physics/dilatation_patches.h>
 #include <meshblend/physics/elasticity_problem.h>
 #include <meshblend/physics/incompatible_modes.h>
 
@@ -57,6 +59,7 @@ namespace meshblend
       const ElasticitySettings              &settings)
         : SteadyProblem<dim>(triangulation, space, settings, dim)
         , data(data)
+        , patches(space)
     {
       const auto check_material = [](const ElasticMaterial &m,
                                      const std::string     &where) {
@@ -196,6 +199,8 @@ namespace meshblend
           }
       constraints.close();
 
+      if (data.projected_dilatation)
+        check_patches_on_one_rank();
       std::vector<dealii::types::global_dof_index> vector_dofs;
       dealii::Table<2, bool>                       mask;
       // B-bar projects div u over a whole cell: every pair couples.
@@ -204,14 +209,14 @@ namespace meshblend
       const auto cell_system =
         [&](const cell_iterator &cell, auto &scalar_dofs, const auto &add) {
           const bool by_points = couplings(cell, scalar_dofs, mask);
-          vector_dofs.resize(dim * scalar_dofs.size());
-          for (unsigned int i = 0; i < scalar_dofs.size(); ++i)
-            for (unsigned int c = 0; c < dim; ++c)
-              vector_dofs[dim * i + c] = dim * scalar_dofs[i] + c;
+          LinearAlgebra::interleaved_dofs(scalar_dofs, dim, vector_dofs);
           if (by_points)
             add(vector_dofs, mask);
           else
             add(vector_dofs);
+          if (data.projected_dilatation && patches.patched(cell) &&
+              patches.designated(cell))
+            add_patch_couplings(cell, scalar_dofs, vector_dofs, add);
         };
       this->distribute_dofs(n, {}, cell_system);
       results.method = space.name();
@@ -230,46 +235,13 @@ namespace meshblend
         CellProduct                         product;
         dealii::Vector<double>              force{dim};
         DilatationProjection<dim>           projection;
-        IncompatibleModes<dim>              modes;
+        PatchShapeData<dim>                 patch;
+        /// The parent whose patch @p projection holds (siblings follow one
+        /// another in the cell loop), invalid after a cell's own.
+        typename dealii::Triangulation<dim>::cell_iterator patch_parent;
+        bool                                               has_patch = false;
+        IncompatibleModes<dim>                             modes;
       };
-
-      /// Pi div of every face function (i, d) at the face points, in the
-      /// layout of Boundary::IsotropicTraction: the face's functions are
-      /// found in the cell's list by global index (a function that reaches
-      /// the face but none of the cell's points has Pi div = 0 there).
-      template <int dim>
-      void
-      projected_face_divergence(const Spaces::CellShapeData<dim> &cd,
-                                const DilatationProjection<dim>  &projection,
-                                const Spaces::CellShapeData<dim> &fd,
-                                std::vector<double>              &divergence)
-      {
-        const unsigned int        m = fd.n_dofs();
-        std::vector<unsigned int> in_cell(m);
-        for (unsigned int i = 0; i < m; ++i)
-          in_cell[i] = std::find(cd.dofs.begin(), cd.dofs.end(), fd.dofs[i]) -
-                       cd.dofs.begin();
-        divergence.resize(fd.n_points() * m * dim);
-        for (unsigned int q = 0; q < fd.n_points(); ++q)
-          for (unsigned int i = 0; i < m; ++i)
-            for (unsigned int d = 0; d < dim; ++d)
-              divergence[(q * m + i) * dim + d] =
-                projection.projected_divergence(fd.points[q], in_cell[i], d);
-      }
-
-      /// The vector DoFs (dim per scalar DoF, interleaved) of @p d.
-      template <int dim>
-      void
-      lift(const Spaces::CellShapeData<dim>             &d,
-           std::vector<dealii::types::global_dof_index> &vector_dofs)
-      {
-        vector_dofs.resize(dim * d.n_dofs());
-        for (unsigned int i = 0; i < d.n_dofs(); ++i)
-          for (unsigned int c = 0; c < dim; ++c)
-            vector_dofs[dim * i + c] = dim * d.dofs[i] + c;
-      }
-
-
 
       /**
        * The least-squares stabilisation of nodal integration (Beissel &
@@ -389,6 +361,67 @@ namespace meshblend
 
     template <int dim>
     void
+    ElasticityProblem<dim>::check_patches_on_one_rank() const
+    {
+      // A patch is assembled where its first cell is: a partition that
+      // splits it would leave the other cells' functions unknown there.
+      std::vector<cell_iterator> cells;
+      std::string                split;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (split.empty() && partition.is_mine(cell->active_cell_index()) &&
+            patches.patched(cell))
+          {
+            patches.cells(cell, cells);
+            for (const auto &c : cells)
+              if (!partition.is_mine(c->active_cell_index()))
+                split = cell->id().to_string();
+          }
+      const bool any_split = dealii::Utilities::MPI::max(split.empty() ? 0 : 1,
+                                                         partition.comm()) > 0;
+      AssertThrow(!any_split,
+                  dealii::ExcMessage(
+                    "Elasticity/Locking remedy = B-bar of degree " +
+                    std::to_string(space.degree()) +
+                    " projects div u over each family of sibling cells where "
+                    "particles live, and the partition of the mesh among the "
+                    "MPI ranks splits such a family" +
+                    (split.empty() ? std::string()
+                                   : " (of cell " + split + ")") +
+                    ". Run on one rank, or on a mesh whose partition keeps "
+                    "sibling cells together."));
+    }
+
+
+
+    template <int dim>
+    template <typename Add>
+    void
+    ElasticityProblem<dim>::add_patch_couplings(
+      const cell_iterator                          &cell,
+      std::vector<dealii::types::global_dof_index> &scalar_dofs,
+      std::vector<dealii::types::global_dof_index> &vector_dofs,
+      const Add                                    &add) const
+    {
+      std::vector<cell_iterator> cells;
+      patches.cells(cell, cells);
+      std::vector<dealii::types::global_dof_index> all;
+      for (const auto &c : cells)
+        {
+          Assert(partition.is_mine(c->active_cell_index()),
+                 dealii::ExcInternalError());
+          space.get_dof_indices(c, scalar_dofs);
+          all.insert(all.end(), scalar_dofs.begin(), scalar_dofs.end());
+        }
+      std::sort(all.begin(), all.end());
+      all.erase(std::unique(all.begin(), all.end()), all.end());
+      LinearAlgebra::interleaved_dofs(all, dim, vector_dofs);
+      add(vector_dofs);
+    }
+
+
+
+    template <int dim>
+    void
     ElasticityProblem<dim>::assemble_system()
     {
       const auto worker = [&](const cell_iterator    &cell,
@@ -431,12 +464,38 @@ namespace meshblend
                             data.body_force,
                             scratch.force,
                             part);
-        if (projected)
+        // B-bar on one cell, or (patched) over the family of siblings: the
+        // designated cell adds the patch's volumetric term below, and a
+        // boundary cell needs the projection for its Nitsche terms.
+        const bool patched    = projected && patches.patched(cell);
+        const bool weak_faces = cell->at_boundary() &&
+                                settings.method != DirichletMethod::constraints;
+        if (projected && !patched)
           {
-            const unsigned int k = dilatation_projection_degree(space, cell);
-            scratch.projection.reinit(
-              k, cell->center(), cell->diameter(), cd, test_gradients);
+            scratch.projection.reinit(patches.degree(),
+                                      cell->center(),
+                                      cell->diameter(),
+                                      cd,
+                                      test_gradients);
             scratch.projection.add_volumetric_matrix(lambda, A);
+            scratch.has_patch = false;
+          }
+        if (patched && (patches.designated(cell) || weak_faces) &&
+            !(scratch.has_patch && scratch.patch_parent == cell->parent()))
+          {
+            scratch.patch_parent = cell->parent();
+            scratch.has_patch    = true;
+            project_over_patch<dim>(
+              patches,
+              cell,
+              [this](const cell_iterator                 &c,
+                     Spaces::CellShapeData<dim>          &d,
+                     std::vector<dealii::Tensor<1, dim>> &tests) {
+                integration.reinit(c, d);
+                vci.corrected_gradients(d, tests);
+              },
+              scratch.patch,
+              scratch.projection);
           }
         if (modes)
           scratch.modes.condense(cell,
@@ -446,85 +505,23 @@ namespace meshblend
                                  mu,
                                  lambda_pointwise,
                                  A);
-        lift(cd, part.dofs);
+        LinearAlgebra::interleaved_dofs(cd.dofs, dim, part.dofs);
+        if (patched && patches.designated(cell))
+          {
+            // After the cell's part: next() may move the parts.
+            const auto &dofs  = scratch.patch.dofs;
+            auto       &whole = systems.next(dim * dofs.size());
+            scratch.projection.add_volumetric_matrix(lambda, whole.A);
+            LinearAlgebra::interleaved_dofs(dofs, dim, whole.dofs);
+          }
         if (cell->at_boundary())
           assemble_faces(cell,
-                         cd,
+                         patched ? scratch.patch.dofs : cd.dofs,
                          projected ? &scratch.projection : nullptr,
                          scratch.fd,
                          systems);
       };
       this->assemble_cells(worker, ElasticityScratch<dim>());
-    }
-
-
-
-    template <int dim>
-    void
-    ElasticityProblem<dim>::assemble_faces(
-      const cell_iterator              &cell,
-      const Spaces::CellShapeData<dim> &cd,
-      const DilatationProjection<dim>  *projection,
-      Spaces::CellShapeData<dim>       &fd,
-      LocalSystems                     &systems) const
-    {
-      std::vector<double> divergence;
-      const auto         &face_quadrature = integration.face_quadrature(cell);
-      const bool weak         = settings.method != DirichletMethod::constraints;
-      const auto [lambda, mu] = lame(cell->material_id());
-      // sigma(u) n on a traction face: given, or that of the exact solution.
-      const auto load = [&](const dealii::Point<dim>     &x,
-                            const dealii::Tensor<1, dim> &n,
-                            dealii::Vector<double>       &t) {
-        if (!data.traction_from_exact)
-          {
-            data.traction->vector_value(x, t);
-            return;
-          }
-        dealii::Tensor<2, dim> grad;
-        for (unsigned int c = 0; c < dim; ++c)
-          grad[c] = data.exact->gradient(x, c);
-        const auto sigma_n = stress(grad, cell->material_id()) * n;
-        for (unsigned int c = 0; c < dim; ++c)
-          t[c] = sigma_n[c];
-      };
-      for (const unsigned int f : cell->face_indices())
-        {
-          if (!cell->face(f)->at_boundary())
-            continue;
-          const auto id       = cell->face(f)->boundary_id();
-          const bool traction = data.traction_ids.count(id) > 0 &&
-                                (data.traction || data.traction_from_exact);
-          const auto dirichlet = data.dirichlet_parts.find(id);
-          const bool weak_bc = weak && dirichlet != data.dirichlet_parts.end();
-          if (!traction && !weak_bc)
-            continue;
-          space.reinit_face(cell, f, face_quadrature, fd);
-          auto &face = systems.next(dim * fd.n_dofs());
-          // Weak conditions meet meshfree cells only, with k = 0, which the
-          // face-mean flux penalty of add_weak_dirichlet is built for.
-          Assert(!weak_bc || !projection ||
-                   projection->projection_degree() == 0,
-                 dealii::ExcInternalError());
-          if (weak_bc && projection)
-            projected_face_divergence(cd, *projection, fd, divergence);
-          if (traction)
-            Boundary::add_natural<dim>(fd, load, face.b);
-          else
-            Boundary::add_weak_dirichlet(
-              fd,
-              settings.method,
-              settings.weak_dirichlet,
-              Boundary::penalty_length<dim>(cell),
-              Boundary::IsotropicTraction{lambda,
-                                          mu,
-                                          projection ? &divergence : nullptr},
-              dirichlet->second,
-              *data.dirichlet,
-              face.A,
-              face.b);
-          lift(fd, face.dofs);
-        }
     }
 
 

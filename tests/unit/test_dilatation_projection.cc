@@ -3,6 +3,7 @@
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
 
+#include <meshblend/physics/dilatation_patches.h>
 #include <meshblend/physics/dilatation_projection.h>
 #include <meshblend/spaces/efg_space.h>
 #include <meshblend/spaces/fe_space.h>
@@ -119,5 +120,61 @@ TEST(DilatationProjection, RefusesTooFewPoints)
     {
       EXPECT_NE(std::string(e.what()).find("Locking remedy"),
                 std::string::npos);
+    }
+}
+
+
+
+// Degree 2 where particles live: the P1 projection runs over each family of
+// sibling cells (DilatationPatches), and it still reproduces the linear div
+// of a quadratic u at every point of every cell, on refined distorted
+// cells (every cell in a family) and on the unrefined mesh (no family: the
+// cell alone). Degree 1 and FE spaces have no patches.
+TEST(DilatationPatches, ProjectOverSiblingsAndKeepALinearDivergence)
+{
+  const auto quadratic = [](const dealii::Point<2> &p) {
+    return std::array<double, 2>{
+      {p[0] * p[0] + p[0] * p[1], p[0] * p[1] + p[1] * p[1]}};
+  };
+  const auto linear_divergence = [](const dealii::Point<2> &p) {
+    return 3 * p[0] + 3 * p[1];
+  };
+  for (const unsigned int refinements : {0u, 1u})
+    {
+      dealii::Triangulation<2> tria;
+      dealii::GridGenerator::subdivided_hyper_cube(tria, 4);
+      dealii::GridTools::distort_random(0.2, tria, false, 5);
+      tria.refine_global(refinements);
+      Spaces::EFGSettings settings;
+      settings.degree = 2;
+      const Spaces::EFGSpace<2>           efg(tria, settings);
+      const Physics::DilatationPatches<2> patches(efg);
+      EXPECT_EQ(patches.degree(), 1u);
+      unsigned int n_patched = 0, n_designated = 0;
+      for (const auto &cell : tria.active_cell_iterators())
+        {
+          n_patched += patches.patched(cell);
+          n_designated += patches.designated(cell);
+        }
+      EXPECT_EQ(n_patched, refinements == 0 ? 0 : tria.n_active_cells());
+      EXPECT_EQ(n_designated,
+                refinements == 0 ? tria.n_active_cells()
+                                 : tria.n_active_cells() / 4);
+      EXPECT_LT(largest_defect(tria,
+                               efg,
+                               coefficients_of(efg, quadratic),
+                               linear_divergence),
+                1e-10)
+        << refinements << " refinements";
+    }
+  dealii::Triangulation<2> tria;
+  dealii::GridGenerator::subdivided_hyper_cube(tria, 4);
+  tria.refine_global(1);
+  const Spaces::EFGSpace<2> efg(tria, Spaces::EFGSettings());
+  const Spaces::FESpace<2>  q2(tria, 2);
+  for (const auto &cell : tria.active_cell_iterators())
+    {
+      EXPECT_FALSE(Physics::DilatationPatches<2>(efg).patched(cell));
+      EXPECT_FALSE(Physics::DilatationPatches<2>(q2).patched(cell));
     }
 }

@@ -89,6 +89,9 @@ namespace meshblend
       /// functions, in place of d_d phi_i in the lambda term, so that the
       /// Nitsche terms are those of the projected operator. Null: plain.
       const std::vector<double> *projected_divergence = nullptr;
+      /// The degree k of that projection: lambda's share of the penalty
+      /// acts on the moments of the fixed normal flux against P_k(F).
+      unsigned int projection_degree = 0;
 
       /// Component c of sigma(phi_i e_d) n at face point q.
       template <int dim>

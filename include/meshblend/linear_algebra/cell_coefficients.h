@@ -38,6 +38,19 @@ namespace meshblend
         for (unsigned int c = 0; c < n_components; ++c)
           out[n_components * i + c] = coefficients[n_components * dofs[i] + c];
     }
+
+    /// The system DoFs of a vector problem's cell, @p n_components per
+    /// scalar DoF of @p dofs, interleaved as the coefficients are.
+    inline void
+    interleaved_dofs(const std::vector<dealii::types::global_dof_index> &dofs,
+                     const unsigned int                            n_components,
+                     std::vector<dealii::types::global_dof_index> &out)
+    {
+      out.resize(n_components * dofs.size());
+      for (unsigned int i = 0; i < dofs.size(); ++i)
+        for (unsigned int c = 0; c < n_components; ++c)
+          out[n_components * i + c] = n_components * dofs[i] + c;
+    }
   } // namespace LinearAlgebra
 } // namespace meshblend
 

@@ -10,6 +10,8 @@
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
 
+#include <deal.II/grid/tria.h>
+
 #include <meshblend/spaces/approximation_space.h>
 #include <meshblend/spaces/cell_shape_data.h>
 
@@ -59,6 +61,25 @@ namespace meshblend
              const Spaces::CellShapeData<dim>          &cd,
              const std::vector<dealii::Tensor<1, dim>> &test_gradients);
 
+      /**
+       * The projection over a patch of cells (DilatationPatches): begin()
+       * with the patch's @p n_functions scalar functions, add_cell() for
+       * each of its cells, with @p to_patch mapping the cell's functions to
+       * the patch's (null: the same list), then finish(). reinit() is these
+       * three on one cell.
+       */
+      void
+      begin(unsigned int              degree,
+            const dealii::Point<dim> &center,
+            double                    size,
+            unsigned int              n_functions);
+      void
+      add_cell(const Spaces::CellShapeData<dim>          &cd,
+               const std::vector<dealii::Tensor<1, dim>> &test_gradients,
+               const std::vector<unsigned int>           *to_patch);
+      void
+      finish();
+
       /// A(dim i + c, dim j + d) += lambda (Pi div v_ic, Pi div u_jd) for
       /// the cell of the last reinit().
       void
@@ -95,19 +116,36 @@ namespace meshblend
       double                                     size = 1;
       std::vector<std::array<unsigned int, dim>> exponents;
       /// M^{-1} G_u and G_v, each n_basis x (dim n_dofs).
-      dealii::FullMatrix<double>  projected_trial, test_moments;
+      dealii::FullMatrix<double> projected_trial, test_moments;
+      /// M and G_u while cells are added; the number of points added.
+      dealii::FullMatrix<double>  M, trial_moments;
+      unsigned int                n_points_added = 0;
       mutable std::vector<double> q_scratch;
     };
 
-    /// The degree k of the projection on @p cell: p - 1 on FE cells (Q1-P0,
-    /// Q2-P1disc), 0 where particles live, since about one particle per
-    /// cell gives dim DoFs per cell, fewer than the dim + 1 constraints of
-    /// P1, which lock again (measured on locking_square.prm).
+    /// The degree k of the projection on @p cell: p - 1 (Q1-P0, Q2-P1disc
+    /// on FE cells); where particles live and p >= 2 it runs over the
+    /// family of sibling cells (DilatationPatches), since a cell-wise P1
+    /// would lock again.
     template <int dim>
     unsigned int
     dilatation_projection_degree(
       const Spaces::ApproximationSpace<dim>                           &space,
       const typename dealii::Triangulation<dim>::active_cell_iterator &cell);
+
+    /// The shape data of a patch's cells, their functions merged.
+    template <int dim>
+    struct PatchShapeData
+    {
+      std::vector<typename dealii::Triangulation<dim>::active_cell_iterator>
+                                                       cells;
+      std::vector<Spaces::CellShapeData<dim>>          data;
+      std::vector<std::vector<dealii::Tensor<1, dim>>> tests;
+      /// The patch's functions, each once, in order of first appearance.
+      std::vector<dealii::types::global_dof_index> dofs;
+      /// Per cell, the patch index of each of its functions.
+      std::vector<std::vector<unsigned int>> to_patch;
+    };
 
     /**
      * Pi div u_h of the interleaved vector @p solution (dim entries per
@@ -141,6 +179,9 @@ namespace meshblend
       bool                       has_current = false;
       Spaces::CellShapeData<dim> cd;
       DilatationProjection<dim>  projection;
+      /// The functions of the current projection, and a patch's data.
+      std::vector<dealii::types::global_dof_index> dofs;
+      PatchShapeData<dim>                          patch;
     };
 
   } // namespace Physics

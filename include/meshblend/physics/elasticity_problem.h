@@ -17,6 +17,7 @@
 #include <meshblend/linear_algebra/dof_distribution.h>
 #include <meshblend/linear_algebra/linear_solver.h>
 #include <meshblend/physics/diffusion_problem.h>
+#include <meshblend/physics/dilatation_patches.h>
 #include <meshblend/physics/dilatation_projection.h>
 #include <meshblend/physics/solve_results.h>
 #include <meshblend/physics/steady_problem.h>
@@ -135,11 +136,24 @@ namespace meshblend
       /// functions of @p cd) so that they are those of the projected
       /// operator.
       void
-      assemble_faces(const cell_iterator              &cell,
-                     const Spaces::CellShapeData<dim> &cd,
-                     const DilatationProjection<dim>  *projection,
-                     Spaces::CellShapeData<dim>       &fd,
-                     LocalSystems                     &systems) const;
+      assemble_faces(
+        const cell_iterator                                &cell,
+        const std::vector<dealii::types::global_dof_index> &projected_dofs,
+        const DilatationProjection<dim>                    *projection,
+        Spaces::CellShapeData<dim>                         &fd,
+        LocalSystems                                       &systems) const;
+      /// Refuses a partition that splits a B-bar patch between ranks.
+      void
+      check_patches_on_one_rank() const;
+      /// The couplings of the B-bar patch that @p cell assembles (every
+      /// pair of its functions), through the sparsity's @p add.
+      template <typename Add>
+      void
+      add_patch_couplings(
+        const cell_iterator                          &cell,
+        std::vector<dealii::types::global_dof_index> &scalar_dofs,
+        std::vector<dealii::types::global_dof_index> &vector_dofs,
+        const Add                                    &add) const;
       void
       compute_errors() override;
 
@@ -159,6 +173,8 @@ namespace meshblend
       using SteadyProblem<dim>::results;
 
       ElasticityData<dim> data;
+      /// Where B-bar projects over families of cells.
+      DilatationPatches<dim> patches;
     };
   } // namespace Physics
 } // namespace meshblend
