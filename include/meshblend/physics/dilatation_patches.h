@@ -21,7 +21,8 @@ namespace meshblend
      * one cell. On a cell where particles live, about one particle (dim
      * DoFs) falls to each background cell, fewer than the dim + 1
      * constraints of P1: a cell-wise P1 projection for the degree-2
-     * meshfree methods locks again, while P0 (what degree 1 uses) cannot
+     * meshfree methods constrains more than it frees, while P0 (what
+     * degree 1 uses) cannot
      * hold a linear div u, which costs them the quadratic patch test and
      * their rates wherever div u is not constant (on the plane-strain
      * Kirsch plate at nu = 0.3 their L2 rate fell to 1.7). So for p >= 2

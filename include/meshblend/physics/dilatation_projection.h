@@ -31,21 +31,24 @@ namespace meshblend
      *               = lambda G_v^T M^{-1} G_u,
      *
      * with M_kl = int q_k q_l and G_k(j, d) = int q_k d_d N_j over the cell's
-     * quadrature points. With k = p - 1 (p the method's degree) this is
+     * quadrature points. k = p - 1 (p the method's degree) on every cell:
      * Hughes' mean dilatation for Q1 (Q1-P0), the stable Q2-P1disc pair
-     * for Q2, and for the meshfree and hybrid spaces the same cell-wise
-     * pressure projection on the background cells (Chen, Yoon, Wang & Liu
-     * 2000 project the pressure of RKPM the same way). Why it is consistent
-     * across zones: the operator is the same on every cell whatever the
-     * space, and Pi reproduces div u exactly whenever div u is in P_k, so a
-     * displacement of degree k + 1 (the patch tests) is integrated exactly
-     * as without the projection.
+     * for Q2, and for the meshfree and hybrid spaces the same pressure
+     * projection on the background cells (Chen, Yoon, Wang & Liu 2000
+     * project the pressure of RKPM the same way), over a family of sibling
+     * cells where particles live and p >= 2 (DilatationPatches, begin() /
+     * add_cell() / finish()). Why it is consistent across zones: the
+     * operator is the same on every cell whatever the space, and Pi
+     * reproduces div u exactly whenever div u is in P_k, so a displacement
+     * of degree k + 1 (the patch tests) is integrated exactly as without
+     * the projection.
      *
      * Why the incompressible limit is reached: lambda multiplies only the
-     * dim(P_k) projected constraints per cell, not one per quadrature
-     * point, so a discrete divergence-free field need not vanish; the
-     * constraint count per cell (1 for k = 0, dim + 1 for k = 1) stays
-     * below the DoFs per cell of every method here.
+     * dim(P_k) projected constraints per cell or patch, not one per
+     * quadrature point, so a discrete divergence-free field need not
+     * vanish; the constraint count (1 per cell for k = 0, dim + 1 per cell
+     * of Q2 or per patch of 2^dim particle cells for k = 1) stays below
+     * the DoFs it constrains.
      */
     template <int dim>
     class DilatationProjection

@@ -63,7 +63,8 @@ namespace meshblend
       /// solutions whose boundary loads are their own stresses.
       bool traction_from_exact = false;
       /// The B-bar remedy for locking (physics/dilatation_projection.h):
-      /// lambda meets the cell-wise projection of div u onto P_{p-1}.
+      /// lambda meets the projection of div u onto P_{p-1} on each cell,
+      /// or on each family of sibling cells (physics/dilatation_patches.h).
       bool projected_dilatation = false;
       /// With B-bar, the condensed incompatible modes on Q1 cells
       /// (physics/incompatible_modes.h) in place of the projection there,
