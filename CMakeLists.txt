@@ -61,6 +61,7 @@ set(MESHBLEND_SOURCES
   source/boundary/dirichlet_method.cc
   source/boundary/face_multipliers.cc
   source/boundary/face_terms.cc
+  source/boundary/projected_flux_penalty.cc
   source/boundary/weak_dirichlet_settings.cc
   source/io/atomic_file.cc
   source/io/error_message.cc
@@ -99,6 +100,7 @@ set(MESHBLEND_SOURCES
   source/physics/nodal_volumes.cc
   source/physics/diffusion_problem.cc
   source/physics/elasticity_parameters.cc
+  source/physics/elastic_least_squares.cc
   source/physics/elasticity_faces.cc
   source/physics/elasticity_problem.cc
   source/physics/error_integrator.cc

@@ -11,6 +11,7 @@
 #include <meshblend/linear_algebra/local_constraints.h>
 #include <meshblend/physics/cell_product.h>
 #include <meshblend/physics/dilatation_patches.h>
+#include <meshblend/physics/elastic_least_squares.h>
 #include <meshblend/physics/elasticity_problem.h>
 #include <meshblend/physics/incompatible_modes.h>
 
@@ -243,60 +244,43 @@ namespace meshblend
         IncompatibleModes<dim>                             modes;
       };
 
-      /**
-       * The least-squares stabilisation of nodal integration (Beissel &
-       * Belytschko 1996) at the particle points of @p cd, which hold second
-       * derivatives: alpha h^2 / (lambda + 2 mu) (div sigma(u) + f,
-       * div sigma(v)) with h^2 = V^(2/dim), the strong residual of a
-       * material that is constant near the particle. The exact solution
-       * has no residual, so the scheme stays consistent.
-       */
+      /// The patch of @p cell into the scratch's projection (unless it
+      /// holds it already), and the cell's shape data and test gradients
+      /// from it.
       template <int dim>
       void
-      add_least_squares(const Spaces::CellShapeData<dim> &cd,
-                        const double                      alpha,
-                        const double                      lambda,
-                        const double                      mu,
-                        const dealii::Function<dim>      *body_force,
-                        dealii::Vector<double>           &force,
-                        LocalSystems::Part               &part)
+      take_from_patch(
+        const DilatationPatches<dim>                  &patches,
+        const CellIntegration<dim>                    &integration,
+        const VariationallyConsistentIntegration<dim> &vci,
+        const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+        ElasticityScratch<dim> &scratch)
       {
-        const unsigned int n = cd.n_dofs();
-        // (div sigma(phi_j e_d))_c, at [(dim * j + d) * dim + c].
-        std::vector<double> residual(dim * n * dim);
-        for (unsigned int q = 0; q < cd.n_points(); ++q)
+        using cell_iterator =
+          typename dealii::Triangulation<dim>::active_cell_iterator;
+        if (!(scratch.has_patch && scratch.patch_parent == cell->parent()))
           {
-            const double V = cd.JxW[q];
-            const double weight =
-              alpha * std::pow(V, 2. / dim) / (lambda + 2 * mu) * V;
-            for (unsigned int j = 0; j < n; ++j)
-              {
-                const auto  &H   = cd.hessians[q * n + j];
-                const double lap = dealii::trace(H);
-                for (unsigned int d = 0; d < dim; ++d)
-                  for (unsigned int c = 0; c < dim; ++c)
-                    residual[(dim * j + d) * dim + c] =
-                      (c == d ? mu * lap : 0.) + (lambda + mu) * H[c][d];
-              }
-            if (body_force)
-              body_force->vector_value(cd.points[q], force);
-            for (unsigned int a = 0; a < dim * n; ++a)
-              {
-                const double *r_a = &residual[a * dim];
-                for (unsigned int b = 0; b < dim * n; ++b)
-                  {
-                    const double *r_b = &residual[b * dim];
-                    double        rr  = 0;
-                    for (unsigned int c = 0; c < dim; ++c)
-                      rr += r_a[c] * r_b[c];
-                    part.A(a, b) += weight * rr;
-                  }
-                if (body_force)
-                  for (unsigned int c = 0; c < dim; ++c)
-                    part.b(a) -= weight * force[c] * r_a[c];
-              }
+            project_over_patch<dim>(
+              patches,
+              cell,
+              [&](const cell_iterator                 &c,
+                  Spaces::CellShapeData<dim>          &d,
+                  std::vector<dealii::Tensor<1, dim>> &tests) {
+                integration.reinit(c, d);
+                vci.corrected_gradients(d, tests);
+              },
+              scratch.patch,
+              scratch.projection);
+            scratch.patch_parent = cell->parent();
+            scratch.has_patch    = true;
           }
+        const auto &cells = scratch.patch.cells;
+        const auto  k =
+          std::find(cells.begin(), cells.end(), cell) - cells.begin();
+        scratch.cd             = scratch.patch.data[k];
+        scratch.test_gradients = scratch.patch.tests[k];
       }
+
 
       /**
        * The cell matrix sum_q JxW (lambda div v div u + 2 mu eps(v) : eps(u))
@@ -429,14 +413,23 @@ namespace meshblend
                               LocalSystems           &systems) {
         auto &cd                = scratch.cd;
         const auto [lambda, mu] = lame(cell->material_id());
-        integration.reinit(cell, cd);
+        // The (possibly VCI-corrected) test gradients.
+        auto &test_gradients = scratch.test_gradients;
+        // B-bar over a family of siblings evaluates the family's cells
+        // together; each of them then takes its own data from the patch
+        // (siblings follow one another in the cell loop).
+        const bool patched = data.projected_dilatation && patches.patched(cell);
+        if (patched)
+          take_from_patch(patches, integration, vci, cell, scratch);
+        else
+          {
+            integration.reinit(cell, cd);
+            vci.corrected_gradients(cd, test_gradients);
+          }
         const unsigned int n    = cd.n_dofs();
         auto              &part = systems.next(dim * n);
         auto              &A    = part.A;
         auto              &b    = part.b;
-        // The (possibly VCI-corrected) test gradients.
-        auto &test_gradients = scratch.test_gradients;
-        vci.corrected_gradients(cd, test_gradients);
         // With B-bar lambda meets the projected divergence below instead.
         // Q1 cells with incompatible modes take the full lambda div div:
         // mean dilatation would leave the modes' volumetric strain free.
@@ -457,19 +450,16 @@ namespace meshblend
                     scratch.force[c] * cd.value(i, q) * cd.JxW[q];
             }
         if (!cd.hessians.empty())
-          add_least_squares(cd,
-                            integration.least_squares_factor(),
-                            lambda,
-                            mu,
-                            data.body_force,
-                            scratch.force,
-                            part);
-        // B-bar on one cell, or (patched) over the family of siblings: the
-        // designated cell adds the patch's volumetric term below, and a
-        // boundary cell needs the projection for its Nitsche terms.
-        const bool patched    = projected && patches.patched(cell);
-        const bool weak_faces = cell->at_boundary() &&
-                                settings.method != DirichletMethod::constraints;
+          add_elastic_least_squares(cd,
+                                    integration.least_squares_factor(),
+                                    lambda,
+                                    mu,
+                                    data.body_force,
+                                    scratch.force,
+                                    part);
+        // B-bar on one cell, or (patched) over the family of siblings,
+        // whose first cell adds the patch's volumetric term below.
+        Assert(!patched || projected, dealii::ExcInternalError());
         if (projected && !patched)
           {
             scratch.projection.reinit(patches.degree(),
@@ -479,23 +469,6 @@ namespace meshblend
                                       test_gradients);
             scratch.projection.add_volumetric_matrix(lambda, A);
             scratch.has_patch = false;
-          }
-        if (patched && (patches.designated(cell) || weak_faces) &&
-            !(scratch.has_patch && scratch.patch_parent == cell->parent()))
-          {
-            scratch.patch_parent = cell->parent();
-            scratch.has_patch    = true;
-            project_over_patch<dim>(
-              patches,
-              cell,
-              [this](const cell_iterator                 &c,
-                     Spaces::CellShapeData<dim>          &d,
-                     std::vector<dealii::Tensor<1, dim>> &tests) {
-                integration.reinit(c, d);
-                vci.corrected_gradients(d, tests);
-              },
-              scratch.patch,
-              scratch.projection);
           }
         if (modes)
           scratch.modes.condense(cell,
