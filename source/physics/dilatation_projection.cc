@@ -225,45 +225,54 @@ namespace meshblend
     ProjectedDivergence<dim>::value(const cell_iterator      &cell,
                                     const dealii::Point<dim> &x)
     {
-      // The patch's first cell names the projection kept.
-      const DilatationPatches<dim> patches(space);
-      cell_iterator                first = cell;
-      if (patches.patched(cell))
+      // Many points of one cell come in a row (error integrals, VTU): the
+      // patch is looked up once per cell, and the patch's first cell names
+      // the projection kept.
+      if (!has_current || cell != last_cell)
         {
-          std::vector<cell_iterator> cells;
-          patches.cells(cell, cells);
-          first = cells[0];
-        }
-      if (!has_current || first != current)
-        {
-          const dealii::QGauss<dim> rule(space.default_quadrature_points());
-          if (first == cell && !patches.patched(cell))
+          const DilatationPatches<dim> patches(space);
+          const bool                   patched = patches.patched(cell);
+          cell_iterator                first   = cell;
+          if (patched)
             {
-              space.reinit(cell, rule, cd);
-              projection.reinit(patches.degree(),
-                                cell->center(),
-                                cell->diameter(),
-                                cd,
-                                cd.gradients);
-              dofs = cd.dofs;
+              patches.cells(cell, patch.cells);
+              first = patch.cells[0];
             }
-          else
+          if (!has_current || first != current)
             {
-              project_over_patch<dim>(
-                patches,
-                cell,
-                [this, &rule](const cell_iterator                 &c,
-                              Spaces::CellShapeData<dim>          &d,
-                              std::vector<dealii::Tensor<1, dim>> &tests) {
-                  space.reinit(c, rule, d);
-                  tests = d.gradients;
-                },
-                patch,
-                projection);
-              dofs = patch.dofs;
+              const dealii::QGauss<dim> rule(space.default_quadrature_points());
+              if (!patched)
+                {
+                  space.reinit(cell, rule, cd);
+                  projection.reinit(patches.degree(),
+                                    cell->center(),
+                                    cell->diameter(),
+                                    cd,
+                                    cd.gradients);
+                  dofs = cd.dofs;
+                }
+              else
+                {
+                  project_over_patch<dim>(
+                    patches,
+                    cell,
+                    [this, &rule](const cell_iterator                 &c,
+                                  Spaces::CellShapeData<dim>          &d,
+                                  std::vector<dealii::Tensor<1, dim>> &tests) {
+                      space.reinit(c, rule, d);
+                      tests = d.gradients;
+                    },
+                    patch,
+                    projection);
+                  dofs = patch.dofs;
+                }
+              LinearAlgebra::cell_coefficients(solution,
+                                               dofs,
+                                               dim,
+                                               coefficients);
+              current = first;
             }
-          LinearAlgebra::cell_coefficients(solution, dofs, dim, coefficients);
-          current     = first;
+          last_cell   = cell;
           has_current = true;
         }
       double divergence = 0;

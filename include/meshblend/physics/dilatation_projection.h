@@ -177,8 +177,10 @@ namespace meshblend
       const Spaces::ApproximationSpace<dim>       &space;
       const dealii::TrilinosWrappers::MPI::Vector &solution;
       /// The coefficients of the current cell's DoFs.
-      std::vector<double>        coefficients;
-      cell_iterator              current;
+      std::vector<double> coefficients;
+      /// The first cell of the current projection's patch (the cell where
+      /// not patched), and the cell of the last call.
+      cell_iterator              current, last_cell;
       bool                       has_current = false;
       Spaces::CellShapeData<dim> cd;
       DilatationProjection<dim>  projection;
