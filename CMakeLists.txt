@@ -90,6 +90,7 @@ set(MESHBLEND_SOURCES
   source/meshfree/shape_function_evaluator.cc
   source/meshfree/shape_function_evaluator_batched.cc
   source/meshfree/sph_estimate.cc
+  source/physics/augmented_lagrangian.cc
   source/physics/cell_integration.cc
   source/physics/collocation_1d.cc
   source/physics/collocation_wave_1d.cc

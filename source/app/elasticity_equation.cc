@@ -174,6 +174,7 @@ namespace meshblend
         data.exact      = exact_u.get();
         data.traction_from_exact  = scene.elasticity.traction_from_exact;
         data.projected_dilatation = scene.elasticity.projected_dilatation;
+        data.augmented_lagrangian = scene.elasticity.augmented_lagrangian;
         data.incompatible_modes   = scene.elasticity.incompatible_modes;
         for (const auto &[id, mask] : scene.elasticity.displacement_parts)
           data.dirichlet_parts[id] =

@@ -285,6 +285,8 @@ namespace meshblend
                 << ", \"checkerboard_quotient\": "
                 << json_number(r.solver.checkerboard_quotient)
                 << ", \"stored_entries\": " << r.solver.stored_entries
+                << ", \"solves\": " << r.solver.solves
+                << ", \"outer_change\": " << json_number(r.solver.outer_change)
                 << "},\n       \"max_condition_number\": "
                 << json_number(r.max_condition_number)
                 << ",\n       \"min_covering_particles\": " << r.min_covering

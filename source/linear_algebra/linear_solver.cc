@@ -199,8 +199,9 @@ namespace meshblend
       void
       solve_direct(const dealii::TrilinosWrappers::SparseMatrix &A,
                    dealii::TrilinosWrappers::MPI::Vector        &x,
-                   const dealii::TrilinosWrappers::MPI::Vector  &b,
+                   dealii::TrilinosWrappers::MPI::Vector        &b,
                    const SolverSettings                         &settings,
+                   const NextRightHandSide                      &next,
                    SolverReport                                 &report)
       {
         auto                 t0 = Clock::now();
@@ -239,35 +240,53 @@ namespace meshblend
         check(solver->NumericFactorization(), "numeric factorisation");
         report.setup_seconds = seconds_since(t0);
         t0                   = Clock::now();
-        check(solver->Solve(), "solve");
-        report.iterations = 1;
-
-        // Iterative refinement: x += A^-1 (b - A x) with the factors, the
-        // residual compensated (compensated_residual), while the
-        // corrections shrink (the first to below half of x: where cond(A)
-        // 1e-16 nears 1 a correction is as large as x and no better) and
-        // are above x's own round-off.
+        report.iterations    = 1;
         dealii::TrilinosWrappers::MPI::Vector r(b), d(x);
-        double                                previous = x.linfty_norm();
-        for (unsigned int step = 0; step < settings.refinement_steps; ++step)
+        do
           {
-            compensated_residual(A, x, b, r);
-            d = 0;
-            problem.SetLHS(&d.trilinos_vector());
-            problem.SetRHS(&r.trilinos_vector());
-            check(solver->Solve(), "refinement solve");
-            const double size = d.linfty_norm();
-            if (!(size < 0.5 * previous))
-              break; // not contracting (singular to working precision)
-            x += d;
-            ++report.refinement_steps;
-            previous = size;
-            if (size <=
-                std::numeric_limits<double>::epsilon() * x.linfty_norm())
-              break;
-          }
+            problem.SetLHS(&x.trilinos_vector());
+            problem.SetRHS(&b.trilinos_vector());
+            check(solver->Solve(), "solve");
+            ++report.solves;
+            // Iterative refinement: x += A^-1 (b - A x) with the factors,
+            // the residual compensated (compensated_residual), while the
+            // corrections shrink (the first to below half of x: where
+            // cond(A) 1e-16 nears 1 a correction is as large as x and no
+            // better) and are above x's own round-off.
+            double previous = x.linfty_norm();
+            for (unsigned int step = 0; step < settings.refinement_steps;
+                 ++step)
+              {
+                compensated_residual(A, x, b, r);
+                d = 0;
+                problem.SetLHS(&d.trilinos_vector());
+                problem.SetRHS(&r.trilinos_vector());
+                check(solver->Solve(), "refinement solve");
+                const double size = d.linfty_norm();
+                if (!(size < 0.5 * previous))
+                  break; // not contracting (singular to working precision)
+                x += d;
+                ++report.refinement_steps;
+                previous = size;
+                if (size <=
+                    std::numeric_limits<double>::epsilon() * x.linfty_norm())
+                  break;
+              }
+        } while (next && next(x, b, report.outer_change));
         report.solve_seconds = seconds_since(t0);
       }
+
+
+
+      /// One CG or GMRES solve of A x = b, from x, preconditioned by @p amg.
+      void
+      solve_krylov(const std::string                               &type,
+                   const dealii::TrilinosWrappers::SparseMatrix    &A,
+                   dealii::TrilinosWrappers::MPI::Vector           &x,
+                   const dealii::TrilinosWrappers::MPI::Vector     &b,
+                   const SolverSettings                            &settings,
+                   const dealii::TrilinosWrappers::PreconditionAMG &amg,
+                   SolverReport                                    &report);
 
 
 
@@ -277,10 +296,9 @@ namespace meshblend
       solve_iteratively(const std::string                            &type,
                         const dealii::TrilinosWrappers::SparseMatrix &A,
                         dealii::TrilinosWrappers::MPI::Vector        &x,
-                        const dealii::TrilinosWrappers::MPI::Vector  &b,
+                        dealii::TrilinosWrappers::MPI::Vector        &b,
                         const SolverSettings                         &settings,
-                        const double                                  target,
-                        dealii::SolverControl                        &control,
+                        const NextRightHandSide                      &next,
                         SolverReport                                 &report)
       {
         auto                                      t0 = Clock::now();
@@ -305,6 +323,32 @@ namespace meshblend
         }
         report.setup_seconds = seconds_since(t0);
         t0                   = Clock::now();
+        // Each solve of an outer iteration starts from the last solution.
+        do
+          {
+            solve_krylov(type, A, x, b, settings, amg, report);
+            ++report.solves;
+        } while (next && next(x, b, report.outer_change));
+        report.solve_seconds = seconds_since(t0);
+      }
+
+
+
+      /// One CG or GMRES solve of A x = b, from x, preconditioned by @p amg.
+      void
+      solve_krylov(const std::string                               &type,
+                   const dealii::TrilinosWrappers::SparseMatrix    &A,
+                   dealii::TrilinosWrappers::MPI::Vector           &x,
+                   const dealii::TrilinosWrappers::MPI::Vector     &b,
+                   const SolverSettings                            &settings,
+                   const dealii::TrilinosWrappers::PreconditionAMG &amg,
+                   SolverReport                                    &report)
+      {
+        const double          target = settings.tolerance * b.l2_norm();
+        dealii::SolverControl control(settings.max_iterations,
+                                      std::max(target, 1e-300),
+                                      false,
+                                      false);
         try
           {
             if (type == "cg-amg")
@@ -338,8 +382,7 @@ namespace meshblend
                        "or use the direct solver.";
             AssertThrow(false, dealii::ExcMessage(message.str()));
           }
-        report.iterations    = control.last_step();
-        report.solve_seconds = seconds_since(t0);
+        report.iterations += control.last_step();
       }
     } // namespace
 
@@ -349,7 +392,8 @@ namespace meshblend
     solve(const dealii::TrilinosWrappers::SparseMatrix &A,
           dealii::TrilinosWrappers::MPI::Vector        &x,
           const dealii::TrilinosWrappers::MPI::Vector  &b,
-          const SolverSettings                         &settings)
+          const SolverSettings                         &settings,
+          const NextRightHandSide                      &next)
     {
       std::string type = settings.type;
       if (type == "auto")
@@ -362,18 +406,14 @@ namespace meshblend
                   dealii::ExcMessage("Unknown direct solver '" +
                                      settings.direct + "'; use mumps or klu."));
       SolverReport report;
-      report.solver                = type;
-      report.stored_entries        = A.n_nonzero_elements();
-      const double          target = settings.tolerance * b.l2_norm();
-      dealii::SolverControl control(settings.max_iterations,
-                                    std::max(target, 1e-300),
-                                    false,
-                                    false);
+      report.solver         = type;
+      report.stored_entries = A.n_nonzero_elements();
+      dealii::TrilinosWrappers::MPI::Vector rhs(b); // the outer iteration's
       if (type == "direct")
-        solve_direct(A, x, b, settings, report);
+        solve_direct(A, x, rhs, settings, next, report);
       else
-        solve_iteratively(type, A, x, b, settings, target, control, report);
-      report.residual = relative_residual(A, x, b);
+        solve_iteratively(type, A, x, rhs, settings, next, report);
+      report.residual = relative_residual(A, x, rhs);
       AssertThrow(std::isfinite(report.residual),
                   dealii::ExcMessage("The linear solve produced NaN or Inf; "
                                      "the system matrix is singular or "

@@ -69,6 +69,7 @@ namespace meshblend
               "full lambda, so that Q1 can bend (Taylor-Beresford-Wilson; "
               "Q1/E4 on parallelograms). none: the plain displacement "
               "formulation.");
+      AugmentedLagrangian::Settings::declare_parameters(prm);
       declare(prm,
               "Per material",
               "",
@@ -136,6 +137,7 @@ namespace meshblend
       const auto remedy    = prm.get("Locking remedy");
       projected_dilatation = remedy != "none";
       incompatible_modes   = remedy == "B-bar + incompatible modes";
+      augmented_lagrangian.parse_parameters(prm);
       elastic_per_material.clear();
       for (const auto &item :
            dealii::Utilities::split_string_list(prm.get("Per material"), ';'))
@@ -208,6 +210,13 @@ namespace meshblend
                     "each cell's Gauss points, but Method/Integration = " +
                     to_string(integration) +
                     ": use Method/Integration = gauss with it."));
+      AssertThrow(!augmented_lagrangian.enabled || projected_dilatation,
+                  dealii::ExcMessage(
+                    "Elasticity/Incompressibility solve = augmented "
+                    "Lagrangian iterates on B-bar's pressure: set "
+                    "Elasticity/Locking remedy = B-bar (or B-bar + "
+                    "incompatible modes), or Incompressibility solve = "
+                    "B-bar matrix."));
       AssertThrow(dim >= 2,
                   dealii::ExcMessage(
                     "Elasticity needs Problem/Dimension = 2 or 3."));

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <memory>
 #include <sstream>
@@ -61,6 +62,7 @@ namespace meshblend
         : SteadyProblem<dim>(triangulation, space, settings, dim)
         , data(data)
         , patches(space)
+        , augmented(data.augmented_lagrangian)
     {
       const auto check_material = [](const ElasticMaterial &m,
                                      const std::string     &where) {
@@ -85,6 +87,13 @@ namespace meshblend
                   dealii::ExcMessage("The incompatible modes come with "
                                      "B-bar: Elasticity/Locking remedy = "
                                      "B-bar + incompatible modes."));
+      AssertThrow(!data.augmented_lagrangian.enabled ||
+                    data.projected_dilatation,
+                  dealii::ExcMessage(
+                    "Elasticity/Incompressibility solve = augmented "
+                    "Lagrangian iterates on B-bar's pressure: set "
+                    "Elasticity/Locking remedy = B-bar (or B-bar + "
+                    "incompatible modes)."));
       AssertThrow(!data.plane_stress || dim == 2,
                   dealii::ExcMessage("Plane stress is a 2D model."));
       AssertThrow(settings.method != DirichletMethod::lagrange,
@@ -221,6 +230,7 @@ namespace meshblend
         };
       this->distribute_dofs(n, {}, cell_system);
       results.method = space.name();
+      augmented.reinit(triangulation.n_active_cells());
     }
 
 
@@ -438,6 +448,8 @@ namespace meshblend
                              space, cell, cd, integration.gauss_rule());
         const bool   projected        = data.projected_dilatation && !modes;
         const double lambda_pointwise = projected ? 0. : lambda;
+        // r in place of lambda under the augmented Lagrangian (its blocks).
+        const double lambda_projected = augmented.penalty(lambda, mu);
         elastic_cell_matrix(
           cd, test_gradients, lambda_pointwise, mu, !vci.active(), scratch, A);
         if (data.body_force)
@@ -467,7 +479,7 @@ namespace meshblend
                                       cell->diameter(),
                                       cd,
                                       test_gradients);
-            scratch.projection.add_volumetric_matrix(lambda, A);
+            scratch.projection.add_volumetric_matrix(lambda_projected, A);
             scratch.has_patch = false;
           }
         if (modes)
@@ -479,13 +491,24 @@ namespace meshblend
                                  lambda_pointwise,
                                  A);
         LinearAlgebra::interleaved_dofs(cd.dofs, dim, part.dofs);
+        if (projected && !patched)
+          augmented.set_block(cell->active_cell_index(),
+                              part.dofs,
+                              scratch.projection,
+                              lambda,
+                              lambda_projected);
         if (patched && patches.designated(cell))
           {
             // After the cell's part: next() may move the parts.
             const auto &dofs  = scratch.patch.dofs;
             auto       &whole = systems.next(dim * dofs.size());
-            scratch.projection.add_volumetric_matrix(lambda, whole.A);
+            scratch.projection.add_volumetric_matrix(lambda_projected, whole.A);
             LinearAlgebra::interleaved_dofs(dofs, dim, whole.dofs);
+            augmented.set_block(cell->active_cell_index(),
+                                whole.dofs,
+                                scratch.projection,
+                                lambda,
+                                lambda_projected);
           }
         if (cell->at_boundary())
           assemble_faces(cell,
@@ -495,6 +518,19 @@ namespace meshblend
                          systems);
       };
       this->assemble_cells(worker, ElasticityScratch<dim>());
+    }
+
+
+
+    template <int dim>
+    LinearAlgebra::NextRightHandSide
+    ElasticityProblem<dim>::outer_iteration()
+    {
+      return augmented.outer_iteration(constraints,
+                                       system_rhs,
+                                       owned_dofs,
+                                       this->read_dofs(),
+                                       partition.comm());
     }
 
 

@@ -74,8 +74,8 @@ namespace meshblend
       auto solver       = settings.solver_for(system_matrix.m());
       solver.components = n_components;
       solver.dimension  = dim;
-      results.solver =
-        LinearAlgebra::solve(system_matrix, x, system_rhs, solver);
+      results.solver    = LinearAlgebra::solve(
+        system_matrix, x, system_rhs, solver, outer_iteration());
       constraints.distribute(x);
       solution_vector.reinit(owned_dofs, read_dofs(), partition.comm());
       solution_vector = x;

@@ -9,6 +9,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -101,21 +102,44 @@ namespace meshblend
       /// the AMG set-up and a factorisation pay for (a pattern that keeps
       /// pairs of functions sharing no integration point stores zeros).
       std::uint64_t stored_entries = 0;
+      /// The solves with this matrix: 1, or the outer iterations of a
+      /// NextRightHandSide (the augmented Lagrangian's pressure updates),
+      /// each reusing the factors or the AMG hierarchy of the first.
+      unsigned int solves = 0;
+      /// The outer iteration's last relative change (its pressure, for
+      /// the augmented Lagrangian); NaN without one.
+      double outer_change = std::numeric_limits<double>::quiet_NaN();
       /// Wall time to set up the preconditioner (AMG) or factorise (MUMPS or
       /// KLU), and of the iterations or the triangular solves.
       double setup_seconds = 0, solve_seconds = 0;
     };
 
     /**
-     * Solves A x = b with the configured Trilinos solver. A solver that does
-     * not converge within its iteration limit throws with the iteration
-     * count, the residual reached and what to change.
+     * An outer iteration around the solves of one matrix: called with the
+     * solution x of each solve, it writes the next right-hand side into b,
+     * its relative change into the last argument, and returns whether to
+     * solve again. The matrix is factorised (or its
+     * AMG set up) once, so that each further solve costs a triangular
+     * solve (or a warm-started CG).
+     */
+    using NextRightHandSide =
+      std::function<bool(const dealii::TrilinosWrappers::MPI::Vector &x,
+                         dealii::TrilinosWrappers::MPI::Vector       &b,
+                         double                                      &change)>;
+
+    /**
+     * Solves A x = b with the configured Trilinos solver, and again with
+     * each right-hand side that @p next gives (none if empty). A solver that
+     * does not converge within its iteration limit throws with the
+     * iteration count, the residual reached and what to change. The
+     * residual reported is that of the last solve.
      */
     SolverReport
     solve(const dealii::TrilinosWrappers::SparseMatrix &A,
           dealii::TrilinosWrappers::MPI::Vector        &x,
           const dealii::TrilinosWrappers::MPI::Vector  &b,
-          const SolverSettings                         &settings);
+          const SolverSettings                         &settings,
+          const NextRightHandSide                      &next = {});
   } // namespace LinearAlgebra
 } // namespace meshblend
 

@@ -95,6 +95,20 @@ namespace meshblend
                            unsigned int              j,
                            unsigned int              d) const;
 
+      /// D = M^{-1} G_u, the coefficients of Pi div of each trial function
+      /// (dim i + c) in the projection's basis, and the test moments G_v;
+      /// each n_basis x (dim n_dofs()).
+      const dealii::FullMatrix<double> &
+      projected_trial_coefficients() const
+      {
+        return projected_trial;
+      }
+      const dealii::FullMatrix<double> &
+      test_moment_matrix() const
+      {
+        return test_moments;
+      }
+
       /// The degree k of the last reinit().
       unsigned int
       projection_degree() const

@@ -5,6 +5,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <meshblend/physics/augmented_lagrangian.h>
 #include <meshblend/physics/cell_integration.h>
 
 #include <map>
@@ -35,6 +36,8 @@ namespace meshblend
       bool projected_dilatation = false;
       /// Elasticity/Locking remedy = B-bar + incompatible modes
       bool incompatible_modes = false;
+      /// Elasticity/Incompressibility solve and Augmented Lagrangian *.
+      AugmentedLagrangian::Settings augmented_lagrangian;
       /// boundary id -> fixed components (x, y, z). No initialiser:
       /// Elasticity/Displacement boundary ids' default ("") is declared as
       /// text.

@@ -16,6 +16,7 @@
 #include <meshblend/linear_algebra/cell_partition.h>
 #include <meshblend/linear_algebra/dof_distribution.h>
 #include <meshblend/linear_algebra/linear_solver.h>
+#include <meshblend/physics/augmented_lagrangian.h>
 #include <meshblend/physics/diffusion_problem.h>
 #include <meshblend/physics/dilatation_patches.h>
 #include <meshblend/physics/dilatation_projection.h>
@@ -70,6 +71,10 @@ namespace meshblend
       /// (physics/incompatible_modes.h) in place of the projection there,
       /// so that Q1 cells can bend.
       bool incompatible_modes = false;
+      /// With B-bar, the system solved as its mixed (u, p) problem by
+      /// pressure updates (physics/augmented_lagrangian.h), so that lambda
+      /// does not enter the matrix.
+      AugmentedLagrangian::Settings augmented_lagrangian;
       /// Dirichlet parts and which components they fix (all: clamped; one:
       /// a symmetry or roller condition).
       std::map<dealii::types::boundary_id, std::vector<bool>> dirichlet_parts;
@@ -157,6 +162,10 @@ namespace meshblend
         const Add                                    &add) const;
       void
       compute_errors() override;
+      /// With the augmented Lagrangian, its pressure updates: each gives
+      /// the next right-hand side from the last solution.
+      LinearAlgebra::NextRightHandSide
+      outer_iteration() override;
 
       using SteadyProblem<dim>::triangulation;
       using SteadyProblem<dim>::space;
@@ -176,6 +185,9 @@ namespace meshblend
       ElasticityData<dim> data;
       /// Where B-bar projects over families of cells.
       DilatationPatches<dim> patches;
+      /// The pressures and blocks of the augmented Lagrangian (unused
+      /// without it).
+      AugmentedLagrangian augmented;
     };
   } // namespace Physics
 } // namespace meshblend

@@ -165,6 +165,14 @@ namespace meshblend
       void
       solve();
 
+      /// An outer iteration around the solves with the assembled matrix
+      /// (the augmented Lagrangian's pressure updates); none by default.
+      virtual LinearAlgebra::NextRightHandSide
+      outer_iteration()
+      {
+        return {};
+      }
+
       /// The solver diagnostic of the matrix after the solve:
       /// results.solver.checkerboard_quotient (not on a distributed mesh).
       void
