@@ -144,8 +144,8 @@ namespace meshblend
                 << s.max_updates
                 << " updates (Elasticity/Augmented Lagrangian max updates). "
                    "Raise Elasticity/Augmented Lagrangian factor (fewer "
-                   "updates, a larger round-off) or the update limit, or "
-                   "loosen the tolerance.";
+                   "updates, a larger round-off), its acceleration (if 0) "
+                   "or its update limit, or loosen its tolerance.";
         AssertThrow(state->updates < s.max_updates,
                     dealii::ExcMessage(message.str()));
         return true;
