@@ -286,7 +286,48 @@ namespace meshblend
                    const dealii::TrilinosWrappers::MPI::Vector     &b,
                    const SolverSettings                            &settings,
                    const dealii::TrilinosWrappers::PreconditionAMG &amg,
-                   SolverReport                                    &report);
+                   SolverReport                                    &report)
+      {
+        const double          target = settings.tolerance * b.l2_norm();
+        dealii::SolverControl control(settings.max_iterations,
+                                      std::max(target, 1e-300),
+                                      false,
+                                      false);
+        try
+          {
+            if (type == "cg-amg")
+              {
+                dealii::SolverCG<dealii::TrilinosWrappers::MPI::Vector> cg(
+                  control);
+                cg.connect_condition_number_slot(
+                  [&report](const double c) { report.condition_estimate = c; });
+                cg.solve(A, x, b, amg);
+              }
+            else
+              {
+                dealii::SolverGMRES<dealii::TrilinosWrappers::MPI::Vector>
+                  gmres(
+                    control,
+                    dealii::SolverGMRES<dealii::TrilinosWrappers::MPI::Vector>::
+                      AdditionalData(100));
+                gmres.connect_condition_number_slot(
+                  [&report](const double c) { report.condition_estimate = c; });
+                gmres.solve(A, x, b, amg);
+              }
+          }
+        catch (const dealii::SolverControl::NoConvergence &e)
+          {
+            std::ostringstream message;
+            message << "The " << type << " solver did not converge: after "
+                    << e.last_step << " iterations the residual is "
+                    << std::scientific << std::setprecision(3)
+                    << e.last_residual << " (target " << target
+                    << "). Raise the iteration limit, loosen the tolerance, "
+                       "or use the direct solver.";
+            AssertThrow(false, dealii::ExcMessage(message.str()));
+          }
+        report.iterations += control.last_step();
+      }
 
 
 
@@ -330,59 +371,6 @@ namespace meshblend
             ++report.solves;
         } while (next && next(x, b, report.outer_change));
         report.solve_seconds = seconds_since(t0);
-      }
-
-
-
-      /// One CG or GMRES solve of A x = b, from x, preconditioned by @p amg.
-      void
-      solve_krylov(const std::string                               &type,
-                   const dealii::TrilinosWrappers::SparseMatrix    &A,
-                   dealii::TrilinosWrappers::MPI::Vector           &x,
-                   const dealii::TrilinosWrappers::MPI::Vector     &b,
-                   const SolverSettings                            &settings,
-                   const dealii::TrilinosWrappers::PreconditionAMG &amg,
-                   SolverReport                                    &report)
-      {
-        const double          target = settings.tolerance * b.l2_norm();
-        dealii::SolverControl control(settings.max_iterations,
-                                      std::max(target, 1e-300),
-                                      false,
-                                      false);
-        try
-          {
-            if (type == "cg-amg")
-              {
-                dealii::SolverCG<dealii::TrilinosWrappers::MPI::Vector> cg(
-                  control);
-                cg.connect_condition_number_slot(
-                  [&report](const double c) { report.condition_estimate = c; });
-                cg.solve(A, x, b, amg);
-              }
-            else
-              {
-                dealii::SolverGMRES<dealii::TrilinosWrappers::MPI::Vector>
-                  gmres(
-                    control,
-                    dealii::SolverGMRES<dealii::TrilinosWrappers::MPI::Vector>::
-                      AdditionalData(100));
-                gmres.connect_condition_number_slot(
-                  [&report](const double c) { report.condition_estimate = c; });
-                gmres.solve(A, x, b, amg);
-              }
-          }
-        catch (const dealii::SolverControl::NoConvergence &e)
-          {
-            std::ostringstream message;
-            message << "The " << type << " solver did not converge: after "
-                    << e.last_step << " iterations the residual is "
-                    << std::scientific << std::setprecision(3)
-                    << e.last_residual << " (target " << target
-                    << "). Raise the iteration limit, loosen the tolerance, "
-                       "or use the direct solver.";
-            AssertThrow(false, dealii::ExcMessage(message.str()));
-          }
-        report.iterations += control.last_step();
       }
     } // namespace
 
