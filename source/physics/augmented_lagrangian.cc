@@ -49,8 +49,8 @@ namespace meshblend
               "Augmented Lagrangian tolerance",
               IO::parameter_text(defaults.tolerance),
               Double(1e-15, 1e-2),
-              "The updates stop when one changes u by at most this, relative "
-              "to its largest value.");
+              "The updates stop when the pressure update's residual |g(P) - "
+              "P| / |g(P)| is at most this.");
       declare(prm,
               "Augmented Lagrangian acceleration",
               IO::parameter_text(defaults.acceleration),
@@ -97,11 +97,12 @@ namespace meshblend
     {
       if (!parameters.enabled)
         return {};
-      // The updates done and the last solution.
+      // The updates done, the smallest residual so far and the updates
+      // since it last halved.
       struct State
       {
-        unsigned int                          updates = 0;
-        dealii::TrilinosWrappers::MPI::Vector last;
+        unsigned int updates = 0, since_best = 0;
+        double       best = 1;
       };
       auto state = std::make_shared<State>();
       return [this, state, &constraints, &rhs, owned, relevant, comm](
@@ -113,41 +114,54 @@ namespace meshblend
         dealii::TrilinosWrappers::MPI::Vector u(x);
         constraints.distribute(u);
         dealii::TrilinosWrappers::MPI::Vector ghosted(owned, relevant, comm);
-        ghosted                      = u;
-        b                            = 0;
-        const double pressure_change = update(ghosted, constraints, b, comm);
+        ghosted = u;
+        b       = 0;
+        // 0 where every block has r = lambda: the first solve was B-bar's.
+        const bool exact = update(ghosted, constraints, b, comm) == 0.;
         b.compress(dealii::VectorOperation::add);
         b += rhs;
-        // The iteration stops on the change of u, not of the pressure:
-        // pressure modes that the displacements hardly see (a weak inf-sup
-        // constant, as on the meshfree patches) settle slowly and matter
-        // little.
-        if (pressure_change == 0.)
-          change = 0; // B-bar's matrix: the first solve was the solution
-        else if (state->updates == 0)
-          change = 1;
-        else
-          {
-            state->last -= u;
-            change = state->last.linfty_norm() / u.linfty_norm();
-          }
-        state->last = u;
-        ++state->updates;
+        const unsigned int updates = ++state->updates;
+        // The iteration stops on the residual of the fixed point, |g(P) -
+        // P| / |g(P)|, not on the change of P or u: Anderson's mixing can
+        // stall with both nearly still away from the fixed point.
+        change        = exact ? 0. : last_residual;
         const auto &s = parameters;
-        if (pressure_change == 0. || change <= s.tolerance)
+        if (change <= s.tolerance)
           return false;
+        // A residual that has not halved in 10 updates has met the accuracy
+        // of the solves (an iterative solver's tolerance): below 1e-6 that
+        // is kept (summary.json's outer_change says where it ended), above
+        // it the solves are too inexact for the pressure.
+        if (change < 0.5 * state->best)
+          {
+            state->best       = change;
+            state->since_best = 0;
+          }
+        else if (++state->since_best >= 10)
+          {
+            std::ostringstream stalled;
+            stalled << std::scientific << std::setprecision(3)
+                    << "The augmented Lagrangian's pressure residual stalls "
+                       "at "
+                    << change << " (relative) after " << updates
+                    << " updates: the solves are too inexact for the "
+                       "pressure to settle. Use Solver/Type = direct or a "
+                       "smaller Solver/Tolerance.";
+            AssertThrow(change <= 1e-6, dealii::ExcMessage(stalled.str()));
+            return false;
+          }
         std::ostringstream message;
         message << std::scientific << std::setprecision(3)
-                << "The augmented Lagrangian's update " << state->updates
-                << " changed u by " << change << " (relative), above its "
+                << "The augmented Lagrangian's update " << updates
+                << " left a pressure residual of " << change
+                << " (relative), above its "
                 << "tolerance " << s.tolerance << ", at the limit of "
                 << s.max_updates
                 << " updates (Elasticity/Augmented Lagrangian max updates). "
                    "Raise Elasticity/Augmented Lagrangian factor (fewer "
                    "updates, a larger round-off), its acceleration (if 0) "
                    "or its update limit, or loosen its tolerance.";
-        AssertThrow(state->updates < s.max_updates,
-                    dealii::ExcMessage(message.str()));
+        AssertThrow(updates < s.max_updates, dealii::ExcMessage(message.str()));
         return true;
       };
     }
@@ -300,8 +314,18 @@ namespace meshblend
       // plain update contracts by mu / (mu + r s) per mode, slowly where
       // the displacements hardly see a pressure mode (small s).
       std::vector<double> f(g.size());
-      for (std::size_t i = 0; i < g.size(); ++i)
-        f[i] = g[i] - pressure[i];
+      {
+        double ff = 0, gg = 0;
+        for (std::size_t i = 0; i < g.size(); ++i)
+          {
+            f[i] = g[i] - pressure[i];
+            ff += f[i] * f[i];
+            gg += g[i] * g[i];
+          }
+        ff            = dealii::Utilities::MPI::sum(ff, comm);
+        gg            = dealii::Utilities::MPI::sum(gg, comm);
+        last_residual = gg > 0 ? std::sqrt(ff / gg) : 0.;
+      }
       if (parameters.acceleration > 0 && !last_f.empty())
         {
           std::vector<double> df(g.size()), dg(g.size());
@@ -324,7 +348,7 @@ namespace meshblend
       if (m == 0)
         return g;
       // The normal equations, summed over the ranks, scaled to a unit
-      // diagonal and solved by a rank-revealing decomposition (columns
+      // diagonal and solved by a singular value decomposition (columns
       // that have become dependent get no weight).
       std::vector<double> products(m * m + m, 0.);
       for (unsigned int a = 0; a < m; ++a)
@@ -353,10 +377,20 @@ namespace meshblend
             N(a, b) = N(b, a) = products[a * m + b] * scale(a) * scale(b);
           rhs(a) = products[m * m + a] * scale(a);
         }
-      Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> qr(N);
-      qr.setThreshold(1e-12);
-      const Eigen::VectorXd gamma = scale.cwiseProduct(qr.solve(rhs));
-      std::vector<double>   next  = g;
+      // Singular values below 1e-10 of the largest (dependent columns)
+      // get no weight.
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(N,
+                                            Eigen::ComputeThinU |
+                                              Eigen::ComputeThinV);
+      svd.setThreshold(1e-10);
+      const Eigen::VectorXd gamma = scale.cwiseProduct(svd.solve(rhs));
+      if (!gamma.allFinite())
+        {
+          history_f.clear();
+          history_g.clear();
+          return g;
+        }
+      std::vector<double> next = g;
       for (unsigned int a = 0; a < m; ++a)
         for (std::size_t i = 0; i < g.size(); ++i)
           next[i] -= gamma(a) * history_g[a][i];

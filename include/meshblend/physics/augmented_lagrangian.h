@@ -59,8 +59,9 @@ namespace meshblend
         bool enabled = false;
         /// r / mu.
         double factor = 100;
-        /// The pressure's relative change at which the updates stop.
-        double tolerance = 1e-12;
+        /// The residual |g(P) - P| / |g(P)| of the pressure update g at
+        /// which the updates stop.
+        double tolerance = 1e-10;
         /// More updates than this is an error.
         unsigned int max_updates = 200;
         /// The updates Anderson mixing remembers (0: the plain update).
@@ -124,9 +125,9 @@ namespace meshblend
        * right-hand side @p rhs without pressure; constraints @p
        * constraints; the rank's DoFs @p owned, those its blocks read @p
        * relevant): each distributes the constraints of the last solution,
-       * updates the pressures, and gives the next right-hand side, until an
-       * update changes u by at most the tolerance relative to its largest
-       * value. Empty when not enabled.
+       * updates the pressures, and gives the next right-hand side, until the
+       * update's residual is at most the tolerance. Empty when not
+       * enabled.
        */
       LinearAlgebra::NextRightHandSide
       outer_iteration(const dealii::AffineConstraints<double>     &constraints,
@@ -183,6 +184,9 @@ namespace meshblend
       /// the last ones (Anderson's history).
       std::vector<double>              last_f, last_g;
       std::vector<std::vector<double>> history_f, history_g;
+      /// |f| / |g| of the last update: how far the pressure is from the
+      /// fixed point.
+      double last_residual = 1;
     };
   } // namespace Physics
 } // namespace meshblend
