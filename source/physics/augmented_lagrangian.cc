@@ -117,14 +117,13 @@ namespace meshblend
         ghosted = u;
         b       = 0;
         // 0 where every block has r = lambda: the first solve was B-bar's.
-        const bool exact = update(ghosted, constraints, b, comm) == 0.;
+        change = update(ghosted, constraints, b, comm);
         b.compress(dealii::VectorOperation::add);
         b += rhs;
         const unsigned int updates = ++state->updates;
         // The iteration stops on the residual of the fixed point, |g(P) -
         // P| / |g(P)|, not on the change of P or u: Anderson's mixing can
         // stall with both nearly still away from the fixed point.
-        change        = exact ? 0. : last_residual;
         const auto &s = parameters;
         if (change <= s.tolerance)
           return false;
@@ -265,13 +264,8 @@ namespace meshblend
           pressure = g;
           return 0.;
         }
-      std::vector<double> next   = accelerated(g, comm);
-      double              change = 0, size = 0;
-      for (std::size_t i = 0; i < next.size(); ++i)
-        {
-          change += (next[i] - pressure[i]) * (next[i] - pressure[i]);
-          size += next[i] * next[i];
-        }
+      double              residual = 0;
+      std::vector<double> next     = accelerated(g, comm, residual);
       pressure.swap(next);
       // -(1 - r / lambda) G_v^T P into the right-hand side.
       dealii::Vector<double> local;
@@ -287,9 +281,7 @@ namespace meshblend
               local(j) -= keep * b.G_v(k, j) * pressure[b.offset + k];
           constraints.distribute_local_to_global(local, b.dofs, correction);
         }
-      change = dealii::Utilities::MPI::sum(change, comm);
-      size   = dealii::Utilities::MPI::sum(size, comm);
-      return size > 0 ? std::sqrt(change / size) : 0.;
+      return residual;
     }
 
 
@@ -305,7 +297,8 @@ namespace meshblend
 
     std::vector<double>
     AugmentedLagrangian::accelerated(const std::vector<double> &g,
-                                     const MPI_Comm             comm)
+                                     const MPI_Comm             comm,
+                                     double                    &residual)
     {
       // Anderson mixing (Walker & Ni 2011, type II): with f = g - P and the
       // differences dF, dG of the last few f and g, the next pressure is
@@ -322,9 +315,9 @@ namespace meshblend
             ff += f[i] * f[i];
             gg += g[i] * g[i];
           }
-        ff            = dealii::Utilities::MPI::sum(ff, comm);
-        gg            = dealii::Utilities::MPI::sum(gg, comm);
-        last_residual = gg > 0 ? std::sqrt(ff / gg) : 0.;
+        ff       = dealii::Utilities::MPI::sum(ff, comm);
+        gg       = dealii::Utilities::MPI::sum(gg, comm);
+        residual = gg > 0 ? std::sqrt(ff / gg) : 0.;
       }
       if (parameters.acceleration > 0 && !last_f.empty())
         {

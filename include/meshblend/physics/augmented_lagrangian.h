@@ -138,12 +138,12 @@ namespace meshblend
 
       /**
        * One update from the solution @p u (constraints distributed, every
-       * DoF of the rank's blocks readable): P <- (1 - r / lambda) P + r D u
-       * per block, and -(1 - r / lambda) G_v^T P added into @p correction
-       * through @p constraints (compress it after). Returns the relative
-       * change of the pressures, |P_new - P| / |P_new| over all ranks of
-       * @p comm (0 where every block has r = lambda: the solve was then
-       * B-bar's).
+       * DoF of the rank's blocks readable): g = (1 - r / lambda) P + r D u
+       * per block, P <- Anderson's mix of it with the last updates, and
+       * -(1 - r / lambda) G_v^T P added into @p correction through
+       * @p constraints (compress it after). Returns the residual
+       * |g - P| / |g| over all ranks of @p comm, 0 where every block has
+       * r = lambda (the solve was then B-bar's).
        */
       double
       update(const dealii::TrilinosWrappers::MPI::Vector &u,
@@ -172,9 +172,12 @@ namespace meshblend
       keep_factor(const Block &b);
 
       /// The next pressure from the plain update @p g of the current one,
-      /// by Anderson mixing over the last updates.
+      /// by Anderson mixing over the last updates; |g - P| / |g| into
+      /// @p residual.
       std::vector<double>
-      accelerated(const std::vector<double> &g, MPI_Comm comm);
+      accelerated(const std::vector<double> &g,
+                  MPI_Comm                   comm,
+                  double                    &residual);
 
       Settings           parameters;
       std::vector<Block> blocks;
@@ -184,9 +187,6 @@ namespace meshblend
       /// the last ones (Anderson's history).
       std::vector<double>              last_f, last_g;
       std::vector<std::vector<double>> history_f, history_g;
-      /// |f| / |g| of the last update: how far the pressure is from the
-      /// fixed point.
-      double last_residual = 1;
     };
   } // namespace Physics
 } // namespace meshblend
