@@ -94,6 +94,15 @@ namespace meshblend
                     "Lagrangian iterates on B-bar's pressure: set "
                     "Elasticity/Locking remedy = B-bar (or B-bar + "
                     "incompatible modes)."));
+      AssertThrow(!data.augmented_lagrangian.enabled ||
+                    settings.method == DirichletMethod::constraints ||
+                    data.dirichlet_parts.empty(),
+                  dealii::ExcMessage(
+                    "Elasticity/Incompressibility solve = augmented "
+                    "Lagrangian needs the displacements as constraints "
+                    "(fem, hybrid): weak displacement terms carry lambda on "
+                    "the boundary, which the iterated pressure does not "
+                    "hold."));
       AssertThrow(!data.plane_stress || dim == 2,
                   dealii::ExcMessage("Plane stress is a 2D model."));
       AssertThrow(settings.method != DirichletMethod::lagrange,

@@ -82,3 +82,25 @@ TEST(AugmentedLagrangian, ConvergesToTheBBarSolution)
   difference -= reference;
   EXPECT_EQ(difference.linfty_norm(), 0.);
 }
+
+// The pressure updates hold no weak displacement terms: a problem that
+// imposes its displacements by Nitsche is refused at construction.
+TEST(AugmentedLagrangian, RefusesWeakDisplacements)
+{
+  dealii::Triangulation<2> tria;
+  dealii::GridGenerator::hyper_cube(tria);
+  tria.refine_global(1);
+  Spaces::FESpace<2>                       space(tria, 2);
+  Physics::ElasticityData<2>               data;
+  const dealii::Functions::ZeroFunction<2> zero(2);
+  data.dirichlet                    = &zero;
+  data.dirichlet_parts[0]           = {true, true};
+  data.projected_dilatation         = true;
+  data.augmented_lagrangian.enabled = true;
+  Physics::ElasticitySettings settings;
+  settings.method = Boundary::DirichletMethod::nitsche;
+  EXPECT_THROW(Physics::ElasticityProblem<2>(tria, space, data, settings),
+               dealii::ExceptionBase);
+  settings.method = Boundary::DirichletMethod::constraints;
+  EXPECT_NO_THROW(Physics::ElasticityProblem<2>(tria, space, data, settings));
+}
