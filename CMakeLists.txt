@@ -96,6 +96,7 @@ set(MESHBLEND_SOURCES
   source/physics/collocation_wave_1d.cc
   source/physics/diffusion_parameters.cc
   source/physics/dilatation_projection.cc
+  source/physics/projected_nitsche.cc
   source/physics/dilatation_patches.cc
   source/physics/incompatible_modes.cc
   source/physics/nodal_volumes.cc

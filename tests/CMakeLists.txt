@@ -9,6 +9,7 @@ add_executable(meshblend_unit_tests
   unit/main.cc
   unit/test_hybrid_space.cc
   unit/test_augmented_lagrangian.cc
+  unit/test_projected_nitsche.cc
   unit/test_elasticity_fesystem.cc
   unit/test_kernel.cc
   unit/test_methods.cc

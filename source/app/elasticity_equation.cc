@@ -8,6 +8,7 @@
 #include <meshblend/io/short_number.h>
 #include <meshblend/physics/dilatation_projection.h>
 #include <meshblend/physics/elasticity_problem.h>
+#include <meshblend/physics/projected_nitsche.h>
 #include <meshblend/postprocess/solution_output.h>
 
 #include <algorithm>
@@ -61,9 +62,18 @@ namespace meshblend
         {
           Physics::ElasticitySettings s;
           static_cast<Physics::SteadySettings &>(s) = settings;
+          nitsche = s.method == Boundary::DirichletMethod::nitsche;
           return std::make_unique<Physics::ElasticityProblem<dim>>(
             triangulation, space, data, s);
         }
+
+        /// B-bar's pressure lambda Pi div u_h of @p solution, corrected at
+        /// Nitsche faces as the problem solved it
+        /// (physics/projected_nitsche.h); null without B-bar.
+        std::shared_ptr<Physics::ProjectedDivergence<dim>>
+        projected_divergence(
+          const Spaces::ApproximationSpace<dim>       &space,
+          const dealii::TrilinosWrappers::MPI::Vector &solution) const;
 
         const dealii::Function<dim> *
         exact_solution() const override
@@ -113,6 +123,9 @@ namespace meshblend
         std::unique_ptr<dealii::FunctionParser<dim>> exact_u, body_force,
           displacement, traction;
         Physics::ElasticityData<dim> data;
+        /// Whether the last problem made (whose results are written next)
+        /// imposes its displacements by Nitsche.
+        mutable bool nitsche = false;
       };
 
 
@@ -237,6 +250,36 @@ namespace meshblend
 
 
       template <int dim>
+      std::shared_ptr<Physics::ProjectedDivergence<dim>>
+      ElasticityEquation<dim>::projected_divergence(
+        const Spaces::ApproximationSpace<dim>       &space,
+        const dealii::TrilinosWrappers::MPI::Vector &solution) const
+      {
+        if (!data.projected_dilatation)
+          return {};
+        auto projected =
+          std::make_shared<Physics::ProjectedDivergence<dim>>(space, solution);
+        if (nitsche)
+          {
+            Physics::DirichletFaces<dim> faces;
+            faces.parts   = &data.dirichlet_parts;
+            faces.values  = data.dirichlet;
+            faces.nitsche = true;
+            const dealii::QGauss<dim - 1> rule(
+              space.default_quadrature_points());
+            faces.face_quadrature =
+              [rule](
+                const typename dealii::Triangulation<dim>::active_cell_iterator
+                  &) -> const dealii::Quadrature<dim - 1> & { return rule; };
+            projected->set_correction(
+              Physics::nitsche_pressure_correction(space, solution, faces));
+          }
+        return projected;
+      }
+
+
+
+      template <int dim>
       ProbeValues
       ElasticityEquation<dim>::evaluate_probes(
         const dealii::Triangulation<dim>            &triangulation,
@@ -273,8 +316,7 @@ namespace meshblend
                 // B-bar: the pressure is lambda Pi div u_h, not lambda div u_h.
                 const double lambda = data.lame(material).first;
                 const double shift =
-                  Physics::ProjectedDivergence<dim>(space, solution)
-                    .value(cell.first, x) -
+                  projected_divergence(space, solution)->value(cell.first, x) -
                   dealii::trace(grad);
                 for (unsigned int a = 0; a < dim; ++a)
                   sigma[a][a] += lambda * shift;
@@ -337,11 +379,7 @@ namespace meshblend
           for (unsigned int b = a; b < dim; ++b)
             names.push_back(std::string("sigma_") + axes[a] + axes[b]);
         names.push_back("von_mises");
-        std::shared_ptr<Physics::ProjectedDivergence<dim>> projected;
-        if (data.projected_dilatation)
-          projected =
-            std::make_shared<Physics::ProjectedDivergence<dim>>(space,
-                                                                solution);
+        const auto projected = projected_divergence(space, solution);
         const auto evaluate =
           [this, projected](
             const dealii::Point<dim> &x,

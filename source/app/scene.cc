@@ -209,24 +209,6 @@ namespace meshblend
                             names,
                             distributed_conditions());
       }
-      // The augmented Lagrangian holds the pressure of the cells; the
-      // weak displacement terms (Nitsche, penalty) carry lambda on the
-      // boundary faces, which it does not hold (its matrix there would
-      // not be coercive).
-      if (equation == "elasticity" && elasticity.augmented_lagrangian.enabled &&
-          !elasticity.displacement_parts.empty())
-        for (const auto &m : method.methods)
-          AssertThrow(find_method(m.name).dirichlet ==
-                        Boundary::DirichletMethod::constraints,
-                      dealii::ExcMessage(
-                        "Elasticity/Incompressibility solve = augmented "
-                        "Lagrangian needs the displacements as constraints "
-                        "(fem, hybrid): the weak displacement terms of '" +
-                        m.name +
-                        "' carry lambda on the boundary, which the "
-                        "iterated pressure does not hold. Remove it from "
-                        "Method/Compare or use Incompressibility solve = "
-                        "B-bar matrix."));
       check_expected_pairs();
       const bool is_wave = equation == "wave";
       if (is_wave)

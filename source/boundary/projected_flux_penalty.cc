@@ -84,14 +84,9 @@ namespace meshblend
 
 
     template <int dim>
-    void
-    add_projected_moment_penalty(const Spaces::CellShapeData<dim> &face,
-                                 const unsigned int                degree,
-                                 const double                      beta,
-                                 const std::vector<bool>          &mask,
-                                 const dealii::Function<dim>      &g_function,
-                                 dealii::FullMatrix<double>       &A,
-                                 dealii::Vector<double>           &b)
+    std::vector<std::vector<double>>
+    orthonormal_face_basis(const Spaces::CellShapeData<dim> &face,
+                           const unsigned int                degree)
     {
       const unsigned int n_q  = face.n_points();
       double             area = 0;
@@ -101,8 +96,9 @@ namespace meshblend
           area += face.JxW[q];
           centre += face.JxW[q] * face.points[q];
         }
+      std::vector<std::vector<double>> basis;
       if (area <= 0)
-        return;
+        return basis;
       centre /= area;
       double size = 1e-300;
       for (unsigned int q = 0; q < n_q; ++q)
@@ -125,9 +121,6 @@ namespace meshblend
           v += f[q] * g[q] * face.JxW[q];
         return v;
       };
-      std::vector<std::vector<double>> basis;
-      dealii::Vector<double>           w;
-      std::vector<double>              weight(n_q);
       for (auto &f : phi)
         {
           const double before = std::sqrt(dot(f, f));
@@ -141,11 +134,30 @@ namespace meshblend
           if (!(after > 1e-8 * before))
             continue;
           for (unsigned int q = 0; q < n_q; ++q)
-            {
-              f[q] /= after;
-              weight[q] = f[q] * face.JxW[q];
-            }
+            f[q] /= after;
           basis.push_back(f);
+        }
+      return basis;
+    }
+
+
+
+    template <int dim>
+    void
+    add_projected_moment_penalty(const Spaces::CellShapeData<dim> &face,
+                                 const unsigned int                degree,
+                                 const double                      beta,
+                                 const std::vector<bool>          &mask,
+                                 const dealii::Function<dim>      &g_function,
+                                 dealii::FullMatrix<double>       &A,
+                                 dealii::Vector<double>           &b)
+    {
+      dealii::Vector<double> w;
+      std::vector<double>    weight(face.n_points());
+      for (const auto &f : orthonormal_face_basis(face, degree))
+        {
+          for (unsigned int q = 0; q < face.n_points(); ++q)
+            weight[q] = f[q] * face.JxW[q];
           const double w_g =
             fixed_flux_moments(face, mask, g_function, weight, w);
           add_rank_one(beta, w, w_g, A, b);
@@ -154,21 +166,23 @@ namespace meshblend
 
 
 
-#define MESHBLEND_INSTANTIATE(dim)                 \
-  template void add_projected_flux_penalty<dim>(   \
-    const Spaces::CellShapeData<dim> &,            \
-    double,                                        \
-    const std::vector<bool> &,                     \
-    const dealii::Function<dim> &,                 \
-    dealii::FullMatrix<double> &,                  \
-    dealii::Vector<double> &);                     \
-  template void add_projected_moment_penalty<dim>( \
-    const Spaces::CellShapeData<dim> &,            \
-    unsigned int,                                  \
-    double,                                        \
-    const std::vector<bool> &,                     \
-    const dealii::Function<dim> &,                 \
-    dealii::FullMatrix<double> &,                  \
+#define MESHBLEND_INSTANTIATE(dim)                                       \
+  template void add_projected_flux_penalty<dim>(                         \
+    const Spaces::CellShapeData<dim> &,                                  \
+    double,                                                              \
+    const std::vector<bool> &,                                           \
+    const dealii::Function<dim> &,                                       \
+    dealii::FullMatrix<double> &,                                        \
+    dealii::Vector<double> &);                                           \
+  template std::vector<std::vector<double>> orthonormal_face_basis<dim>( \
+    const Spaces::CellShapeData<dim> &, unsigned int);                   \
+  template void add_projected_moment_penalty<dim>(                       \
+    const Spaces::CellShapeData<dim> &,                                  \
+    unsigned int,                                                        \
+    double,                                                              \
+    const std::vector<bool> &,                                           \
+    const dealii::Function<dim> &,                                       \
+    dealii::FullMatrix<double> &,                                        \
     dealii::Vector<double> &);
     MESHBLEND_INSTANTIATE(1)
     MESHBLEND_INSTANTIATE(2)

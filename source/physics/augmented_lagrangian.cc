@@ -36,8 +36,10 @@ namespace meshblend
               "matrix takes r = factor mu in place of lambda and the "
               "pressure of each cell or patch is updated until u settles "
               "(Fortin-Glowinski), to the same solution without that "
-              "round-off, one factorisation and a solve per update. It needs "
-              "the displacements as constraints (fem, hybrid).");
+              "round-off, one factorisation and a solve per update. Weak "
+              "displacements are held too: Nitsche's lambda terms in the "
+              "pressure of the corrected divergence, the penalty's in "
+              "multipliers of the faces' normal-flux moments.");
       declare(prm,
               "Augmented Lagrangian factor",
               IO::parameter_text(defaults.factor),
@@ -203,17 +205,73 @@ namespace meshblend
       const double                                        lambda,
       const double                                        r)
     {
+      set_block(i, dofs, D, G_v, {}, lambda, r);
+    }
+
+
+
+    void
+    AugmentedLagrangian::set_block(
+      const unsigned int                                  i,
+      const std::vector<dealii::types::global_dof_index> &dofs,
+      const dealii::FullMatrix<double>                   &D,
+      const dealii::FullMatrix<double>                   &G_v,
+      const std::vector<double>                          &shift,
+      const double                                        lambda,
+      const double                                        r)
+    {
       if (!parameters.enabled)
         return;
       Assert(i < blocks.size(), dealii::ExcIndexRange(i, 0, blocks.size()));
       Assert(D.n() == dofs.size() && G_v.n() == dofs.size() && D.m() == G_v.m(),
              dealii::ExcInternalError());
+      Assert(shift.empty() || shift.size() == D.m(),
+             dealii::ExcInternalError());
       auto &b  = blocks[i];
       b.dofs   = dofs;
       b.D      = D;
       b.G_v    = G_v;
+      b.shift  = shift;
       b.lambda = lambda;
       b.r      = r;
+    }
+
+
+
+    void
+    AugmentedLagrangian::set_block_with_penalty_faces(
+      const unsigned int                                  i,
+      const std::vector<dealii::types::global_dof_index> &dofs,
+      const dealii::FullMatrix<double>                   &D,
+      const dealii::FullMatrix<double>                   &G_v,
+      const DirichletFaceMoments                         &faces,
+      const double                                        lambda,
+      const double                                        r)
+    {
+      if (!parameters.enabled)
+        return;
+      const unsigned int n = dofs.size(), n_b = D.m(), n_w = faces.w.size(),
+                         n_projected = D.n();
+      dealii::FullMatrix<double> stacked_D(n_b + n_w, n),
+        stacked_G(n_b + n_w, n);
+      std::vector<double> shift(n_b + n_w, 0.);
+      for (unsigned int k = 0; k < n_b; ++k)
+        for (unsigned int j = 0; j < n_projected; ++j)
+          {
+            stacked_D(k, j) = D(k, j);
+            stacked_G(k, j) = G_v(k, j);
+          }
+      for (unsigned int a = 0; a < n_w; ++a)
+        {
+          Assert(faces.w[a].size() == n, dealii::ExcInternalError());
+          for (unsigned int j = 0; j < n; ++j)
+            {
+              stacked_D(n_b + a, j) = faces.s[a] * faces.w[a][j];
+              stacked_G(n_b + a, j) = faces.w[a][j];
+            }
+          shift[n_b + a] = faces.s[a] * faces.w_g[a];
+        }
+      set_block(i, dofs, stacked_D, stacked_G, shift, lambda, r);
     }
 
 
@@ -252,7 +310,7 @@ namespace meshblend
           kept              = std::max(kept, keep != 0. ? 1. : 0.);
           for (unsigned int k = 0; k < m; ++k)
             {
-              double d = 0;
+              double d = b.shift.empty() ? 0. : -b.shift[k];
               for (unsigned int j = 0; j < n; ++j)
                 d += b.D(k, j) * u_local[j];
               g[b.offset + k] = keep * pressure[b.offset + k] + b.r * d;

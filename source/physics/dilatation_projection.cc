@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace meshblend
 {
@@ -157,6 +158,7 @@ namespace meshblend
         }
       projected_trial.reinit(m, n);
       M_inverse.mmult(projected_trial, trial_moments);
+      moment_inverse = std::move(M_inverse);
     }
 
 
@@ -270,6 +272,13 @@ namespace meshblend
                                                dofs,
                                                dim,
                                                coefficients);
+              correction.clear();
+              if (block_correction)
+                correction =
+                  block_correction(patched ? patch.cells
+                                           : std::vector<cell_iterator>{cell},
+                                   dofs,
+                                   projection);
               current = first;
             }
           last_cell   = cell;
@@ -280,6 +289,12 @@ namespace meshblend
         for (unsigned int d = 0; d < dim; ++d)
           divergence += coefficients[dim * j + d] *
                         projection.projected_divergence(x, j, d);
+      if (!correction.empty())
+        {
+          projection.basis_values(x, q_correction);
+          for (unsigned int k = 0; k < correction.size(); ++k)
+            divergence += q_correction[k] * correction[k];
+        }
       return divergence;
     }
 

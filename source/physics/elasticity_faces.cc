@@ -1,10 +1,12 @@
 #include <deal.II/base/quadrature_lib.h>
 
 #include <meshblend/boundary/face_terms.h>
+#include <meshblend/boundary/projected_flux_penalty.h>
 #include <meshblend/linear_algebra/cell_coefficients.h>
 #include <meshblend/physics/elasticity_problem.h>
 
 #include <algorithm>
+#include <sstream>
 
 // The boundary faces of the elasticity problem: tractions, and penalty or
 // Nitsche displacements, those of the projected operator under B-bar.
@@ -94,6 +96,14 @@ namespace meshblend
       const auto         &face_quadrature = integration.face_quadrature(cell);
       const bool weak         = settings.method != DirichletMethod::constraints;
       const auto [lambda, mu] = lame(cell->material_id());
+      // Under the augmented Lagrangian the projected terms take r for
+      // lambda (its face multipliers hold the rest).
+      const double r = augmented.penalty(lambda, mu);
+      // Under Nitsche the block holds lambda's whole part, the completed
+      // square of its projected terms (add_projected_block()); the
+      // penalty's lambda share stays on the faces.
+      const bool projected_faces =
+        projection && settings.method != DirichletMethod::nitsche;
       // sigma(u) n on a traction face: given, or that of the exact solution.
       const auto load = [&](const dealii::Point<dim>     &x,
                             const dealii::Tensor<1, dim> &n,
@@ -122,10 +132,10 @@ namespace meshblend
           if (!traction && !weak_bc)
             continue;
           space.reinit_face(cell, f, face_quadrature, fd);
-          if (weak_bc && projection)
+          if (weak_bc && projected_faces)
             extend_face_data(projected_dofs, fd);
           auto &face = systems.next(dim * fd.n_dofs());
-          if (weak_bc && projection)
+          if (weak_bc && projected_faces)
             projected_face_divergence(projected_dofs,
                                       *projection,
                                       fd,
@@ -138,9 +148,12 @@ namespace meshblend
               settings.method,
               settings.weak_dirichlet,
               Boundary::penalty_length<dim>(cell),
-              Boundary::IsotropicTraction{lambda,
+              Boundary::IsotropicTraction{projected_faces ? r
+                                          : projection    ? 0.
+                                                          : lambda,
                                           mu,
-                                          projection ? &divergence : nullptr,
+                                          projected_faces ? &divergence
+                                                          : nullptr,
                                           patches.degree()},
               dirichlet->second,
               *data.dirichlet,
@@ -152,13 +165,177 @@ namespace meshblend
 
 
 
-#define MESHBLEND_INSTANTIATE(dim)                        \
-  template void ElasticityProblem<dim>::assemble_faces(   \
-    const cell_iterator &,                                \
-    const std::vector<dealii::types::global_dof_index> &, \
-    const DilatationProjection<dim> *,                    \
-    Spaces::CellShapeData<dim> &,                         \
-    LocalSystems &) const;
+    template <int dim>
+    DirichletFaceMoments
+    ElasticityProblem<dim>::dirichlet_face_moments(
+      const std::vector<cell_iterator>                   &cells,
+      const std::vector<dealii::types::global_dof_index> &projected_dofs,
+      const DilatationProjection<dim>                    &projection,
+      Spaces::CellShapeData<dim>                         &fd) const
+    {
+      return Physics::dirichlet_face_moments(
+        space, cells, projected_dofs, projection, dirichlet_faces(), fd);
+    }
+
+
+
+    template <int dim>
+    DirichletFaces<dim>
+    ElasticityProblem<dim>::dirichlet_faces() const
+    {
+      DirichletFaces<dim> faces;
+      faces.parts   = &data.dirichlet_parts;
+      faces.values  = data.dirichlet;
+      faces.nitsche = settings.method == DirichletMethod::nitsche;
+      faces.penalty = settings.weak_dirichlet.penalty;
+      faces.face_quadrature =
+        [this](
+          const cell_iterator &cell) -> const dealii::Quadrature<dim - 1> & {
+        return integration.face_quadrature(cell);
+      };
+      return faces;
+    }
+
+
+
+    template <int dim>
+    bool
+    ElasticityProblem<dim>::add_projected_block(
+      const unsigned int                                  index,
+      const std::vector<cell_iterator>                   &cells,
+      const std::vector<dealii::types::global_dof_index> &projected_dofs,
+      const std::vector<dealii::types::global_dof_index> &vector_dofs,
+      const DilatationProjection<dim>                    &projection,
+      Spaces::CellShapeData<dim>                         &fd,
+      const double                                        lambda,
+      const double                                        r,
+      LocalSystems                                       &systems)
+    {
+      const bool nitsche = settings.method == DirichletMethod::nitsche;
+      const bool penalty = settings.method == DirichletMethod::penalty &&
+                           augmented.settings().enabled && r < lambda;
+      const auto faces =
+        nitsche || penalty
+          ? dirichlet_face_moments(cells, projected_dofs, projection, fd)
+          : DirichletFaceMoments();
+      if (faces.empty())
+        {
+          augmented.set_block(index, vector_dofs, projection, lambda, r);
+          return false;
+        }
+      std::vector<dealii::types::global_dof_index> dofs;
+      LinearAlgebra::interleaved_dofs(faces.dofs, dim, dofs);
+      if (penalty)
+        {
+          // lambda's penalty share stays on the faces; the augmented
+          // Lagrangian holds it in a multiplier of its own.
+          augmented.set_block_with_penalty_faces(
+            index,
+            dofs,
+            projection.projected_trial_coefficients(),
+            projection.test_moment_matrix(),
+            faces,
+            lambda,
+            r);
+          return false;
+        }
+      const auto divergence =
+        corrected_divergence(projection.projected_trial_coefficients(),
+                             projection.test_moment_matrix(),
+                             projection.moment_matrix_inverse(),
+                             faces);
+      auto &block = systems.next(dofs.size());
+      add_corrected_volumetric(r, divergence, block.A, block.b);
+      block.dofs = dofs;
+      augmented.set_block(
+        index, dofs, divergence.X, divergence.Y, divergence.x_g, lambda, r);
+      return true;
+    }
+
+
+
+    template <int dim>
+    void
+    ElasticityProblem<dim>::add_volumetric_block(
+      const cell_iterator                                &cell,
+      const std::vector<dealii::types::global_dof_index> &cell_dofs,
+      const PatchShapeData<dim>                          *patch,
+      LocalSystems::Part                                 &part,
+      const DilatationProjection<dim>                    &projection,
+      Spaces::CellShapeData<dim>                         &fd,
+      const double                                        lambda,
+      const double                                        r,
+      LocalSystems                                       &systems)
+    {
+      if (!patch)
+        {
+          if (!add_projected_block(cell->active_cell_index(),
+                                   {cell},
+                                   cell_dofs,
+                                   part.dofs,
+                                   projection,
+                                   fd,
+                                   lambda,
+                                   r,
+                                   systems))
+            projection.add_volumetric_matrix(r, part.A);
+          return;
+        }
+      std::vector<dealii::types::global_dof_index> vector_dofs;
+      LinearAlgebra::interleaved_dofs(patch->dofs, dim, vector_dofs);
+      if (!add_projected_block(cell->active_cell_index(),
+                               patch->cells,
+                               patch->dofs,
+                               vector_dofs,
+                               projection,
+                               fd,
+                               lambda,
+                               r,
+                               systems))
+        {
+          auto &whole = systems.next(vector_dofs.size());
+          projection.add_volumetric_matrix(r, whole.A);
+          whole.dofs = vector_dofs;
+        }
+    }
+
+
+
+#define MESHBLEND_INSTANTIATE(dim)                                       \
+  template void ElasticityProblem<dim>::assemble_faces(                  \
+    const cell_iterator &,                                               \
+    const std::vector<dealii::types::global_dof_index> &,                \
+    const DilatationProjection<dim> *,                                   \
+    Spaces::CellShapeData<dim> &,                                        \
+    LocalSystems &) const;                                               \
+  template DirichletFaceMoments                                          \
+  ElasticityProblem<dim>::dirichlet_face_moments(                        \
+    const std::vector<cell_iterator> &,                                  \
+    const std::vector<dealii::types::global_dof_index> &,                \
+    const DilatationProjection<dim> &,                                   \
+    Spaces::CellShapeData<dim> &) const;                                 \
+  template DirichletFaces<dim> ElasticityProblem<dim>::dirichlet_faces() \
+    const;                                                               \
+  template bool ElasticityProblem<dim>::add_projected_block(             \
+    unsigned int,                                                        \
+    const std::vector<cell_iterator> &,                                  \
+    const std::vector<dealii::types::global_dof_index> &,                \
+    const std::vector<dealii::types::global_dof_index> &,                \
+    const DilatationProjection<dim> &,                                   \
+    Spaces::CellShapeData<dim> &,                                        \
+    double,                                                              \
+    double,                                                              \
+    LocalSystems &);                                                     \
+  template void ElasticityProblem<dim>::add_volumetric_block(            \
+    const cell_iterator &,                                               \
+    const std::vector<dealii::types::global_dof_index> &,                \
+    const PatchShapeData<dim> *,                                         \
+    LocalSystems::Part &,                                                \
+    const DilatationProjection<dim> &,                                   \
+    Spaces::CellShapeData<dim> &,                                        \
+    double,                                                              \
+    double,                                                              \
+    LocalSystems &);
     MESHBLEND_INSTANTIATE(1)
     MESHBLEND_INSTANTIATE(2)
     MESHBLEND_INSTANTIATE(3)

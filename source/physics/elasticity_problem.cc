@@ -94,15 +94,6 @@ namespace meshblend
                     "Lagrangian iterates on B-bar's pressure: set "
                     "Elasticity/Locking remedy = B-bar (or B-bar + "
                     "incompatible modes)."));
-      AssertThrow(!data.augmented_lagrangian.enabled ||
-                    settings.method == DirichletMethod::constraints ||
-                    data.dirichlet_parts.empty(),
-                  dealii::ExcMessage(
-                    "Elasticity/Incompressibility solve = augmented "
-                    "Lagrangian needs the displacements as constraints "
-                    "(fem, hybrid): weak displacement terms carry lambda on "
-                    "the boundary, which the iterated pressure does not "
-                    "hold."));
       AssertThrow(!data.plane_stress || dim == 2,
                   dealii::ExcMessage("Plane stress is a 2D model."));
       AssertThrow(settings.method != DirichletMethod::lagrange,
@@ -488,7 +479,6 @@ namespace meshblend
                                       cell->diameter(),
                                       cd,
                                       test_gradients);
-            scratch.projection.add_volumetric_matrix(lambda_projected, A);
             scratch.has_patch = false;
           }
         if (modes)
@@ -500,25 +490,19 @@ namespace meshblend
                                  lambda_pointwise,
                                  A);
         LinearAlgebra::interleaved_dofs(cd.dofs, dim, part.dofs);
-        if (projected && !patched)
-          augmented.set_block(cell->active_cell_index(),
-                              part.dofs,
-                              scratch.projection,
-                              lambda,
-                              lambda_projected);
-        if (patched && patches.designated(cell))
-          {
-            // After the cell's part: next() may move the parts.
-            const auto &dofs  = scratch.patch.dofs;
-            auto       &whole = systems.next(dim * dofs.size());
-            scratch.projection.add_volumetric_matrix(lambda_projected, whole.A);
-            LinearAlgebra::interleaved_dofs(dofs, dim, whole.dofs);
-            augmented.set_block(cell->active_cell_index(),
-                                whole.dofs,
-                                scratch.projection,
-                                lambda,
-                                lambda_projected);
-          }
+        // The volumetric term after the cell's part is complete (a block
+        // of its own at a Nitsche face or on a patch: next() may move the
+        // parts).
+        if (projected && (!patched || patches.designated(cell)))
+          add_volumetric_block(cell,
+                               cd.dofs,
+                               patched ? &scratch.patch : nullptr,
+                               part,
+                               scratch.projection,
+                               scratch.fd,
+                               lambda,
+                               lambda_projected,
+                               systems);
         if (cell->at_boundary())
           assemble_faces(cell,
                          patched ? scratch.patch.dofs : cd.dofs,
@@ -572,7 +556,12 @@ namespace meshblend
                                           dealii::symmetrize(grad));
           auto &projection = projections->get();
           if (!projection)
-            projection = std::make_shared<Projected>(space, solution_vector);
+            {
+              projection = std::make_shared<Projected>(space, solution_vector);
+              if (settings.method == DirichletMethod::nitsche)
+                projection->set_correction(nitsche_pressure_correction(
+                  space, solution_vector, dirichlet_faces()));
+            }
           const auto [lambda, mu] = lame(cell->material_id());
           double div_u            = 0;
           for (unsigned int c = 0; c < dim; ++c)

@@ -118,9 +118,13 @@ namespace meshblend
      * which adds -int (sigma(u) n . v + sigma(v) n . (u - g)) restricted to
      * the masked components. With B-bar (@p traction has a projected
      * divergence) the penalty is gamma 2 mu / h at the points plus
-     * gamma lambda / h on the face mean of the fixed normal flux: the
-     * share that the projected Nitsche term needs, without one
-     * incompressibility-strength constraint per face point.
+     * gamma lambda / h on the face mean of the fixed normal flux (its
+     * P_k moments), without one incompressibility-strength constraint per
+     * face point. The elasticity problem uses that for the penalty only:
+     * under Nitsche it passes lambda = 0 here and assembles lambda's part
+     * per B-bar block as the completed square (physics/projected_nitsche.h),
+     * since even the moment penalty locks the meshfree spaces near the
+     * boundary as nu -> 1/2.
      */
     template <int dim>
     void

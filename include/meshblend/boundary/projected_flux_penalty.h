@@ -34,6 +34,16 @@ namespace meshblend
                                dealii::FullMatrix<double>       &A,
                                dealii::Vector<double>           &b);
 
+    /// An L2(F)-orthonormal basis of the polynomials of degree
+    /// @p degree restricted to the face: Gram-Schmidt over the face's
+    /// points and weights of the monomials around its centre (those the
+    /// points do not separate drop out); [r][q], the r-th function at
+    /// point q. Empty for a face without area.
+    template <int dim>
+    std::vector<std::vector<double>>
+    orthonormal_face_basis(const Spaces::CellShapeData<dim> &face,
+                           unsigned int                      degree);
+
     /**
      * The same for a projection of degree k >= 1 (B-bar over a patch of
      * cells, physics/dilatation_patches.h): Nitsche's lambda term then

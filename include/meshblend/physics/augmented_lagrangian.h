@@ -12,6 +12,7 @@
 
 #include <meshblend/linear_algebra/linear_solver.h>
 #include <meshblend/physics/dilatation_projection.h>
+#include <meshblend/physics/projected_nitsche.h>
 
 #include <mpi.h>
 #include <vector>
@@ -47,7 +48,11 @@ namespace meshblend
      * update contracts the pressure error by about mu / (mu + r beta^2)
      * (beta the inf-sup constant of the pair), so a larger factor means
      * fewer solves and a larger round-off. The matrix is factorised (or
-     * its AMG set up) once; each update costs a solve with it.
+     * its AMG set up) once; each update costs a solve with it. Under
+     * Nitsche a block's D and G_v are those of the corrected divergence
+     * (physics/projected_nitsche.h), with a shift for the boundary data;
+     * under the penalty its faces' lambda share is a second multiplier
+     * (set_block_with_penalty_faces()).
      */
     class AugmentedLagrangian
     {
@@ -121,6 +126,40 @@ namespace meshblend
       }
 
       /**
+       * The same with a multiplier that is an affine function of u: g = (1 -
+       * r / lambda) P + r (D u - @p shift). Nitsche's B-bar terms need it
+       * (physics/projected_nitsche.h): D = X, G_v = Y and the shift x_g of
+       * the CorrectedDivergence, whose lambda part lambda Y^T (X u - x_g) is
+       * then held by the pressure as in the bulk.
+       */
+      void
+      set_block(unsigned int                                        i,
+                const std::vector<dealii::types::global_dof_index> &dofs,
+                const dealii::FullMatrix<double>                   &D,
+                const dealii::FullMatrix<double>                   &G_v,
+                const std::vector<double>                          &shift,
+                double                                              lambda,
+                double                                              r);
+
+      /**
+       * A block with penalty faces: lambda's share of the penalty, lambda
+       * gamma / h sum_r w_r(u - g) w_r(v) over the moments of the fixed
+       * normal flux (@p faces, with w over the vector DoFs @p dofs, the
+       * projection's first), is a second multiplier Phi = lambda s w(u - g)
+       * per moment, stacked under the pressure: D [D; s w], G_v [G_v; w],
+       * shift [0; s w(g)].
+       */
+      void
+      set_block_with_penalty_faces(
+        unsigned int                                        i,
+        const std::vector<dealii::types::global_dof_index> &dofs,
+        const dealii::FullMatrix<double>                   &D,
+        const dealii::FullMatrix<double>                   &G_v,
+        const DirichletFaceMoments                         &faces,
+        double                                              lambda,
+        double                                              r);
+
+      /**
        * The pressure updates around the solves of the assembled matrix (the
        * right-hand side @p rhs without pressure; constraints @p
        * constraints; the rank's DoFs @p owned, those its blocks read @p
@@ -162,7 +201,9 @@ namespace meshblend
       {
         std::vector<dealii::types::global_dof_index> dofs;
         dealii::FullMatrix<double>                   D, G_v;
-        double                                       lambda = 0, r = 0;
+        /// Subtracted from D u (empty: none).
+        std::vector<double> shift;
+        double              lambda = 0, r = 0;
         /// Where its pressures start in the rank's pressure vector.
         std::size_t offset = 0;
       };

@@ -16,6 +16,7 @@
 #include <meshblend/spaces/cell_shape_data.h>
 
 #include <array>
+#include <functional>
 #include <vector>
 
 namespace meshblend
@@ -109,6 +110,22 @@ namespace meshblend
         return test_moments;
       }
 
+      /// M^{-1}, the inverse of the basis' moment matrix (n_basis x
+      /// n_basis).
+      const dealii::FullMatrix<double> &
+      moment_matrix_inverse() const
+      {
+        return moment_inverse;
+      }
+
+      /// The projection's basis q_k at @p x (a point of the cell or of its
+      /// faces), k < the number of rows of D.
+      void
+      basis_values(const dealii::Point<dim> &x, std::vector<double> &q) const
+      {
+        basis(x, q);
+      }
+
       /// The degree k of the last reinit().
       unsigned int
       projection_degree() const
@@ -134,6 +151,8 @@ namespace meshblend
       std::vector<std::array<unsigned int, dim>> exponents;
       /// M^{-1} G_u and G_v, each n_basis x (dim n_dofs).
       dealii::FullMatrix<double> projected_trial, test_moments;
+      /// M^{-1}.
+      dealii::FullMatrix<double> moment_inverse;
       /// M and G_u while cells are added; the number of points added.
       dealii::FullMatrix<double>  M, trial_moments;
       unsigned int                n_points_added = 0;
@@ -183,6 +202,23 @@ namespace meshblend
         const Spaces::ApproximationSpace<dim>       &space,
         const dealii::TrilinosWrappers::MPI::Vector &solution);
 
+      /// A block's correction of the pressure's coefficients (in the
+      /// projection's basis) from its @p cells, its functions @p dofs and
+      /// its @p projection; empty for none. Nitsche's faces need one
+      /// (physics/projected_nitsche.h).
+      using BlockCorrection = std::function<std::vector<double>(
+        const std::vector<cell_iterator> &,
+        const std::vector<dealii::types::global_dof_index> &,
+        const DilatationProjection<dim> &)>;
+
+      /// Adds @p correction to every block's Pi div u_h.
+      void
+      set_correction(BlockCorrection correction)
+      {
+        block_correction = std::move(correction);
+        has_current      = false;
+      }
+
       /// Pi div u_h at @p x, a point of @p cell.
       double
       value(const cell_iterator &cell, const dealii::Point<dim> &x);
@@ -198,6 +234,9 @@ namespace meshblend
       bool                       has_current = false;
       Spaces::CellShapeData<dim> cd;
       DilatationProjection<dim>  projection;
+      BlockCorrection            block_correction;
+      /// The current block's correction (empty: none), and the basis.
+      std::vector<double> correction, q_correction;
       /// The functions of the current projection, and a patch's data.
       std::vector<dealii::types::global_dof_index> dofs;
       PatchShapeData<dim>                          patch;

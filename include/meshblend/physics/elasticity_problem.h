@@ -148,6 +148,50 @@ namespace meshblend
         const DilatationProjection<dim>                    *projection,
         Spaces::CellShapeData<dim>                         &fd,
         LocalSystems                                       &systems) const;
+      /// The moments of the weak Dirichlet faces of @p cells (one, or a
+      /// patch with the projection @p projection over @p projected_dofs).
+      DirichletFaceMoments
+      dirichlet_face_moments(
+        const std::vector<cell_iterator>                   &cells,
+        const std::vector<dealii::types::global_dof_index> &projected_dofs,
+        const DilatationProjection<dim>                    &projection,
+        Spaces::CellShapeData<dim>                         &fd) const;
+      /// B-bar's volumetric term of @p cell's block: into its @p part, or
+      /// (at a Nitsche face, or for the designated cell of a @p patch) a
+      /// system of its own; and the augmented Lagrangian's block.
+      void
+      add_volumetric_block(
+        const cell_iterator                                &cell,
+        const std::vector<dealii::types::global_dof_index> &cell_dofs,
+        const PatchShapeData<dim>                          *patch,
+        LocalSystems::Part                                 &part,
+        const DilatationProjection<dim>                    &projection,
+        Spaces::CellShapeData<dim>                         &fd,
+        double                                              lambda,
+        double                                              r,
+        LocalSystems                                       &systems);
+      /// The weak Dirichlet faces of the problem (for the pressure's
+      /// correction at Nitsche faces, physics/projected_nitsche.h).
+      DirichletFaces<dim>
+      dirichlet_faces() const;
+      /// B-bar's block @p index (one cell, or a patch, with the functions
+      /// @p projected_dofs, interleaved @p vector_dofs): the augmented
+      /// Lagrangian's block, and under Nitsche at a Dirichlet face the
+      /// block's whole lambda part (the bulk and the completed square of
+      /// the faces, physics/projected_nitsche.h, at @p r) as a local system
+      /// of @p systems. False where the caller adds the plain volumetric
+      /// term (nothing added to @p systems).
+      bool
+      add_projected_block(
+        unsigned int                                        index,
+        const std::vector<cell_iterator>                   &cells,
+        const std::vector<dealii::types::global_dof_index> &projected_dofs,
+        const std::vector<dealii::types::global_dof_index> &vector_dofs,
+        const DilatationProjection<dim>                    &projection,
+        Spaces::CellShapeData<dim>                         &fd,
+        double                                              lambda,
+        double                                              r,
+        LocalSystems                                       &systems);
       /// Refuses a partition that splits a B-bar patch between ranks.
       void
       check_patches_on_one_rank() const;
