@@ -6,7 +6,6 @@
 #include <meshblend/physics/elasticity_problem.h>
 
 #include <algorithm>
-#include <sstream>
 
 // The boundary faces of the elasticity problem: tractions, and penalty or
 // Nitsche displacements, those of the projected operator under B-bar.
